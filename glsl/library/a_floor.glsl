@@ -1,0 +1,7 @@
+// hfA_Floor(a).
+// Placeholder until attributes are computed: evaluates to 0
+// (docs/semantics-attributes.md). Twin: eval_attribute_placeholder() in
+// hf2glsl/library/attributes.cpp.
+float hf_a_floorHF_SUFFIX(float a) {
+    return 0.0;
+}

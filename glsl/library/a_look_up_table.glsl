@@ -1,0 +1,8 @@
+// hfA_LookUpTable(t, attributes, input_attr, input_map).
+// Placeholder until attributes are computed: evaluates to 0 and leaves its arrays unchanged
+// (docs/semantics-attributes.md). Twin: eval_attribute_placeholder() in
+// hf2glsl/library/attributes.cpp.
+float hf_a_lookuptableHF_SUFFIX(float t, inout float attributes[HF_LEN_1],
+                                float input_attr[HF_LEN_2], float input_map[HF_LEN_3]) {
+    return 0.0;
+}

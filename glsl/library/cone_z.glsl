@@ -1,0 +1,5 @@
+// hfConeZ(x, center, R): d3^2 - (d1/R)^2 - (d2/R)^2.
+float hf_conezHF_SUFFIX(float x[HF_LEN_0], float center[HF_LEN_1], float r) {
+    vec3 d = hf_point(x) - hf_point(center);
+    return hf_ell_cone_value(d.z, d.x, d.y, r, r);
+}

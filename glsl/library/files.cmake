@@ -1,0 +1,105 @@
+# HyperFun library in GLSL, relative to glsl/. One file per function family; see README.md.
+set(HF_GLSL_LIBRARY_FILES
+    # prelude and helpers (no placeholders)
+    library/core.glsl
+    library/math.glsl
+    library/point.glsl
+    library/axis_shapes.glsl
+    library/bernstein.glsl
+    library/transforms.glsl
+    library/blend_bump.glsl
+    # section 2: primitives
+    library/sphere.glsl
+    library/ellipsoid.glsl
+    library/cylinder_x.glsl
+    library/cylinder_y.glsl
+    library/cylinder_z.glsl
+    library/ell_cyl_x.glsl
+    library/ell_cyl_y.glsl
+    library/ell_cyl_z.glsl
+    library/cone_x.glsl
+    library/cone_y.glsl
+    library/cone_z.glsl
+    library/ell_cone_x.glsl
+    library/ell_cone_y.glsl
+    library/ell_cone_z.glsl
+    library/torus_x.glsl
+    library/torus_y.glsl
+    library/torus_z.glsl
+    library/block.glsl
+    library/superell.glsl
+    library/blobby.glsl
+    library/metaball.glsl
+    library/soft.glsl
+    library/noise_g.glsl
+    library/bezier_volume.glsl
+    # section 4: space transformations
+    library/scale3d.glsl
+    library/shift3d.glsl
+    library/rotate3d_x.glsl
+    library/rotate3d_y.glsl
+    library/rotate3d_z.glsl
+    library/twist_x.glsl
+    library/twist_y.glsl
+    library/twist_z.glsl
+    library/stretch3d.glsl
+    library/taper_x.glsl
+    library/taper_y.glsl
+    library/taper_z.glsl
+    library/space_map_cubic.glsl
+    library/space_map_exp.glsl
+    # section 5: blends
+    library/blend_uni.glsl
+    library/blend_int.glsl
+    # section 3: convolution surfaces (helpers first)
+    library/conv_segment.glsl
+    library/conv_triangle_kernel.glsl
+    library/conv_arc_kernel.glsl
+    library/conv_point.glsl
+    library/conv_line.glsl
+    library/conv_curve.glsl
+    library/conv_line_r.glsl
+    library/conv_triangle.glsl
+    library/conv_mesh.glsl
+    library/conv_arc.glsl
+    # section 6: distance primitives, SARDEF operations, hfSawtooth (helpers first)
+    library/distance_shapes.glsl
+    library/sardef.glsl
+    library/d_cone_x.glsl
+    library/d_cone_y.glsl
+    library/d_cone_z.glsl
+    library/d_cylinder.glsl
+    library/d_ellipsoid.glsl
+    library/d_torus_x.glsl
+    library/d_torus_y.glsl
+    library/d_torus_z.glsl
+    library/d_uni.glsl
+    library/d_int.glsl
+    library/d_sub.glsl
+    library/d_blend_uni.glsl
+    library/d_blend_int.glsl
+    library/sawtooth.glsl
+    # section 7: attribute functions (placeholders)
+    library/a_wave.glsl
+    library/a_checker_board.glsl
+    library/a_union.glsl
+    library/a_crackles.glsl
+    library/a_circles.glsl
+    library/a_noise_g.glsl
+    library/a_noise_p.glsl
+    library/a_turbulence.glsl
+    library/a_set_color.glsl
+    library/a_set_attributes.glsl
+    library/a_lerp.glsl
+    library/a_cerp.glsl
+    library/a_clamp.glsl
+    library/a_floor.glsl
+    library/a_pulse.glsl
+    library/a_look_up_table.glsl
+    library/a_smooth_look_up_table.glsl
+    library/a_step.glsl
+    library/a_smooth_step.glsl
+    library/a_modulo.glsl
+    library/a_spline.glsl
+    library/a_rgb_to_hsv.glsl
+    library/a_hsv_to_rgb.glsl)

@@ -1,0 +1,11 @@
+// hfTaperZ(xt, c1, c2, s1, s2): x and y divided by the factor interpolated along z.
+float hf_taperzHF_SUFFIX(inout float xt[HF_LEN_0], float c1, float c2, float s1, float s2) {
+    vec3 p = vec3(xt[0], xt[1], xt[2]);
+    float s = hf_taper_scale(p.z, c1, c2, s1, s2);
+    p.x /= s;
+    p.y /= s;
+    xt[0] = p.x;
+    xt[1] = p.y;
+    xt[2] = p.z;
+    return 1.0;
+}

@@ -1,0 +1,38 @@
+// Pencil strokes (docs/rendering.md, "Strokes"): the segments of each 8x8 block from its centre
+// ray. C++ twin: host/cpu_reference/strokes.hpp / strokes.cpp (block_strokes). The ink a stroke
+// leaves is drawn by stroke.vert / stroke.frag. Needs hash.glsl, stroke_rules.glsl and
+// megapixels.glsl.
+
+// Block width of the stroke styles.
+const int k_stroke_block = 8;
+
+// One pencil stroke in pixel coordinates (x right, y down from the top-left corner).
+struct StrokeSegment {
+    vec2 from;
+    vec2 to;
+    float grey; // 0 black .. 1 white
+};
+
+// Number of strokes of a block (0..3): none without a centre hit, else Table 1's count for
+// I = 64 E_block.
+int block_stroke_count(MegaPixel block) {
+    if (!block.has_centre) {
+        return 0;
+    }
+    return strokes_for_black_count(black_count(64.0 * block.e));
+}
+
+// Stroke k (< block_stroke_count) of block (bx, by): centred at the block centre plus offset_k,
+// along the block's direction, stroke_length long, grey 0.75 E_block.
+StrokeSegment block_stroke(MegaPixel block, int bx, int by, int k, float stroke_length,
+                           uint seed) {
+    vec2 centre = vec2(float(k_stroke_block * bx) + 0.5 * float(k_stroke_block),
+                       float(k_stroke_block * by) + 0.5 * float(k_stroke_block));
+    vec2 half_stroke = block.direction * (0.5 * stroke_length);
+    vec2 mid = centre + stroke_offset(k, block.direction, uint(bx), uint(by), seed);
+    StrokeSegment segment;
+    segment.from = mid - half_stroke;
+    segment.to = mid + half_stroke;
+    segment.grey = stroke_grey(block.e);
+    return segment;
+}

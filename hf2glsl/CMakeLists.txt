@@ -1,0 +1,33 @@
+# The HyperFun front end: a library (lexer, parser, checker, CPU evaluator, GLSL emitter) and the
+# hf2glsl command on top of it.
+include(${CMAKE_CURRENT_SOURCE_DIR}/library/sources.cmake)  # sets HF2GLSL_LIBRARY_SOURCES
+
+add_library(hf2glsl_core STATIC
+    diagnostics.cpp
+    lexer.cpp
+    ast_dump.cpp
+    parser.cpp
+    checker.cpp
+    assignment_analysis.cpp
+    evaluator.cpp
+    glsl_emitter.cpp
+    glsl_library.cpp
+    glsl_sources.cpp
+    glsl_validate.cpp
+    model_info.cpp
+    compile.cpp
+    atomic_write.cpp
+    builtins.cpp
+    runtime.cpp
+    ${HF2GLSL_LIBRARY_SOURCES})
+add_dependencies(hf2glsl_core hfsketch_glsl_embedded)
+target_compile_features(hf2glsl_core PUBLIC cxx_std_20)
+target_include_directories(hf2glsl_core
+    PUBLIC ${PROJECT_SOURCE_DIR}
+    PRIVATE ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(hf2glsl_core
+    PUBLIC glm::glm
+    PRIVATE hfsketch_warnings glslang::glslang glslang::glslang-default-resource-limits Threads::Threads)
+
+add_executable(hf2glsl tool/main.cpp)
+target_link_libraries(hf2glsl PRIVATE hf2glsl_core hfsketch_warnings)

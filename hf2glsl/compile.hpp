@@ -1,0 +1,46 @@
+#pragma once
+// The front end's one entry point: HyperFun source in, checked program and GLSL out.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hf2glsl/diagnostics.hpp"
+#include "hf2glsl/model_info.hpp"
+
+namespace hf {
+
+struct CheckedProgram;
+
+/// Options of one compilation.
+struct CompileOptions {
+    /// Object to compile; empty: the one named `my_model`, else the first in the file.
+    std::string object;
+    /// Validate the generated GLSL with glslang (an internal error is reported when it fails).
+    bool validate_glsl = true;
+    /// Produce GLSL at all (the CPU evaluator alone does not need it).
+    bool emit_glsl = true;
+};
+
+/// What a compilation produced. `ok` is false when any error was reported; `program` and `glsl`
+/// are then empty.
+struct CompileResult {
+    bool ok = false;
+    std::vector<Diagnostic> diagnostics;
+    /// The checked program, for the CPU evaluator (shared: evaluators keep it alive).
+    std::shared_ptr<const CheckedProgram> program;
+    /// Self-contained GLSL 4.50 text (no #version line) defining `float hf_model(vec3 p)` and
+    /// `uniform float u_a[N]` with N = `info.param_count`.
+    std::string glsl;
+    /// The chosen object and the model's metadata comments.
+    ModelInfo info;
+};
+
+/// Lex, parse, check and (optionally) emit GLSL for `source`.
+CompileResult compile(const SourceFile& source, const CompileOptions& options);
+
+/// Reads a model file; on failure returns nullopt and sets `error` to a plain sentence.
+std::optional<SourceFile> read_source_file(const std::string& path, std::string& error);
+
+} // namespace hf

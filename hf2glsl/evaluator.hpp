@@ -1,0 +1,49 @@
+#pragma once
+// The CPU back end: the value of the compiled object at a point, with the reference
+// interpreter's run-time rules (hf2glsl/runtime.hpp).
+
+#include <memory>
+#include <span>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "hf2glsl/runtime.hpp"
+
+namespace hf {
+
+struct CheckedProgram;
+class EvaluatorFrames;
+
+/// Evaluates one checked program. Not thread-safe: give each thread its own Evaluator (they are
+/// cheap to copy-construct from the same program).
+class Evaluator {
+  public:
+    /// `params` are the values of a[1], a[2], ...; missing ones are 0, extra ones ignored.
+    Evaluator(std::shared_ptr<const CheckedProgram> program, std::vector<double> params);
+    ~Evaluator();
+    Evaluator(const Evaluator& other);
+    Evaluator& operator=(const Evaluator&) = delete;
+
+    /// f at `p`; NaN when the evaluation fails (`last_error()` then says why).
+    double value(const glm::dvec3& p);
+
+    /// Central-difference gradient: (f(p + h e_i) - f(p - h e_i)) / 2h per axis. NaN components
+    /// when an evaluation fails.
+    glm::dvec3 gradient(const glm::dvec3& p, double h = 1e-5);
+
+    /// Message of the last failed evaluation (static text), nullptr when it succeeded.
+    const char* last_error() const { return last_error_; }
+
+    /// Number of calls of value() so far (gradient() counts its six).
+    long long evaluation_count() const { return evaluations_; }
+
+  private:
+    std::shared_ptr<const CheckedProgram> program_;
+    std::vector<double> params_;
+    std::unique_ptr<EvaluatorFrames> frames_;
+    const char* last_error_ = nullptr;
+    long long evaluations_ = 0;
+};
+
+} // namespace hf

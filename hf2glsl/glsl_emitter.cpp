@@ -1,0 +1,518 @@
+#include "hf2glsl/glsl_emitter.hpp"
+
+#include <cstdio>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "hf2glsl/builtins.hpp"
+#include "hf2glsl/glsl_library.hpp"
+#include "hf2glsl/glsl_sources.hpp"
+
+namespace hf {
+
+namespace {
+
+// GLSL reserves names containing "__"; such names get an escaped spelling and another prefix,
+// so they cannot collide with the plain ones.
+std::string mangle(const std::string& plain_prefix, const std::string& escaped_prefix,
+                   const std::string& name) {
+    if (name.find("__") == std::string::npos) {
+        return plain_prefix + name;
+    }
+    std::string escaped;
+    for (char c : name) {
+        escaped += c == '_' ? std::string("_0") : std::string(1, c);
+    }
+    return escaped_prefix + escaped;
+}
+
+std::string float_literal(double value) {
+    char text[40];
+    std::snprintf(text, sizeof text, "%.9g", value);
+    std::string out = text;
+    if (out.find_first_of(".eEn") == std::string::npos) {
+        out += ".0";
+    }
+    return out;
+}
+
+std::string object_function(const Object& object) {
+    return mangle("hf_o_", "hf_w_", object.name);
+}
+
+// Array lengths of a built-in call's array arguments, in parameter order.
+std::vector<int> call_array_lengths(const Expr& call, const ObjectLayout& layout) {
+    std::vector<int> lengths;
+    for (std::size_t i = 0; i < call.operands.size(); ++i) {
+        if (call.builtin->params[i].kind == ArgKind::Array) {
+            lengths.push_back(layout.arrays[static_cast<std::size_t>(call.operands[i]->slot)].length);
+        }
+    }
+    return lengths;
+}
+
+bool is_template(const std::string& text) { return text.find("HF_SUFFIX") != std::string::npos; }
+
+// "// requires: a.glsl, b.glsl" lines at the top of a library file.
+std::vector<std::string> declared_requirements(const std::string& text) {
+    std::vector<std::string> files;
+    std::istringstream lines(text);
+    std::string line;
+    while (std::getline(lines, line)) {
+        const std::string marker = "// requires:";
+        if (line.rfind(marker, 0) != 0) {
+            continue;
+        }
+        std::istringstream items(line.substr(marker.size()));
+        std::string item;
+        while (std::getline(items, item, ',')) {
+            const auto begin = item.find_first_not_of(' ');
+            const auto end = item.find_last_not_of(' ');
+            if (begin != std::string::npos) {
+                files.push_back(item.substr(begin, end - begin + 1));
+            }
+        }
+    }
+    return files;
+}
+
+std::vector<std::string> split_list(std::string_view list) {
+    std::vector<std::string> items;
+    std::string item;
+    std::istringstream stream{std::string(list)};
+    while (std::getline(stream, item, ',')) {
+        const auto begin = item.find_first_not_of(' ');
+        const auto end = item.find_last_not_of(' ');
+        if (begin != std::string::npos) {
+            items.push_back(item.substr(begin, end - begin + 1));
+        }
+    }
+    return items;
+}
+
+// The library code a model needs: helper files (each once, dependencies first) and template
+// instances (each signature once), in order of first use.
+class LibraryCollector {
+  public:
+    void use(const Builtin& builtin, const std::vector<int>& lengths) {
+        for (const std::string& file : split_list(builtin.glsl_requires)) {
+            use_helper(file);
+        }
+        const std::string file(builtin.glsl_file);
+        const std::string text = glsl_library_file(file);
+        if (!is_template(text)) {
+            use_helper(file);
+            return;
+        }
+        for (const std::string& required : declared_requirements(text)) {
+            use_helper(required);
+        }
+        const std::string name = glsl_instance_name(builtin, lengths);
+        if (instances_seen_.insert(name).second) {
+            instances_.push_back(glsl_instance_text(builtin, lengths));
+        }
+    }
+
+    std::string text() const {
+        std::string out;
+        for (const std::string& helper : helpers_) {
+            out += glsl_library_file(helper);
+            out += "\n";
+        }
+        for (const std::string& instance : instances_) {
+            out += instance;
+            out += "\n";
+        }
+        return out;
+    }
+
+  private:
+    void use_helper(const std::string& file) {
+        if (helpers_seen_.count(file) != 0) {
+            return;
+        }
+        helpers_seen_.insert(file);
+        for (const std::string& required : declared_requirements(glsl_library_file(file))) {
+            use_helper(required);
+        }
+        helpers_.push_back(file);
+    }
+
+    std::vector<std::string> helpers_;
+    std::set<std::string> helpers_seen_;
+    std::vector<std::string> instances_;
+    std::set<std::string> instances_seen_;
+};
+
+// Emits one object as a GLSL function.
+class ObjectEmitter {
+  public:
+    ObjectEmitter(const CheckedProgram& program, int index, LibraryCollector& library)
+        : program_(program), object_(program.program.objects[static_cast<std::size_t>(index)]),
+          layout_(program.layouts[static_cast<std::size_t>(index)]), library_(library) {}
+
+    std::string run() {
+        out_ << "float " << object_function(object_) << "(float hf_x[" << object_.x_length
+             << "], float hf_a[" << object_.a_length << "], float hf_s[" << object_.s_length
+             << "]) {\n";
+        declare_locals();
+        const std::size_t last = object_.body.size() - 1;
+        for (std::size_t i = 0; i < last; ++i) {
+            statement(*object_.body[i], 1);
+        }
+        const Expr& result = *object_.body[last]->value;
+        line(1, "return " + value_of(result, 1) + ";");
+        out_ << "}\n";
+        return out_.str();
+    }
+
+  private:
+    // ---- names ---------------------------------------------------------------------------
+
+    const ArraySlot& array(int slot) const {
+        return layout_.arrays[static_cast<std::size_t>(slot)];
+    }
+    std::string array_name(int slot) const {
+        switch (slot) {
+        case k_slot_x: return "hf_x";
+        case k_slot_a: return "hf_a";
+        case k_slot_s: return "hf_s";
+        default: return mangle("v_", "w_", array(slot).name);
+        }
+    }
+    std::string array_flags(int slot) const { return mangle("d_", "e_", array(slot).name); }
+    std::string scalar_name(int slot) const {
+        return mangle("v_", "w_", layout_.scalars[static_cast<std::size_t>(slot)].name);
+    }
+    std::string scalar_flag(int slot) const {
+        return mangle("d_", "e_", layout_.scalars[static_cast<std::size_t>(slot)].name);
+    }
+    bool scalar_tracked(int slot) const {
+        return layout_.scalars[static_cast<std::size_t>(slot)].tracked;
+    }
+
+    void line(int depth, const std::string& text) {
+        out_ << std::string(static_cast<std::size_t>(depth) * 4, ' ') << text << "\n";
+    }
+
+    std::string temporary() { return "t" + std::to_string(++temporaries_); }
+
+    void declare_locals() {
+        for (std::size_t slot = 0; slot < layout_.scalars.size(); ++slot) {
+            line(1, "float " + scalar_name(static_cast<int>(slot)) + " = 0.0;");
+            if (layout_.scalars[slot].tracked) {
+                line(1, "bool " + scalar_flag(static_cast<int>(slot)) + " = false;");
+            }
+        }
+        for (std::size_t slot = k_slot_s + 1; slot < layout_.arrays.size(); ++slot) {
+            const ArraySlot& local = layout_.arrays[slot];
+            const std::string length = std::to_string(local.length);
+            const int index = static_cast<int>(slot);
+            line(1, "float " + array_name(index) + "[" + length + "];");
+            if (local.tracked) {
+                line(1, "bool " + array_flags(index) + "[" + length + "];");
+            }
+            // Arrays start zeroed so no path can observe undefined GLSL values.
+            std::string body = array_name(index) + "[k] = 0.0;";
+            if (local.tracked) {
+                body += " " + array_flags(index) + "[k] = false;";
+            }
+            line(1, "for (int k = 0; k < " + length + "; ++k) { " + body + " }");
+        }
+    }
+
+    // ---- statements ----------------------------------------------------------------------
+
+    void statements(const std::vector<StmtPtr>& body, int depth) {
+        for (const StmtPtr& stmt : body) {
+            statement(*stmt, depth);
+        }
+    }
+
+    void statement(const Stmt& stmt, int depth) {
+        switch (stmt.kind) {
+        case StmtKind::Assign:
+            line(depth, scalar_name(stmt.slot) + " = " + value_of(*stmt.value, depth) + ";");
+            if (scalar_tracked(stmt.slot)) {
+                line(depth, scalar_flag(stmt.slot) + " = true;");
+            }
+            return;
+        case StmtKind::AssignElement: {
+            const std::string value = value_of(*stmt.value, depth);
+            std::string index;
+            if (stmt.has_constant_index) {
+                index = std::to_string(stmt.constant_index);
+            } else {
+                index = "i" + std::to_string(++temporaries_);
+                line(depth, "int " + index + " = hf_index(" + value_of(*stmt.index, depth) +
+                                ", " + std::to_string(array(stmt.slot).length) + ");");
+            }
+            line(depth, array_name(stmt.slot) + "[" + index + "] = " + value + ";");
+            if (array(stmt.slot).tracked) {
+                line(depth, array_flags(stmt.slot) + "[" + index + "] = true;");
+            }
+            return;
+        }
+        case StmtKind::AssignList: {
+            for (std::size_t i = 0; i < stmt.list.size(); ++i) {
+                line(depth, array_name(stmt.slot) + "[" + std::to_string(i) +
+                                "] = " + float_literal(stmt.list[i]) + ";");
+            }
+            if (array(stmt.slot).tracked) {
+                line(depth, "for (int k = 0; k < " + std::to_string(stmt.list.size()) +
+                                "; ++k) { " + array_flags(stmt.slot) + "[k] = true; }");
+            }
+            return;
+        }
+        case StmtKind::If:
+            line(depth, "if (hf_truthy(" + value_of(*stmt.value, depth) + ")) {");
+            statements(stmt.body, depth + 1);
+            if (stmt.has_else) {
+                line(depth, "} else {");
+                statements(stmt.orelse, depth + 1);
+            }
+            line(depth, "}");
+            return;
+        case StmtKind::While:
+            line(depth, "for (;;) {");
+            line(depth + 1, "if (!hf_truthy(" + value_of(*stmt.value, depth + 1) +
+                                ") || hf_failed) break;");
+            line(depth + 1, "if (hf_loop_budget <= 0) { hf_fail(); break; }");
+            line(depth + 1, "--hf_loop_budget;");
+            statements(stmt.body, depth + 1);
+            line(depth + 1, "if (hf_failed) break;");
+            line(depth, "}");
+            return;
+        }
+    }
+
+    // ---- expressions ---------------------------------------------------------------------
+
+    // GLSL text for `expr`'s value. Temporaries it needs are emitted first, at `depth`.
+    // Statements whose evaluation order is observable (a call that writes into an array, a
+    // checked read with a computed index, a whole-array check) are emitted as a sequence of
+    // temporaries in the reference's right-to-left order; all others as one nested expression.
+    std::string value_of(const Expr& expr, int depth) {
+        linear_ = needs_sequencing(expr);
+        return emit(expr, depth);
+    }
+
+    bool needs_sequencing(const Expr& expr) const {
+        if (expr.kind == ExprKind::Call && expr.builtin != nullptr) {
+            for (const ParamSpec& param : expr.builtin->params) {
+                if (param.mutated) {
+                    return true;
+                }
+            }
+        }
+        if (expr.kind == ExprKind::Element && expr.needs_init_check && !expr.has_constant_index) {
+            return true;
+        }
+        if (expr.kind == ExprKind::Name && expr.symbol == SymbolKind::Array &&
+            expr.needs_init_check) {
+            return true;
+        }
+        for (const ExprPtr& operand : expr.operands) {
+            if (needs_sequencing(*operand)) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    // In sequencing mode a computed value goes into a temporary; otherwise it stays inline.
+    std::string settle(const std::string& text, int depth) {
+        if (!linear_) {
+            return text;
+        }
+        const std::string name = temporary();
+        line(depth, "float " + name + " = " + text + ";");
+        return name;
+    }
+
+    std::string emit(const Expr& expr, int depth) {
+        switch (expr.kind) {
+        case ExprKind::Number:
+            return float_literal(expr.number);
+        case ExprKind::Name:
+            return scalar_read(expr);
+        case ExprKind::Element:
+            return element_read(expr, depth);
+        case ExprKind::Unary: {
+            const std::string operand = emit(*expr.operands[0], depth);
+            return settle(unary(expr.unary_op, operand), depth);
+        }
+        case ExprKind::Binary: {
+            const std::string right = emit(*expr.operands[1], depth);
+            const std::string left = emit(*expr.operands[0], depth);
+            return settle(binary(expr.binary_op, left, right), depth);
+        }
+        case ExprKind::Call:
+            return expr.builtin != nullptr ? builtin_call(expr, depth) : object_call(expr, depth);
+        case ExprKind::String:
+            break;
+        }
+        return "0.0";
+    }
+
+    std::string scalar_read(const Expr& expr) {
+        const std::string name = scalar_name(expr.slot);
+        if (!expr.needs_init_check) {
+            return name;
+        }
+        return "(" + scalar_flag(expr.slot) + " ? " + name + " : hf_unassigned())";
+    }
+
+    std::string element_read(const Expr& expr, int depth) {
+        const std::string name = array_name(expr.slot);
+        if (expr.has_constant_index) {
+            const std::string at = "[" + std::to_string(expr.constant_index) + "]";
+            if (!expr.needs_init_check) {
+                return settle(name + at, depth);
+            }
+            return settle("(" + array_flags(expr.slot) + at + " ? " + name + at +
+                              " : hf_unassigned())",
+                          depth);
+        }
+        const std::string index_value = emit(*expr.operands[0], depth);
+        const std::string length = std::to_string(array(expr.slot).length);
+        if (!expr.needs_init_check) {
+            return settle(name + "[hf_index(" + index_value + ", " + length + ")]", depth);
+        }
+        // Sequencing mode is on here (needs_sequencing), so the index has its own variable.
+        const std::string index = "i" + std::to_string(++temporaries_);
+        line(depth, "int " + index + " = hf_index(" + index_value + ", " + length + ");");
+        return settle("(" + array_flags(expr.slot) + "[" + index + "] ? " + name + "[" + index +
+                          "] : hf_unassigned())",
+                      depth);
+    }
+
+    static std::string unary(UnaryOp op, const std::string& operand) {
+        switch (op) {
+        case UnaryOp::Plus: return operand;
+        case UnaryOp::Minus:
+        case UnaryOp::Negate: return "(-" + operand + ")";
+        case UnaryOp::Not: return "(hf_truthy(" + operand + ") ? 0.0 : 1.0)";
+        }
+        return operand;
+    }
+
+    static std::string binary(BinaryOp op, const std::string& left, const std::string& right) {
+        auto infix = [&](const char* symbol) { return "(" + left + " " + symbol + " " + right + ")"; };
+        auto call = [&](const char* name) { return std::string(name) + "(" + left + ", " + right + ")"; };
+        auto compare = [&](const char* symbol) {
+            return "(" + left + " " + symbol + " " + right + " ? 1.0 : 0.0)";
+        };
+        switch (op) {
+        case BinaryOp::Add: return infix("+");
+        case BinaryOp::Subtract: return infix("-");
+        case BinaryOp::Multiply: return infix("*");
+        case BinaryOp::Divide: return call("hf_divide");
+        case BinaryOp::Power: return call("hf_power");
+        case BinaryOp::Union: return call("hf_set_union");
+        case BinaryOp::Intersection:
+        case BinaryOp::Product: return call("hf_set_intersection");
+        case BinaryOp::Difference: return call("hf_set_subtraction");
+        case BinaryOp::Less: return compare("<");
+        case BinaryOp::Greater: return compare(">");
+        case BinaryOp::LessEqual: return compare("<=");
+        case BinaryOp::GreaterEqual: return compare(">=");
+        case BinaryOp::Equal: return call("hf_equal");
+        case BinaryOp::NotEqual: return call("hf_not_equal");
+        case BinaryOp::And:
+            return "(hf_truthy(" + left + ") && hf_truthy(" + right + ") ? 1.0 : 0.0)";
+        case BinaryOp::Or:
+            return "(hf_truthy(" + left + ") || hf_truthy(" + right + ") ? 1.0 : 0.0)";
+        }
+        return left;
+    }
+
+    // The GLSL argument for a whole-array argument, checking it is completely assigned first.
+    std::string array_argument(const Expr& arg, int depth) {
+        if (arg.needs_init_check) {
+            line(depth, "for (int k = 0; k < " + std::to_string(array(arg.slot).length) +
+                            "; ++k) { if (!" + array_flags(arg.slot) + "[k]) hf_fail(); }");
+        }
+        return array_name(arg.slot);
+    }
+
+    std::string builtin_call(const Expr& expr, int depth) {
+        const Builtin& builtin = *expr.builtin;
+        const std::vector<int> lengths = call_array_lengths(expr, layout_);
+        library_.use(builtin, lengths);
+        std::vector<std::string> args(expr.operands.size());
+        for (std::size_t k = expr.operands.size(); k-- > 0;) {
+            const Expr& arg = *expr.operands[k];
+            args[k] = builtin.params[k].kind == ArgKind::Array ? array_argument(arg, depth)
+                                                                : emit(arg, depth);
+        }
+        std::string text = glsl_instance_name(builtin, lengths) + "(";
+        for (std::size_t k = 0; k < args.size(); ++k) {
+            text += (k == 0 ? "" : ", ") + args[k];
+        }
+        return settle(text + ")", depth);
+    }
+
+    std::string object_call(const Expr& expr, int depth) {
+        const Object& callee = program_.program.objects[static_cast<std::size_t>(expr.callee)];
+        std::vector<std::string> args(expr.operands.size());
+        for (std::size_t k = expr.operands.size(); k-- > 0;) {
+            args[k] = array_argument(*expr.operands[k], depth);
+        }
+        if (args.size() == 2) {
+            args.push_back("float[1](0.0)");
+        }
+        return settle(object_function(callee) + "(" + args[0] + ", " + args[1] + ", " + args[2] +
+                          ")",
+                      depth);
+    }
+
+    const CheckedProgram& program_;
+    const Object& object_;
+    const ObjectLayout& layout_;
+    LibraryCollector& library_;
+    std::ostringstream out_;
+    int temporaries_ = 0;
+    bool linear_ = false;
+};
+
+std::string model_entry(const Object& main) {
+    std::ostringstream out;
+    out << "uniform float u_a[" << main.a_length << "];\n\n"
+        << "float hf_model(vec3 p) {\n"
+        << "    hf_failed = false;\n"
+        << "    hf_loop_budget = HF_LOOP_CAP;\n"
+        << "    float x[" << main.x_length << "];\n";
+    const char* axes = "xyz";
+    for (int i = 0; i < main.x_length; ++i) {
+        out << "    x[" << i << "] = " << (i < 3 ? std::string("p.") + axes[i] : "0.0") << ";\n";
+    }
+    out << "    float s[" << main.s_length << "];\n"
+        << "    for (int k = 0; k < " << main.s_length << "; ++k) { s[k] = 0.0; }\n"
+        << "    float f = " << object_function(main) << "(x, u_a, s);\n"
+        << "    return hf_failed ? hf_nan() : f;\n"
+        << "}\n";
+    return out.str();
+}
+
+} // namespace
+
+std::string emit_glsl(const CheckedProgram& program) {
+    LibraryCollector library;
+    std::string objects;
+    for (int i = 0; i <= program.main_object; ++i) {
+        objects += ObjectEmitter(program, i, library).run() + "\n";
+    }
+    const Object& main = program.program.objects[static_cast<std::size_t>(program.main_object)];
+    std::string out = "// Generated by hf2glsl from " + program.source.name + ", object '" +
+                      main.name + "'. Do not edit.\n\n";
+    out += glsl_source("library/core.glsl");
+    out += "\n";
+    out += library.text();
+    out += objects;
+    out += model_entry(main);
+    return out;
+}
+
+} // namespace hf

@@ -1,0 +1,463 @@
+// LIBRARY.md section 6: distance-based primitives, the SARDEF set operations (Fayolle 2004,
+// sardf.c: uni_sardef_1, int_sardef_1) and hfSawtooth. Twins: glsl/library/d_*.glsl and
+// sawtooth.glsl (file named in each row); shared pieces in glsl/library/distance_shapes.glsl and
+// sardef.glsl.
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+
+#include "hf2glsl/library/groups.hpp"
+#include "hf2glsl/library/library_util.hpp"
+
+namespace hf {
+namespace {
+
+using glm::dvec2;
+using glm::dvec3;
+using library::Args;
+using library::k_center;
+using library::k_point;
+using library::k_real;
+using library::point;
+
+/// Newton steps of hfDEllipsoid and the residual that ends them early (hfDEllipsoid.c).
+constexpr int k_ellipsoid_steps = 128;
+constexpr double k_ellipsoid_tolerance = 1e-6;
+/// |v| below this counts as zero in the SARDEF operations (sardf.c).
+constexpr double k_sardef_zero = 1e-7;
+/// Bisection steps of corner_blend: enough to reach the last bit of a double.
+constexpr int k_sardef_steps = 64;
+/// pi as hfSawtooth uses it (M_PI).
+constexpr double k_pi = 3.14159265358979323846;
+
+// Shared pieces of the distance primitives (twin: distance_shapes.glsl). `axial` is the
+// coordinate along the axis, `u` and `v` the two others, all relative to the centre.
+
+/// Minus the distance to the double cone of half-angle atan(r) about the axis.
+double cone_distance(double axial, double u, double v, double r) {
+    const double tau = std::atan(r);
+    return -(std::sqrt(u * u + v * v) * std::cos(tau) - std::abs(axial) * std::sin(tau));
+}
+
+/// Minus the distance to the torus with ring radius `ring` about the axis and tube radius `tube`.
+double torus_distance(double axial, double u, double v, double ring, double tube) {
+    const double radial = std::sqrt(u * u + v * v) - ring;
+    return -(std::sqrt(radial * radial + axial * axial) - tube);
+}
+
+// SARDEF pieces (twin: sardef.glsl).
+
+/// 1/t with IEEE semantics at t = 0 (an infinity with the sign of t), as the reference's
+/// 1/tan(alpha) is for alpha = 0.
+double reciprocal(double t) {
+    if (t == 0.0) {
+        return std::copysign(std::numeric_limits<double>::infinity(), t);
+    }
+    return 1.0 / t;
+}
+
+/// The root (-b - sqrt(b^2 - 4ac)) / (2a) of a d^2 + b d + c that the reference takes,
+/// evaluated as 2c / (-b + sqrt(b^2 - 4ac)) when b <= 0, which avoids its cancellation (a = 0
+/// at alpha = 22.5 degrees). A discriminant below 0 from rounding counts as 0.
+double lower_root(double a, double b, double c) {
+    const double root = std::sqrt(std::max(b * b - 4.0 * a * c, 0.0));
+    if (b <= 0.0) {
+        return 2.0 * c / (-b + root);
+    }
+    return (-b - root) / (2.0 * a);
+}
+
+/// The bounded SARDEF blend for x, y > 0 between the parabolas y = x^2/(4r) and x = y^2/(4r),
+/// r > 0: the value d = m^2 for which (x, y) lies on the arc, facing the origin, of the circle
+/// about (c, c), c = 2 sqrt(r) m, of radius c - d (it touches the lines x = d and y = d on those
+/// parabolas).
+///
+/// Rationale: the reference solves the squared circle condition, the quartic
+/// m^4 - 4 sqrt(r) m^3 - 4 r m^2 + 4 sqrt(r) (x + y) m - (x^2 + y^2) = 0, with a general quartic
+/// solver and takes its second root. Between m = max(x, y)/(2 sqrt(r)) (centre level with the
+/// point: condition >= 0 inside the parabolas) and m = sqrt(min(x, y)) (point on the line
+/// x = d or y = d: condition <= 0) the condition changes sign at that root, so bisection finds
+/// it without a quartic solver.
+double corner_blend(double x, double y, double r) {
+    const double sqrt_r = std::sqrt(r);
+    double lo = std::max(x, y) / (2.0 * sqrt_r);
+    double hi = std::sqrt(std::min(x, y));
+    for (int i = 0; i < k_sardef_steps; ++i) {
+        const double m = 0.5 * (lo + hi);
+        const double c = 2.0 * sqrt_r * m;
+        if (c - m * m >= glm::length(dvec2(x - c, y - c))) {
+            lo = m;
+        } else {
+            hi = m;
+        }
+    }
+    const double m = 0.5 * (lo + hi);
+    return m * m;
+}
+
+/// The fixed-radius intersection blend: d with (x - d - r)^2 + (y - d - r)^2 = r^2 (the larger
+/// root); 0 when there is none, as in the reference.
+double stripe_intersection(double x, double y, double r) {
+    const double b = -2.0 * x + 4.0 * r - 2.0 * y;
+    const double c = x * x + y * y + r * r - 2.0 * x * r - 2.0 * y * r;
+    const double discriminant = b * b - 8.0 * c;
+    if (discriminant >= 0.0) {
+        return (-b + std::sqrt(discriminant)) / 4.0;
+    }
+    return 0.0;
+}
+
+/// The fixed-radius union blend: d with (x - d + r)^2 + (y - d + r)^2 = r^2 (the smaller root);
+/// 0 when there is none, as in the reference.
+double stripe_union(double x, double y, double r) {
+    const double b = -2.0 * x - 4.0 * r - 2.0 * y;
+    const double c = x * x + y * y + r * r + 2.0 * x * r + 2.0 * y * r;
+    const double discriminant = b * b - 8.0 * c;
+    if (discriminant >= 0.0) {
+        return (-b - std::sqrt(discriminant)) / 4.0;
+    }
+    return 0.0;
+}
+
+/// uni_sardef_1: unbounded blend of angle alpha where both are positive, bounded blend of
+/// radius r where both are negative, max elsewhere.
+double sardef_union(double x, double y, double r, double alpha) {
+    if (std::abs(x) < k_sardef_zero && std::abs(y) < k_sardef_zero) {
+        return 0.0;
+    }
+    if (std::abs(x) < k_sardef_zero && y > 0.0) {
+        return y;
+    }
+    if (std::abs(x) < k_sardef_zero && y < 0.0) {
+        return 0.0;
+    }
+    if (std::abs(y) < k_sardef_zero && x > 0.0) {
+        return x;
+    }
+    if (std::abs(y) < k_sardef_zero && x < 0.0) {
+        return 0.0;
+    }
+    if (std::abs(y) > k_sardef_zero && std::abs(x) > k_sardef_zero) {
+        if (y > 0.0 && x < 0.0) {
+            return y;
+        }
+        if (x > 0.0 && y < 0.0) {
+            return x;
+        }
+        if (x > 0.0 && y > 0.0) {
+            const double t = std::tan(alpha);
+            const double g = reciprocal(t);
+            const double gt = x / y;
+            if (gt < g && gt > t) {
+                return lower_root(t * t + 2.0 * t - 1.0, -2.0 * t * (x + y), x * x + y * y);
+            }
+            if (gt >= g) {
+                return x;
+            }
+            if (gt <= t) {
+                return y;
+            }
+        }
+        if (x < 0.0 && y < 0.0) {
+            const double lim = (x + 2.0 * r) * (x + 2.0 * r) + (y + 2.0 * r) * (y + 2.0 * r);
+            if (x >= -r || y >= -r || (x >= -2.0 * r && y >= -2.0 * r && lim >= r * r)) {
+                const double xx = -x * x / (4.0 * r);
+                const double yy = -y * y / (4.0 * r);
+                if (x <= yy && y <= xx) {
+                    return -corner_blend(-x, -y, r);
+                }
+                if (y > xx) {
+                    return y;
+                }
+                if (yy < x) {
+                    return x;
+                }
+            } else {
+                if (y <= x + r && y >= x - r) {
+                    return stripe_union(x, y, r);
+                }
+                if (y < x - r) {
+                    return x;
+                }
+                if (y > x + r) {
+                    return y;
+                }
+            }
+        }
+    }
+    return 0.0;
+}
+
+/// int_sardef_1: bounded blend of radius r where both are positive, unbounded blend of angle
+/// alpha where both are negative, min elsewhere.
+double sardef_intersection(double x, double y, double r, double alpha) {
+    if (std::abs(x) < k_sardef_zero && std::abs(y) < k_sardef_zero) {
+        return 0.0;
+    }
+    if (std::abs(y) < k_sardef_zero && x > 0.0) {
+        return 0.0;
+    }
+    if (std::abs(y) < k_sardef_zero && x < 0.0) {
+        return x;
+    }
+    if (std::abs(x) < k_sardef_zero && y > 0.0) {
+        return 0.0;
+    }
+    if (std::abs(x) < k_sardef_zero && y < 0.0) {
+        return y;
+    }
+    if (std::abs(y) > k_sardef_zero && std::abs(x) > k_sardef_zero) {
+        if (x < 0.0 && y > 0.0) {
+            return x;
+        }
+        if (y < 0.0 && x > 0.0) {
+            return y;
+        }
+        if (x > 0.0 && y > 0.0) {
+            const double lim = (x - 2.0 * r) * (x - 2.0 * r) + (y - 2.0 * r) * (y - 2.0 * r);
+            if (x <= r || y <= r || (x <= 2.0 * r && y <= 2.0 * r && lim >= r * r)) {
+                const double xx = x * x / (4.0 * r);
+                const double yy = y * y / (4.0 * r);
+                if (xx <= y && yy <= x) {
+                    return corner_blend(x, y, r);
+                }
+                if (xx > y) {
+                    return y;
+                }
+                if (yy > x) {
+                    return x;
+                }
+            } else {
+                if (y <= x + r && y >= x - r) {
+                    return stripe_intersection(x, y, r);
+                }
+                if (y < x - r) {
+                    return y;
+                }
+                if (y > x + r) {
+                    return x;
+                }
+            }
+        }
+        if (x < 0.0 && y < 0.0) {
+            const double t = std::tan(alpha);
+            const double g = reciprocal(t);
+            const double gt = x / y;
+            if (gt < g && gt > t) {
+                return lower_root(1.0 - t * t - 2.0 * t, 2.0 * t * (x + y), -x * x - y * y);
+            }
+            if (gt >= g) {
+                return x;
+            }
+            if (gt <= t) {
+                return y;
+            }
+        }
+    }
+    return 0.0;
+}
+
+// The functions, in LIBRARY.md order.
+
+double eval_d_cone_x(Args args, EvalStatus&) {
+    const dvec3 d = point(args[0]) - point(args[1]);
+    return cone_distance(d.x, d.y, d.z, args[2].real);
+}
+
+double eval_d_cone_y(Args args, EvalStatus&) {
+    const dvec3 d = point(args[0]) - point(args[1]);
+    return cone_distance(d.y, d.x, d.z, args[2].real);
+}
+
+double eval_d_cone_z(Args args, EvalStatus&) {
+    const dvec3 d = point(args[0]) - point(args[1]);
+    return cone_distance(d.z, d.x, d.y, args[2].real);
+}
+
+/// R minus the distance to the line through `center` along `u`; fails when u = 0.
+double eval_d_cylinder(Args args, EvalStatus& status) {
+    const dvec3 axis = point(args[2]);
+    const double u2 = glm::dot(axis, axis);
+    if (u2 == 0.0) {
+        status.fail("hfDCylinder: axis of zero length");
+        return 0.0;
+    }
+    const dvec3 cp = glm::cross(axis, point(args[1]) - point(args[0]));
+    return args[3].real - std::sqrt(glm::dot(cp, cp) / u2);
+}
+
+/// Signed distance to the ellipsoid surface, positive inside: Newton's method on the Lagrange
+/// parameter t of the closest point, from t = 0 inside and from max(a, b, c) |d| outside.
+double eval_d_ellipsoid(Args args, EvalStatus&) {
+    const double a = args[2].real;
+    const double b = args[3].real;
+    const double c = args[4].real;
+    if (std::abs(a) < k_eps || std::abs(b) < k_eps || std::abs(c) < k_eps) {
+        return k_sentinel;
+    }
+    const dvec3 p = point(args[0]);
+    const dvec3 center = point(args[1]);
+    const dvec3 d = p - center;
+    const dvec3 axes2(a * a, b * b, c * c);
+    const dvec3 weighted = axes2 * d * d;
+    const dvec3 ratio = d / dvec3(a, b, c);
+    const bool inside = glm::dot(ratio, ratio) < 1.0;
+    double t = inside ? 0.0 : std::max({a, b, c}) * glm::length(d);
+    for (int i = 0; i < k_ellipsoid_steps; ++i) {
+        const dvec3 pqr = dvec3(t) + axes2;
+        const dvec3 sq = pqr * pqr;
+        const double s = sq.x * sq.y * sq.z - weighted.x * sq.y * sq.z - weighted.y * sq.x * sq.z -
+                         weighted.z * sq.x * sq.y;
+        if (std::abs(s) < k_ellipsoid_tolerance) {
+            break;
+        }
+        const double pq = pqr.x * pqr.y;
+        const double pr = pqr.x * pqr.z;
+        const double qr = pqr.y * pqr.z;
+        const double ds =
+            2.0 * (pq * pqr.z * (qr + pr + pq) - weighted.x * qr * (pqr.y + pqr.z) -
+                   weighted.y * pr * (pqr.x + pqr.z) - weighted.z * pq * (pqr.x + pqr.y));
+        t -= s / ds;
+    }
+    const dvec3 closest = (axes2 * p + t * center) / (dvec3(t) + axes2);
+    const double distance = glm::length(closest - p);
+    return inside ? distance : -distance;
+}
+
+double eval_d_torus_x(Args args, EvalStatus&) {
+    const dvec3 d = point(args[0]) - point(args[1]);
+    return torus_distance(d.x, d.y, d.z, args[2].real, args[3].real);
+}
+
+double eval_d_torus_y(Args args, EvalStatus&) {
+    const dvec3 d = point(args[0]) - point(args[1]);
+    return torus_distance(d.y, d.x, d.z, args[2].real, args[3].real);
+}
+
+double eval_d_torus_z(Args args, EvalStatus&) {
+    const dvec3 d = point(args[0]) - point(args[1]);
+    return torus_distance(d.z, d.x, d.y, args[2].real, args[3].real);
+}
+
+double eval_d_uni(Args args, EvalStatus&) {
+    return sardef_union(args[0].real, args[1].real, args[2].real, args[3].real);
+}
+
+double eval_d_int(Args args, EvalStatus&) {
+    return sardef_intersection(args[0].real, args[1].real, args[2].real, args[3].real);
+}
+
+double eval_d_sub(Args args, EvalStatus&) {
+    return sardef_intersection(args[0].real, -args[1].real, args[2].real, args[3].real);
+}
+
+/// The stripe |f2 - f1| <= r blends, max outside it. Outside, both tests run in turn (they can
+/// both hold when r < 0; the second wins), as in the reference.
+double eval_d_blend_uni(Args args, EvalStatus&) {
+    const double x = args[0].real;
+    const double y = args[1].real;
+    const double r = args[2].real;
+    if (y <= x + r && y >= x - r) {
+        return stripe_union(x, y, r);
+    }
+    double d = 0.0;
+    if (y < x - r) {
+        d = x;
+    }
+    if (y > x + r) {
+        d = y;
+    }
+    return d;
+}
+
+/// The stripe |f2 - f1| <= r blends, min outside it; outside tests as in eval_d_blend_uni.
+double eval_d_blend_int(Args args, EvalStatus&) {
+    const double x = args[0].real;
+    const double y = args[1].real;
+    const double r = args[2].real;
+    if (y <= x + r && y >= x - r) {
+        return stripe_intersection(x, y, r);
+    }
+    double d = 0.0;
+    if (y < x - r) {
+        d = y;
+    }
+    if (y > x + r) {
+        d = x;
+    }
+    return d;
+}
+
+/// hfSawtooth(t, n, a, f): 0 for n <= 1 (n truncated toward 0), else
+/// (2/(a pi)) (1/2 - sum_{i=1}^{n-1} sin(2 pi i f t)/i). Fails for more than k_loop_cap terms
+/// and for a = 0.
+double eval_sawtooth(Args args, EvalStatus& status) {
+    const double t = args[0].real;
+    const double n = std::trunc(args[1].real);
+    const double a = args[2].real;
+    const double f = args[3].real;
+    if (n <= 1.0) {
+        return 0.0;
+    }
+    if (!(n <= k_loop_cap)) {
+        status.fail("hfSawtooth: more than 65536 terms");
+        return 0.0;
+    }
+    if (a == 0.0) {
+        status.fail("hfSawtooth: a is zero");
+        return 0.0;
+    }
+    double sum = 0.5;
+    for (int i = 1; i < static_cast<int>(n); ++i) {
+        sum -= std::sin(2.0 * k_pi * i * f * t) / i;
+    }
+    return sum * (2.0 / (a * k_pi));
+}
+
+constexpr ParamSpec k_cone[] = {k_point, k_center, k_real};
+constexpr ParamSpec k_cylinder[] = {k_point, k_center, k_center, k_real};
+constexpr ParamSpec k_ellipsoid[] = {k_point, k_center, k_real, k_real, k_real};
+constexpr ParamSpec k_torus[] = {k_point, k_center, k_real, k_real};
+constexpr ParamSpec k_three[] = {k_real, k_real, k_real};
+constexpr ParamSpec k_four[] = {k_real, k_real, k_real, k_real};
+
+constexpr BuiltinGroup k_group = BuiltinGroup::Distance;
+constexpr std::string_view k_shapes = "point.glsl,distance_shapes.glsl";
+
+constexpr Builtin k_rows[] = {
+    {"hfdconex", "hfDConeX", k_group, k_cone, eval_d_cone_x, "hf_dconex", "d_cone_x.glsl",
+     k_shapes},
+    {"hfdconey", "hfDConeY", k_group, k_cone, eval_d_cone_y, "hf_dconey", "d_cone_y.glsl",
+     k_shapes},
+    {"hfdconez", "hfDConeZ", k_group, k_cone, eval_d_cone_z, "hf_dconez", "d_cone_z.glsl",
+     k_shapes},
+    {"hfdcylinder", "hfDCylinder", k_group, k_cylinder, eval_d_cylinder, "hf_dcylinder",
+     "d_cylinder.glsl", "point.glsl"},
+    {"hfdellipsoid", "hfDEllipsoid", k_group, k_ellipsoid, eval_d_ellipsoid, "hf_dellipsoid",
+     "d_ellipsoid.glsl", "point.glsl"},
+    {"hfdtorusx", "hfDTorusX", k_group, k_torus, eval_d_torus_x, "hf_dtorusx", "d_torus_x.glsl",
+     k_shapes},
+    {"hfdtorusy", "hfDTorusY", k_group, k_torus, eval_d_torus_y, "hf_dtorusy", "d_torus_y.glsl",
+     k_shapes},
+    {"hfdtorusz", "hfDTorusZ", k_group, k_torus, eval_d_torus_z, "hf_dtorusz", "d_torus_z.glsl",
+     k_shapes},
+    {"hfduni", "hfDUni", k_group, k_four, eval_d_uni, "hf_duni", "d_uni.glsl", "sardef.glsl"},
+    {"hfdint", "hfDInt", k_group, k_four, eval_d_int, "hf_dint", "d_int.glsl", "sardef.glsl"},
+    {"hfdsub", "hfDSub", k_group, k_four, eval_d_sub, "hf_dsub", "d_sub.glsl", "sardef.glsl"},
+    {"hfdblenduni", "hfDBlendUni", k_group, k_three, eval_d_blend_uni, "hf_dblenduni",
+     "d_blend_uni.glsl", "sardef.glsl"},
+    {"hfdblendint", "hfDBlendInt", k_group, k_three, eval_d_blend_int, "hf_dblendint",
+     "d_blend_int.glsl", "sardef.glsl"},
+    {"hfsawtooth", "hfSawtooth", k_group, k_four, eval_sawtooth, "hf_sawtooth", "sawtooth.glsl",
+     ""},
+};
+
+} // namespace
+
+std::span<const Builtin> distance_builtins() { return k_rows; }
+
+} // namespace hf

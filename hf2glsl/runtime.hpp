@@ -1,0 +1,61 @@
+#pragma once
+// Run-time rules shared by the CPU evaluator and the library implementations. Every function
+// here has a line-for-line twin in glsl/library/core.glsl; change both together.
+//
+// Run-time error policy (docs/semantics.md): any run-time error (division by |d| < EPS, sqrt or
+// log of a value out of domain, index out of range, reading an unassigned value, the loop cap)
+// makes the whole evaluation fail. A failed evaluation has no value: the CPU evaluator returns
+// NaN (and `hf2glsl --eval` prints `error`, as the reference tools do), hf_model returns NaN and
+// sets hf_failed. Renderers treat a failed point as outside the solid.
+
+#include <cmath>
+
+namespace hf {
+
+/// EPS of the reference interpreter (int_global.c: 0.1e-5).
+inline constexpr double k_eps = 1e-6;
+/// Value most primitives return for a point array that does not have 3 elements or for
+/// degenerate parameters (LIBRARY.md section 0).
+inline constexpr double k_sentinel = -1111111111111.0;
+/// Total `while` iterations one evaluation may run (all loops of all objects together) before
+/// it fails; the GLSL side uses the same number (HF_LOOP_CAP).
+inline constexpr int k_loop_cap = 65536;
+
+/// One argument value passed to a built-in: a real, or an array (pointer and length).
+struct ArgValue {
+    double real = 0.0;
+    double* data = nullptr;
+    int length = 0;
+};
+
+/// Collects the first run-time error of one evaluation. `error` is a static string.
+struct EvalStatus {
+    const char* error = nullptr;
+    void fail(const char* message) {
+        if (error == nullptr) {
+            error = message;
+        }
+    }
+    bool failed() const { return error != nullptr; }
+};
+
+namespace ops {
+
+/// The reference's HF_round: round half up (c = ceil(d); c - d > 0.5 ? c - 1 : c).
+double round_half_up(double d);
+/// a / b; fails with "division by zero" when |b| < EPS.
+double divide(double a, double b, EvalStatus& status);
+/// a ^ b with the reference's rules (LIBRARY.md section 1).
+double power(double a, double b, EvalStatus& status);
+/// R-function union, intersection (also @), subtraction with alpha = 0.
+double set_union(double f1, double f2);
+double set_intersection(double f1, double f2);
+double set_subtraction(double f1, double f2);
+/// Truth of a condition value: |v| >= EPS.
+bool truthy(double v);
+/// Relational operators as the reference computes them (1 or 0); `=` and `/=` use EPS.
+double equal(double a, double b);
+double not_equal(double a, double b);
+
+} // namespace ops
+} // namespace hf

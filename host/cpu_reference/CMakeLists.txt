@@ -1,0 +1,11 @@
+# The CPU reference renderer (docs/rendering.md, read like glsl/render/), part of
+# hfsketch_render_core (defined in ../render).
+target_sources(hfsketch_render_core PRIVATE
+    marching.cpp
+    shading.cpp
+    megapixels.cpp
+    styles.cpp
+    strokes.cpp
+    outline.cpp
+    parallel_rows.cpp
+    cpu_renderer.cpp)

@@ -1,0 +1,178 @@
+#include "host/cpu_reference/cpu_renderer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+#include <vector>
+
+#include "hf2glsl/evaluator.hpp"
+#include "host/cpu_reference/megapixels.hpp"
+#include "host/cpu_reference/outline.hpp"
+#include "host/cpu_reference/parallel_rows.hpp"
+#include "host/cpu_reference/shading.hpp"
+#include "host/cpu_reference/strokes.hpp"
+#include "host/cpu_reference/styles.hpp"
+
+namespace hf::render {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double milliseconds_since(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+std::size_t index_of(int x, int y, int width) {
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+           static_cast<std::size_t>(x);
+}
+
+/// The block grid of a render: n x n blocks, blocks_x x blocks_y of them, row-major.
+struct BlockGrid {
+    int n = 8;
+    int blocks_x = 0;
+    int blocks_y = 0;
+    std::vector<MegaPixel> blocks; ///< empty when the style does not use them
+};
+
+/// Per-ray step counts, summed in a fixed order so the stats do not depend on the threads.
+struct StepTally {
+    long long rays = 0;
+    long long total = 0;
+    long long max = 0;
+
+    void add(int steps) {
+        ++rays;
+        total += steps;
+        max = std::max(max, static_cast<long long>(steps));
+    }
+};
+
+/// Pass "megapixels": the centre ray of every block (styles that use blocks only).
+BlockGrid megapixel_pass(const RenderSetup& setup, const hf::Evaluator& prototype, int threads,
+                         RenderStats& stats, StepTally& tally) {
+    const RenderOptions& options = setup.options_;
+    BlockGrid grid;
+    grid.n = megapixel_size(options.style);
+    grid.blocks_x = megapixel_count(options.width, grid.n);
+    grid.blocks_y = megapixel_count(options.height, grid.n);
+    if (!uses_megapixels(options.style)) {
+        return grid;
+    }
+    Clock::time_point start = Clock::now();
+    grid.blocks.resize(index_of(0, grid.blocks_y, grid.blocks_x));
+    stats.field_evaluations +=
+        parallel_rows(grid.blocks_y, threads, prototype, [&](hf::Evaluator& f, int by) {
+            for (int bx = 0; bx < grid.blocks_x; ++bx) {
+                grid.blocks[index_of(bx, by, grid.blocks_x)] =
+                    shade_megapixel(f, setup, grid.n, bx, by);
+            }
+        });
+    for (const MegaPixel& block : grid.blocks) {
+        tally.add(block.steps);
+    }
+    stats.pass_ms.emplace_back("megapixels", milliseconds_since(start));
+    return grid;
+}
+
+/// Pass "pixels": every pixel's own ray and its grey in the style. Returns the hit mask.
+std::vector<std::uint8_t> pixel_pass(const RenderSetup& setup, const hf::Evaluator& prototype,
+                                     int threads, const BlockGrid& grid, RenderResult& result,
+                                     StepTally& tally) {
+    Clock::time_point start = Clock::now();
+    const int width = setup.options_.width;
+    const int height = setup.options_.height;
+    GreyImage& image = result.image;
+    image.width = width;
+    image.height = height;
+    image.pixels.assign(index_of(0, height, width), k_white);
+    std::vector<std::uint8_t> hit(image.pixels.size(), 0);
+    std::vector<int> steps(image.pixels.size(), 0);
+    const MegaPixel no_block;
+    result.stats.field_evaluations +=
+        parallel_rows(height, threads, prototype, [&](hf::Evaluator& f, int j) {
+            for (int i = 0; i < width; ++i) {
+                RaySample pixel =
+                    trace_ray(f, setup, static_cast<double>(i) + 0.5, static_cast<double>(j) + 0.5);
+                const MegaPixel& block =
+                    grid.blocks.empty()
+                        ? no_block
+                        : grid.blocks[index_of(i / grid.n, j / grid.n, grid.blocks_x)];
+                image.pixels[index_of(i, j, width)] = pixel_grey(setup, pixel, block, i, j);
+                hit[index_of(i, j, width)] = pixel.hit ? 1 : 0;
+                steps[index_of(i, j, width)] = pixel.steps;
+            }
+        });
+    for (int s : steps) {
+        tally.add(s);
+    }
+    result.stats.pixels = static_cast<long long>(hit.size());
+    result.stats.hits = std::count(hit.begin(), hit.end(), std::uint8_t{1});
+    result.stats.pass_ms.emplace_back("pixels", milliseconds_since(start));
+    return hit;
+}
+
+/// Pass "strokes": each block's segments (kept in result.strokes in block order), then their
+/// ink on every pixel that is not background.
+void stroke_pass(const RenderSetup& setup, const hf::Evaluator& prototype, int threads,
+                 const BlockGrid& grid, const std::vector<std::uint8_t>& hit,
+                 RenderResult& result) {
+    Clock::time_point start = Clock::now();
+    const RenderOptions& options = setup.options_;
+    std::vector<BlockStrokes> strokes(grid.blocks.size());
+    for (int by = 0; by < grid.blocks_y; ++by) {
+        for (int bx = 0; bx < grid.blocks_x; ++bx) {
+            BlockStrokes& block = strokes[index_of(bx, by, grid.blocks_x)];
+            block = block_strokes(grid.blocks[index_of(bx, by, grid.blocks_x)], bx, by, options);
+            for (int k = 0; k < block.count; ++k) {
+                result.strokes.push_back(block.segments[static_cast<std::size_t>(k)]);
+            }
+        }
+    }
+    parallel_rows(options.height, threads, prototype, [&](hf::Evaluator&, int j) {
+        for (int i = 0; i < options.width; ++i) {
+            if (hit[index_of(i, j, options.width)] == 0) {
+                continue;
+            }
+            std::uint8_t& grey = result.image.pixels[index_of(i, j, options.width)];
+            grey = std::min(grey, grey_byte(stroke_ink(i, j, strokes, grid.blocks_x, grid.blocks_y,
+                                                       options.stroke_length)));
+        }
+    });
+    result.stats.pass_ms.emplace_back("strokes", milliseconds_since(start));
+}
+
+} // namespace
+
+RenderResult render_cpu(const CompileResult& model, const RenderOptions& options, int threads) {
+    if (!model.ok || !model.program) {
+        throw std::invalid_argument("render_cpu needs a successful compile");
+    }
+    if (options.width <= 0 || options.height <= 0) {
+        throw std::invalid_argument("render_cpu needs a positive image size");
+    }
+    const RenderSetup setup(options);
+    const hf::Evaluator prototype(model.program, options.params);
+    RenderResult result;
+    StepTally tally;
+
+    const BlockGrid grid = megapixel_pass(setup, prototype, threads, result.stats, tally);
+    const std::vector<std::uint8_t> hit =
+        pixel_pass(setup, prototype, threads, grid, result, tally);
+    if (options.style == Style::Strokes) {
+        stroke_pass(setup, prototype, threads, grid, hit, result);
+    }
+
+    // Pass "outlines": the boundary of the hit mask, for --svg.
+    Clock::time_point start = Clock::now();
+    result.outlines = trace_outlines(hit, options.width, options.height);
+    result.stats.pass_ms.emplace_back("outlines", milliseconds_since(start));
+
+    result.stats.max_steps = tally.max;
+    result.stats.mean_steps =
+        tally.rays > 0 ? static_cast<double>(tally.total) / static_cast<double>(tally.rays) : 0.0;
+    return result;
+}
+
+} // namespace hf::render

@@ -1,0 +1,61 @@
+#include "host/cpu_reference/shading.hpp"
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace hf::render {
+
+RenderSetup::RenderSetup(const RenderOptions& options)
+    : options_(options), camera_(options), lights_(make_lights(camera_, options)),
+      march_(make_march_settings(options, camera_.diagonal_)),
+      gradient_step_(camera_.diagonal_ * std::ldexp(1.0, -13)) {}
+
+glm::dvec3 field_gradient(hf::Evaluator& f, const glm::dvec3& p, double e) {
+    glm::dvec3 dx(e, 0.0, 0.0);
+    glm::dvec3 dy(0.0, e, 0.0);
+    glm::dvec3 dz(0.0, 0.0, e);
+    return glm::dvec3(field(f, p + dx) - field(f, p - dx), field(f, p + dy) - field(f, p - dy),
+                      field(f, p + dz) - field(f, p - dz)) /
+           (2.0 * e);
+}
+
+glm::dvec3 surface_normal(const glm::dvec3& grad, const glm::dvec3& v) {
+    double len = glm::length(grad);
+    if (std::isnan(len) || len == 0.0) {
+        return -v;
+    }
+    return -grad / len;
+}
+
+bool is_silhouette(const glm::dvec3& n, const glm::dvec3& v, double threshold) {
+    return std::abs(glm::dot(n, v)) < threshold;
+}
+
+RaySample trace_ray(hf::Evaluator& f, const RenderSetup& setup, double px, double py) {
+    RaySample sample;
+    Ray ray = setup.camera_.ray_at(px, py);
+    sample.v = ray.direction;
+    double t0 = 0.0;
+    double t1 = 0.0;
+    glm::dvec3 entry_normal(0.0);
+    if (!clip_to_box(ray, setup.camera_.box_min_, setup.camera_.box_max_, t0, t1, entry_normal)) {
+        return sample;
+    }
+    MarchResult march = march_ray(f, ray, t0, t1, setup.march_);
+    sample.steps = march.steps;
+    if (!march.hit) {
+        return sample;
+    }
+    sample.hit = true;
+    sample.cut = march.cut;
+    sample.p = ray.origin + ray.direction * march.t;
+    sample.n = march.cut
+                   ? entry_normal
+                   : surface_normal(field_gradient(f, sample.p, setup.gradient_step_), sample.v);
+    sample.silhouette = is_silhouette(sample.n, sample.v, setup.options_.threshold);
+    sample.e = light_intensity(sample.n, sample.p, setup.lights_);
+    return sample;
+}
+
+} // namespace hf::render

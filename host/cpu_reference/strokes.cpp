@@ -1,0 +1,64 @@
+#include "host/cpu_reference/strokes.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "host/render/stroke_rules.hpp"
+
+namespace hf::render {
+
+namespace {
+
+constexpr int k_block = 8;
+
+} // namespace
+
+BlockStrokes block_strokes(const MegaPixel& block, int bx, int by, const RenderOptions& options) {
+    BlockStrokes strokes;
+    if (!block.has_centre) {
+        return strokes;
+    }
+    strokes.count = strokes_for_black_count(black_count(64.0 * block.e));
+    glm::dvec2 centre(static_cast<double>(k_block * bx) + 0.5 * k_block,
+                      static_cast<double>(k_block * by) + 0.5 * k_block);
+    glm::dvec2 half = block.direction * (0.5 * options.stroke_length);
+    for (int k = 0; k < strokes.count; ++k) {
+        glm::dvec2 mid = centre + stroke_offset(k, block.direction, static_cast<std::uint32_t>(bx),
+                                                static_cast<std::uint32_t>(by), options.seed);
+        StrokeSegment& segment = strokes.segments[static_cast<std::size_t>(k)];
+        segment.from = mid - half;
+        segment.to = mid + half;
+        segment.grey = stroke_grey(block.e);
+    }
+    return strokes;
+}
+
+double stroke_ink(int i, int j, const std::vector<BlockStrokes>& blocks, int blocks_x, int blocks_y,
+                  double stroke_length) {
+    glm::dvec2 q(static_cast<double>(i) + 0.5, static_cast<double>(j) + 0.5);
+    double reach = stroke_reach(stroke_length);
+    // Blocks whose centre (8 b + 4) lies within `reach` of the pixel centre.
+    int bx0 = std::max(0, static_cast<int>(std::floor((q.x - reach - 4.0) / k_block)));
+    int bx1 =
+        std::min(blocks_x - 1, static_cast<int>(std::floor((q.x + reach - 4.0) / k_block)) + 1);
+    int by0 = std::max(0, static_cast<int>(std::floor((q.y - reach - 4.0) / k_block)));
+    int by1 =
+        std::min(blocks_y - 1, static_cast<int>(std::floor((q.y + reach - 4.0) / k_block)) + 1);
+    double ink = 1.0;
+    for (int by = by0; by <= by1; ++by) {
+        for (int bx = bx0; bx <= bx1; ++bx) {
+            const BlockStrokes& strokes =
+                blocks[static_cast<std::size_t>(by) * static_cast<std::size_t>(blocks_x) +
+                       static_cast<std::size_t>(bx)];
+            for (int k = 0; k < strokes.count; ++k) {
+                const StrokeSegment& segment = strokes.segments[static_cast<std::size_t>(k)];
+                if (segment_distance(q, segment.from, segment.to) < k_stroke_half_width) {
+                    ink = std::min(ink, segment.grey);
+                }
+            }
+        }
+    }
+    return ink;
+}
+
+} // namespace hf::render

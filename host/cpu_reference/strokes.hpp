@@ -1,0 +1,31 @@
+#pragma once
+// Pencil strokes (docs/rendering.md, "Strokes"): the segments of each 8x8 block from its centre
+// ray, and the ink they leave on a pixel. Shader counterpart: glsl/render/strokes.glsl.
+
+#include <array>
+#include <vector>
+
+#include "host/cpu_reference/megapixels.hpp"
+#include "host/render/image.hpp"
+#include "host/render/render_options.hpp"
+
+namespace hf::render {
+
+/// The strokes of one block (count 0..3 from Table 1).
+struct BlockStrokes {
+    int count = 0;
+    std::array<StrokeSegment, 3> segments{};
+};
+
+/// The strokes of block (bx, by): none without a centre hit, else Table 1's count for
+/// I = 64 E_block, stroke k centred at the block centre plus offset_k, along the block's
+/// direction, `options.stroke_length` long, grey 0.75 E_block.
+BlockStrokes block_strokes(const MegaPixel& block, int bx, int by, const RenderOptions& options);
+
+/// Darkest grey (0..1) of the strokes of the blocks around pixel (i, j) whose segment passes
+/// within 0.5 of the pixel centre; 1 (white) when none does. `blocks` is row-major,
+/// `blocks_x` x `blocks_y`.
+double stroke_ink(int i, int j, const std::vector<BlockStrokes>& blocks, int blocks_x, int blocks_y,
+                  double stroke_length);
+
+} // namespace hf::render

@@ -1,0 +1,116 @@
+#include "host/field_probe.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "hf2glsl/glsl_sources.hpp"
+
+#include "host/gl/float_target.hpp"
+#include "host/gl/float_texture.hpp"
+#include "host/gl/gl_errors.hpp"
+#include "host/gl/shader_program.hpp"
+
+namespace hf::host {
+namespace {
+
+/// Points per draw: the point texture and the target are at most this wide and high.
+constexpr int k_batch_width = 256;
+constexpr int k_batch_height = 256;
+
+} // namespace
+
+FieldProbe::FieldProbe(const GlFunctions& gl, GlProgram program, GlVertexArray vertex_array)
+    : gl_(&gl), program_(std::move(program)), vertex_array_(std::move(vertex_array)) {
+    params_location_ = gl.glGetUniformLocation(program_.id(), "u_a[0]");
+    if (params_location_ < 0) {
+        params_location_ = gl.glGetUniformLocation(program_.id(), "u_a");
+    }
+}
+
+std::optional<FieldProbe> FieldProbe::create(const GlFunctions& gl, std::string_view model_glsl,
+                                             std::string& error) {
+    std::string vertex;
+    std::string probe_main;
+    try {
+        vertex = glsl_source("render/fullscreen.vert");
+        probe_main = glsl_source("render/field_probe_main.glsl");
+    } catch (const std::runtime_error& e) {
+        error = std::string("the field probe's shaders are missing: ") + e.what();
+        return std::nullopt;
+    }
+    // "#line 1 0" numbers the model's lines as in its own text (source 0); the probe's main is
+    // source 1, so the info log says which part an error is in.
+    const ShaderStage stages[] = {
+        {GL_VERTEX_SHADER, {vertex}},
+        {GL_FRAGMENT_SHADER,
+         {"#version 450\n#line 1 0\n", model_glsl, "\n#line 1 1\n", probe_main}},
+    };
+    std::optional<GlProgram> program = build_program(gl, stages, error);
+    if (!program) {
+        return std::nullopt;
+    }
+    GLuint vertex_array = 0;
+    gl.glCreateVertexArrays(1, &vertex_array);
+    return FieldProbe(gl, std::move(*program), GlVertexArray(gl, vertex_array));
+}
+
+std::optional<std::vector<float>> FieldProbe::evaluate(std::span<const glm::vec3> points,
+                                                       std::span<const float> params,
+                                                       std::string& error) const {
+    if (params_location_ >= 0 && !params.empty()) {
+        // Elements past the end of u_a are ignored by GL (OpenGL 4.5, section 7.6.1).
+        gl_->glProgramUniform1fv(program_.id(), params_location_,
+                                 static_cast<GLsizei>(params.size()), params.data());
+    }
+    std::vector<float> values(points.size());
+    constexpr std::size_t k_batch = std::size_t{k_batch_width} * k_batch_height;
+    for (std::size_t start = 0; start < points.size(); start += k_batch) {
+        const std::size_t count = std::min(k_batch, points.size() - start);
+        if (!evaluate_batch(points.subspan(start, count), values.data() + start, error)) {
+            return std::nullopt;
+        }
+    }
+    return values;
+}
+
+bool FieldProbe::evaluate_batch(std::span<const glm::vec3> points, float* values,
+                                std::string& error) const {
+    const int count = static_cast<int>(points.size());
+    const int width = std::min(count, k_batch_width);
+    const int height = (count + width - 1) / width;
+    std::vector<float> texels(static_cast<std::size_t>(width) * height * 3, 0.0f);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        texels[3 * i] = points[i].x;
+        texels[3 * i + 1] = points[i].y;
+        texels[3 * i + 2] = points[i].z;
+    }
+    std::optional<GlTexture> point_texture =
+        create_float_texture(*gl_, width, height, 3, texels, error);
+    if (!point_texture) {
+        return false;
+    }
+    std::optional<FloatTarget> target = FloatTarget::create(*gl_, width, height, 1, error);
+    if (!target) {
+        return false;
+    }
+    target->bind();
+    gl_->glUseProgram(program_.id());
+    gl_->glBindTextureUnit(0, point_texture->id());
+    gl_->glBindVertexArray(vertex_array_.id());
+    gl_->glDrawArrays(GL_TRIANGLES, 0, 3);
+    gl_->glBindVertexArray(0);
+    gl_->glBindTextureUnit(0, 0);
+    gl_->glUseProgram(0);
+    gl_->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    if (!check_gl_errors(*gl_, "field probe draw", error)) {
+        return false;
+    }
+    std::optional<std::vector<float>> result = target->read_back(error);
+    if (!result) {
+        return false;
+    }
+    std::copy_n(result->begin(), count, values);
+    return true;
+}
+
+} // namespace hf::host

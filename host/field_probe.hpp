@@ -1,0 +1,47 @@
+#pragma once
+// Evaluating a model's GLSL on the GPU at given points: one fragment per point reads its point
+// from a float texture and writes hf_model(p) into an R32F target, which is read back.
+
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "host/gl/gl_object.hpp"
+
+namespace hf::host {
+
+/// A compiled probe program for one model. Belongs to the context whose functions made it,
+/// which must be current whenever it is used or destroyed.
+class FieldProbe {
+  public:
+    /// Compiles the probe for `model_glsl`, GLSL 4.50 text without a #version line that
+    /// defines `float hf_model(vec3 p)` and optionally `uniform float u_a[N]`. Returns nullopt
+    /// and sets `error` (with the driver's info log) when it does not compile or link.
+    static std::optional<FieldProbe> create(const GlFunctions& gl, std::string_view model_glsl,
+                                            std::string& error);
+
+    /// hf_model at each point, in order; NaN where the shader returns NaN. `params` are the
+    /// values of u_a[0], u_a[1], ... (ignored when the shader does not use u_a). Returns
+    /// nullopt and sets `error` when GL reports an error.
+    std::optional<std::vector<float>> evaluate(std::span<const glm::vec3> points,
+                                               std::span<const float> params,
+                                               std::string& error) const;
+
+  private:
+    FieldProbe(const GlFunctions& gl, GlProgram program, GlVertexArray vertex_array);
+
+    /// Evaluates one batch of at most k_batch_width * k_batch_height points into `values`.
+    bool evaluate_batch(std::span<const glm::vec3> points, float* values, std::string& error) const;
+
+    const GlFunctions* gl_;
+    GlProgram program_;
+    GlVertexArray vertex_array_;
+    /// Location of u_a[0]; -1 when the model has no u_a or the compiler removed it.
+    GLint params_location_ = -1;
+};
+
+} // namespace hf::host

@@ -1,0 +1,28 @@
+# Render code shared by the GPU renderer and the CPU reference: the camera, hash, Bayer tables,
+# stroke rules and lighting of docs/rendering.md (each mirrored by glsl/render/<same name>.glsl),
+# and PNG encoding. hfsketch_render_core also holds the CPU reference (../cpu_reference).
+add_library(hfsketch_render_core STATIC
+    camera.cpp
+    png_io.cpp)
+target_compile_features(hfsketch_render_core PUBLIC cxx_std_20)
+target_include_directories(hfsketch_render_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hfsketch_render_core
+    PUBLIC hf2glsl_core glm::glm Threads::Threads
+    PRIVATE hfsketch_warnings)
+
+find_path(HFSKETCH_STB_INCLUDE_DIR stb/stb_image_write.h)
+if(NOT HFSKETCH_STB_INCLUDE_DIR)
+    message(FATAL_ERROR "hfsketch: stb/stb_image_write.h not found (install libstb-dev)")
+endif()
+target_include_directories(hfsketch_render_core SYSTEM PRIVATE ${HFSKETCH_STB_INCLUDE_DIR})
+
+# The GPU renderer (glsl/render/ in OpenGL 4.5 core), the headless front door that picks a
+# context (EGL, OSMesa) or the CPU reference, and the SVG output.
+add_library(hfsketch_renderer STATIC
+    gpu_renderer.cpp
+    renderer.cpp
+    svg.cpp)
+target_compile_features(hfsketch_renderer PUBLIC cxx_std_20)
+target_link_libraries(hfsketch_renderer
+    PUBLIC hfsketch_render_core hfsketch_host
+    PRIVATE hfsketch_warnings)

@@ -1,0 +1,488 @@
+#include "host/render/gpu_renderer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+#include <string_view>
+
+#include <glm/vec3.hpp>
+
+#include "hf2glsl/glsl_sources.hpp"
+#include "host/cpu_reference/megapixels.hpp"
+#include "host/cpu_reference/outline.hpp"
+#include "host/cpu_reference/shading.hpp"
+#include "host/cpu_reference/strokes.hpp"
+#include "host/gl/gl_errors.hpp"
+#include "host/gl/shader_program.hpp"
+#include "host/render/renderer.hpp"
+#include "host/render/stroke_rules.hpp"
+
+namespace hf::render {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The shader files of each program, in the order they are concatenated after "#version 450"
+// (and, for the trace pass, the model). Each file needs the ones before it.
+constexpr std::string_view k_trace_files[] = {
+    "render/hash.glsl",     "render/bayer.glsl",        "render/camera.glsl",
+    "render/lighting.glsl", "render/stroke_rules.glsl", "render/marching.glsl",
+    "render/shading.glsl",  "render/megapixels.glsl",   "render/styles.glsl",
+    "render/trace.frag"};
+constexpr std::string_view k_stroke_vertex_files[] = {
+    "render/hash.glsl", "render/stroke_rules.glsl", "render/shading.glsl",
+    "render/megapixels.glsl", "render/strokes.glsl", "render/stroke.vert"};
+constexpr std::string_view k_stroke_fragment_files[] = {
+    "render/hash.glsl", "render/stroke_rules.glsl", "render/stroke.frag"};
+constexpr std::string_view k_composite_files[] = {
+    "render/hash.glsl",       "render/bayer.glsl",  "render/stroke_rules.glsl",
+    "render/shading.glsl",    "render/megapixels.glsl", "render/styles.glsl",
+    "render/composite.frag"};
+
+// trace.frag's u_pass values.
+constexpr int k_pass_megapixels = 0;
+constexpr int k_pass_pixels = 1;
+
+// Channels of the pixel target's texels (trace.frag): grey byte, class, steps, evaluations.
+constexpr int k_pixel_channels = 4;
+// styles.glsl's k_class_background.
+constexpr float k_class_background = 0.0f;
+// Channels of the mega-pixel target's texels (megapixels.glsl): E, direction, evaluations.
+constexpr int k_megapixel_channels = 4;
+// Field evaluations of the gradient, made by every ray with a hit that is not a cut.
+constexpr int k_gradient_evaluations = 6;
+
+/// One stage's text: "#version 450", then each part after a "#line 1 <k>" so that the driver's
+/// info log numbers lines within each file and names the file by its source string number.
+class StageText {
+  public:
+    /// Adds `text` as source string `names_.size()`, reported as `name`.
+    void add(std::string name, std::string text) {
+        texts_.push_back("#line 1 " + std::to_string(names_.size()) + "\n");
+        texts_.push_back(std::move(text));
+        texts_.push_back("\n");
+        names_.push_back(std::move(name));
+    }
+
+    /// Adds every shader file of `files` (glsl_source; throws std::runtime_error when missing).
+    template <std::size_t N> void add_files(const std::string_view (&files)[N]) {
+        for (std::string_view file : files) {
+            add(std::string(file), glsl_source(file));
+        }
+    }
+
+    /// A stage that is one file with its own #version line, taken as it is.
+    static StageText whole(std::string name, std::string text) {
+        StageText stage;
+        stage.versioned_ = false;
+        stage.texts_.push_back(std::move(text));
+        stage.names_.push_back(std::move(name));
+        return stage;
+    }
+
+    host::ShaderStage stage(GLenum type) const {
+        host::ShaderStage result{type, {}};
+        if (versioned_) {
+            result.parts.push_back(k_version);
+        }
+        result.parts.insert(result.parts.end(), texts_.begin(), texts_.end());
+        return result;
+    }
+
+    /// "source strings: 0 the model, 1 render/hash.glsl, ...", to go with an info log.
+    std::string legend() const {
+        std::string text = "source strings:";
+        for (std::size_t k = 0; k < names_.size(); ++k) {
+            text += (k == 0 ? " " : ", ") + std::to_string(k) + " " + names_[k];
+        }
+        return text;
+    }
+
+  private:
+    static constexpr std::string_view k_version = "#version 450\n";
+    bool versioned_ = true;
+    std::vector<std::string> texts_;
+    std::vector<std::string> names_;
+};
+
+/// Builds a program of a vertex and a fragment stage; on failure `error` ends with the legend
+/// of the stage that failed.
+std::optional<host::GlProgram> build(const host::GlFunctions& gl, const StageText& vertex,
+                                     const StageText& fragment, const char* what,
+                                     std::string& error) {
+    const host::ShaderStage stages[] = {vertex.stage(GL_VERTEX_SHADER),
+                                        fragment.stage(GL_FRAGMENT_SHADER)};
+    std::optional<host::GlProgram> program = host::build_program(gl, stages, error);
+    if (!program) {
+        const bool vertex_failed = error.rfind("vertex", 0) == 0;
+        error = std::string("the ") + what + " shaders did not build: " + error + "(" +
+                (vertex_failed ? vertex : fragment).legend() + ")";
+    }
+    return program;
+}
+
+/// Sets the uniforms of one program by name; names the compiler removed are skipped (GL
+/// ignores location -1).
+class Uniforms {
+  public:
+    Uniforms(const host::GlFunctions& gl, GLuint program) : gl_(gl), program_(program) {}
+
+    void set(const char* name, int value) const {
+        gl_.glProgramUniform1i(program_, location(name), value);
+    }
+    void set(const char* name, bool value) const { set(name, value ? 1 : 0); }
+    void set(const char* name, std::uint32_t value) const {
+        gl_.glProgramUniform1ui(program_, location(name), value);
+    }
+    void set(const char* name, double value) const {
+        gl_.glProgramUniform1f(program_, location(name), static_cast<float>(value));
+    }
+    void set(const char* name, const glm::dvec3& value) const {
+        gl_.glProgramUniform3f(program_, location(name), static_cast<float>(value.x),
+                               static_cast<float>(value.y), static_cast<float>(value.z));
+    }
+    void set(const char* name, double x, double y) const {
+        gl_.glProgramUniform2f(program_, location(name), static_cast<float>(x),
+                               static_cast<float>(y));
+    }
+    void set(const char* name, const std::vector<float>& values) const {
+        gl_.glProgramUniform1fv(program_, location(name), static_cast<GLsizei>(values.size()),
+                                values.data());
+    }
+
+  private:
+    GLint location(const char* name) const { return gl_.glGetUniformLocation(program_, name); }
+
+    const host::GlFunctions& gl_;
+    GLuint program_;
+};
+
+/// The uniforms every program that includes styles.glsl reads.
+void set_style_uniforms(const Uniforms& uniforms, const RenderOptions& options) {
+    // styles.glsl's k_style_* follow the order of enum class Style.
+    uniforms.set("u_style", static_cast<int>(options.style));
+    uniforms.set("u_variation", options.variation);
+    uniforms.set("u_seed", options.seed);
+}
+
+double milliseconds_since(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+std::size_t texel_count(int width, int height) {
+    return static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+}
+
+} // namespace
+
+GpuRenderer::GpuRenderer(const host::GlFunctions& gl, host::GlProgram trace,
+                         host::GlProgram strokes, host::GlProgram composite,
+                         host::GlVertexArray vertex_array, int param_count)
+    : gl_(&gl), trace_(std::move(trace)), strokes_(std::move(strokes)),
+      composite_(std::move(composite)), vertex_array_(std::move(vertex_array)),
+      param_count_(param_count) {
+    GLint texture_size = 0;
+    GLint viewport[2] = {0, 0};
+    gl.glGetIntegerv(GL_MAX_TEXTURE_SIZE, &texture_size);
+    gl.glGetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport);
+    max_image_size_ = std::min({k_max_image_size, static_cast<int>(texture_size),
+                                static_cast<int>(viewport[0]), static_cast<int>(viewport[1])});
+}
+
+std::optional<GpuRenderer> GpuRenderer::create(const host::GlFunctions& gl,
+                                               const CompileResult& model, std::string& error) {
+    if (!model.ok) {
+        error = "the GPU renderer needs a model that compiled";
+        return std::nullopt;
+    }
+    StageText fullscreen;
+    StageText trace;
+    StageText stroke_vertex;
+    StageText stroke_fragment;
+    StageText composite;
+    try {
+        fullscreen = StageText::whole("render/fullscreen.vert",
+                                      glsl_source("render/fullscreen.vert"));
+        trace.add("the model", model.glsl);
+        trace.add_files(k_trace_files);
+        stroke_vertex.add_files(k_stroke_vertex_files);
+        stroke_fragment.add_files(k_stroke_fragment_files);
+        composite.add_files(k_composite_files);
+    } catch (const std::runtime_error& e) {
+        error = std::string("the renderer's shaders are missing: ") + e.what();
+        return std::nullopt;
+    }
+    std::optional<host::GlProgram> trace_program =
+        build(gl, fullscreen, trace, "ray tracing", error);
+    if (!trace_program) {
+        return std::nullopt;
+    }
+    std::optional<host::GlProgram> stroke_program =
+        build(gl, stroke_vertex, stroke_fragment, "stroke", error);
+    if (!stroke_program) {
+        return std::nullopt;
+    }
+    std::optional<host::GlProgram> composite_program =
+        build(gl, fullscreen, composite, "composite", error);
+    if (!composite_program) {
+        return std::nullopt;
+    }
+    GLuint vertex_array = 0;
+    gl.glCreateVertexArrays(1, &vertex_array);
+    GpuRenderer renderer(gl, std::move(*trace_program), std::move(*stroke_program),
+                         std::move(*composite_program), host::GlVertexArray(gl, vertex_array),
+                         model.info.param_count);
+    if (!host::check_gl_errors(gl, "creating the GPU renderer", error)) {
+        return std::nullopt;
+    }
+    return renderer;
+}
+
+bool GpuRenderer::ensure_targets(int width, int height, int block, std::string& error) {
+    if (width == width_ && height == height_ && block == block_) {
+        return true;
+    }
+    width_ = 0;
+    megapixels_.reset();
+    pixels_.reset();
+    ink_.reset();
+    image_.reset();
+    megapixels_ = host::FloatTarget::create(*gl_, megapixel_count(width, block),
+                                            megapixel_count(height, block),
+                                            k_megapixel_channels, error);
+    if (megapixels_) {
+        pixels_ = host::FloatTarget::create(*gl_, width, height, k_pixel_channels, error);
+    }
+    if (pixels_) {
+        ink_ = host::FloatTarget::create(*gl_, width, height, 1, error);
+    }
+    if (ink_) {
+        image_ = host::FloatTarget::create(*gl_, width, height, 1, error);
+    }
+    if (!image_ || !host::check_gl_errors(*gl_, "creating the render targets", error)) {
+        error = "cannot make the " + std::to_string(width) + "x" + std::to_string(height) +
+                " render targets: " + error;
+        megapixels_.reset();
+        pixels_.reset();
+        ink_.reset();
+        image_.reset();
+        return false;
+    }
+    width_ = width;
+    height_ = height;
+    block_ = block;
+    return true;
+}
+
+void GpuRenderer::set_uniforms(const RenderOptions& options) const {
+    const RenderSetup setup(options);
+    const Camera& camera = setup.camera_;
+
+    const Uniforms trace(*gl_, trace_.id());
+    std::vector<float> params(static_cast<std::size_t>(std::max(param_count_, 1)), 0.0f);
+    for (std::size_t k = 0; k < params.size() && k < options.params.size(); ++k) {
+        params[k] = static_cast<float>(options.params[k]);
+    }
+    trace.set("u_a", params);
+    // camera.glsl: the fields of Camera.
+    trace.set("u_width", camera.width_);
+    trace.set("u_height", camera.height_);
+    trace.set("u_box_min", camera.box_min_);
+    trace.set("u_box_max", camera.box_max_);
+    trace.set("u_centre", camera.centre_);
+    trace.set("u_diagonal", camera.diagonal_);
+    trace.set("u_right", camera.right_);
+    trace.set("u_up", camera.up_);
+    trace.set("u_forward", camera.forward_);
+    trace.set("u_back", camera.back_);
+    trace.set("u_perspective", camera.perspective_);
+    trace.set("u_left", camera.left_);
+    trace.set("u_top", camera.top_);
+    trace.set("u_pixel_size", camera.pixel_size_);
+    trace.set("u_start_back", camera.start_back_);
+    trace.set("u_eye", camera.eye_);
+    trace.set("u_tan_half_fov", camera.tan_half_fov_);
+    // lighting.glsl: the fields of Lights.
+    trace.set("u_light_main", setup.lights_.main);
+    trace.set("u_light_has_sub", setup.lights_.has_sub);
+    trace.set("u_light_sub", setup.lights_.sub);
+    // marching.glsl: the fields of MarchSettings (k_marching_* follow enum class Marching).
+    trace.set("u_marching", static_cast<int>(setup.march_.marching));
+    trace.set("u_lipschitz", setup.march_.lipschitz);
+    trace.set("u_h_min", setup.march_.h_min);
+    trace.set("u_h_max", setup.march_.h_max);
+    // shading.glsl.
+    trace.set("u_threshold", options.threshold);
+    trace.set("u_gradient_step", setup.gradient_step_);
+    set_style_uniforms(trace, options);
+    trace.set("u_block", megapixel_size(options.style));
+
+    const Uniforms strokes(*gl_, strokes_.id());
+    strokes.set("u_image_size", static_cast<double>(options.width),
+                static_cast<double>(options.height));
+    strokes.set("u_stroke_length", options.stroke_length);
+    strokes.set("u_seed", options.seed);
+
+    set_style_uniforms(Uniforms(*gl_, composite_.id()), options);
+}
+
+void GpuRenderer::draw_fullscreen(GLuint program, const host::FloatTarget& target) const {
+    target.bind();
+    gl_->glUseProgram(program);
+    gl_->glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+bool GpuRenderer::draw(const RenderOptions& options, std::string& error) {
+    if (!check_image_size(options, error)) {
+        return false;
+    }
+    if (options.width > max_image_size_ || options.height > max_image_size_) {
+        error = "the image size " + std::to_string(options.width) + "x" +
+                std::to_string(options.height) + " is too large for this GL: at most " +
+                std::to_string(max_image_size_) +
+                " pixels per side (GL_MAX_TEXTURE_SIZE, GL_MAX_VIEWPORT_DIMS)";
+        return false;
+    }
+    const int block = megapixel_size(options.style);
+    if (!ensure_targets(options.width, options.height, block, error)) {
+        return false;
+    }
+    set_uniforms(options);
+    pass_ms_.clear();
+    const GLuint trace = trace_.id();
+    const Uniforms trace_uniforms(*gl_, trace);
+    gl_->glDisable(GL_BLEND);
+    gl_->glBindVertexArray(vertex_array_.id());
+    // Every pass waits for the GPU before its time is taken (glFinish), so each time is the
+    // pass's own.
+    Clock::time_point start = Clock::now();
+    auto end_pass = [&](const char* name) {
+        gl_->glFinish();
+        pass_ms_.emplace_back(name, milliseconds_since(start));
+        start = Clock::now();
+    };
+
+    // (a) Mega-pixels. The pass does not read u_megapixels, but a texture of the same format
+    // stays bound to it (the pixel target, not drawn to here): llvmpipe compiles a shader
+    // variant for every combination of bound texture formats, and a large model takes seconds
+    // to compile, so both passes share one variant.
+    if (uses_megapixels(options.style)) {
+        trace_uniforms.set("u_pass", k_pass_megapixels);
+        gl_->glBindTextureUnit(0, pixels_->texture());
+        draw_fullscreen(trace, *megapixels_);
+        end_pass("megapixels");
+    }
+    // (b) Pixels, reading the mega-pixels of the dithering styles.
+    trace_uniforms.set("u_pass", k_pass_pixels);
+    gl_->glBindTextureUnit(0, megapixels_->texture());
+    draw_fullscreen(trace, *pixels_);
+    end_pass("pixels");
+    // (c) Strokes: up to k_max_strokes quads per block, the darkest ink wins.
+    const float white = 1.0f;
+    gl_->glClearNamedFramebufferfv(ink_->framebuffer(), GL_COLOR, 0, &white);
+    if (options.style == Style::Strokes) {
+        ink_->bind();
+        gl_->glEnable(GL_BLEND);
+        gl_->glBlendEquation(GL_MIN);
+        gl_->glUseProgram(strokes_.id());
+        gl_->glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4,
+                                   megapixels_->width() * megapixels_->height() * k_max_strokes);
+        gl_->glDisable(GL_BLEND);
+        end_pass("strokes");
+    }
+    // (d) Composite.
+    gl_->glBindTextureUnit(0, pixels_->texture());
+    gl_->glBindTextureUnit(1, ink_->texture());
+    draw_fullscreen(composite_.id(), *image_);
+    end_pass("composite");
+
+    gl_->glBindTextureUnit(0, 0);
+    gl_->glBindTextureUnit(1, 0);
+    gl_->glUseProgram(0);
+    gl_->glBindVertexArray(0);
+    gl_->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    return host::check_gl_errors(*gl_, "drawing the frame", error);
+}
+
+std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options,
+                                                std::string& error) {
+    if (!draw(options, error)) {
+        return std::nullopt;
+    }
+    const Clock::time_point readback_start = Clock::now();
+    std::optional<std::vector<float>> image = image_->read_back(error);
+    std::optional<std::vector<float>> pixels = image ? pixels_->read_back(error) : std::nullopt;
+    std::optional<std::vector<float>> blocks;
+    if (pixels && uses_megapixels(options.style)) {
+        blocks = megapixels_->read_back(error);
+        if (!blocks) {
+            return std::nullopt;
+        }
+    }
+    if (!pixels) {
+        return std::nullopt;
+    }
+
+    RenderResult result;
+    RenderStats& stats = result.stats;
+    stats.pass_ms = pass_ms_;
+    long long rays = 0;
+    long long total_steps = 0;
+    auto add_ray = [&](long long steps, long long evaluations) {
+        ++rays;
+        total_steps += steps;
+        stats.max_steps = std::max(stats.max_steps, steps);
+        stats.field_evaluations += evaluations;
+    };
+
+    // The mega-pixels, in the CPU reference's form: the strokes and their counters.
+    if (blocks) {
+        const int blocks_x = megapixels_->width();
+        for (int by = 0; by < megapixels_->height(); ++by) {
+            for (int bx = 0; bx < blocks_x; ++bx) {
+                const float* texel =
+                    blocks->data() + k_megapixel_channels * texel_count(blocks_x, by) +
+                    k_megapixel_channels * static_cast<std::size_t>(bx);
+                MegaPixel block;
+                block.has_centre = texel[1] != 0.0f || texel[2] != 0.0f;
+                block.e = texel[0];
+                block.direction = block.has_centre ? glm::dvec2(texel[1], texel[2])
+                                                   : glm::dvec2(1.0, 0.0);
+                const auto evaluations = static_cast<long long>(texel[3]);
+                add_ray(evaluations - (block.has_centre ? k_gradient_evaluations : 0),
+                        evaluations);
+                if (options.style == Style::Strokes) {
+                    const BlockStrokes strokes = block_strokes(block, bx, by, options);
+                    result.strokes.insert(result.strokes.end(), strokes.segments.begin(),
+                                          strokes.segments.begin() + strokes.count);
+                }
+            }
+        }
+    }
+
+    // The picture, the hit mask and the per-pixel counters.
+    const std::size_t count = texel_count(options.width, options.height);
+    result.image.width = options.width;
+    result.image.height = options.height;
+    result.image.pixels.resize(count);
+    std::vector<std::uint8_t> hit(count, 0);
+    for (std::size_t k = 0; k < count; ++k) {
+        result.image.pixels[k] = static_cast<std::uint8_t>((*image)[k]);
+        const float* texel = pixels->data() + k_pixel_channels * k;
+        hit[k] = texel[1] != k_class_background ? 1 : 0;
+        add_ray(static_cast<long long>(texel[2]), static_cast<long long>(texel[3]));
+    }
+    stats.pixels = static_cast<long long>(count);
+    stats.hits = std::count(hit.begin(), hit.end(), std::uint8_t{1});
+    stats.mean_steps =
+        rays > 0 ? static_cast<double>(total_steps) / static_cast<double>(rays) : 0.0;
+    stats.pass_ms.emplace_back("readback", milliseconds_since(readback_start));
+
+    const Clock::time_point outline_start = Clock::now();
+    result.outlines = trace_outlines(hit, options.width, options.height);
+    stats.pass_ms.emplace_back("outlines", milliseconds_since(outline_start));
+    return result;
+}
+
+} // namespace hf::render

@@ -1,0 +1,86 @@
+#pragma once
+// The GPU renderer: docs/rendering.md in OpenGL 4.5 core shaders (glsl/render/), drawn into
+// framebuffer objects of whatever context is current (EGL, OSMesa, a window). The context is
+// made outside, so the headless command and the real-time viewer share this code.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hf2glsl/compile.hpp"
+#include "host/gl/float_target.hpp"
+#include "host/gl/gl_object.hpp"
+#include "host/render/image.hpp"
+#include "host/render/render_options.hpp"
+
+namespace hf::render {
+
+/// One model's shaders and the render targets, kept between frames. Belongs to the context
+/// that was current at create(), which must be current whenever it is used or destroyed.
+///
+/// A frame is four passes: (a) mega-pixels: one ray per n x n block centre into a
+/// ceil(W/n) x ceil(H/n) RGBA32F target (styles dither8, dither4, random, strokes); (b) pixels:
+/// one ray per pixel into a W x H RGBA32F target (grey, class, steps, evaluations); (c) strokes:
+/// instanced quads, up to 3 per block, inked with GL_MIN blending into an R32F target (style
+/// strokes); (d) composite: the final grey into an R32F target. Every target stores the image's
+/// top row first.
+class GpuRenderer {
+  public:
+    /// Compiles the programs for `model` (a successful compile) with the functions of the
+    /// current context. Returns nullopt and sets `error` (with the driver's info log) when a
+    /// shader does not compile or link.
+    static std::optional<GpuRenderer> create(const host::GlFunctions& gl,
+                                             const CompileResult& model, std::string& error);
+
+    /// Draws one frame of `options` into the targets (resized when the image size or the
+    /// style's block size changed), without reading anything back. Returns false and sets
+    /// `error` when the size is out of range for this GL or GL reports an error.
+    bool draw(const RenderOptions& options, std::string& error);
+
+    /// draw(), then reads back the picture (row 0 at the top), the strokes (computed on the
+    /// host from the mega-pixel target with the shared stroke rules, as the shader draws
+    /// them), the silhouette outline and the counters, with the time of every pass.
+    std::optional<RenderResult> render(const RenderOptions& options, std::string& error);
+
+    /// The picture of the last draw(): an R32F W x H texture of grey bytes 0..255, row 0 at the
+    /// top; 0 before the first draw.
+    GLuint image_texture() const { return image_ ? image_->texture() : 0; }
+
+    /// Largest image width and height this context can render: the smallest of
+    /// GL_MAX_TEXTURE_SIZE, GL_MAX_VIEWPORT_DIMS and k_max_image_size (renderer.hpp).
+    int max_image_size() const { return max_image_size_; }
+
+  private:
+    GpuRenderer(const host::GlFunctions& gl, host::GlProgram trace, host::GlProgram strokes,
+                host::GlProgram composite, host::GlVertexArray vertex_array, int param_count);
+
+    /// (Re)creates the targets for a W x H image with n x n mega-pixels when they differ.
+    bool ensure_targets(int width, int height, int block, std::string& error);
+
+    /// Uploads the uniforms of `options` to every program.
+    void set_uniforms(const RenderOptions& options) const;
+
+    /// Draws a fullscreen triangle with `program` into `target`.
+    void draw_fullscreen(GLuint program, const host::FloatTarget& target) const;
+
+    const host::GlFunctions* gl_;
+    host::GlProgram trace_;
+    host::GlProgram strokes_;
+    host::GlProgram composite_;
+    host::GlVertexArray vertex_array_;
+    /// Length of the model's u_a array.
+    int param_count_;
+    int max_image_size_ = 0;
+
+    int width_ = 0;
+    int height_ = 0;
+    int block_ = 0;
+    std::optional<host::FloatTarget> megapixels_;
+    std::optional<host::FloatTarget> pixels_;
+    std::optional<host::FloatTarget> ink_;
+    std::optional<host::FloatTarget> image_;
+    /// Timings of the last draw(), in pass order.
+    std::vector<std::pair<std::string, double>> pass_ms_;
+};
+
+} // namespace hf::render

@@ -1,0 +1,51 @@
+#pragma once
+// A rendered picture and what it cost.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+namespace hf::render {
+
+/// 8-bit grey image, row 0 at the top (as written to the PNG).
+struct GreyImage {
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> pixels; ///< width * height values
+
+    std::uint8_t at(int x, int y) const {
+        return pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                      static_cast<std::size_t>(x)];
+    }
+};
+
+/// One pencil stroke in pixel coordinates (x right, y down from the top-left corner).
+struct StrokeSegment {
+    glm::dvec2 from;
+    glm::dvec2 to;
+    double grey = 0; ///< 0 black .. 1 white
+};
+
+/// Counters of one render (--stats).
+struct RenderStats {
+    long long pixels = 0;
+    long long hits = 0;
+    double mean_steps = 0;
+    long long max_steps = 0;
+    long long field_evaluations = 0;
+    /// Milliseconds per pass, in pass order ("megapixels", "pixels", "strokes", "readback").
+    std::vector<std::pair<std::string, double>> pass_ms;
+};
+
+/// The output of a render: the picture, the strokes (for --svg) and the silhouette outline
+/// polylines in pixel coordinates (for --svg), and the counters.
+struct RenderResult {
+    GreyImage image;
+    std::vector<StrokeSegment> strokes;
+    std::vector<std::vector<glm::dvec2>> outlines;
+    RenderStats stats;
+};
+
+} // namespace hf::render

@@ -1,0 +1,54 @@
+#pragma once
+// Everything that decides what a render looks like: one documented struct (docs/rendering.md
+// gives the meaning of every field; `hfsketch render --help` lists them as options).
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hf2glsl/model_info.hpp"
+
+namespace hf::render {
+
+/// The paper's styles plus plain shading for looking at a model.
+enum class Style { Shaded, Silhouette, Dither8, Dither4, Random, Strokes };
+
+/// How rays look for the surface.
+enum class Marching {
+    Adaptive,  ///< default: steps from the local slope, sign change, bisection (no L needed)
+    Lipschitz, ///< the paper's: step |f| / L
+};
+
+enum class Backend { Gpu, Cpu };
+enum class GlApi { Egl, Osmesa };
+
+struct RenderOptions {
+    Style style = Style::Strokes;
+    int width = 600;
+    int height = 600;
+    /// The box the camera frames and rays are clipped to (model comment, else 10).
+    Bbox bbox{};
+    /// Silhouette when |cos(n, v)| < threshold.
+    double threshold = 0.2;
+    /// Point lights in the camera frame around the bbox centre (docs/rendering.md).
+    std::array<double, 3> light{60, 60, 100};
+    std::optional<std::array<double, 3>> sub_light = std::array<double, 3>{60, -60, 50};
+    /// Random dithering range R.
+    double variation = 10;
+    std::uint32_t seed = 1;
+    Marching marching = Marching::Adaptive;
+    double lipschitz = 1;
+    /// Camera orbit around the bbox centre, degrees; 0,0 looks along -z.
+    double azimuth = 0;
+    double elevation = 0;
+    /// Vertical field of view in degrees; nullopt is orthographic.
+    std::optional<double> perspective_fov;
+    /// Stroke length in pixels (default: the mega-pixel width, 8).
+    double stroke_length = 8;
+    /// a[1], a[2], ... of the model.
+    std::vector<double> params;
+};
+
+} // namespace hf::render

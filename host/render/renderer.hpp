@@ -1,0 +1,30 @@
+#pragma once
+// The one front door of the headless renderer: a compiled model and options in, a picture out,
+// from the GPU (EGL or OSMesa context + GpuRenderer) or from the CPU reference.
+
+#include <optional>
+#include <string>
+
+#include "hf2glsl/compile.hpp"
+#include "host/render/image.hpp"
+#include "host/render/render_options.hpp"
+
+namespace hf::render {
+
+/// Largest image width or height any back end renders (pixels), whatever the GL allows.
+inline constexpr int k_max_image_size = 16384;
+
+/// Checks the image size of `options` against 1 .. k_max_image_size. Returns false and sets
+/// `error` to a plain sentence when it is out of range.
+bool check_image_size(const RenderOptions& options, std::string& error);
+
+/// Renders `model` (a successful compile) with `options`: Backend::Gpu makes a headless context
+/// of `gl_api` (EGL surfaceless or OSMesa) and draws with a GpuRenderer; Backend::Cpu calls
+/// render_cpu (one thread per core; `gl_api` is ignored). Returns nullopt and sets `error` to a
+/// plain sentence when the size is out of range, no GL context can be made ("no GL context
+/// available: ..."), a shader does not compile or GL reports an error. On the GPU the pass
+/// timings start with "context" (making the context) and "shaders" (compiling the programs).
+std::optional<RenderResult> render_model(const CompileResult& model, const RenderOptions& options,
+                                         Backend backend, GlApi gl_api, std::string& error);
+
+} // namespace hf::render

@@ -1,0 +1,94 @@
+#pragma once
+// Pencil-stroke rules (docs/rendering.md, "Strokes"): Table 1 of the paper, the offsets of the
+// extra strokes, the ink grey and the point-to-segment distance that decides inked pixels.
+// GLSL twin: glsl/render/stroke_rules.glsl (same names, same order).
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "host/render/hash.hpp"
+
+namespace hf::render {
+
+/// Most strokes a mega-pixel can get (Table 1).
+inline constexpr int k_max_strokes = 3;
+/// Ink grey of a stroke is this times E_block (0 black .. 1 white).
+inline constexpr double k_stroke_ink = 0.75;
+/// A pixel is inked when its centre is closer than this to the stroke segment (pixels).
+inline constexpr double k_stroke_half_width = 0.5;
+/// Below this length the screen stroke direction falls back to (1, 0).
+inline constexpr double k_min_direction_length = 1e-6;
+
+/// #{entries of D(8) greater than `intensity`}, i.e. the dither count of a mega-pixel with
+/// intensity I = 64 E: D(8) holds each of 0..63 once, so this is clamp(63 - floor(I), 0, 64).
+inline int black_count(double intensity) {
+    return std::clamp(63 - static_cast<int>(std::floor(intensity)), 0, 64);
+}
+
+/// Table 1: black 0-9 -> 0, 10-32 -> 1, 33-48 -> 2, 49-64 -> 3 strokes.
+inline int strokes_for_black_count(int black) {
+    if (black <= 9) {
+        return 0;
+    }
+    if (black <= 32) {
+        return 1;
+    }
+    if (black <= 48) {
+        return 2;
+    }
+    return 3;
+}
+
+/// Unit screen direction (x right, y down) of the strokes of a block whose centre ray has
+/// direction `v` and unit outward normal `n`: s = v x grad with grad along -n, in screen
+/// coordinates (dot(s, right), -dot(s, up)), normalized; (1, 0) when shorter than 1e-6.
+inline glm::dvec2 stroke_direction(const glm::dvec3& v, const glm::dvec3& n,
+                                   const glm::dvec3& right, const glm::dvec3& up) {
+    glm::dvec3 s = glm::cross(v, -n);
+    glm::dvec2 screen = glm::dvec2(glm::dot(s, right), -glm::dot(s, up));
+    double len = glm::length(screen);
+    if (len < k_min_direction_length) {
+        return glm::dvec2(1.0, 0.0);
+    }
+    return screen / len;
+}
+
+/// Farthest a stroke of a block can ink from the block centre, in pixels: the offset
+/// (|p (2.5 + u1) + s (u2 - 0.5) 2| < 3.5 + 1), half the stroke length and the half width.
+inline double stroke_reach(double stroke_length) {
+    return 4.5 + 0.5 * stroke_length + k_stroke_half_width;
+}
+
+/// Centre offset of stroke `k` (0, 1, 2) of block (bx, by) from the block centre, in pixels;
+/// `s` is the unit screen direction. offset_0 = 0; with p = (-s.y, s.x),
+/// u1 = hash01(bx, by, seed + 2k), u2 = hash01(bx, by, seed + 2k + 1):
+/// offset_1 = p (2.5 + u1) + s (u2 - 0.5) 2, offset_2 = -p (2.5 + u1) + s (u2 - 0.5) 2.
+inline glm::dvec2 stroke_offset(int k, glm::dvec2 s, std::uint32_t bx, std::uint32_t by,
+                                std::uint32_t seed) {
+    if (k == 0) {
+        return glm::dvec2(0.0);
+    }
+    glm::dvec2 p = glm::dvec2(-s.y, s.x);
+    double u1 = hash01(bx, by, seed + 2u * static_cast<std::uint32_t>(k));
+    double u2 = hash01(bx, by, seed + 2u * static_cast<std::uint32_t>(k) + 1u);
+    double side = (k == 1) ? 1.0 : -1.0;
+    return side * p * (2.5 + u1) + s * (u2 - 0.5) * 2.0;
+}
+
+/// Ink grey (0 black .. 1 white) of the strokes of a block with light E_block.
+inline double stroke_grey(double e_block) { return k_stroke_ink * e_block; }
+
+/// Distance from point `q` to the segment [a, b] (pixels); a degenerate segment is a point.
+inline double segment_distance(glm::dvec2 q, glm::dvec2 a, glm::dvec2 b) {
+    glm::dvec2 ab = b - a;
+    double len2 = glm::dot(ab, ab);
+    double t = (len2 > 0.0) ? std::clamp(glm::dot(q - a, ab) / len2, 0.0, 1.0) : 0.0;
+    return glm::length(q - (a + ab * t));
+}
+
+} // namespace hf::render

@@ -1,0 +1,51 @@
+#include "host/render/svg.hpp"
+
+#include <cstdio>
+
+#include "host/cpu_reference/styles.hpp"
+
+namespace hf::render {
+
+namespace {
+
+/// A coordinate with at most 3 decimals and no trailing zeros ("12", "3.5").
+std::string number(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3f", value);
+    std::string out = text;
+    out.erase(out.find_last_not_of('0') + 1);
+    if (out.back() == '.') {
+        out.pop_back();
+    }
+    return out == "-0" ? "0" : out;
+}
+
+} // namespace
+
+std::string render_svg(const RenderResult& result) {
+    const std::string width = std::to_string(result.image.width);
+    const std::string height = std::to_string(result.image.height);
+    std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+                      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
+                      width + "\" height=\"" + height + "\" viewBox=\"0 0 " + width + " " +
+                      height + "\">\n";
+    svg += "<rect width=\"" + width + "\" height=\"" + height + "\" fill=\"white\"/>\n";
+    svg += "<g stroke-width=\"1\" fill=\"none\">\n";
+    for (const StrokeSegment& stroke : result.strokes) {
+        const std::string grey = std::to_string(grey_byte(stroke.grey));
+        svg += "<line x1=\"" + number(stroke.from.x) + "\" y1=\"" + number(stroke.from.y) +
+               "\" x2=\"" + number(stroke.to.x) + "\" y2=\"" + number(stroke.to.y) +
+               "\" stroke=\"rgb(" + grey + "," + grey + "," + grey + ")\"/>\n";
+    }
+    for (const std::vector<glm::dvec2>& outline : result.outlines) {
+        svg += "<polyline stroke=\"black\" points=\"";
+        for (std::size_t k = 0; k < outline.size(); ++k) {
+            svg += (k == 0 ? "" : " ") + number(outline[k].x) + "," + number(outline[k].y);
+        }
+        svg += "\"/>\n";
+    }
+    svg += "</g>\n</svg>\n";
+    return svg;
+}
+
+} // namespace hf::render

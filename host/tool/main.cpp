@@ -1,0 +1,28 @@
+// hfsketch: renders HyperFun models in the artistic styles of Suzuki (2004). Subcommands:
+// `render` (headless, to a PNG); the real-time viewer comes as `view`.
+
+#include <CLI/CLI.hpp>
+
+#include "host/tool/render_command.hpp"
+
+int main(int argc, char** argv) {
+    CLI::App app{"hfsketch: renders HyperFun models (f >= 0 inside) as silhouettes, dithering "
+                 "and pencil strokes on the GPU (OpenGL 4.5, headless through EGL or OSMesa)."};
+    app.require_subcommand(1);
+    hf::tool::RenderArguments render_arguments;
+    const CLI::App* render = hf::tool::add_render_command(app, render_arguments);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        if (e.get_exit_code() == 0) {
+            return app.exit(e); // --help
+        }
+        // One line, as every other failure of the command.
+        std::cerr << "hfsketch: " << e.what() << " (see hfsketch --help)\n";
+        return 2;
+    }
+    if (render->parsed()) {
+        return hf::tool::run_render(render_arguments);
+    }
+    return 2;
+}

@@ -1,0 +1,77 @@
+// The GLSL back end: every model compiles to GLSL that glslang accepts, deterministically.
+
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "hf2glsl/compile.hpp"
+
+namespace hf {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> all_model_files() {
+    std::vector<std::string> files;
+    for (const fs::path& folder : {fs::path(HFSKETCH_MODELS_DIR),
+                                  fs::path(HFSKETCH_SHARED_DIR) / "hyperfun" / "models"}) {
+        for (const auto& entry : fs::directory_iterator(folder)) {
+            if (entry.path().extension() == ".hf") {
+                files.push_back(entry.path().string());
+            }
+        }
+    }
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+std::string test_name(const std::string& path) {
+    const bool ours = path.rfind(HFSKETCH_MODELS_DIR, 0) == 0;
+    std::string name = (ours ? "project_" : "shared_") + fs::path(path).stem().string();
+    for (char& c : name) {
+        if (!std::isalnum(static_cast<unsigned char>(c))) {
+            c = '_';
+        }
+    }
+    return name;
+}
+
+class EveryModel : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryModel, CompilesToValidGlsl) {
+    std::string error;
+    const auto source = read_source_file(GetParam(), error);
+    ASSERT_TRUE(source) << error;
+    CompileOptions options; // validate_glsl is on: glslang must accept the output
+    if (GetParam().find("paulbourke_HF_prog_CSGobj") != std::string::npos) {
+        options.object = "csgobj";
+    }
+    const CompileResult first = compile(*source, options);
+    ASSERT_TRUE(first.ok) << format_diagnostics(*source, first.diagnostics);
+    EXPECT_NE(first.glsl.find("float hf_model(vec3 p)"), std::string::npos);
+    EXPECT_NE(first.glsl.find("uniform float u_a[" + std::to_string(first.info.param_count) + "]"),
+              std::string::npos);
+    const CompileResult second = compile(*source, options);
+    EXPECT_EQ(first.glsl, second.glsl) << "the emitter must be deterministic";
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, EveryModel, ::testing::ValuesIn(all_model_files()),
+                         [](const auto& test_info) { return test_name(test_info.param); });
+
+TEST(GlslEmitter, ModelFoldersAreNotEmpty) {
+    EXPECT_GE(all_model_files().size(), 14u);
+}
+
+TEST(GlslEmitter, NamesThatCollideWithGlslAreMangled) {
+    const std::string text =
+        "main(x[3], a[1]) { float = 1; vec3 = 2; discard = 3; texture = 4; gl_position = 5;\n"
+        "uniform = 6; p = 7; hf_model = 8; a__b = 9; main = float + vec3 + discard + texture +\n"
+        "gl_position + uniform + p + hf_model + a__b; }\n";
+    const CompileResult result = compile(SourceFile{"names.hf", text}, CompileOptions{});
+    ASSERT_TRUE(result.ok) << format_diagnostics(SourceFile{"names.hf", text}, result.diagnostics);
+    EXPECT_NE(result.glsl.find("float hf_o_main("), std::string::npos);
+    EXPECT_NE(result.glsl.find("w_a_0_0b"), std::string::npos);
+}
+
+} // namespace
+} // namespace hf

@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# End-to-end checks of the hf2glsl command: output, --eval against the reference values, exit
+# codes and messages for bad input. Usage: hf2glsl_cli_test.sh HF2GLSL SHARED_DIR MODELS_DIR
+set -u
+hf2glsl=$1
+shared=$2
+models=$3
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+check() { # description, then a command that must succeed
+    local what=$1
+    shift
+    if "$@"; then
+        echo "ok: $what"
+    else
+        echo "FAILED: $what"
+        failures=$((failures + 1))
+    fi
+}
+
+# GLSL to stdout and to a file.
+"$hf2glsl" "$shared/hyperfun/models/sphere.hf" > "$work/sphere.glsl"
+check "prints GLSL with hf_model" grep -q "float hf_model(vec3 p)" "$work/sphere.glsl"
+"$hf2glsl" "$shared/hyperfun/models/sphere.hf" -o "$work/out.glsl"
+check "-o writes the same text" cmp -s "$work/sphere.glsl" "$work/out.glsl"
+
+# --eval against the reference interpreter's values, within 1e-4 relative.
+for ref in "$shared"/hyperfun/reference/*.ref; do
+    name=$(basename "$ref" .ref)
+    object=()
+    [ "$name" = paulbourke_HF_prog_CSGobj ] && object=(--object csgobj)
+    "$hf2glsl" "$shared/hyperfun/models/$name.hf" "${object[@]}" --eval \
+        < "$shared/hyperfun/reference/$name.pts" > "$work/$name.out"
+    check "--eval matches the reference for $name" awk '
+        NR == FNR { want[FNR] = $1; n = FNR; next }
+        { got = $1; w = want[FNR]
+          if (w == "error" || got == "error") { if (w != got) bad++ ; next }
+          d = got - w; if (d < 0) d = -d; s = w < 0 ? -w : w; if (s < 1) s = 1
+          if (d > 1e-4 * s) bad++ }
+        END { exit (bad > 0 || FNR != n) }' "$ref" "$work/$name.out"
+done
+
+# --grad prints four numbers.
+echo "1 2 3" | "$hf2glsl" "$shared/hyperfun/models/sphere.hf" --eval --grad > "$work/grad.out"
+check "--grad gives f and the gradient" grep -qx "11 -2 -4 -6" "$work/grad.out"
+echo "0 0 0" | "$hf2glsl" "$models/sphere.hf" -a 3 --eval > /dev/null
+check "-a is accepted" test $? -eq 0
+
+# Errors: a non-zero exit and a message, nothing written.
+printf 'm(x[3], a[1]) {\n  m = hfSphere(x);\n}\n' > "$work/bad.hf"
+"$hf2glsl" "$work/bad.hf" -o "$work/bad.glsl" 2> "$work/bad.err"
+check "a model error exits 1" test $? -eq 1
+check "the diagnostic names file, line and column" \
+    grep -qx "$work/bad.hf:2:7: error: hfSphere takes 3 arguments but 1 were given" "$work/bad.err"
+check "no output file after an error" test ! -e "$work/bad.glsl"
+"$hf2glsl" "$work/missing.hf" 2> "$work/missing.err"
+check "a missing file exits 2" test $? -eq 2
+check "a missing file is explained" grep -q "cannot open model file" "$work/missing.err"
+echo "1 2" | "$hf2glsl" "$models/sphere.hf" --eval 2> "$work/points.err" > /dev/null
+check "a bad point line exits 2" test $? -eq 2
+check "a bad point line is explained" grep -q "stdin line 1: expected three numbers" "$work/points.err"
+"$hf2glsl" --help > "$work/help.txt"
+check "--help describes --eval" grep -q -- "--eval" "$work/help.txt"
+"$hf2glsl" "$models/sphere.hf" --bogus 2> /dev/null
+check "an unknown option exits 2" test $? -eq 2
+
+if [ "$failures" -gt 0 ]; then
+    echo "$failures check(s) failed"
+    exit 1
+fi
+echo "all hf2glsl command checks passed"

@@ -1,0 +1,81 @@
+#include <gtest/gtest.h>
+
+#include "hf2glsl/model_info.hpp"
+#include "test_util.hpp"
+
+namespace hf {
+namespace {
+
+struct BboxCase {
+    const char* text;
+    Bbox expected;
+};
+
+class BboxSyntax : public ::testing::TestWithParam<BboxCase> {};
+
+TEST_P(BboxSyntax, ParsesPolygonizerConvention) {
+    std::string error;
+    const auto box = parse_bbox(GetParam().text, error);
+    ASSERT_TRUE(box) << error;
+    EXPECT_EQ(box->min, GetParam().expected.min);
+    EXPECT_EQ(box->max, GetParam().expected.max);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    ModelInfo, BboxSyntax,
+    ::testing::Values(BboxCase{"10", {{-10, -10, -10}, {10, 10, 10}}},
+                      BboxCase{"-1,2", {{-1, -1, -1}, {2, 2, 2}}},
+                      BboxCase{"1 2 3", {{-1, -2, -3}, {1, 2, 3}}},
+                      BboxCase{"-1,-2,-3,4,5,6", {{-1, -2, -3}, {4, 5, 6}}}));
+
+struct BadBboxCase {
+    const char* text;
+    const char* error;
+};
+
+class BadBbox : public ::testing::TestWithParam<BadBboxCase> {};
+
+TEST_P(BadBbox, IsRefusedWithAReason) {
+    std::string error;
+    EXPECT_FALSE(parse_bbox(GetParam().text, error));
+    EXPECT_EQ(error, GetParam().error);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    ModelInfo, BadBbox,
+    ::testing::Values(
+        BadBboxCase{"", "the bounding box must be 1, 2, 3 or 6 numbers: expected a list of numbers"},
+        BadBboxCase{"1,2,3,4", "the bounding box must be 1, 2, 3 or 6 numbers, not 4"},
+        BadBboxCase{"0", "the bounding box is empty or inverted along x"},
+        BadBboxCase{"1,1,1,2,0,2", "the bounding box is empty or inverted along y"},
+        BadBboxCase{"1,q", "the bounding box must be 1, 2, 3 or 6 numbers: 'q' is not a number"}));
+
+TEST(ModelInfo, CommentsAreRead) {
+    const auto result = test::compile_text("-- bbox: 1,2,3\n-- Params: 0.5, 2\n"
+                                           "m(x[3], a[2]) { m = a[1]; }\n");
+    ASSERT_TRUE(result.ok);
+    ASSERT_TRUE(result.info.bbox);
+    EXPECT_EQ(result.info.bbox->max[2], 3.0);
+    ASSERT_TRUE(result.info.params);
+    EXPECT_EQ(*result.info.params, (std::vector<double>{0.5, 2}));
+    EXPECT_EQ(result.info.param_count, 2);
+    EXPECT_EQ(result.info.object, "m");
+}
+
+TEST(ModelInfo, ObjectChoice) {
+    const std::string text = "first(x[3], a[1]) { first = 1; }\n"
+                             "my_model(x[3], a[1]) { my_model = 2; }\n"
+                             "Third(x[3], a[1]) { third = 3; }\n";
+    EXPECT_EQ(test::compile_text(text).info.object, "my_model");
+    EXPECT_EQ(test::compile_text(text, false, "THIRD").info.object, "third");
+    EXPECT_EQ(test::compile_text("a1(x[3], a[1]) { a1 = 1; }\nb1(x[3], a[1]) { b1 = 2; }\n")
+                  .info.object,
+              "a1");
+    const auto missing = test::compile_text(text, false, "nope");
+    ASSERT_FALSE(missing.ok);
+    EXPECT_EQ(missing.diagnostics[0].message,
+              "no object named 'nope' in this file (it defines: first, my_model, third)");
+}
+
+} // namespace
+} // namespace hf

@@ -1,0 +1,63 @@
+#include "tests/gpu/model_cases.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <map>
+
+namespace hf::test {
+namespace {
+
+/// Models whose main object is not the front end's default (see the models' README).
+const std::map<std::string, std::string> k_objects = {
+    {"paulbourke_HF_prog_CSGobj.hf", "csgobj"},
+};
+
+/// The OSMesa subset: CSG operators, while/if, and object calls with array arguments.
+const char* const k_osmesa_files[] = {"csg.hf", "paulbourke_HF_sample.hf",
+                                      "paulbourke_HF_prog_CSGobj.hf"};
+
+ModelCase make_case(const std::string& tag, const std::filesystem::path& path) {
+    std::string name = tag + "_" + path.stem().string();
+    std::replace_if(
+        name.begin(), name.end(), [](unsigned char c) { return std::isalnum(c) == 0; }, '_');
+    const auto object = k_objects.find(path.filename().string());
+    return {name, path, object == k_objects.end() ? "" : object->second};
+}
+
+std::vector<ModelCase> folder_cases(const std::string& tag, const std::filesystem::path& folder) {
+    std::vector<ModelCase> cases;
+    std::error_code error;
+    for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
+        if (entry.is_regular_file() && entry.path().extension() == ".hf") {
+            cases.push_back(make_case(tag, entry.path()));
+        }
+    }
+    std::sort(cases.begin(), cases.end(),
+              [](const ModelCase& a, const ModelCase& b) { return a.name < b.name; });
+    return cases;
+}
+
+} // namespace
+
+std::vector<std::filesystem::path> model_folders() {
+    return {HFSKETCH_MODELS_DIR, HFSKETCH_SHARED_MODELS_DIR};
+}
+
+std::vector<ModelCase> all_model_cases() {
+    std::vector<ModelCase> cases = folder_cases("models", HFSKETCH_MODELS_DIR);
+    for (ModelCase& shared : folder_cases("shared", HFSKETCH_SHARED_MODELS_DIR)) {
+        cases.push_back(std::move(shared));
+    }
+    return cases;
+}
+
+std::vector<ModelCase> osmesa_model_cases() {
+    std::vector<ModelCase> cases;
+    for (const char* file : k_osmesa_files) {
+        cases.push_back(
+            make_case("shared", std::filesystem::path(HFSKETCH_SHARED_MODELS_DIR) / file));
+    }
+    return cases;
+}
+
+} // namespace hf::test

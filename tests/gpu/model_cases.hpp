@@ -1,0 +1,35 @@
+#pragma once
+// The models the GPU evaluation test runs on, found on disk when the test starts.
+
+#include <filesystem>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace hf::test {
+
+/// One model file and the object of it to compile.
+struct ModelCase {
+    /// Test name: folder tag and file stem, letters, digits and '_' only ("shared_csg").
+    std::string name;
+    std::filesystem::path path;
+    /// Object to compile; empty for the front end's default.
+    std::string object;
+};
+
+/// Prints the case as its path (gtest shows it for a failing test).
+inline void PrintTo(const ModelCase& model, std::ostream* out) { *out << model.path.string(); }
+
+/// The folders models are read from (set by CMake: HFSKETCH_MODELS_DIR and
+/// HFSKETCH_SHARED_MODELS_DIR).
+std::vector<std::filesystem::path> model_folders();
+
+/// Every *.hf file of every model folder, sorted by name within each folder. A missing folder
+/// contributes nothing (ModelFolders.exist fails for it).
+std::vector<ModelCase> all_model_cases();
+
+/// The few shared models the OSMesa variant runs on; a missing file stays in the list, so its
+/// test fails.
+std::vector<ModelCase> osmesa_model_cases();
+
+} // namespace hf::test

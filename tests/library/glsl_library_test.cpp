@@ -1,0 +1,192 @@
+// Every row of the built-in table has GLSL that glslang accepts: instantiated with plausible
+// array lengths (N = 2), wrapped in a fragment shader after core.glsl and the row's helpers.
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "hf2glsl/builtins.hpp"
+#include "hf2glsl/glsl_library.hpp"
+#include "hf2glsl/glsl_sources.hpp"
+#include "hf2glsl/glsl_validate.hpp"
+
+namespace hf {
+namespace {
+
+constexpr int k_n = 2;
+constexpr int k_any_length = 8;
+
+/// A length each Array parameter of `builtin` accepts when N = k_n.
+std::vector<int> plausible_lengths(const Builtin& builtin) {
+    std::vector<int> lengths;
+    for (const ParamSpec& param : builtin.params) {
+        if (param.kind != ArgKind::Array) {
+            continue;
+        }
+        const ArrayLength& rule = param.length;
+        if (rule.any) {
+            lengths.push_back(k_any_length);
+        } else {
+            lengths.push_back(rule.per_n * k_n + rule.extra);
+        }
+    }
+    return lengths;
+}
+
+/// The file names of a comma-separated list ("a.glsl, b.glsl"), in order.
+std::vector<std::string> split_list(std::string_view list) {
+    std::vector<std::string> files;
+    while (!list.empty()) {
+        const std::size_t comma = list.find(',');
+        std::string_view item = list.substr(0, comma);
+        const std::size_t begin = item.find_first_not_of(' ');
+        if (begin != std::string_view::npos) {
+            item = item.substr(begin, item.find_last_not_of(' ') - begin + 1);
+            files.emplace_back(item);
+        }
+        list = comma == std::string_view::npos ? std::string_view() : list.substr(comma + 1);
+    }
+    return files;
+}
+
+void add_helper(const std::string& file, std::set<std::string>& added, std::string& shader);
+
+/// Appends the helpers named by the "// requires: a.glsl, b.glsl" lines of `text` (the
+/// emitter's convention besides the rows' glsl_requires).
+void add_declared_requirements(const std::string& text, std::set<std::string>& added,
+                               std::string& shader) {
+    constexpr std::string_view k_marker = "// requires:";
+    std::size_t at = text.find(k_marker);
+    while (at != std::string::npos) {
+        const std::size_t begin = at + k_marker.size();
+        const std::size_t end = text.find('\n', begin);
+        const std::string_view list = std::string_view(text).substr(begin, end - begin);
+        for (const std::string& file : split_list(list)) {
+            add_helper(file, added, shader);
+        }
+        at = end == std::string::npos ? end : text.find(k_marker, end);
+    }
+}
+
+/// Appends helper `file` to `shader` after the helpers it requires, each file once.
+void add_helper(const std::string& file, std::set<std::string>& added, std::string& shader) {
+    if (!added.insert(file).second) {
+        return;
+    }
+    const std::string text = glsl_library_file(file);
+    add_declared_requirements(text, added, shader);
+    shader += text;
+}
+
+/// A fragment shader that calls the instance of `builtin` with zero-filled arrays.
+std::string test_shader(const Builtin& builtin) {
+    const std::vector<int> lengths = plausible_lengths(builtin);
+    std::string shader = "#version 450\n";
+    std::set<std::string> added;
+    add_helper("core.glsl", added, shader);
+    for (const std::string& helper : split_list(builtin.glsl_requires)) {
+        add_helper(helper, added, shader);
+    }
+    const std::string instance = glsl_instance_text(builtin, lengths);
+    add_declared_requirements(instance, added, shader);
+    shader += instance;
+    shader += "\nlayout(location = 0) out vec4 o_color;\nvoid main() {\n";
+    std::string call = glsl_instance_name(builtin, lengths) + "(";
+    std::size_t next_array = 0;
+    for (std::size_t k = 0; k < builtin.params.size(); ++k) {
+        call += k > 0 ? ", " : "";
+        if (builtin.params[k].kind == ArgKind::Array) {
+            const std::string name = "a" + std::to_string(k);
+            const std::string length = std::to_string(lengths[next_array++]);
+            shader += "    float " + name + "[" + length + "];\n";
+            shader += "    for (int i = 0; i < " + length + "; ++i) {\n        " + name +
+                      "[i] = 0.0;\n    }\n";
+            call += name;
+        } else {
+            call += "0.5";
+        }
+    }
+    shader += "    o_color = vec4(" + call + "));\n}\n";
+    return shader;
+}
+
+TEST(GlslLibrary, EveryBuiltinCompiles) {
+    ASSERT_FALSE(builtins().empty());
+    for (const Builtin& builtin : builtins()) {
+        SCOPED_TRACE(std::string(builtin.display_name));
+        std::string shader;
+        ASSERT_NO_THROW(shader = test_shader(builtin));
+        const GlslCheck check = validate_glsl_fragment(shader);
+        EXPECT_TRUE(check.ok) << check.log << "\n--- shader ---\n" << shader;
+    }
+}
+
+TEST(GlslLibrary, InstanceNameHasOneSuffixPerArray) {
+    const Builtin* blobby = find_builtin("hfblobby");
+    ASSERT_NE(blobby, nullptr);
+    const std::vector<int> lengths = {3, 2, 2, 2, 2, 2};
+    EXPECT_EQ(glsl_instance_name(*blobby, lengths), "hf_blobby_3_2_2_2_2_2");
+    const Builtin* sqrt_row = find_builtin("sqrt");
+    ASSERT_NE(sqrt_row, nullptr);
+    EXPECT_EQ(glsl_instance_name(*sqrt_row, {}), "hf_sqrt");
+}
+
+TEST(GlslLibrary, InstanceTextReplacesPlaceholders) {
+    const Builtin* sphere = find_builtin("hfsphere");
+    ASSERT_NE(sphere, nullptr);
+    const std::vector<int> lengths = {3, 3};
+    const std::string text = glsl_instance_text(*sphere, lengths);
+    EXPECT_NE(text.find("float hf_sphere_3_3(float x[3], float center[3], float r)"),
+              std::string::npos)
+        << text;
+    EXPECT_EQ(text.find("HF_SUFFIX"), std::string::npos) << text;
+    EXPECT_EQ(text.find("HF_LEN_"), std::string::npos) << text;
+}
+
+TEST(GlslLibrary, WrongNumberOfLengthsThrows) {
+    const Builtin* sphere = find_builtin("hfsphere");
+    ASSERT_NE(sphere, nullptr);
+    const std::vector<int> too_few = {3};
+    EXPECT_THROW(glsl_instance_text(*sphere, too_few), std::invalid_argument);
+    EXPECT_THROW(glsl_instance_name(*sphere, too_few), std::invalid_argument);
+}
+
+TEST(GlslLibrary, UnknownFileThrows) {
+    EXPECT_THROW(glsl_source("library/no_such_file.glsl"), std::runtime_error);
+}
+
+TEST(GlslLibrary, ReadsFromDirectoryInEnvironment) {
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / "hfsketch_glsl_source_test";
+    std::filesystem::create_directories(dir / "library");
+    std::ofstream(dir / "library" / "core.glsl") << "// edited on disk\n";
+    ASSERT_EQ(setenv("HFSKETCH_GLSL_DIR", dir.c_str(), 1), 0);
+    const std::string text = glsl_source("library/core.glsl");
+    unsetenv("HFSKETCH_GLSL_DIR");
+    std::filesystem::remove_all(dir);
+    EXPECT_EQ(text, "// edited on disk\n");
+}
+
+TEST(GlslValidate, ReportsErrors) {
+    const GlslCheck check =
+        validate_glsl_fragment("#version 450\nlayout(location = 0) out vec4 o_color;\n"
+                               "void main() { o_color = vec4(undefined_name); }\n");
+    EXPECT_FALSE(check.ok);
+    EXPECT_NE(check.log.find("undefined_name"), std::string::npos) << check.log;
+}
+
+TEST(GlslValidate, AcceptsValidShader) {
+    const GlslCheck check =
+        validate_glsl_fragment("#version 450\nlayout(location = 0) out vec4 o_color;\n"
+                               "void main() { o_color = vec4(1.0); }\n");
+    EXPECT_TRUE(check.ok) << check.log;
+}
+
+} // namespace
+} // namespace hf

@@ -1,0 +1,25 @@
+# Render tests on the CPU: the shared render math, and the CPU reference against closed-form
+# answers (the sphere) and against itself only for determinism. render_test_support (image
+# comparison with PNGs on failure) is for the GPU-vs-CPU tests as well.
+add_library(render_test_support STATIC image_diff.cpp)
+target_link_libraries(render_test_support
+    PUBLIC hfsketch_render_core GTest::gtest
+    PRIVATE hfsketch_warnings)
+
+add_executable(render_tests
+    camera_test.cpp
+    hash_test.cpp
+    bayer_test.cpp
+    stroke_rules_test.cpp
+    lighting_test.cpp
+    png_io_test.cpp
+    outline_test.cpp
+    sphere_analytic_test.cpp
+    render_paths_test.cpp
+    determinism_test.cpp)
+target_link_libraries(render_tests
+    PRIVATE render_test_support hfsketch_render_core GTest::gtest_main hfsketch_warnings)
+target_compile_definitions(render_tests PRIVATE
+    HFSKETCH_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+    HFSKETCH_RENDER_DIFF_DIR="${CMAKE_CURRENT_BINARY_DIR}/diffs")
+gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
