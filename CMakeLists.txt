@@ -18,6 +18,19 @@ endif()
 if(HFSKETCH_WERROR)
     target_compile_options(hfsketch_warnings INTERFACE -Werror)
 endif()
+# The fuzzer (tests/fuzz, scripts/fuzz.sh) needs clang's libFuzzer. Its findings in hf2glsl_core
+# count only if the library itself is instrumented: every target then gets the fuzzer's coverage
+# hooks (fuzzer-no-link; only the fuzzer executable links libFuzzer's main) and, unless
+# HFSKETCH_SANITIZE names others, AddressSanitizer and UBSan through the block below.
+if(HFSKETCH_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+        message(FATAL_ERROR "HFSKETCH_FUZZ=ON needs clang (CC=clang-14 CXX=clang++-14)")
+    endif()
+    if(NOT HFSKETCH_SANITIZE)
+        set(HFSKETCH_SANITIZE address,undefined)
+    endif()
+    target_compile_options(hfsketch_warnings INTERFACE -fsanitize=fuzzer-no-link)
+endif()
 if(HFSKETCH_SANITIZE)
     target_compile_options(hfsketch_warnings INTERFACE -fsanitize=${HFSKETCH_SANITIZE} -fno-omit-frame-pointer
                                                        -fno-sanitize-recover=all)

@@ -31,3 +31,8 @@ target_link_libraries(hf2glsl_core
 
 add_executable(hf2glsl tool/main.cpp)
 target_link_libraries(hf2glsl PRIVATE hf2glsl_core hfsketch_warnings)
+
+# Debian builds glslang without RTTI: UBSan's vptr check would need its typeinfo.
+if(HFSKETCH_SANITIZE MATCHES "undefined")
+    set_source_files_properties(glsl_validate.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()

@@ -1,5 +1,6 @@
 #include "hf2glsl/checker.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <map>
@@ -566,6 +567,82 @@ void check_object_names(const Program& program, DiagnosticSink& sink) {
     }
 }
 
+// What one evaluation of an object costs, its object calls included.
+struct EvaluationCost {
+    /// Object calls, at most k_max_object_calls + 1 (counting stops there).
+    long long calls = 0;
+    /// Deepest nesting of statements and expressions, through the objects it calls.
+    int depth = 0;
+};
+
+// Adds up the cost of one checked object from the costs of the objects before it.
+class CostCounter {
+  public:
+    explicit CostCounter(const std::vector<EvaluationCost>& earlier) : earlier_(earlier) {}
+
+    EvaluationCost run(const Object& object) {
+        for (const StmtPtr& stmt : object.body) {
+            statement(*stmt, 1);
+        }
+        return cost_;
+    }
+
+  private:
+    void reach(int depth) { cost_.depth = std::max(cost_.depth, depth); }
+
+    void statement(const Stmt& stmt, int depth) {
+        reach(depth);
+        for (const Expr* expr : {stmt.index.get(), stmt.value.get()}) {
+            if (expr != nullptr) {
+                expression(*expr, depth + 1);
+            }
+        }
+        for (const std::vector<StmtPtr>* block : {&stmt.body, &stmt.orelse}) {
+            for (const StmtPtr& inner : *block) {
+                statement(*inner, depth + 1);
+            }
+        }
+    }
+
+    void expression(const Expr& expr, int depth) {
+        reach(depth);
+        if (expr.kind == ExprKind::Call && expr.builtin == nullptr && expr.callee >= 0) {
+            const EvaluationCost& callee = earlier_[static_cast<std::size_t>(expr.callee)];
+            cost_.calls = std::min(cost_.calls + 1 + callee.calls, k_max_object_calls + 1);
+            reach(depth + callee.depth);
+        }
+        for (const ExprPtr& operand : expr.operands) {
+            expression(*operand, depth + 1);
+        }
+    }
+
+    const std::vector<EvaluationCost>& earlier_;
+    EvaluationCost cost_;
+};
+
+// Reports the objects whose evaluation makes too many object calls or nests too deeply. An
+// object reported counts as free in its callers, so one cause gives one message.
+void check_evaluation_costs(const Program& program, DiagnosticSink& sink) {
+    std::vector<EvaluationCost> costs;
+    for (const Object& object : program.objects) {
+        EvaluationCost cost = CostCounter(costs).run(object);
+        if (cost.calls > k_max_object_calls) {
+            sink.error(object.offset, "object '" + object.name + "' makes more than " +
+                                          std::to_string(k_max_object_calls) +
+                                          " object calls in one evaluation (the calls of the "
+                                          "objects it calls included)");
+            cost = {};
+        } else if (cost.depth > k_max_evaluation_depth) {
+            sink.error(object.offset, "object '" + object.name + "' nests too deeply through "
+                                      "its object calls (more than " +
+                                          std::to_string(k_max_evaluation_depth) +
+                                          " levels of statements and expressions)");
+            cost = {};
+        }
+        costs.push_back(cost);
+    }
+}
+
 } // namespace
 
 std::vector<ObjectLayout> check(Program& program, DiagnosticSink& sink) {
@@ -573,6 +650,9 @@ std::vector<ObjectLayout> check(Program& program, DiagnosticSink& sink) {
     std::vector<ObjectLayout> layouts;
     for (std::size_t i = 0; i < program.objects.size(); ++i) {
         layouts.push_back(ObjectChecker(program, static_cast<int>(i), sink).run());
+    }
+    if (!sink.has_errors()) {
+        check_evaluation_costs(program, sink);
     }
     if (!sink.has_errors()) {
         for (std::size_t i = 0; i < program.objects.size(); ++i) {

@@ -44,7 +44,16 @@ double power(double a, double b, EvalStatus& status) {
     }
     if (b - std::floor(b) < k_eps) {
         const double value = whole_power(a, round_half_up(std::abs(b)));
-        return b < 0.0 ? divide(1.0, value, status) : value;
+        if (b >= 0.0) {
+            return value;
+        }
+        // The reference takes the plain reciprocal (0.001 ^ -3 is 1e9); only an underflow to
+        // exactly 0 has no value.
+        if (value == 0.0) {
+            status.fail("division by zero");
+            return 0.0;
+        }
+        return 1.0 / value;
     }
     if (a < 0.0) {
         status.fail("negative value to a real power");

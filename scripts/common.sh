@@ -18,14 +18,20 @@ hfsketch_packages=(
     glslang-dev glslang-tools libglm-dev libstb-dev libcli11-dev libgtest-dev xvfb
 )
 
-# Installs the missing packages as root; as anyone else, names them and exits.
+# What scripts/fuzz.sh needs besides: clang, its sanitizer and libFuzzer runtimes, and
+# llvm-symbolizer (in llvm-14) for readable stack traces.
+hfsketch_fuzz_packages=(clang-14 libclang-rt-14-dev llvm-14)
+
+# Installs the missing packages (hfsketch_packages and the arguments) as root; as anyone else,
+# names them and exits.
 hfsketch_install_packages() {
+    local wanted=("${hfsketch_packages[@]}" "$@")
     if ! command -v dpkg-query >/dev/null 2>&1; then
-        echo "hfsketch: not a Debian system: make sure these are installed: ${hfsketch_packages[*]}" >&2
+        echo "hfsketch: not a Debian system: make sure these are installed: ${wanted[*]}" >&2
         return 0
     fi
     local missing=() package
-    for package in "${hfsketch_packages[@]}"; do
+    for package in "${wanted[@]}"; do
         if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q 'install ok installed'; then
             missing+=("$package")
         fi
@@ -45,7 +51,8 @@ hfsketch_install_packages() {
     fi
 }
 
-# Configures (Ninja when present, on the first configure of the build folder) and builds.
+# Configures (Ninja when present, on the first configure of the build folder) and builds; the
+# arguments go to `cmake --build` (--target NAME builds just that).
 hfsketch_build() {
     local generator=() flags=()
     if [ ! -f "$HFSKETCH_BUILD_DIR/CMakeCache.txt" ] && command -v ninja >/dev/null 2>&1; then
@@ -54,7 +61,7 @@ hfsketch_build() {
     read -r -a flags <<<"${HFSKETCH_CMAKE_FLAGS:-}"
     cmake -S . -B "$HFSKETCH_BUILD_DIR" "${generator[@]}" \
         -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" "${flags[@]}"
-    cmake --build "$HFSKETCH_BUILD_DIR" -j"$(nproc)"
+    cmake --build "$HFSKETCH_BUILD_DIR" -j"$(nproc)" "$@"
 }
 
 # Everything a script needs before it runs: packages, then a build, from the repository root.

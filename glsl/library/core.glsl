@@ -54,7 +54,14 @@ float hf_power(float a, float b) {
     }
     if (b - floor(b) < HF_EPS) {
         float value = hf_whole_power(a, hf_round_half_up(abs(b)));
-        return b < 0.0 ? hf_divide(1.0, value) : value;
+        if (b >= 0.0) {
+            return value;
+        }
+        if (value == 0.0) {
+            hf_fail();
+            return 0.0;
+        }
+        return 1.0 / value;
     }
     if (a < 0.0) {
         hf_fail();

@@ -25,20 +25,20 @@ using Clock = std::chrono::steady_clock;
 
 // The shader files of each program, in the order they are concatenated after "#version 450"
 // (and, for the trace pass, the model). Each file needs the ones before it.
-constexpr std::string_view k_trace_files[] = {
-    "render/hash.glsl",     "render/bayer.glsl",        "render/camera.glsl",
-    "render/lighting.glsl", "render/stroke_rules.glsl", "render/marching.glsl",
-    "render/shading.glsl",  "render/megapixels.glsl",   "render/styles.glsl",
-    "render/trace.frag"};
+constexpr std::string_view k_trace_files[] = {"render/hash.glsl",         "render/bayer.glsl",
+                                              "render/camera.glsl",       "render/lighting.glsl",
+                                              "render/stroke_rules.glsl", "render/marching.glsl",
+                                              "render/shading.glsl",      "render/megapixels.glsl",
+                                              "render/styles.glsl",       "render/trace.frag"};
 constexpr std::string_view k_stroke_vertex_files[] = {
-    "render/hash.glsl", "render/stroke_rules.glsl", "render/shading.glsl",
-    "render/megapixels.glsl", "render/strokes.glsl", "render/stroke.vert"};
+    "render/hash.glsl",       "render/stroke_rules.glsl", "render/shading.glsl",
+    "render/megapixels.glsl", "render/strokes.glsl",      "render/stroke.vert"};
 constexpr std::string_view k_stroke_fragment_files[] = {
     "render/hash.glsl", "render/stroke_rules.glsl", "render/stroke.frag"};
-constexpr std::string_view k_composite_files[] = {
-    "render/hash.glsl",       "render/bayer.glsl",  "render/stroke_rules.glsl",
-    "render/shading.glsl",    "render/megapixels.glsl", "render/styles.glsl",
-    "render/composite.frag"};
+constexpr std::string_view k_composite_files[] = {"render/hash.glsl",         "render/bayer.glsl",
+                                                  "render/stroke_rules.glsl", "render/shading.glsl",
+                                                  "render/megapixels.glsl",   "render/styles.glsl",
+                                                  "render/composite.frag"};
 
 // trace.frag's u_pass values.
 constexpr int k_pass_megapixels = 0;
@@ -202,8 +202,8 @@ std::optional<GpuRenderer> GpuRenderer::create(const host::GlFunctions& gl,
     StageText stroke_fragment;
     StageText composite;
     try {
-        fullscreen = StageText::whole("render/fullscreen.vert",
-                                      glsl_source("render/fullscreen.vert"));
+        fullscreen =
+            StageText::whole("render/fullscreen.vert", glsl_source("render/fullscreen.vert"));
         trace.add("the model", model.glsl);
         trace.add_files(k_trace_files);
         stroke_vertex.add_files(k_stroke_vertex_files);
@@ -248,9 +248,9 @@ bool GpuRenderer::ensure_targets(int width, int height, int block, std::string& 
     pixels_.reset();
     ink_.reset();
     image_.reset();
-    megapixels_ = host::FloatTarget::create(*gl_, megapixel_count(width, block),
-                                            megapixel_count(height, block),
-                                            k_megapixel_channels, error);
+    megapixels_ =
+        host::FloatTarget::create(*gl_, megapixel_count(width, block),
+                                  megapixel_count(height, block), k_megapixel_channels, error);
     if (megapixels_) {
         pixels_ = host::FloatTarget::create(*gl_, width, height, k_pixel_channels, error);
     }
@@ -405,8 +405,7 @@ bool GpuRenderer::draw(const RenderOptions& options, std::string& error) {
     return host::check_gl_errors(*gl_, "drawing the frame", error);
 }
 
-std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options,
-                                                std::string& error) {
+std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options, std::string& error) {
     if (!draw(options, error)) {
         return std::nullopt;
     }
@@ -441,17 +440,16 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options,
         const int blocks_x = megapixels_->width();
         for (int by = 0; by < megapixels_->height(); ++by) {
             for (int bx = 0; bx < blocks_x; ++bx) {
-                const float* texel =
-                    blocks->data() + k_megapixel_channels * texel_count(blocks_x, by) +
-                    k_megapixel_channels * static_cast<std::size_t>(bx);
+                const float* texel = blocks->data() +
+                                     k_megapixel_channels * texel_count(blocks_x, by) +
+                                     k_megapixel_channels * static_cast<std::size_t>(bx);
                 MegaPixel block;
                 block.has_centre = texel[1] != 0.0f || texel[2] != 0.0f;
                 block.e = texel[0];
-                block.direction = block.has_centre ? glm::dvec2(texel[1], texel[2])
-                                                   : glm::dvec2(1.0, 0.0);
+                block.direction =
+                    block.has_centre ? glm::dvec2(texel[1], texel[2]) : glm::dvec2(1.0, 0.0);
                 const auto evaluations = static_cast<long long>(texel[3]);
-                add_ray(evaluations - (block.has_centre ? k_gradient_evaluations : 0),
-                        evaluations);
+                add_ray(evaluations - (block.has_centre ? k_gradient_evaluations : 0), evaluations);
                 if (options.style == Style::Strokes) {
                     const BlockStrokes strokes = block_strokes(block, bx, by, options);
                     result.strokes.insert(result.strokes.end(), strokes.segments.begin(),

@@ -27,8 +27,8 @@ std::string render_svg(const RenderResult& result) {
     const std::string height = std::to_string(result.image.height);
     std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
                       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
-                      width + "\" height=\"" + height + "\" viewBox=\"0 0 " + width + " " +
-                      height + "\">\n";
+                      width + "\" height=\"" + height + "\" viewBox=\"0 0 " + width + " " + height +
+                      "\">\n";
     svg += "<rect width=\"" + width + "\" height=\"" + height + "\" fill=\"white\"/>\n";
     svg += "<g stroke-width=\"1\" fill=\"none\">\n";
     for (const StrokeSegment& stroke : result.strokes) {

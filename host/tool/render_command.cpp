@@ -89,7 +89,8 @@ void parse_size(const std::string& text, render::RenderOptions& options) {
         x == std::string::npos ? std::nullopt : parse_number(text.substr(x + 1));
     if (!width || !height || *width != std::floor(*width) || *height != std::floor(*height) ||
         std::abs(*width) > 1e9 || std::abs(*height) > 1e9) {
-        throw UsageError{"bad --size '" + text + "': expected WIDTHxHEIGHT in pixels, e.g. 600x600"};
+        throw UsageError{"bad --size '" + text +
+                         "': expected WIDTHxHEIGHT in pixels, e.g. 600x600"};
     }
     options.width = static_cast<int>(*width);
     options.height = static_cast<int>(*height);
@@ -192,13 +193,11 @@ bool output_writable(const std::string& path, std::string& error) {
     }
     const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
     if (!fs::is_directory(folder, code)) {
-        error = "cannot write '" + path + "': the folder '" + folder.string() +
-                "' does not exist";
+        error = "cannot write '" + path + "': the folder '" + folder.string() + "' does not exist";
         return false;
     }
     if (::access(folder.c_str(), W_OK | X_OK) != 0) {
-        error = "cannot write '" + path + "': the folder '" + folder.string() +
-                "' is not writable";
+        error = "cannot write '" + path + "': the folder '" + folder.string() + "' is not writable";
         return false;
     }
     return true;
@@ -212,12 +211,12 @@ std::string json_number(double value) {
 
 /// The --stats line: one JSON object.
 std::string stats_json(const render::RenderStats& stats, const std::string& backend) {
-    std::string json = "{\"backend\":\"" + backend + "\",\"pixels\":" +
-                       std::to_string(stats.pixels) + ",\"hits\":" + std::to_string(stats.hits) +
-                       ",\"mean_steps\":" + json_number(stats.mean_steps) +
-                       ",\"max_steps\":" + std::to_string(stats.max_steps) +
-                       ",\"field_evaluations\":" + std::to_string(stats.field_evaluations) +
-                       ",\"ms\":{";
+    std::string json =
+        "{\"backend\":\"" + backend + "\",\"pixels\":" + std::to_string(stats.pixels) +
+        ",\"hits\":" + std::to_string(stats.hits) +
+        ",\"mean_steps\":" + json_number(stats.mean_steps) +
+        ",\"max_steps\":" + std::to_string(stats.max_steps) +
+        ",\"field_evaluations\":" + std::to_string(stats.field_evaluations) + ",\"ms\":{";
     for (std::size_t k = 0; k < stats.pass_ms.size(); ++k) {
         json += (k == 0 ? "\"" : ",\"") + stats.pass_ms[k].first +
                 "\":" + json_number(stats.pass_ms[k].second);
@@ -236,36 +235,43 @@ CLI::App* add_render_command(CLI::App& app, RenderArguments& arguments) {
     CLI::App* render = app.add_subcommand(
         "render", "Render a HyperFun model to an 8-bit grey PNG, headless (docs/rendering.md)");
     render->add_option("model", arguments.model, "HyperFun model file (.hf)")->required();
-    render->add_option("-o,--output", arguments.output,
-                       "PNG file to write (atomically: nothing half-written is left on failure)")
+    render
+        ->add_option("-o,--output", arguments.output,
+                     "PNG file to write (atomically: nothing half-written is left on failure)")
         ->required();
-    render->add_option("--style", arguments.style,
-                       "shaded (Lambert shading), silhouette (outline only), dither8 / dither4 "
-                       "(ordered dithering over 8x8 / 4x4 mega-pixels), random (randomly "
-                       "perturbed 8x8 dithering), strokes (pencil strokes per 8x8 mega-pixel)")
+    render
+        ->add_option("--style", arguments.style,
+                     "shaded (Lambert shading), silhouette (outline only), dither8 / dither4 "
+                     "(ordered dithering over 8x8 / 4x4 mega-pixels), random (randomly "
+                     "perturbed 8x8 dithering), strokes (pencil strokes per 8x8 mega-pixel)")
         ->capture_default_str();
-    render->add_option("--size", arguments.size,
-                       "Image size WIDTHxHEIGHT in pixels, 1 to 16384 per side")
+    render
+        ->add_option("--size", arguments.size,
+                     "Image size WIDTHxHEIGHT in pixels, 1 to 16384 per side")
         ->capture_default_str();
     render->add_option("--bbox", arguments.bbox,
                        "Box the camera frames and rays are clipped to: 1 number v ([-v,v]^3), 2 "
                        "([v1,v2] per axis), 3 (half-extents) or 6 (xmin,ymin,zmin,xmax,ymax,zmax); "
                        "default: the model's '-- bbox:' comment, else 10");
-    render->add_option("--threshold", arguments.threshold,
-                       "Silhouette where |cos(normal, view)| is below this (0..1)")
+    render
+        ->add_option("--threshold", arguments.threshold,
+                     "Silhouette where |cos(normal, view)| is below this (0..1)")
         ->capture_default_str();
-    render->add_option("--light", arguments.light,
-                       "Main point light X,Y,Z in the view frame around the bbox centre (x "
-                       "right, y up, z towards the viewer)")
+    render
+        ->add_option("--light", arguments.light,
+                     "Main point light X,Y,Z in the view frame around the bbox centre (x "
+                     "right, y up, z towards the viewer)")
         ->capture_default_str();
-    render->add_option("--sub-light", arguments.sub_light,
-                       "Sub light X,Y,Z (lifts what the main light leaves dark), or 'none'")
+    render
+        ->add_option("--sub-light", arguments.sub_light,
+                     "Sub light X,Y,Z (lifts what the main light leaves dark), or 'none'")
         ->capture_default_str();
-    render->add_option("--variation", arguments.variation,
-                       "Random dithering range R (style random)")
+    render
+        ->add_option("--variation", arguments.variation, "Random dithering range R (style random)")
         ->capture_default_str();
-    render->add_option("--seed", arguments.seed,
-                       "Seed of the random dithering and of the extra strokes' offsets")
+    render
+        ->add_option("--seed", arguments.seed,
+                     "Seed of the random dithering and of the extra strokes' offsets")
         ->capture_default_str();
     render->add_option("--lipschitz", arguments.lipschitz,
                        "March with the paper's step |f| / L (a larger L: smaller, safer steps); "
@@ -275,21 +281,25 @@ CLI::App* add_render_command(CLI::App& app, RenderArguments& arguments) {
                        "'-- params:' comment, else all 0");
     render->add_option("--object", arguments.object,
                        "Object to render (default: 'my_model', else the first object of the file)");
-    render->add_option("--view", arguments.view,
-                       "Camera orbit AZ,EL in degrees around the bbox centre; 0,0 looks along -z")
+    render
+        ->add_option("--view", arguments.view,
+                     "Camera orbit AZ,EL in degrees around the bbox centre; 0,0 looks along -z")
         ->capture_default_str();
     render->add_option("--perspective", arguments.perspective,
                        "Perspective camera with this vertical field of view in degrees (0..180); "
                        "default: orthographic, as the paper");
-    render->add_option("--backend", arguments.backend,
-                       "gpu (OpenGL 4.5 shaders) or cpu (the reference renderer, slow)")
+    render
+        ->add_option("--backend", arguments.backend,
+                     "gpu (OpenGL 4.5 shaders) or cpu (the reference renderer, slow)")
         ->capture_default_str();
-    render->add_option("--gl", arguments.gl,
-                       "Headless GL context of the gpu back end: egl (surfaceless; a GPU or "
-                       "Mesa's llvmpipe) or osmesa (Mesa's software rasteriser)")
+    render
+        ->add_option("--gl", arguments.gl,
+                     "Headless GL context of the gpu back end: egl (surfaceless; a GPU or "
+                     "Mesa's llvmpipe) or osmesa (Mesa's software rasteriser)")
         ->capture_default_str();
-    render->add_option("--stroke-length", arguments.stroke_length,
-                       "Length of a pencil stroke in pixels (style strokes)")
+    render
+        ->add_option("--stroke-length", arguments.stroke_length,
+                     "Length of a pencil stroke in pixels (style strokes)")
         ->capture_default_str();
     render->add_option("--svg", arguments.svg,
                        "Also write the strokes and the silhouette outline as SVG to this file");
@@ -311,8 +321,7 @@ int run_render(const RenderArguments& arguments) {
     }
     const render::Backend backend =
         arguments.backend == "gpu" ? render::Backend::Gpu : render::Backend::Cpu;
-    const render::GlApi gl_api =
-        arguments.gl == "egl" ? render::GlApi::Egl : render::GlApi::Osmesa;
+    const render::GlApi gl_api = arguments.gl == "egl" ? render::GlApi::Egl : render::GlApi::Osmesa;
     try {
         // Every option that does not depend on the model, before any work.
         make_options(arguments, ModelInfo{});

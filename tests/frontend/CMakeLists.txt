@@ -12,7 +12,8 @@ add_executable(frontend_tests
 target_link_libraries(frontend_tests PRIVATE hf2glsl_core GTest::gtest_main hfsketch_warnings)
 target_compile_definitions(frontend_tests PRIVATE
     HFSKETCH_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
-    HFSKETCH_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+    HFSKETCH_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+    HFSKETCH_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
 gtest_discover_tests(frontend_tests DISCOVERY_TIMEOUT 60)
 
 # The hf2glsl command itself, end to end.

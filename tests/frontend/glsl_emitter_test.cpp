@@ -1,6 +1,9 @@
 // The GLSL back end: every model compiles to GLSL that glslang accepts, deterministically.
 
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -57,6 +60,38 @@ TEST_P(EveryModel, CompilesToValidGlsl) {
 
 INSTANTIATE_TEST_SUITE_P(Models, EveryModel, ::testing::ValuesIn(all_model_files()),
                          [](const auto& test_info) { return test_name(test_info.param); });
+
+// Golden GLSL: the emitted text of every model is kept in tests/golden/ so that a change to the
+// emitter or the library shows up as a reviewable diff. HFSKETCH_UPDATE_GOLDEN=1 rewrites them
+// (scripts/update_golden.sh); a missing golden file is a failure.
+TEST_P(EveryModel, MatchesGoldenGlsl) {
+    std::string error;
+    const auto source = read_source_file(GetParam(), error);
+    ASSERT_TRUE(source) << error;
+    CompileOptions options;
+    options.validate_glsl = false;
+    if (GetParam().find("paulbourke_HF_prog_CSGobj") != std::string::npos) {
+        options.object = "csgobj";
+    }
+    SourceFile named = *source;
+    named.name = fs::path(GetParam()).filename().string(); // no machine paths in the goldens
+    const CompileResult result = compile(named, options);
+    ASSERT_TRUE(result.ok);
+    const fs::path golden = fs::path(HFSKETCH_GOLDEN_DIR) / (test_name(GetParam()) + ".glsl");
+    const char* update = std::getenv("HFSKETCH_UPDATE_GOLDEN");
+    if (update != nullptr && std::string(update) == "1") {
+        std::ofstream(golden, std::ios::binary) << result.glsl;
+        return;
+    }
+    std::ifstream file(golden, std::ios::binary);
+    ASSERT_TRUE(file) << "missing golden file " << golden
+                      << " (run scripts/update_golden.sh and review the diff)";
+    std::ostringstream expected;
+    expected << file.rdbuf();
+    EXPECT_EQ(result.glsl, expected.str())
+        << "the GLSL of " << GetParam() << " changed; if that is intended, run "
+        << "scripts/update_golden.sh and review the diff";
+}
 
 TEST(GlslEmitter, ModelFoldersAreNotEmpty) {
     EXPECT_GE(all_model_files().size(), 14u);

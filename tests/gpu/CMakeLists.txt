@@ -24,6 +24,7 @@ target_link_libraries(gpu_eval_test
     PRIVATE hf2glsl_core hfsketch_host GTest::gtest_main hfsketch_warnings)
 target_compile_definitions(gpu_eval_test PRIVATE
     HFSKETCH_MODELS_DIR="${HFSKETCH_MODELS_DIR}"
-    HFSKETCH_SHARED_MODELS_DIR="${HFSKETCH_SHARED_MODELS_DIR}")
+    HFSKETCH_SHARED_MODELS_DIR="${HFSKETCH_SHARED_MODELS_DIR}"
+    HFSKETCH_SPEC_VALID_DIR="${PROJECT_SOURCE_DIR}/tests/spec/valid")
 gtest_discover_tests(gpu_eval_test TEST_PREFIX "gpu_eval." DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES
                      PROPERTIES ${hfsketch_gpu_test_properties})

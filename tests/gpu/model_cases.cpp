@@ -10,6 +10,7 @@ namespace {
 /// Models whose main object is not the front end's default (see the models' README).
 const std::map<std::string, std::string> k_objects = {
     {"paulbourke_HF_prog_CSGobj.hf", "csgobj"},
+    {"glsl_reserved_names.hf", "main"},
 };
 
 /// The OSMesa subset: CSG operators, while/if, and object calls with array arguments.
@@ -40,13 +41,17 @@ std::vector<ModelCase> folder_cases(const std::string& tag, const std::filesyste
 } // namespace
 
 std::vector<std::filesystem::path> model_folders() {
-    return {HFSKETCH_MODELS_DIR, HFSKETCH_SHARED_MODELS_DIR};
+    return {HFSKETCH_MODELS_DIR, HFSKETCH_SHARED_MODELS_DIR, HFSKETCH_SPEC_VALID_DIR};
 }
 
 std::vector<ModelCase> all_model_cases() {
     std::vector<ModelCase> cases = folder_cases("models", HFSKETCH_MODELS_DIR);
     for (ModelCase& shared : folder_cases("shared", HFSKETCH_SHARED_MODELS_DIR)) {
         cases.push_back(std::move(shared));
+    }
+    // The spec programs that must work: GLSL-colliding names, evaluation order, loops.
+    for (ModelCase& spec : folder_cases("spec", HFSKETCH_SPEC_VALID_DIR)) {
+        cases.push_back(std::move(spec));
     }
     return cases;
 }

@@ -85,8 +85,9 @@ const OpCase k_op_cases[] = {
     {Op::Power, 0, 0, 0.0, "zero to a negative or zero power"},
     {Op::Power, 0, -1, 0.0, "zero to a negative or zero power"},
     {Op::Power, -2, 0.5, 0.0, "negative value to a real power"},
-    // The reciprocal of 1e-9 goes through divide.
-    {Op::Power, 0.001, -3, 0.0, "division by zero"},
+    // A negative whole power is the plain reciprocal, as in the reference.
+    {Op::Power, 0.001, -3, 1e9},
+    {Op::Power, 1e-5, -100, 0.0, "division by zero"},
     {Op::Union, 1, 2, 3.0 + std::sqrt(5.0)},
     {Op::Intersection, 1, 2, 3.0 - std::sqrt(5.0)},
     {Op::Subtraction, 1, 2, -1.0 - std::sqrt(5.0)},

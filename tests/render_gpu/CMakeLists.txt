@@ -1,0 +1,15 @@
+# GPU renderer tests through Mesa's software GL (EGL surfaceless / llvmpipe, OSMesa):
+# render_gpu_test compares every style on every project model with the CPU reference and tests
+# the GpuRenderer itself; hfsketch_cli checks the command end to end.
+add_executable(render_gpu_test gpu_vs_cpu_test.cpp gpu_renderer_test.cpp)
+target_link_libraries(render_gpu_test
+    PRIVATE hfsketch_renderer render_test_support GTest::gtest_main hfsketch_warnings)
+target_compile_definitions(render_gpu_test PRIVATE
+    HFSKETCH_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+    HFSKETCH_RENDER_DIFF_DIR="${CMAKE_CURRENT_BINARY_DIR}/diffs")
+gtest_discover_tests(render_gpu_test TEST_PREFIX "render_gpu." DISCOVERY_MODE PRE_TEST
+                     PROPERTIES LABELS gpu)
+
+add_test(NAME hfsketch_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hfsketch_cli_test.sh
+    $<TARGET_FILE:hfsketch> ${PROJECT_SOURCE_DIR}/models)
+set_tests_properties(hfsketch_cli PROPERTIES LABELS gpu)

@@ -1,0 +1,107 @@
+// Regression test of the GPU renderer: every style on every project model, rendered through
+// Mesa's software GL (EGL surfaceless / llvmpipe, and OSMesa on a subset) and by the CPU
+// reference (render_cpu), must give the same picture.
+//
+// Metric: at most 0.5% of the pixels may differ by more than 64 grey levels (the shaders work in
+// float, the reference in double, so a pixel right at a threshold — silhouette, dither level,
+// stroke edge — may fall on either side; a real difference moves whole regions); 1% for the
+// strokes of the cube (k_flat_strokes_tolerance). On failure the
+// actual (GPU), expected (CPU) and diff PNGs are written to
+// <build>/tests/render_gpu/diffs/<suite>.<test>/.
+//
+// Sizes keep the suite fast, since the CPU reference interprets the model: 200x200 for the
+// sphere and the cube, smaller for the models that cost more per evaluation (see k_cases). A
+// model file that does not exist (yet) fails its tests.
+
+#include <ostream>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "host/cpu_reference/cpu_renderer.hpp"
+#include "host/render/renderer.hpp"
+#include "tests/render/image_diff.hpp"
+#include "tests/render/render_test_util.hpp"
+#include "tests/render_gpu/gpu_test_util.hpp"
+
+namespace hf::render::test {
+namespace {
+
+constexpr ImageTolerance k_tolerance{64, 0.005};
+// Strokes on flat faces: a face has one E and one stroke direction, so every block of it draws
+// the same strokes relative to the pixel grid, and one pixel centre within float rounding of a
+// stroke's edge repeats in each of the face's blocks.
+constexpr ImageTolerance k_flat_strokes_tolerance{64, 0.01};
+
+/// A model of models/, the image size it is compared at and the tolerance of its strokes.
+struct ModelSize {
+    const char* name;
+    int size;
+    ImageTolerance strokes_tolerance = k_tolerance;
+};
+
+/// Prints the case as its model and size (gtest shows it for a failing test).
+void PrintTo(const ModelSize& model, std::ostream* out) {
+    *out << model.name << " at " << model.size << "x" << model.size;
+}
+
+constexpr ModelSize k_cases[] = {
+    {"sphere", 200}, {"cube", 200, k_flat_strokes_tolerance},
+    {"chair", 128},  {"ant", 96},
+    {"tiger", 64},   {"loops", 96},
+};
+
+constexpr Style k_styles[] = {Style::Shaded,  Style::Silhouette, Style::Dither8,
+                              Style::Dither4, Style::Random,     Style::Strokes};
+
+using Case = std::tuple<ModelSize, Style>;
+
+/// Renders one case on the GPU through `gl_api` and on the CPU, and compares the pictures.
+void expect_gpu_matches_cpu(const Case& test_case, GlApi gl_api) {
+    const auto& [model_size, style] = test_case;
+    std::string error;
+    const std::optional<CompileResult> model = compile_project_model(model_size.name, error);
+    ASSERT_TRUE(model) << error;
+    RenderOptions options = options_for(*model, style, model_size.size);
+    options.params = model->info.params.value_or(std::vector<double>{});
+    const std::optional<RenderResult> gpu =
+        render_model(*model, options, Backend::Gpu, gl_api, error);
+    ASSERT_TRUE(gpu) << error;
+    const RenderResult cpu = render_cpu(*model, options);
+    const ImageTolerance tolerance =
+        style == Style::Strokes ? model_size.strokes_tolerance : k_tolerance;
+    EXPECT_TRUE(images_match(gpu->image, cpu.image, tolerance, diff_folder(diff_root())));
+    // A blank picture would match a blank reference: each case must show the model.
+    EXPECT_GT(cpu.stats.hits, 0) << "the model is not in view";
+}
+
+std::string case_name(const testing::TestParamInfo<Case>& info) {
+    return std::string(std::get<0>(info.param).name) + "_" + style_name(std::get<1>(info.param));
+}
+
+class EglMatchesCpu : public testing::TestWithParam<Case> {};
+
+TEST_P(EglMatchesCpu, render) { expect_gpu_matches_cpu(GetParam(), GlApi::Egl); }
+
+INSTANTIATE_TEST_SUITE_P(AllModels, EglMatchesCpu,
+                         testing::Combine(testing::ValuesIn(k_cases), testing::ValuesIn(k_styles)),
+                         case_name);
+
+class OsmesaMatchesCpu : public testing::TestWithParam<Case> {};
+
+TEST_P(OsmesaMatchesCpu, render) { expect_gpu_matches_cpu(GetParam(), GlApi::Osmesa); }
+
+// OSMesa is the same Mesa driver behind another window-system layer: a subset shows that the
+// context path works.
+constexpr ModelSize k_osmesa_cases[] = {{"sphere", 200}, {"chair", 128}};
+constexpr Style k_osmesa_styles[] = {Style::Dither4, Style::Random, Style::Strokes};
+
+INSTANTIATE_TEST_SUITE_P(Subset, OsmesaMatchesCpu,
+                         testing::Combine(testing::ValuesIn(k_osmesa_cases),
+                                          testing::ValuesIn(k_osmesa_styles)),
+                         case_name);
+
+} // namespace
+} // namespace hf::render::test
