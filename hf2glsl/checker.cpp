@@ -573,6 +573,8 @@ struct EvaluationCost {
     long long calls = 0;
     /// Deepest nesting of statements and expressions, through the objects it calls.
     int depth = 0;
+    /// The object, or one it calls, was reported as over a limit.
+    bool reported = false;
 };
 
 // Adds up the cost of one checked object from the costs of the objects before it.
@@ -608,6 +610,7 @@ class CostCounter {
         reach(depth);
         if (expr.kind == ExprKind::Call && expr.builtin == nullptr && expr.callee >= 0) {
             const EvaluationCost& callee = earlier_[static_cast<std::size_t>(expr.callee)];
+            cost_.reported = cost_.reported || callee.reported;
             cost_.calls = std::min(cost_.calls + 1 + callee.calls, k_max_object_calls + 1);
             reach(depth + callee.depth);
         }
@@ -620,24 +623,24 @@ class CostCounter {
     EvaluationCost cost_;
 };
 
-// Reports the objects whose evaluation makes too many object calls or nests too deeply. An
-// object reported counts as free in its callers, so one cause gives one message.
+// Reports the objects whose evaluation makes too many object calls or nests too deeply. The
+// objects calling a reported one are not reported again, so one cause gives one message.
 void check_evaluation_costs(const Program& program, DiagnosticSink& sink) {
     std::vector<EvaluationCost> costs;
     for (const Object& object : program.objects) {
         EvaluationCost cost = CostCounter(costs).run(object);
-        if (cost.calls > k_max_object_calls) {
+        if (!cost.reported && cost.calls > k_max_object_calls) {
             sink.error(object.offset, "object '" + object.name + "' makes more than " +
                                           std::to_string(k_max_object_calls) +
                                           " object calls in one evaluation (the calls of the "
                                           "objects it calls included)");
-            cost = {};
-        } else if (cost.depth > k_max_evaluation_depth) {
+            cost.reported = true;
+        } else if (!cost.reported && cost.depth > k_max_evaluation_depth) {
             sink.error(object.offset, "object '" + object.name + "' nests too deeply through "
                                       "its object calls (more than " +
                                           std::to_string(k_max_evaluation_depth) +
                                           " levels of statements and expressions)");
-            cost = {};
+            cost.reported = true;
         }
         costs.push_back(cost);
     }

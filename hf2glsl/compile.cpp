@@ -100,8 +100,11 @@ CompileResult compile(const SourceFile& source, const CompileOptions& options) {
     auto program = std::make_shared<CheckedProgram>();
     program->source = source;
     const std::vector<Token> tokens = lex(source.text, sink);
-    program->program = parse(tokens, sink);
-    read_metadata_comments(source.text, result.info, sink);
+    // Past the token limit only the lexer's error is reported: the part before it is incomplete.
+    if (lexed_whole_text(source.text, tokens)) {
+        program->program = parse(tokens, sink);
+        read_metadata_comments(source.text, result.info, sink);
+    }
     if (!sink.has_errors()) {
         program->layouts = check(program->program, sink);
     }

@@ -135,7 +135,7 @@ class EvaluatorFrames {
                     return;
                 }
                 if (loop_budget_ <= 0) {
-                    fail("while loops ran more than 65536 iterations in one evaluation");
+                    fail("while loops ran more than 65000 iterations in one evaluation");
                     return;
                 }
                 --loop_budget_;

@@ -84,6 +84,13 @@ class Lexer {
                 break;
             }
             const std::size_t start = pos_;
+            if (tokens.size() == k_max_tokens) {
+                sink_.error(start, "the model is too large: more than " +
+                                       std::to_string(k_max_tokens) +
+                                       " tokens (names, numbers and symbols)");
+                tokens.push_back({TokenKind::End, "", 0.0, start});
+                return tokens;
+            }
             const char c = text_[pos_];
             if (is_letter(c)) {
                 tokens.push_back(identifier(start));
@@ -270,6 +277,10 @@ class Lexer {
 
 std::vector<Token> lex(std::string_view text, DiagnosticSink& sink) {
     return Lexer(text, sink).run();
+}
+
+bool lexed_whole_text(std::string_view text, const std::vector<Token>& tokens) {
+    return !tokens.empty() && tokens.back().offset == text.size();
 }
 
 std::string dump_tokens(std::string_view text, const std::vector<Token>& tokens) {

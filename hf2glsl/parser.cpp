@@ -28,6 +28,10 @@ namespace {
 // Thrown after an error has been reported, to unwind to the nearest recovery point.
 struct ParseError {};
 
+// Thrown after "nesting is too deep": parsing stops, since recovering inside hundreds of open
+// blocks would report each of them as unclosed.
+struct NestingTooDeep {};
+
 bool is_relational(TokenKind kind) {
     return kind == TokenKind::Less || kind == TokenKind::Greater || kind == TokenKind::LessEqual ||
            kind == TokenKind::GreaterEqual || kind == TokenKind::Equal ||
@@ -60,12 +64,16 @@ class Parser {
                                        "{ ... }'");
             return result;
         }
-        while (peek().kind != TokenKind::End) {
-            const std::size_t before = pos_;
-            result.objects.push_back(object());
-            if (pos_ == before) {
-                advance(); // never loop without progress
+        try {
+            while (peek().kind != TokenKind::End) {
+                const std::size_t before = pos_;
+                result.objects.push_back(object());
+                if (pos_ == before) {
+                    advance(); // never loop without progress
+                }
             }
+        } catch (const NestingTooDeep&) {
+            // Reported where it was thrown; the tree is incomplete, which a file with errors may be.
         }
         return result;
     }
@@ -132,8 +140,9 @@ class Parser {
         DepthGuard(Parser& p, std::size_t offset) : parser(p) {
             if (++parser.depth_ > k_max_nesting) {
                 --parser.depth_;
-                parser.fail(offset, "nesting is too deep (more than " +
-                                        std::to_string(k_max_nesting) + " levels)");
+                parser.sink_.error(offset, "nesting is too deep (more than " +
+                                               std::to_string(k_max_nesting) + " levels)");
+                throw NestingTooDeep{};
             }
         }
         ~DepthGuard() { --parser.depth_; }

@@ -18,8 +18,10 @@ inline constexpr double k_eps = 1e-6;
 /// degenerate parameters (LIBRARY.md section 0).
 inline constexpr double k_sentinel = -1111111111111.0;
 /// Total `while` iterations one evaluation may run (all loops of all objects together) before
-/// it fails; the GLSL side uses the same number (HF_LOOP_CAP).
-inline constexpr int k_loop_cap = 65536;
+/// it fails; the GLSL side uses the same number (HF_LOOP_CAP). Below 65535: llvmpipe ends any
+/// GLSL loop after 65535 iterations on its own (LP_MAX_TGSI_LOOP_ITERATIONS), silently, with
+/// whatever values the loop had reached, so the budget must run out first.
+inline constexpr int k_loop_cap = 65000;
 
 /// One argument value passed to a built-in: a real, or an array (pointer and length).
 struct ArgValue {

@@ -68,6 +68,16 @@ if(HFSKETCH_OSMESA_FOUND)
     target_link_libraries(hfsketch_host PRIVATE PkgConfig::HFSKETCH_OSMESA)
 endif()
 
+# The window front door (GLFW) and the real-time viewer on it, when GLFW is found.
+if(glfw3_FOUND)
+    add_library(hfsketch_window STATIC context/glfw_window.cpp)
+    target_compile_features(hfsketch_window PUBLIC cxx_std_20)
+    target_link_libraries(hfsketch_window PUBLIC hfsketch_host PRIVATE glfw hfsketch_warnings)
+endif()
+
 add_subdirectory(render)
 add_subdirectory(cpu_reference)
+if(glfw3_FOUND)
+    add_subdirectory(viewer)
+endif()
 add_subdirectory(tool)

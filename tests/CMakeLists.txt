@@ -7,6 +7,12 @@ add_subdirectory(spec)
 add_subdirectory(gpu)
 add_subdirectory(render)
 add_subdirectory(render_gpu)
+add_subdirectory(viewer)
 if(HFSKETCH_FUZZ)
     add_subdirectory(fuzz)
 endif()
+
+# Every model's header comments and inside/outside points (tests/models/points.txt).
+add_test(NAME models_check
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/models/check_models.sh $<TARGET_FILE:hf2glsl>
+            ${PROJECT_SOURCE_DIR}/models)

@@ -15,4 +15,5 @@ set(HF_GLSL_RENDER_FILES
     render/trace.frag
     render/stroke.vert
     render/stroke.frag
-    render/composite.frag)
+    render/composite.frag
+    render/present.frag)

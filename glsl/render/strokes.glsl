@@ -26,8 +26,9 @@ int block_stroke_count(MegaPixel block) {
 // along the block's direction, stroke_length long, grey 0.75 E_block.
 StrokeSegment block_stroke(MegaPixel block, int bx, int by, int k, float stroke_length,
                            uint seed) {
-    vec2 centre = vec2(float(k_stroke_block * bx) + 0.5 * float(k_stroke_block),
-                       float(k_stroke_block * by) + 0.5 * float(k_stroke_block));
+    // The centre of pixel (n bx + n/2, n by + n/2): see host/cpu_reference/strokes.cpp.
+    vec2 centre = vec2(float(k_stroke_block * bx) + 0.5 * float(k_stroke_block) + 0.5,
+                       float(k_stroke_block * by) + 0.5 * float(k_stroke_block) + 0.5);
     vec2 half_stroke = block.direction * (0.5 * stroke_length);
     vec2 mid = centre + stroke_offset(k, block.direction, uint(bx), uint(by), seed);
     StrokeSegment segment;

@@ -404,7 +404,7 @@ double eval_sawtooth(Args args, EvalStatus& status) {
         return 0.0;
     }
     if (!(n <= k_loop_cap)) {
-        status.fail("hfSawtooth: more than 65536 terms");
+        status.fail("hfSawtooth: more than 65000 terms");
         return 0.0;
     }
     if (a == 0.0) {

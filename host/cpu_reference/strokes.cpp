@@ -19,8 +19,10 @@ BlockStrokes block_strokes(const MegaPixel& block, int bx, int by, const RenderO
         return strokes;
     }
     strokes.count = strokes_for_black_count(black_count(64.0 * block.e));
-    glm::dvec2 centre(static_cast<double>(k_block * bx) + 0.5 * k_block,
-                      static_cast<double>(k_block * by) + 0.5 * k_block);
+    // The centre of pixel (n bx + n/2, n by + n/2), half a pixel off the block's corner-point
+    // centre, so that a horizontal or vertical stroke inks one row or column, not none.
+    glm::dvec2 centre(static_cast<double>(k_block * bx) + 0.5 * k_block + 0.5,
+                      static_cast<double>(k_block * by) + 0.5 * k_block + 0.5);
     glm::dvec2 half = block.direction * (0.5 * options.stroke_length);
     for (int k = 0; k < strokes.count; ++k) {
         glm::dvec2 mid = centre + stroke_offset(k, block.direction, static_cast<std::uint32_t>(bx),

@@ -52,16 +52,17 @@ Camera::Camera(const RenderOptions& options)
     }
     double w = static_cast<double>(width_);
     double h = static_cast<double>(height_);
-    pixel_size_ = std::max((r1 - r0) / w, (u1 - u0) / h);
-    left_ = (r0 + r1) * 0.5 - pixel_size_ * w * 0.5;
-    top_ = (u0 + u1) * 0.5 + pixel_size_ * h * 0.5;
+    pixel_size_ = std::max((r1 - r0) / w, (u1 - u0) / h) / options.zoom;
+    left_ = (r0 + r1) * 0.5 + options.pan[0] - pixel_size_ * w * 0.5;
+    top_ = (u0 + u1) * 0.5 + options.pan[1] + pixel_size_ * h * 0.5;
     start_back_ = b;
 
     if (options.perspective_fov) {
         perspective_ = true;
         double half_fov = glm::radians(*options.perspective_fov) * 0.5;
-        tan_half_fov_ = std::tan(half_fov);
-        eye_ = centre_ + back_ * (diagonal_ * 0.5 / std::sin(half_fov));
+        tan_half_fov_ = std::tan(half_fov) / options.zoom;
+        eye_ = centre_ + right_ * options.pan[0] + up_ * options.pan[1] +
+               back_ * (diagonal_ * 0.5 / std::sin(half_fov));
     }
 }
 

@@ -16,7 +16,8 @@ struct Ray {
     glm::dvec3 direction{0.0, 0.0, -1.0};
 };
 
-/// The camera of one render, built from RenderOptions (bbox, view, perspective, size).
+/// The camera of one render, built from RenderOptions (bbox, view, perspective, zoom, pan,
+/// size).
 struct Camera {
     /// Builds the view frame and the projection from `options` (docs/rendering.md, "Camera").
     explicit Camera(const RenderOptions& options);

@@ -81,6 +81,7 @@ class StageText {
         return stage;
     }
 
+    /// The stage of `type` made of this text (its parts point into this object).
     host::ShaderStage stage(GLenum type) const {
         host::ShaderStage result{type, {}};
         if (versioned_) {

@@ -23,7 +23,8 @@ namespace hf::render {
 /// one ray per pixel into a W x H RGBA32F target (grey, class, steps, evaluations); (c) strokes:
 /// instanced quads, up to 3 per block, inked with GL_MIN blending into an R32F target (style
 /// strokes); (d) composite: the final grey into an R32F target. Every target stores the image's
-/// top row first.
+/// top row first. Passes (a) and (b) are one program (glsl/render/trace.frag), in which every
+/// field evaluation goes through a single hf_model call, so a model is compiled once.
 class GpuRenderer {
   public:
     /// Compiles the programs for `model` (a successful compile) with the functions of the

@@ -45,6 +45,12 @@ struct RenderOptions {
     double elevation = 0;
     /// Vertical field of view in degrees; nullopt is orthographic.
     std::optional<double> perspective_fov;
+    /// Magnification (the viewer's wheel): the pixel size (orthographic) or tan(FOV / 2)
+    /// (perspective) is divided by it. Must be positive; 1 frames the whole bbox.
+    double zoom = 1;
+    /// Offset of the image centre from the bbox centre along the view frame's right and up, in
+    /// model units (the viewer's pan); 0,0 centres the bbox.
+    std::array<double, 2> pan{0, 0};
     /// Stroke length in pixels (default: the mega-pixel width, 8).
     double stroke_length = 8;
     /// a[1], a[2], ... of the model.

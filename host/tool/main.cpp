@@ -1,16 +1,20 @@
 // hfsketch: renders HyperFun models in the artistic styles of Suzuki (2004). Subcommands:
-// `render` (headless, to a PNG); the real-time viewer comes as `view`.
+// `render` (headless, to a PNG) and `view` (the real-time viewer, in a window).
 
 #include <CLI/CLI.hpp>
 
 #include "host/tool/render_command.hpp"
+#include "host/tool/view_command.hpp"
 
 int main(int argc, char** argv) {
     CLI::App app{"hfsketch: renders HyperFun models (f >= 0 inside) as silhouettes, dithering "
-                 "and pencil strokes on the GPU (OpenGL 4.5, headless through EGL or OSMesa)."};
+                 "and pencil strokes on the GPU (OpenGL 4.5, headless through EGL or OSMesa, or "
+                 "in a window)."};
     app.require_subcommand(1);
     hf::tool::RenderArguments render_arguments;
     const CLI::App* render = hf::tool::add_render_command(app, render_arguments);
+    hf::tool::ViewArguments view_arguments;
+    const CLI::App* view = hf::tool::add_view_command(app, view_arguments);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -23,6 +27,9 @@ int main(int argc, char** argv) {
     }
     if (render->parsed()) {
         return hf::tool::run_render(render_arguments);
+    }
+    if (view->parsed()) {
+        return hf::tool::run_view(view_arguments);
     }
     return 2;
 }

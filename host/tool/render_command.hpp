@@ -1,34 +1,22 @@
 #pragma once
 // `hfsketch render MODEL.hf -o OUT.png [options]`: one picture of a model, headless.
 
-#include <cstdint>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
+#include "host/tool/render_options_cli.hpp"
+
 namespace hf::tool {
 
-/// The command line of `hfsketch render`, as typed (parsed and checked by run_render).
-struct RenderArguments {
+/// The command line of `hfsketch render`, as typed (parsed and checked by run_render): the
+/// render options it shares with `hfsketch view`, and its own.
+struct RenderArguments : RenderOptionArguments {
     std::string model;
     std::string output;
     std::string svg;
-    std::string style = "strokes";
-    std::string size = "600x600";
-    std::string bbox;
-    double threshold = 0.2;
-    std::string light = "60,60,100";
-    std::string sub_light = "60,-60,50";
-    double variation = 10;
-    std::uint32_t seed = 1;
-    std::string lipschitz; ///< empty: not given (adaptive marching)
-    std::string params;
-    std::string object;
-    std::string view = "0,0";
-    std::string perspective; ///< empty: not given (orthographic)
     std::string backend = "gpu";
     std::string gl = "egl";
-    double stroke_length = 8;
     bool stats = false;
 };
 

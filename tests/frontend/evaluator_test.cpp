@@ -49,8 +49,10 @@ INSTANTIATE_TEST_SUITE_P(
         EvalCase{"my_model = x[1] ^ -2;", {2, 0, 0}, 0.25, "negative integer power"},
         EvalCase{"i = 0; while 1 loop i = i + 1; endloop; my_model = i;", {0, 0, 0}, k_fails,
                  "an endless loop stops at the cap and fails"},
-        EvalCase{"i = 0; while i < 65536 loop i = i + 1; endloop; my_model = i;", {0, 0, 0},
-                 65536, "65536 iterations are within the cap"},
+        EvalCase{"i = 0; while i < 65000 loop i = i + 1; endloop; my_model = i;", {0, 0, 0},
+                 65000, "65000 iterations are within the cap"},
+        EvalCase{"i = 0; while i < 65001 loop i = i + 1; endloop; my_model = i;", {0, 0, 0},
+                 k_fails, "65001 iterations are past the cap"},
         EvalCase{"if x[1] > 0 then t = 1; endif; my_model = t;", {1, 0, 0}, 1,
                  "assigned in the taken branch"},
         EvalCase{"if x[1] > 0 then t = 1; endif; my_model = t;", {-1, 0, 0}, k_fails,
@@ -91,6 +93,24 @@ TEST(Evaluator, ReportsTheFailure) {
     EXPECT_STREQ(evaluator.last_error(), "division by zero");
     EXPECT_EQ(evaluator.value({2, 0, 0}), 0.5);
     EXPECT_EQ(evaluator.last_error(), nullptr);
+}
+
+// docs/language.md, "Infinity and NaN": overflow gives a value; a NaN from arithmetic is not a
+// run-time error (evaluation goes on, and a comparison with NaN is false) but gives no value.
+TEST(Evaluator, InfinityIsAValueAndArithmeticNanIsNone) {
+    const auto result = compile_text("my_model(x[3], a[1]) {\n"
+                                     "  big = exp(1000);\n"
+                                     "  if x[1] > 0 then f = x[1] * big; else f = 0 * big; endif;\n"
+                                     "  my_model = f; }");
+    ASSERT_TRUE(result.ok);
+    Evaluator evaluator(result.program, {});
+    EXPECT_EQ(evaluator.value({1, 0, 0}), INFINITY);
+    EXPECT_TRUE(std::isnan(evaluator.value({-1, 0, 0})));
+    EXPECT_EQ(evaluator.last_error(), nullptr);
+    EXPECT_EQ(eval_body("f = exp(1000) - exp(1000);\n"
+                        "if f > 0 or f <= 0 then t = 1; else t = 2; endif;\n"
+                        "my_model = t;"),
+              2.0);
 }
 
 TEST(Evaluator, ObjectCallsReceiveCopies) {

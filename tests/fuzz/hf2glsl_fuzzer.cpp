@@ -24,9 +24,9 @@ namespace {
     std::abort();
 }
 
-/// Points of the model's box and outside it where the CPU evaluator runs.
-constexpr double k_points[][3] = {
-    {0.0, 0.0, 0.0}, {1.0, -2.0, 0.5}, {-3.25, 4.0, 7.0}, {1e3, -1e3, 1e-3}};
+/// Points where the CPU evaluator runs: the origin, inside the default box, far outside it.
+/// Few, since every evaluation may run the whole loop budget.
+constexpr double k_points[][3] = {{0.0, 0.0, 0.0}, {1.0, -2.0, 0.5}, {1e3, -1e3, 1e-3}};
 
 } // namespace
 
@@ -62,9 +62,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
     hf::Evaluator evaluator(result.program, result.info.params.value_or(std::vector<double>{}));
     for (const auto& point : k_points) {
-        const glm::dvec3 p(point[0], point[1], point[2]);
-        evaluator.value(p);
-        evaluator.gradient(p);
+        evaluator.value(glm::dvec3(point[0], point[1], point[2]));
     }
+    evaluator.gradient(glm::dvec3(k_points[1][0], k_points[1][1], k_points[1][2]));
     return 0;
 }

@@ -5,7 +5,7 @@
 
 const float HF_EPS = 1e-6;
 const float HF_SENTINEL = -1111111111111.0;
-const int HF_LOOP_CAP = 65536;
+const int HF_LOOP_CAP = 65000;
 
 // Set when the evaluation met a run-time error; hf_model then returns hf_nan().
 bool hf_failed;

@@ -5,7 +5,7 @@
 
 const float HF_EPS = 1e-6;
 const float HF_SENTINEL = -1111111111111.0;
-const int HF_LOOP_CAP = 65536;
+const int HF_LOOP_CAP = 65000;
 
 // Set when the evaluation met a run-time error; hf_model then returns hf_nan().
 bool hf_failed;
@@ -978,7 +978,7 @@ float hf_o_tigerbody(float hf_x[3], float hf_a[1], float hf_s[1]) {
     v_c[2] = 0.0;
     v_neck = hf_set_union(v_neck, hf_ellipsoid_3_3(hf_x, v_c, 0.9, 1.05, 0.8));
     v_torso = hf_blenduni(v_torso, v_neck, 0.4, 0.5, 0.5);
-    v_shell = (v_torso + 0.12);
+    v_shell = (v_torso + 0.18);
     v_i = 1.0;
     for (;;) {
         if (!hf_truthy((v_i <= 16.0 ? 1.0 : 0.0)) || hf_failed) break;

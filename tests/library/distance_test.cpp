@@ -189,7 +189,7 @@ const LibraryCase k_cases[] = {
     value_case("hfsawtooth", {real(0.125), real(-5), real(0), real(1)}, 0.0),
     error_case("hfsawtooth", {real(0.125), real(3), real(0), real(1)}, "hfSawtooth: a is zero"),
     error_case("hfsawtooth", {real(0.125), real(70000), real(1), real(1)},
-               "hfSawtooth: more than 65536 terms"),
+               "hfSawtooth: more than 65000 terms"),
 };
 
 class DistanceTest : public ::testing::TestWithParam<LibraryCase> {};

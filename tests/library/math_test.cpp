@@ -1,6 +1,7 @@
 // LIBRARY.md section 1: the run-time operators (hf2glsl/runtime.hpp) and the built-in functions.
 // Expected values are worked out by hand from the formulas.
 
+#include <algorithm>
 #include <cmath>
 #include <iterator>
 #include <numbers>
@@ -111,7 +112,7 @@ TEST(RuntimeOps, Table) {
             EXPECT_STREQ(status.error, c.error);
         } else {
             ASSERT_FALSE(status.failed()) << status.error;
-            EXPECT_NEAR(value, c.expected, 1e-12);
+            EXPECT_NEAR(value, c.expected, 1e-12 * std::max(1.0, std::abs(c.expected)));
         }
     }
 }

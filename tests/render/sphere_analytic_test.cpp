@@ -174,14 +174,15 @@ TEST(SphereAnalytic, Dither8PatternFromTheExactLight) {
 TEST(SphereAnalytic, StrokeCountsAndDirectionsFromTheExactNormal) {
     RenderOptions options = options_for(sphere(), Style::Strokes, k_size);
     const RenderResult result = render_cpu(sphere(), options, 2);
-    // Group the strokes by the block centre nearest to their midpoint (stroke 0 is centred on
-    // it, strokes 1 and 2 within 3.7 pixels, less than half the block pitch).
+    // Group the strokes by the stroke centre C of their block (the centre of pixel
+    // (8 bx + 4, 8 by + 4)): stroke 0 is centred on it, strokes 1 and 2 within 3.7 pixels, less
+    // than half the block pitch.
     std::map<std::pair<int, int>, std::vector<StrokeSegment>> by_block;
     for (const StrokeSegment& stroke : result.strokes) {
         glm::dvec2 mid = (stroke.from + stroke.to) * 0.5;
-        int bx = static_cast<int>(std::floor(mid.x / k_block));
-        int by = static_cast<int>(std::floor(mid.y / k_block));
-        glm::dvec2 centre(k_block * bx + 4, k_block * by + 4);
+        int bx = static_cast<int>(std::floor((mid.x - 0.5) / k_block));
+        int by = static_cast<int>(std::floor((mid.y - 0.5) / k_block));
+        glm::dvec2 centre(k_block * bx + 4.5, k_block * by + 4.5);
         ASSERT_LT(glm::length(mid - centre), 3.7);
         by_block[{bx, by}].push_back(stroke);
     }
@@ -226,7 +227,7 @@ TEST(SphereAnalytic, StrokeCountsAndDirectionsFromTheExactNormal) {
         }
     }
     EXPECT_GT(checked, 800);
-    EXPECT_GT(with_strokes, 300);
+    EXPECT_GT(with_strokes, 600);
 }
 
 } // namespace

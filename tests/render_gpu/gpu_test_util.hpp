@@ -2,6 +2,7 @@
 // Helpers of the GPU render tests: models compiled with their GLSL, style names.
 
 #include <optional>
+#include <ostream>
 #include <string>
 
 #include "hf2glsl/compile.hpp"
@@ -49,3 +50,10 @@ inline const char* style_name(Style style) {
 }
 
 } // namespace hf::render::test
+
+namespace hf::render {
+
+/// Prints a style by name in gtest messages (found by argument-dependent lookup).
+inline void PrintTo(Style style, std::ostream* out) { *out << test::style_name(style); }
+
+} // namespace hf::render

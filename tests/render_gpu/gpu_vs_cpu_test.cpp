@@ -10,8 +10,9 @@
 // <build>/tests/render_gpu/diffs/<suite>.<test>/.
 //
 // Sizes keep the suite fast, since the CPU reference interprets the model: 200x200 for the
-// sphere and the cube, smaller for the models that cost more per evaluation (see k_cases). A
-// model file that does not exist (yet) fails its tests.
+// sphere and the cube, smaller for the models that cost more per evaluation (k_cases: from
+// 128x128 for the chair to 56x56 for the tiger, so that no case takes much more than 10 s of
+// CPU on one core). A model file that does not exist (yet) fails its tests.
 
 #include <ostream>
 #include <string>
@@ -49,8 +50,8 @@ void PrintTo(const ModelSize& model, std::ostream* out) {
 
 constexpr ModelSize k_cases[] = {
     {"sphere", 200}, {"cube", 200, k_flat_strokes_tolerance},
-    {"chair", 128},  {"ant", 96},
-    {"tiger", 64},   {"loops", 96},
+    {"chair", 128},  {"ant", 72},
+    {"tiger", 56},   {"loops", 72},
 };
 
 constexpr Style k_styles[] = {Style::Shaded,  Style::Silhouette, Style::Dither8,
@@ -88,6 +89,83 @@ TEST_P(EglMatchesCpu, render) { expect_gpu_matches_cpu(GetParam(), GlApi::Egl); 
 INSTANTIATE_TEST_SUITE_P(AllModels, EglMatchesCpu,
                          testing::Combine(testing::ValuesIn(k_cases), testing::ValuesIn(k_styles)),
                          case_name);
+
+/// One way of setting the options that the defaults leave untouched.
+struct OptionCase {
+    const char* name;
+    void (*apply)(RenderOptions& options);
+};
+
+void PrintTo(const OptionCase& option, std::ostream* out) { *out << option.name; }
+
+// Every uniform the defaults do not exercise, on a non-square image (so that a swapped x and y
+// shows): the chair at 96x64.
+const OptionCase k_option_cases[] = {
+    {"perspective_view",
+     [](RenderOptions& o) {
+         o.perspective_fov = 35;
+         o.azimuth = 30;
+         o.elevation = 25;
+     }},
+    {"zoom_pan",
+     [](RenderOptions& o) {
+         o.zoom = 1.8;
+         o.pan = {0.6, -0.4};
+     }},
+    {"perspective_zoom_pan",
+     [](RenderOptions& o) {
+         o.perspective_fov = 50;
+         o.zoom = 1.5;
+         o.pan = {-0.5, 0.3};
+     }},
+    {"lipschitz",
+     [](RenderOptions& o) {
+         o.marching = Marching::Lipschitz;
+         o.lipschitz = 5;
+     }},
+    {"lights_threshold",
+     [](RenderOptions& o) {
+         o.light = {-40, 80, 60};
+         o.sub_light.reset();
+         o.threshold = 0.35;
+     }},
+    {"seed_variation_stroke_length",
+     [](RenderOptions& o) {
+         o.seed = 12345;
+         o.variation = 20;
+         o.stroke_length = 11;
+     }},
+};
+
+using OptionsCase = std::tuple<OptionCase, Style>;
+
+class EglOptionsMatchCpu : public testing::TestWithParam<OptionsCase> {};
+
+TEST_P(EglOptionsMatchCpu, render) {
+    const auto& [option, style] = GetParam();
+    std::string error;
+    const std::optional<CompileResult> model = compile_project_model("chair", error);
+    ASSERT_TRUE(model) << error;
+    RenderOptions options = options_for(*model, style, 96);
+    options.height = 64;
+    option.apply(options);
+    const std::optional<RenderResult> gpu =
+        render_model(*model, options, Backend::Gpu, GlApi::Egl, error);
+    ASSERT_TRUE(gpu) << error;
+    const RenderResult cpu = render_cpu(*model, options);
+    EXPECT_TRUE(images_match(gpu->image, cpu.image, k_tolerance, diff_folder(diff_root())));
+    EXPECT_GT(cpu.stats.hits, 0) << "the model is not in view";
+}
+
+std::string options_case_name(const testing::TestParamInfo<OptionsCase>& info) {
+    return std::string(std::get<0>(info.param).name) + "_" + style_name(std::get<1>(info.param));
+}
+
+INSTANTIATE_TEST_SUITE_P(Chair, EglOptionsMatchCpu,
+                         testing::Combine(testing::ValuesIn(k_option_cases),
+                                          testing::Values(Style::Shaded, Style::Random,
+                                                          Style::Strokes)),
+                         options_case_name);
 
 class OsmesaMatchesCpu : public testing::TestWithParam<Case> {};
 

@@ -114,6 +114,9 @@ TEST_P(Spec, BehavesAsWritten) {
         if (point.value == "error") {
             EXPECT_TRUE(std::isnan(value)) << "at " << point.p.x << " " << point.p.y << " "
                                            << point.p.z << ": got " << value;
+        } else if (point.value == "inf" || point.value == "-inf") {
+            EXPECT_EQ(value, point.value == "inf" ? INFINITY : -INFINITY)
+                << "at " << point.p.x << " " << point.p.y << " " << point.p.z;
         } else {
             const double want = std::stod(point.value);
             EXPECT_NEAR(value, want, 1e-6 * std::max(1.0, std::abs(want)))

@@ -1,0 +1,247 @@
+#include "host/tool/render_options_cli.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <unistd.h>
+#include <vector>
+
+#include "host/render/renderer.hpp"
+
+namespace hf::tool {
+
+namespace {
+
+using render::Style;
+
+struct StyleName {
+    const char* name;
+    Style style;
+};
+
+constexpr StyleName k_styles[] = {
+    {"shaded", Style::Shaded},   {"silhouette", Style::Silhouette}, {"dither8", Style::Dither8},
+    {"dither4", Style::Dither4}, {"random", Style::Random},         {"strokes", Style::Strokes},
+};
+
+/// A finite number, the whole of `text`; nullopt otherwise.
+std::optional<double> parse_number(const std::string& text) {
+    if (text.empty()) {
+        return std::nullopt;
+    }
+    char* end = nullptr;
+    const double value = std::strtod(text.c_str(), &end);
+    if (end != text.c_str() + text.size() || !std::isfinite(value)) {
+        return std::nullopt;
+    }
+    return value;
+}
+
+/// Exactly `count` comma-separated numbers for option `option` (written as `form`).
+std::vector<double> parse_numbers(const std::string& option, const std::string& text,
+                                  std::size_t count, const char* form) {
+    std::string error;
+    std::optional<std::vector<double>> numbers = parse_number_list(text, error);
+    if (!numbers || numbers->size() != count) {
+        throw UsageError{"bad " + option + " '" + text + "': expected " + form};
+    }
+    return *numbers;
+}
+
+std::array<double, 3> parse_point(const std::string& option, const std::string& text) {
+    const std::vector<double> numbers = parse_numbers(option, text, 3, "X,Y,Z");
+    return {numbers[0], numbers[1], numbers[2]};
+}
+
+Style parse_style(const std::string& text) {
+    std::string names;
+    for (const StyleName& style : k_styles) {
+        if (text == style.name) {
+            return style.style;
+        }
+        names += names.empty() ? style.name : std::string(", ") + style.name;
+    }
+    throw UsageError{"unknown --style '" + text + "' (one of " + names + ")"};
+}
+
+/// "WxH" as positive integers, checked against the project's size limit.
+void parse_size(const std::string& text, render::RenderOptions& options) {
+    const std::size_t x = text.find_first_of("xX");
+    const std::optional<double> width =
+        x == std::string::npos ? std::nullopt : parse_number(text.substr(0, x));
+    const std::optional<double> height =
+        x == std::string::npos ? std::nullopt : parse_number(text.substr(x + 1));
+    if (!width || !height || *width != std::floor(*width) || *height != std::floor(*height) ||
+        std::abs(*width) > 1e9 || std::abs(*height) > 1e9) {
+        throw UsageError{"bad --size '" + text +
+                         "': expected WIDTHxHEIGHT in pixels, e.g. 600x600"};
+    }
+    options.width = static_cast<int>(*width);
+    options.height = static_cast<int>(*height);
+    std::string error;
+    if (!render::check_image_size(options, error)) {
+        throw UsageError{"bad --size '" + text + "': " + error};
+    }
+}
+
+/// A number of option `option` given as text (empty: not given), which must be positive.
+std::optional<double> parse_positive(const std::string& option, const std::string& text) {
+    if (text.empty()) {
+        return std::nullopt;
+    }
+    const std::optional<double> value = parse_number(text);
+    if (!value || *value <= 0) {
+        throw UsageError{"bad " + option + " '" + text + "': expected a positive number"};
+    }
+    return value;
+}
+
+} // namespace
+
+void add_render_options(CLI::App& command, RenderOptionArguments& arguments) {
+    command
+        .add_option("--style", arguments.style,
+                    "shaded (Lambert shading), silhouette (outline only), dither8 / dither4 "
+                    "(ordered dithering over 8x8 / 4x4 mega-pixels), random (randomly "
+                    "perturbed 8x8 dithering), strokes (pencil strokes per 8x8 mega-pixel)")
+        ->capture_default_str();
+    command
+        .add_option("--size", arguments.size,
+                    "Image size WIDTHxHEIGHT in pixels, 1 to 16384 per side")
+        ->capture_default_str();
+    command.add_option("--bbox", arguments.bbox,
+                       "Box the camera frames and rays are clipped to: 1 number v ([-v,v]^3), 2 "
+                       "([v1,v2] per axis), 3 (half-extents) or 6 (xmin,ymin,zmin,xmax,ymax,zmax); "
+                       "default: the model's '-- bbox:' comment, else 10");
+    command
+        .add_option("--threshold", arguments.threshold,
+                    "Silhouette where |cos(normal, view)| is below this (0..1)")
+        ->capture_default_str();
+    command
+        .add_option("--light", arguments.light,
+                    "Main point light X,Y,Z in the view frame around the bbox centre (x "
+                    "right, y up, z towards the viewer)")
+        ->capture_default_str();
+    command
+        .add_option("--sub-light", arguments.sub_light,
+                    "Sub light X,Y,Z (lifts what the main light leaves dark), or 'none'")
+        ->capture_default_str();
+    command
+        .add_option("--variation", arguments.variation, "Random dithering range R (style random)")
+        ->capture_default_str();
+    command
+        .add_option("--seed", arguments.seed,
+                    "Seed of the random dithering and of the extra strokes' offsets")
+        ->capture_default_str();
+    command.add_option("--lipschitz", arguments.lipschitz,
+                       "March with the paper's step |f| / L (a larger L: smaller, safer steps); "
+                       "default: adaptive steps from the local slope");
+    command.add_option("-a,--params", arguments.params,
+                       "Parameters a[1],a[2],... as 'p1,p2,...'; default: the model's "
+                       "'-- params:' comment, else all 0");
+    command.add_option("--object", arguments.object,
+                       "Object to render (default: 'my_model', else the first object of the file)");
+    command
+        .add_option("--view", arguments.view,
+                    "Camera orbit AZ,EL in degrees around the bbox centre; 0,0 looks along -z")
+        ->capture_default_str();
+    command.add_option("--perspective", arguments.perspective,
+                       "Perspective camera with this vertical field of view in degrees (0..180); "
+                       "default: orthographic, as the paper");
+    command
+        .add_option("--stroke-length", arguments.stroke_length,
+                    "Length of a pencil stroke in pixels (style strokes)")
+        ->capture_default_str();
+}
+
+render::RenderOptions make_render_options(const RenderOptionArguments& arguments,
+                                          const ModelInfo& info) {
+    render::RenderOptions options;
+    options.style = parse_style(arguments.style);
+    parse_size(arguments.size, options);
+    options.bbox = info.bbox.value_or(Bbox{});
+    if (!arguments.bbox.empty()) {
+        std::string error;
+        std::optional<Bbox> bbox = parse_bbox(arguments.bbox, error);
+        if (!bbox) {
+            throw UsageError{"bad --bbox '" + arguments.bbox + "': " + error};
+        }
+        options.bbox = *bbox;
+    }
+    if (!(arguments.threshold >= 0 && arguments.threshold <= 1)) {
+        throw UsageError{"bad --threshold: expected a number from 0 to 1"};
+    }
+    options.threshold = arguments.threshold;
+    options.light = parse_point("--light", arguments.light);
+    if (arguments.sub_light == "none") {
+        options.sub_light.reset();
+    } else {
+        options.sub_light = parse_point("--sub-light", arguments.sub_light);
+    }
+    if (!(arguments.variation >= 0)) {
+        throw UsageError{"bad --variation: expected a number of at least 0"};
+    }
+    options.variation = arguments.variation;
+    options.seed = arguments.seed;
+    if (const std::optional<double> lipschitz =
+            parse_positive("--lipschitz", arguments.lipschitz)) {
+        options.marching = render::Marching::Lipschitz;
+        options.lipschitz = *lipschitz;
+    }
+    const std::vector<double> view = parse_numbers("--view", arguments.view, 2, "AZ,EL");
+    options.azimuth = view[0];
+    options.elevation = view[1];
+    if (const std::optional<double> fov = parse_positive("--perspective", arguments.perspective)) {
+        if (*fov >= 180) {
+            throw UsageError{"bad --perspective '" + arguments.perspective +
+                             "': expected a field of view between 0 and 180 degrees"};
+        }
+        options.perspective_fov = *fov;
+    }
+    if (!(arguments.stroke_length > 0)) {
+        throw UsageError{"bad --stroke-length: expected a positive number of pixels"};
+    }
+    options.stroke_length = arguments.stroke_length;
+    options.params = info.params.value_or(std::vector<double>{});
+    if (!arguments.params.empty()) {
+        std::string error;
+        std::optional<std::vector<double>> params = parse_number_list(arguments.params, error);
+        if (!params) {
+            throw UsageError{"bad -a '" + arguments.params + "': " + error};
+        }
+        options.params = *params;
+    }
+    return options;
+}
+
+bool output_writable(const std::string& path, std::string& error) {
+    namespace fs = std::filesystem;
+    std::error_code code;
+    const fs::path target(path);
+    const fs::file_status status = fs::status(target, code);
+    if (fs::is_directory(status)) {
+        error = "cannot write '" + path + "': it is a folder";
+        return false;
+    }
+    if (fs::exists(status) && !fs::is_regular_file(status)) {
+        // A device or pipe is written in place (write_file_atomically).
+        if (::access(path.c_str(), W_OK) != 0) {
+            error = "cannot write '" + path + "': permission denied";
+            return false;
+        }
+        return true;
+    }
+    const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+    if (!fs::is_directory(folder, code)) {
+        error = "cannot write '" + path + "': the folder '" + folder.string() + "' does not exist";
+        return false;
+    }
+    if (::access(folder.c_str(), W_OK | X_OK) != 0) {
+        error = "cannot write '" + path + "': the folder '" + folder.string() + "' is not writable";
+        return false;
+    }
+    return true;
+}
+
+} // namespace hf::tool

@@ -1,0 +1,56 @@
+#pragma once
+// The options that `hfsketch render` and `hfsketch view` share: the struct they are typed into,
+// their CLI11 definitions (with the --help text) and the checks that turn them into
+// RenderOptions. Also the check that an output file can be written.
+
+#include <cstdint>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "hf2glsl/model_info.hpp"
+#include "host/render/render_options.hpp"
+
+namespace hf::tool {
+
+/// The shared render options as typed (checked by make_render_options).
+struct RenderOptionArguments {
+    std::string style = "strokes";
+    std::string size = "600x600";
+    std::string bbox;
+    double threshold = 0.2;
+    std::string light = "60,60,100";
+    std::string sub_light = "60,-60,50";
+    double variation = 10;
+    std::uint32_t seed = 1;
+    std::string lipschitz; ///< empty: not given (adaptive marching)
+    std::string params;
+    std::string object;
+    std::string view = "0,0";
+    std::string perspective; ///< empty: not given (orthographic)
+    double stroke_length = 8;
+};
+
+/// A bad option value; `message` is the whole line after "hfsketch <command>: ".
+struct UsageError {
+    std::string message;
+};
+
+/// Adds the shared options (--style, --size, --bbox, --threshold, --light, --sub-light,
+/// --variation, --seed, --lipschitz, -a, --object, --view, --perspective, --stroke-length) to
+/// `command`, filling `arguments` when it is parsed.
+void add_render_options(CLI::App& command, RenderOptionArguments& arguments);
+
+/// The render options of the command line for a model with metadata `info` (its bbox and
+/// parameters count where the command line gives none). Throws UsageError for a bad value;
+/// only the command line is checked, so a call with `ModelInfo{}` that succeeds means every
+/// later call succeeds.
+render::RenderOptions make_render_options(const RenderOptionArguments& arguments,
+                                          const ModelInfo& info);
+
+/// Whether `path` can be written, checked before a long render so that a typo costs no time
+/// (write_file_atomically has the last word). Sets `error` to "cannot write '<path>': <why>"
+/// when it cannot.
+bool output_writable(const std::string& path, std::string& error);
+
+} // namespace hf::tool

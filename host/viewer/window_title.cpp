@@ -1,0 +1,55 @@
+#include "host/viewer/window_title.hpp"
+
+#include <cstdio>
+
+namespace hf::viewer {
+
+namespace {
+
+const char* style_name(render::Style style) {
+    switch (style) {
+    case render::Style::Shaded:
+        return "shaded";
+    case render::Style::Silhouette:
+        return "silhouette";
+    case render::Style::Dither8:
+        return "dither8";
+    case render::Style::Dither4:
+        return "dither4";
+    case render::Style::Random:
+        return "random";
+    case render::Style::Strokes:
+        return "strokes";
+    }
+    return "unknown";
+}
+
+/// `value` printed with printf format `format` (one double).
+std::string formatted(const char* format, double value) {
+    char text[64];
+    std::snprintf(text, sizeof text, format, value);
+    return text;
+}
+
+} // namespace
+
+std::string window_title(const render::RenderOptions& options, const TitleStatus& status) {
+    std::string title =
+        "hfsketch view: " + status.model + " | " + style_name(options.style) + " | view " +
+        formatted("%g", options.azimuth) + "," + formatted("%g", options.elevation) +
+        " | threshold " + formatted("%.2f", options.threshold) + " | variation " +
+        formatted("%g", options.variation) + " | seed " + std::to_string(options.seed) +
+        " | stroke " + formatted("%g", options.stroke_length) + " px";
+    if (status.frame_ms) {
+        title += " | " + formatted("%.1f", *status.frame_ms) + " ms";
+    }
+    if (status.preview) {
+        title += " | preview";
+    }
+    if (status.error) {
+        title += " | error";
+    }
+    return title;
+}
+
+} // namespace hf::viewer

@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# Renders docs/gallery/: our answers to the paper's figures (2, 4, 5, 7, 8), each with the command
+# that made it, and writes docs/gallery/README.md listing them. Usage: scripts/gallery.sh
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+hfsketch_setup
+out=docs/gallery
+mkdir -p "$out"
+hfsketch="$HFSKETCH_BUILD_DIR/host/hfsketch"
+index="$out/README.md"
+{
+    echo "# Gallery: the paper's figures with our models"
+    echo
+    echo "Made by \`scripts/gallery.sh\` (600x600, EGL on whatever GL the machine has)."
+    echo "Each picture is followed by the command that made it."
+    echo
+} > "$index"
+
+# figure TITLE FILE ARGS...: renders one picture and lists it in the index.
+figure() {
+    local title=$1 file=$2
+    shift 2
+    "$hfsketch" render "$@" -o "$out/$file"
+    {
+        echo "### $title"
+        echo
+        echo "![$title]($file)"
+        echo
+        echo '```sh'
+        echo "hfsketch render $* -o docs/gallery/$file"
+        echo '```'
+        echo
+    } >> "$index"
+}
+
+echo "## Fig. 2: shading and silhouette of a sphere" >> "$index"
+figure "Fig. 2a: Lambert shading" fig2a_sphere_shaded.png models/sphere.hf --style shaded
+figure "Fig. 2b: silhouette, |cos| < 0.2" fig2b_sphere_silhouette.png models/sphere.hf --style silhouette --threshold 0.2
+
+echo "## Fig. 4: ordered dithering with two lights" >> "$index"
+figure "Fig. 4a: 8x8 dithering, main light only" fig4a_sphere_dither8_one_light.png models/sphere.hf --style dither8 --sub-light none
+figure "Fig. 4b: 8x8 dithering, main and sub light" fig4b_sphere_dither8.png models/sphere.hf --style dither8
+figure "Fig. 4c: 4x4 dithering, main light only" fig4c_sphere_dither4_one_light.png models/sphere.hf --style dither4 --sub-light none
+figure "Fig. 4d: 4x4 dithering, main and sub light" fig4d_sphere_dither4.png models/sphere.hf --style dither4
+
+echo "## Fig. 5: random dithering" >> "$index"
+figure "Fig. 5a: variation 10" fig5a_sphere_random10.png models/sphere.hf --style random --variation 10
+figure "Fig. 5b: variation 20" fig5b_sphere_random20.png models/sphere.hf --style random --variation 20
+
+echo "## Fig. 7: pencil strokes" >> "$index"
+figure "Fig. 7: strokes along v x grad f" fig7_sphere_strokes.png models/sphere.hf --style strokes
+
+echo "## Fig. 8: the paper's subjects in pencil strokes" >> "$index"
+figure "Fig. 8a: chair" fig8a_chair.png models/chair.hf --style strokes --threshold 0.3
+figure "Fig. 8b: ant" fig8b_ant.png models/ant.hf --style strokes --threshold 0.3
+figure "Fig. 8c: tiger" fig8c_tiger.png models/tiger.hf --style strokes --threshold 0.4
+figure "Fig. 8d: sample HyperFun model" fig8d_sample.png models/sample.hf --style strokes --threshold 0.3
+echo "gallery written to $out"
