@@ -11,11 +11,13 @@ hfsketch_root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 HFSKETCH_BUILD_DIR=${HFSKETCH_BUILD_DIR:-build}
 
 # Build tools, GL headers and libraries (EGL, Mesa's software drivers for EGL and OSMesa, GLFW),
-# glslang, GLM, stb, CLI11, GoogleTest, and Xvfb for window tests.
+# glslang, GLM, stb, CLI11, GoogleTest, and for the viewer's tests Xvfb, xprop and xwininfo
+# (x11-utils) and XTEST input (libxtst6).
 hfsketch_packages=(
     cmake ninja-build g++ pkg-config
     libgl-dev libegl-dev libgl1-mesa-dri libosmesa6-dev libglfw3-dev
-    glslang-dev glslang-tools libglm-dev libstb-dev libcli11-dev libgtest-dev xvfb
+    glslang-dev glslang-tools libglm-dev libstb-dev libcli11-dev libgtest-dev xvfb x11-utils
+    libxtst6
 )
 
 # What scripts/fuzz.sh needs besides: clang, its sanitizer and libFuzzer runtimes, and

@@ -39,10 +39,13 @@ void CameraControls::button(int button, bool pressed, bool shift, double x, doub
         return;
     }
     if (!pressed) {
-        drag_ = Drag::None;
+        if (button == drag_button_) {
+            drag_ = Drag::None;
+        }
         return;
     }
     drag_ = (button == 1 || shift) ? Drag::Pan : Drag::Orbit;
+    drag_button_ = button;
     last_x_ = x;
     last_y_ = y;
 }

@@ -36,7 +36,8 @@ class CameraControls {
     explicit CameraControls(double perspective_fov) : perspective_fov_(perspective_fov) {}
 
     /// A mouse button went down (`pressed`) or up at (x, y). Button 0 is left, 1 right; `shift`
-    /// tells whether Shift was held. Other buttons are ignored.
+    /// tells whether Shift was held. Other buttons are ignored. Pressing starts a drag (which
+    /// replaces one in progress); releasing the button that started it ends it.
     void button(int button, bool pressed, bool shift, double x, double y);
 
     /// The cursor moved to (x, y) at `now`. Returns true when a drag changed `options`.
@@ -64,6 +65,8 @@ class CameraControls {
     enum class Drag { None, Orbit, Pan };
 
     Drag drag_ = Drag::None;
+    /// The button that started the drag; releasing another one does not end it.
+    int drag_button_ = -1;
     double last_x_ = 0;
     double last_y_ = 0;
     /// When the camera last changed; far in the past before the first change.

@@ -334,7 +334,9 @@ int Viewer::run() {
         poll_model();
         const host::PixelSize size = window_->framebuffer_size();
         if (size.width <= 0 || size.height <= 0) {
-            continue; // minimised
+            // Minimised: nothing to draw until the window is back.
+            glfwWaitEventsTimeout(k_idle_wait_seconds);
+            continue;
         }
         if (size.width != size_.width || size.height != size_.height) {
             // The picture is the framebuffer, pixel for pixel; its top-left corner stays put.
@@ -412,13 +414,10 @@ int run_viewer(const ViewerSettings& settings) {
     }
     if (!renderer || !presenter) {
         std::cerr << "hfsketch view: " << error << "\n";
-        renderer.reset();
         return k_exit_failed;
     }
     Viewer viewer(settings, std::move(watcher), std::move(options), std::move(window),
                   std::move(*renderer), std::move(*presenter));
-    renderer.reset();
-    presenter.reset();
     return viewer.run();
 }
 

@@ -89,6 +89,18 @@ TEST(CameraControls, LeftDragOrbits) {
     EXPECT_EQ(options.pan[0], 0.0);
 }
 
+TEST(CameraControls, ReleasingAnotherButtonKeepsTheDrag) {
+    RenderOptions options = sphere_options(100, 100);
+    CameraControls controls(k_default_fov);
+    controls.button(0, true, false, 0, 0);
+    controls.button(1, false, false, 0, 0);
+    EXPECT_TRUE(controls.cursor_moved(10, 0, 1.0, options));
+    EXPECT_DOUBLE_EQ(options.azimuth, -10 * k_orbit_degrees_per_pixel);
+    controls.button(5, true, false, 10, 0); // not a button the controls use
+    controls.button(0, false, false, 10, 0);
+    EXPECT_FALSE(controls.cursor_moved(20, 0, 1.0, options));
+}
+
 TEST(CameraControls, AzimuthWrapsAround) {
     RenderOptions options = sphere_options(100, 100);
     options.azimuth = -170;

@@ -6,6 +6,7 @@
 //   release B       mouse button B up
 //   key NAME        press and release the key of X keysym NAME ("1", "t", "Escape", "F12")
 //   shift-key NAME  the same with Shift held
+//   resize ID W H   resizes window ID (as xwininfo prints it, 0x...) to W x H pixels
 // Exits 0 when every action was sent and the server has processed them, 77 when libX11 or
 // libXtst cannot be loaded or the display has no XTEST, 2 for a bad action, 1 otherwise.
 
@@ -28,10 +29,14 @@ using XTestQueryExtensionFn = int (*)(void*, int*, int*, int*, int*);
 using XTestFakeKeyEventFn = int (*)(void*, unsigned int, int, unsigned long);
 using XTestFakeButtonEventFn = int (*)(void*, unsigned int, int, unsigned long);
 using XTestFakeMotionEventFn = int (*)(void*, int, int, int, unsigned long);
+using XResizeWindowFn = int (*)(void*, unsigned long, unsigned int, unsigned int);
 
 template <typename F> F symbol(void* library, const char* name) {
     return reinterpret_cast<F>(dlsym(library, name));
 }
+
+/// Server-side delay before each key press (milliseconds).
+constexpr unsigned long k_key_delay_ms = 5;
 
 int usage(const std::string& why) {
     std::cerr << "fake_input: " << why << "\n";
@@ -56,8 +61,9 @@ int main(int argc, char** argv) {
     const auto fake_key = symbol<XTestFakeKeyEventFn>(xtst, "XTestFakeKeyEvent");
     const auto fake_button = symbol<XTestFakeButtonEventFn>(xtst, "XTestFakeButtonEvent");
     const auto fake_motion = symbol<XTestFakeMotionEventFn>(xtst, "XTestFakeMotionEvent");
+    const auto resize_window = symbol<XResizeWindowFn>(x11, "XResizeWindow");
     if (!open_display || !close_display || !sync || !string_to_keysym || !keysym_to_keycode ||
-        !query_extension || !fake_key || !fake_button || !fake_motion) {
+        !query_extension || !fake_key || !fake_button || !fake_motion || !resize_window) {
         std::cerr << "fake_input: libX11 or libXtst lacks a function\n";
         return 77;
     }
@@ -79,7 +85,7 @@ int main(int argc, char** argv) {
     int status = 0;
     for (std::size_t k = 0; k < words.size() && status == 0; ++k) {
         const std::string& action = words[k];
-        const std::size_t operands = action == "move" ? 2 : 1;
+        const std::size_t operands = action == "move" ? 2 : action == "resize" ? 3 : 1;
         if (k + operands >= words.size()) {
             status = usage("'" + action + "' needs " + std::to_string(operands) + " operand(s)");
             break;
@@ -87,6 +93,10 @@ int main(int argc, char** argv) {
         if (action == "move") {
             fake_motion(display, -1, std::atoi(words[k + 1].c_str()),
                         std::atoi(words[k + 2].c_str()), 0);
+        } else if (action == "resize") {
+            resize_window(display, std::strtoul(words[k + 1].c_str(), nullptr, 0),
+                          static_cast<unsigned int>(std::atoi(words[k + 2].c_str())),
+                          static_cast<unsigned int>(std::atoi(words[k + 3].c_str())));
         } else if (action == "press" || action == "release") {
             fake_button(display, static_cast<unsigned int>(std::atoi(words[k + 1].c_str())),
                         action == "press", 0);
@@ -101,7 +111,9 @@ int main(int argc, char** argv) {
             if (action == "shift-key") {
                 fake_key(display, shift, 1, 0);
             }
-            fake_key(display, keycode, 1, 0);
+            // Each press a few milliseconds after the previous event, as a person types:
+            // GLFW drops a press with the same X timestamp as the key's last one.
+            fake_key(display, keycode, 1, k_key_delay_ms);
             fake_key(display, keycode, 0, 0);
             if (action == "shift-key") {
                 fake_key(display, shift, 0, 0);

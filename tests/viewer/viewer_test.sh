@@ -218,7 +218,7 @@ screenshot_matches() { # what, count of screenshots before, name, then the rende
     shift 3
     "$fake_input" key c
     if wait_for "C writes a screenshot ($what)" more_written "$before"; then
-        "$hfsketch" render "$sphere" -o "$work/$name.render.png" --size 160x120 "$@" 2> /dev/null
+        "$hfsketch" render "$sphere" -o "$work/$name.render.png" "$@" 2> /dev/null
         check "$what" "$image_compare" "$(last_written)" "$work/$name.render.png" 64 0.005 \
             "$diffs/$name"
     fi
@@ -236,17 +236,24 @@ if [ "$have_x_tools" = yes ]; then
         awk '/Absolute upper-left X/ { x = $NF } /Absolute upper-left Y/ { y = $NF } END { print x, y }')"
     "$fake_input" move $((x0 + 80)) $((y0 + 60)) key 1
     wait_for "key 1 selects shaded" title_has "$window" "| shaded |"
-    screenshot_matches "the screenshot is the shaded picture" 0 input_shaded --style shaded
+    screenshot_matches "the screenshot is the shaded picture" 0 input_shaded --size 160x120 \
+        --style shaded
     # A left drag of 50 pixels to the right: -20 degrees of azimuth.
     "$fake_input" press 1 move $((x0 + 130)) $((y0 + 60)) release 1
     wait_for "a left drag orbits" title_has "$window" "| view -20,0 |"
     wait_for "the picture is refined to full resolution" title_lacks "$window" "| preview"
-    screenshot_matches "the orbit matches --view -20,0" 1 input_orbit --style shaded --view -20,0
+    screenshot_matches "the orbit matches --view -20,0" 1 input_orbit --size 160x120 \
+        --style shaded --view -20,0
     "$fake_input" key r key 3 key t key t shift-key v key s key d key d shift-key d
     wait_for "keys change the settings" title_has "$window" \
         "| dither8 | view 0,0 | threshold 0.24 | variation 8 | seed 2 | stroke 9 px | "
-    screenshot_matches "the keys' settings match render" 2 input_keys --style dither8 \
-        --threshold 0.24 --seed 2
+    keys_options=(--style dither8 --threshold 0.24 --variation 8 --seed 2 --stroke-length 9)
+    screenshot_matches "the keys' settings match render" 2 input_keys --size 160x120 \
+        "${keys_options[@]}"
+    # A resized window is drawn at its new size, the picture's top-left corner at the window's.
+    "$fake_input" resize "$window" 200 100
+    screenshot_matches "a resized window shows the picture of its size" 3 input_resized \
+        --size 200x100 "${keys_options[@]}"
     "$fake_input" key q
     wait "$viewer_pid"
     check "Q quits with status 0" test $? -eq 0
