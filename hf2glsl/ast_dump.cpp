@@ -114,7 +114,16 @@ class Dumper {
         }
     }
 
+    // The recursion goes as deep as the tree; the line text is made out of line so that each
+    // level's stack frame stays small (sanitizer builds multiply frame sizes).
     void expression(int depth, const Expr& expr) {
+        node_line(depth, expr);
+        for (const ExprPtr& operand : expr.operands) {
+            expression(depth + 1, *operand);
+        }
+    }
+
+    [[gnu::noinline]] void node_line(int depth, const Expr& expr) {
         switch (expr.kind) {
         case ExprKind::Number:
             line(depth, "number " + number_text(expr.number));
@@ -127,19 +136,16 @@ class Dumper {
             return;
         case ExprKind::Element:
             line(depth, "element " + expr.name);
-            break;
+            return;
         case ExprKind::Call:
             line(depth, "call " + expr.name);
-            break;
+            return;
         case ExprKind::Unary:
             line(depth, "unary " + std::string(unary_name(expr.unary_op)));
-            break;
+            return;
         case ExprKind::Binary:
             line(depth, "binary " + std::string(binary_name(expr.binary_op)));
-            break;
-        }
-        for (const ExprPtr& operand : expr.operands) {
-            expression(depth + 1, *operand);
+            return;
         }
     }
 

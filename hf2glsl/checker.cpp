@@ -8,6 +8,7 @@
 
 #include "hf2glsl/assignment_analysis.hpp"
 #include "hf2glsl/builtins.hpp"
+#include "hf2glsl/parser.hpp"
 #include "hf2glsl/runtime.hpp"
 
 namespace hf {
@@ -573,6 +574,8 @@ struct EvaluationCost {
     long long calls = 0;
     /// Deepest nesting of statements and expressions, through the objects it calls.
     int depth = 0;
+    /// Deepest nesting of object calls (1 for an object that calls only built-ins).
+    int call_nesting = 1;
     /// The object, or one it calls, was reported as over a limit.
     bool reported = false;
 };
@@ -612,6 +615,7 @@ class CostCounter {
             const EvaluationCost& callee = earlier_[static_cast<std::size_t>(expr.callee)];
             cost_.reported = cost_.reported || callee.reported;
             cost_.calls = std::min(cost_.calls + 1 + callee.calls, k_max_object_calls + 1);
+            cost_.call_nesting = std::max(cost_.call_nesting, 1 + callee.call_nesting);
             reach(depth + callee.depth);
         }
         for (const ExprPtr& operand : expr.operands) {
@@ -634,6 +638,10 @@ void check_evaluation_costs(const Program& program, DiagnosticSink& sink) {
                                           std::to_string(k_max_object_calls) +
                                           " object calls in one evaluation (the calls of the "
                                           "objects it calls included)");
+            cost.reported = true;
+        } else if (!cost.reported && cost.call_nesting > k_max_nesting) {
+            sink.error(object.offset, "object '" + object.name + "' nests object calls more "
+                                      "than " + std::to_string(k_max_nesting) + " deep");
             cost.reported = true;
         } else if (!cost.reported && cost.depth > k_max_evaluation_depth) {
             sink.error(object.offset, "object '" + object.name + "' nests too deeply through "

@@ -17,6 +17,7 @@ inline constexpr long long k_max_object_calls = 4096;
 
 /// Deepest nesting of statements and expressions through object calls (a call adds the depth
 /// of the object it calls), so that the evaluator's recursion stays far from the stack limit.
+/// Object calls themselves nest at most k_max_nesting deep (each costs more stack).
 inline constexpr int k_max_evaluation_depth = 8192;
 
 /// Index of the object to compile: the one named `requested` (lower-cased) when not empty,

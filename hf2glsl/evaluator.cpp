@@ -242,7 +242,9 @@ class EvaluatorFrames {
         }
     }
 
-    double builtin_call(const Expr& expr, Frame& frame) {
+    // Out of line, as object_call(): inlined into expression(), their locals would enlarge every
+    // level of its recursion, which goes as deep as the tree (sanitizer builds overflowed).
+    [[gnu::noinline]] double builtin_call(const Expr& expr, Frame& frame) {
         std::array<ArgValue, 16> args{};
         const std::size_t count = expr.operands.size();
         for (std::size_t k = count; k-- > 0;) {
@@ -259,7 +261,7 @@ class EvaluatorFrames {
         return expr.builtin->cpu(std::span<const ArgValue>(args.data(), count), *status_);
     }
 
-    double object_call(const Expr& expr, Frame& frame) {
+    [[gnu::noinline]] double object_call(const Expr& expr, Frame& frame) {
         Frame& callee = frames_[static_cast<std::size_t>(expr.callee)];
         for (std::size_t k = expr.operands.size(); k-- > 0;) {
             const Expr& arg = *expr.operands[k];

@@ -322,7 +322,7 @@ class ObjectEmitter {
     }
 
     // In sequencing mode a computed value goes into a temporary; otherwise it stays inline.
-    std::string settle(const std::string& text, int depth) {
+    [[gnu::noinline]] std::string settle(const std::string& text, int depth) {
         if (!linear_) {
             return text;
         }
@@ -331,23 +331,22 @@ class ObjectEmitter {
         return name;
     }
 
+    // The recursion goes as deep as the tree (k_max_expression_height levels), so each case is a
+    // function of its own, kept out of line: a level's stack frame then holds only what its case
+    // needs. With every case inlined, an ASan build's frame was 5.5 KB and a chain of 2000
+    // operators overflowed the stack.
     std::string emit(const Expr& expr, int depth) {
         switch (expr.kind) {
         case ExprKind::Number:
-            return float_literal(expr.number);
+            return number_literal(expr);
         case ExprKind::Name:
             return scalar_read(expr);
         case ExprKind::Element:
             return element_read(expr, depth);
-        case ExprKind::Unary: {
-            const std::string operand = emit(*expr.operands[0], depth);
-            return settle(unary(expr.unary_op, operand), depth);
-        }
-        case ExprKind::Binary: {
-            const std::string right = emit(*expr.operands[1], depth);
-            const std::string left = emit(*expr.operands[0], depth);
-            return settle(binary(expr.binary_op, left, right), depth);
-        }
+        case ExprKind::Unary:
+            return unary_value(expr, depth);
+        case ExprKind::Binary:
+            return binary_value(expr, depth);
         case ExprKind::Call:
             return expr.builtin != nullptr ? builtin_call(expr, depth) : object_call(expr, depth);
         case ExprKind::String:
@@ -356,7 +355,22 @@ class ObjectEmitter {
         return "0.0";
     }
 
-    std::string scalar_read(const Expr& expr) {
+    [[gnu::noinline]] static std::string number_literal(const Expr& expr) {
+        return float_literal(expr.number);
+    }
+
+    [[gnu::noinline]] std::string unary_value(const Expr& expr, int depth) {
+        const std::string operand = emit(*expr.operands[0], depth);
+        return settle(unary(expr.unary_op, operand), depth);
+    }
+
+    [[gnu::noinline]] std::string binary_value(const Expr& expr, int depth) {
+        const std::string right = emit(*expr.operands[1], depth);
+        const std::string left = emit(*expr.operands[0], depth);
+        return settle(binary(expr.binary_op, left, right), depth);
+    }
+
+    [[gnu::noinline]] std::string scalar_read(const Expr& expr) {
         const std::string name = scalar_name(expr.slot);
         if (!expr.needs_init_check) {
             return name;
@@ -364,7 +378,7 @@ class ObjectEmitter {
         return "(" + scalar_flag(expr.slot) + " ? " + name + " : hf_unassigned())";
     }
 
-    std::string element_read(const Expr& expr, int depth) {
+    [[gnu::noinline]] std::string element_read(const Expr& expr, int depth) {
         const std::string name = array_name(expr.slot);
         if (expr.has_constant_index) {
             const std::string at = "[" + std::to_string(expr.constant_index) + "]";
@@ -388,7 +402,7 @@ class ObjectEmitter {
                       depth);
     }
 
-    static std::string unary(UnaryOp op, const std::string& operand) {
+    [[gnu::noinline]] static std::string unary(UnaryOp op, const std::string& operand) {
         switch (op) {
         case UnaryOp::Plus: return operand;
         case UnaryOp::Minus:
@@ -398,7 +412,8 @@ class ObjectEmitter {
         return operand;
     }
 
-    static std::string binary(BinaryOp op, const std::string& left, const std::string& right) {
+    [[gnu::noinline]] static std::string binary(BinaryOp op, const std::string& left,
+                                                const std::string& right) {
         auto infix = [&](const char* symbol) { return "(" + left + " " + symbol + " " + right + ")"; };
         auto call = [&](const char* name) { return std::string(name) + "(" + left + ", " + right + ")"; };
         auto compare = [&](const char* symbol) {
@@ -437,7 +452,7 @@ class ObjectEmitter {
         return array_name(arg.slot);
     }
 
-    std::string builtin_call(const Expr& expr, int depth) {
+    [[gnu::noinline]] std::string builtin_call(const Expr& expr, int depth) {
         const Builtin& builtin = *expr.builtin;
         const std::vector<int> lengths = call_array_lengths(expr, layout_);
         library_.use(builtin, lengths);
@@ -454,7 +469,7 @@ class ObjectEmitter {
         return settle(text + ")", depth);
     }
 
-    std::string object_call(const Expr& expr, int depth) {
+    [[gnu::noinline]] std::string object_call(const Expr& expr, int depth) {
         const Object& callee = program_.program.objects[static_cast<std::size_t>(expr.callee)];
         std::vector<std::string> args(expr.operands.size());
         for (std::size_t k = expr.operands.size(); k-- > 0;) {

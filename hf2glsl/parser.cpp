@@ -73,7 +73,7 @@ class Parser {
                 }
             }
         } catch (const NestingTooDeep&) {
-            // Reported where it was thrown; the tree is incomplete, which a file with errors may be.
+            // Reported where it was thrown; a file with errors may leave the tree incomplete.
         }
         return result;
     }
@@ -563,7 +563,9 @@ class Parser {
         case TokenKind::Identifier:
             advance();
             expr->name = token.text;
-            if (accept(TokenKind::LeftBracket)) {
+            if (at(TokenKind::LeftBracket)) {
+                DepthGuard guard(*this, peek().offset);
+                advance();
                 expr->kind = ExprKind::Element;
                 expr->operands.push_back(expression_only());
                 expect(TokenKind::RightBracket, "']'");

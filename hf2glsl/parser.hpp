@@ -9,8 +9,8 @@
 
 namespace hf {
 
-/// Deepest nesting of parentheses, unary operators or if/while blocks the parser accepts;
-/// deeper input is an error rather than a stack overflow.
+/// Deepest nesting of parentheses, index brackets, unary operators, call arguments or if/while
+/// blocks the parser accepts; deeper input is an error rather than a stack overflow.
 inline constexpr int k_max_nesting = 256;
 
 /// Tallest expression tree the parser accepts (a chain "1+1+...+1" of this many operators).

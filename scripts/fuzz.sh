@@ -24,7 +24,8 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 cd "$hfsketch_root"
 export HFSKETCH_BUILD_DIR=${HFSKETCH_FUZZ_BUILD_DIR:-build-fuzz}
 export BUILD_TYPE=${BUILD_TYPE:-RelWithDebInfo}
-export HFSKETCH_CMAKE_FLAGS="-DHFSKETCH_FUZZ=ON -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14"
+HFSKETCH_CMAKE_FLAGS="-DHFSKETCH_FUZZ=ON -DCMAKE_C_COMPILER=clang-14"
+export HFSKETCH_CMAKE_FLAGS+=" -DCMAKE_CXX_COMPILER=clang++-14"
 hfsketch_install_packages "${hfsketch_fuzz_packages[@]}"
 hfsketch_build --target hf2glsl_fuzzer
 fuzzer="$HFSKETCH_BUILD_DIR/tests/fuzz/hf2glsl_fuzzer"

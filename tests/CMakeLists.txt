@@ -1,6 +1,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Environment of every test that uses GL through Mesa (EGL, OSMesa, GLX): LeakSanitizer
+# suppressions for Mesa's own leaks (only sanitizer builds read them).
+set(HFSKETCH_GL_TEST_ENVIRONMENT
+    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/gpu/lsan_suppressions.txt")
+
 add_subdirectory(frontend)
 add_subdirectory(library)
 add_subdirectory(spec)

@@ -38,7 +38,6 @@ std::unique_ptr<GlfwWindow> GlfwWindow::create(int width, int height, const std:
     GLFWwindow* handle = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
     if (handle == nullptr) {
         error = "cannot open a window: " + glfw_error();
-        glfwTerminate();
         return nullptr;
     }
     std::unique_ptr<GlfwWindow> window(new GlfwWindow(handle));
@@ -50,8 +49,10 @@ std::unique_ptr<GlfwWindow> GlfwWindow::create(int width, int height, const std:
 }
 
 GlfwWindow::~GlfwWindow() {
+    // GLFW stays initialised until the process ends, as the EGL displays of egl_context.cpp do:
+    // glfwTerminate would unload the GL driver, whose own allocations (reachable from it until
+    // then) LeakSanitizer would report as leaks.
     glfwDestroyWindow(window_);
-    glfwTerminate();
 }
 
 bool GlfwWindow::make_current(std::string& error) {

@@ -18,9 +18,9 @@ struct PixelSize {
     int height = 0;
 };
 
-/// One GLFW window and its GL context, current on the creating thread. GLFW is initialised by
-/// create() and terminated when the window is destroyed, so there is one window at a time;
-/// destroy GL object handles first.
+/// One GLFW window and its GL context, current on the creating thread (which must be the main
+/// thread, as GLFW wants). GLFW is initialised by the first create() and stays initialised
+/// until the process ends. Destroy GL object handles before the window.
 class GlfwWindow final : public GlContext {
   public:
     /// Opens a resizable window of `width` x `height` screen units titled `title` with an

@@ -1,16 +1,19 @@
 // The front end's limits: input far past each one gives a clear error (the whole diagnostic
 // list is asserted), never a crash, a hang or gigabytes of memory.
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
+
 #include <unistd.h>
 
 #include <gtest/gtest.h>
 
 #include "hf2glsl/checker.hpp"
+#include "hf2glsl/checked_program.hpp"
 #include "hf2glsl/lexer.hpp"
+#include "hf2glsl/parser.hpp"
 #include "test_util.hpp"
 
 namespace hf {
@@ -55,19 +58,36 @@ TEST(Limits, TenThousandOpenParenthesesAreOneError) {
     const std::string text = "m(x[3],a[1]){ m = " + std::string(10000, '(') + "1; }";
     const CompileResult result = compile_text(text, true);
     EXPECT_FALSE(result.ok);
-    EXPECT_EQ(diagnostics_text(result, text), "1:274: nesting is too deep (more than 256 levels)\n");
+    EXPECT_EQ(diagnostics_text(result, text),
+              "1:274: nesting is too deep (more than 256 levels)\n");
 }
 
 TEST(Limits, TenThousandNestedIfsAreOneError) {
     std::string text = "m(x[3],a[1]){\n";
     for (int i = 0; i < 10000; ++i) {
-        text += "if x[1] > 0 then\n";
+        text += "if 1 > 0 then\n";
     }
     text += "m = 1;\n}\n";
     const CompileResult result = compile_text(text, true);
     EXPECT_FALSE(result.ok);
     EXPECT_EQ(diagnostics_text(result, text),
               "258:1: nesting is too deep (more than 256 levels)\n");
+}
+
+// The tallest expression allowed goes through every stage: the recursive walks (checker,
+// emitter, glslang, evaluator, --dump-ast) stay within the stack, in sanitizer builds too.
+TEST(Limits, TallestExpressionCompilesAndEvaluates) {
+    std::string chain = "1";
+    for (int i = 0; i < k_max_expression_height - 2; ++i) {
+        chain += " + 1";
+    }
+    const std::string text = "m(x[3],a[1]){ m = " + chain + " + x[1]; }";
+    const CompileResult result = compile_text(text, true);
+    ASSERT_TRUE(result.ok) << diagnostics_text(result, text);
+    EXPECT_FALSE(dump_ast(result.program->program).empty());
+    Evaluator evaluator(result.program, {});
+    EXPECT_DOUBLE_EQ(evaluator.value({0.5, 0.0, 0.0}), k_max_expression_height - 1 + 0.5);
+    EXPECT_NEAR(evaluator.gradient({0.5, 0.0, 0.0}).x, 1.0, 1e-6);
 }
 
 // A 50 MB model is refused at the token limit, before anything else grows with it.
@@ -151,6 +171,19 @@ TEST(Limits, ExponentialObjectCallsAreAnError) {
               "of the objects it calls included)\n");
 }
 
+// o<k> calls o<k-1>, ..., o0: its object calls nest k + 1 deep.
+TEST(Limits, LongCallChainIsAnError) {
+    std::string text = "o0(x[3], a[1]) { o0 = x[1]; }\n";
+    for (int i = 1; i < 4000; ++i) {
+        const std::string name = "o" + std::to_string(i);
+        text += name + "(x[3], a[1]) { " + name + " = o" + std::to_string(i - 1) + "(x, a); }\n";
+    }
+    const CompileResult result = compile_text(text, true, "o3999");
+    EXPECT_FALSE(result.ok);
+    EXPECT_EQ(diagnostics_text(result, text),
+              "257:1: object 'o256' nests object calls more than 256 deep\n");
+}
+
 // Objects o0 .. o<count-1>, each calling the one before at the bottom of a chain of `height`
 // additions: the evaluator's recursion goes about count * height levels deep.
 std::string deep_call_chain(int count, int height) {
@@ -167,12 +200,16 @@ std::string deep_call_chain(int count, int height) {
     return text;
 }
 
-TEST(Limits, DeepCallChainWithinTheLimitWorks) {
-    const std::string text = deep_call_chain(20, 300);
-    const CompileResult result = compile_text(text, true, "o19");
-    ASSERT_TRUE(result.ok) << diagnostics_text(result, text);
-    Evaluator evaluator(result.program, {});
-    EXPECT_DOUBLE_EQ(evaluator.value({0.5, 0.0, 0.0}), 0.5 + 20 * 300);
+TEST(Limits, DeepCallChainsWithinTheLimitWork) {
+    // Many objects; then o1 is 8005 levels deep, close to the limit.
+    for (const auto& [count, height] : {std::pair{20, 300}, std::pair{2, 4000}}) {
+        const std::string text = deep_call_chain(count, height);
+        const CompileResult result =
+            compile_text(text, true, "o" + std::to_string(count - 1));
+        ASSERT_TRUE(result.ok) << diagnostics_text(result, text);
+        Evaluator evaluator(result.program, {});
+        EXPECT_DOUBLE_EQ(evaluator.value({0.5, 0.0, 0.0}), 0.5 + count * height);
+    }
 }
 
 // 100 objects of 4000 levels each would be 400,000 levels of recursion: a stack overflow. o1 is

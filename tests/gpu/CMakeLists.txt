@@ -8,11 +8,8 @@ set(HFSKETCH_MODELS_DIR "${PROJECT_SOURCE_DIR}/models" CACHE PATH
 set(HFSKETCH_SHARED_MODELS_DIR "${hfsketch_default_shared_models}" CACHE PATH
     "Models written by others (../shared/hyperfun/models), each evaluated by gpu_eval_test")
 
-# Every GPU test: its label, and LeakSanitizer suppressions for leaks inside Mesa (only sanitizer
-# builds read them).
-set(hfsketch_gpu_test_properties
-    LABELS gpu
-    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_suppressions.txt")
+# Every GPU test: its label, and the GL tests' environment (tests/CMakeLists.txt).
+set(hfsketch_gpu_test_properties LABELS gpu ENVIRONMENT "${HFSKETCH_GL_TEST_ENVIRONMENT}")
 
 add_executable(gpu_probe_test field_probe_test.cpp backends.cpp)
 target_link_libraries(gpu_probe_test PRIVATE hfsketch_host GTest::gtest_main hfsketch_warnings)

@@ -8,8 +8,10 @@ target_compile_definitions(render_gpu_test PRIVATE
     HFSKETCH_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
     HFSKETCH_RENDER_DIFF_DIR="${CMAKE_CURRENT_BINARY_DIR}/diffs")
 gtest_discover_tests(render_gpu_test TEST_PREFIX "render_gpu." DISCOVERY_MODE PRE_TEST
-                     NO_PRETTY_VALUES PROPERTIES LABELS gpu)
+                     NO_PRETTY_VALUES
+                     PROPERTIES LABELS gpu ENVIRONMENT "${HFSKETCH_GL_TEST_ENVIRONMENT}")
 
 add_test(NAME hfsketch_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hfsketch_cli_test.sh
     $<TARGET_FILE:hfsketch> ${PROJECT_SOURCE_DIR}/models)
-set_tests_properties(hfsketch_cli PROPERTIES LABELS gpu)
+set_tests_properties(hfsketch_cli
+    PROPERTIES LABELS gpu ENVIRONMENT "${HFSKETCH_GL_TEST_ENVIRONMENT}")

@@ -26,4 +26,5 @@ add_test(NAME hfsketch_view
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_test.sh $<TARGET_FILE:hfsketch>
             $<TARGET_FILE:image_compare> $<TARGET_FILE:fake_input> ${PROJECT_SOURCE_DIR}/models
             ${CMAKE_CURRENT_BINARY_DIR}/diffs)
-set_tests_properties(hfsketch_view PROPERTIES LABELS gpu SKIP_RETURN_CODE 77 TIMEOUT 1500)
+set_tests_properties(hfsketch_view PROPERTIES LABELS gpu SKIP_RETURN_CODE 77 TIMEOUT 1500
+                                               ENVIRONMENT "${HFSKETCH_GL_TEST_ENVIRONMENT}")

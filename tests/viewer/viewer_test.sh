@@ -44,7 +44,7 @@ check() { # description, then a command that must succeed
 # Seconds any one wait may take: shader compiles on a busy machine with software GL are slow.
 timeout_s=300
 # wait_for DESCRIPTION COMMAND...: polls COMMAND until it succeeds. Fails the test (and stops
-# waiting) after timeout_s seconds, or as soon as the viewer under test has exited.
+# waiting) after timeout_s seconds, or as soon as Xvfb or the viewer under test has exited.
 wait_for() {
     local what=$1
     shift
@@ -52,6 +52,11 @@ wait_for() {
     until "$@"; do
         if [ $((SECONDS - start)) -ge "$timeout_s" ]; then
             echo "FAILED: $what (nothing after ${timeout_s}s)"
+            failures=$((failures + 1))
+            return 1
+        fi
+        if [ -n "$xvfb_pid" ] && ! kill -0 "$xvfb_pid" 2> /dev/null; then
+            echo "FAILED: $what (Xvfb exited: $(tr '\n' ' ' < "$work/xvfb.log"))"
             failures=$((failures + 1))
             return 1
         fi
