@@ -122,7 +122,8 @@ CompileResult compile(const SourceFile& source, const CompileOptions& options) {
             if (options.validate_glsl) {
                 const GlslCheck validation = validate_glsl_fragment(
                     "#version 450\n" + result.glsl +
-                    "\nout vec4 hf_color;\nvoid main() { hf_color = vec4(hf_model(vec3(0.0))); }\n");
+                    "\nout vec4 hf_color;\nvoid main() { hf_color = vec4(hf_model(vec3(0.0)), "
+                    "hf_model_interval(vec3(-1.0), vec3(1.0)), 0.0); }\n");
                 if (!validation.ok) {
                     sink.error(0, "internal error: the generated GLSL does not compile "
                                   "(please report this model):\n" + validation.log);

@@ -30,7 +30,8 @@ struct CompileResult {
     std::vector<Diagnostic> diagnostics;
     /// The checked program, for the CPU evaluator (shared: evaluators keep it alive).
     std::shared_ptr<const CheckedProgram> program;
-    /// Self-contained GLSL 4.50 text (no #version line) defining `float hf_model(vec3 p)` and
+    /// Self-contained GLSL 4.50 text (no #version line) defining `float hf_model(vec3 p)`,
+    /// `vec2 hf_model_interval(vec3 box_min, vec3 box_max)` (docs/interval.md) and
     /// `uniform float u_a[N]` with N = `info.param_count`.
     std::string glsl;
     /// The chosen object and the model's metadata comments.

@@ -298,6 +298,11 @@ double Evaluator::value(const glm::dvec3& p) {
     return result;
 }
 
+Interval Evaluator::interval(const glm::dvec3& /*box_min*/, const glm::dvec3& /*box_max*/) {
+    ++intervals_;
+    return k_unknown_interval;
+}
+
 glm::dvec3 Evaluator::gradient(const glm::dvec3& p, double h) {
     glm::dvec3 result;
     for (int axis = 0; axis < 3; ++axis) {

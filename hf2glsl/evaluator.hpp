@@ -8,6 +8,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "hf2glsl/interval.hpp"
 #include "hf2glsl/runtime.hpp"
 
 namespace hf {
@@ -35,8 +36,17 @@ class Evaluator {
     /// Message of the last failed evaluation (static text), nullptr when it succeeded.
     const char* last_error() const { return last_error_; }
 
-    /// Number of calls of value() so far (gradient() counts its six).
+    /// Bounds of f over the box [box_min, box_max] (componentwise box_min <= box_max): for
+    /// every point p of the box where value(p) is not NaN, lo <= value(p) <= hi. {-inf, +inf}
+    /// when nothing is known (docs/interval.md says when that happens).
+    Interval interval(const glm::dvec3& box_min, const glm::dvec3& box_max);
+
+    /// Number of calls of value() so far (gradient() counts its six); interval() calls are
+    /// not counted here but in interval_count().
     long long evaluation_count() const { return evaluations_; }
+
+    /// Number of calls of interval() so far.
+    long long interval_count() const { return intervals_; }
 
   private:
     std::shared_ptr<const CheckedProgram> program_;
@@ -44,6 +54,7 @@ class Evaluator {
     std::unique_ptr<EvaluatorFrames> frames_;
     const char* last_error_ = nullptr;
     long long evaluations_ = 0;
+    long long intervals_ = 0;
 };
 
 } // namespace hf

@@ -2,6 +2,7 @@
 set(HF_GLSL_LIBRARY_FILES
     # prelude and helpers (no placeholders)
     library/core.glsl
+    library/interval_core.glsl
     library/math.glsl
     library/point.glsl
     library/axis_shapes.glsl

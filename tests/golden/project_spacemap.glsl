@@ -118,6 +118,18 @@ float hf_unassigned() {
     return 0.0;
 }
 
+// Prelude of hf_model_interval: interval values are vec2(lo, hi) (docs/interval.md). Emitted
+// after core.glsl in every generated shader.
+
+float hf_inf() {
+    return uintBitsToFloat(0x7f800000u);
+}
+
+// The interval that says nothing: true infinities (-inf, +inf).
+vec2 hf_interval_unknown() {
+    return vec2(-hf_inf(), hf_inf());
+}
+
 // Pieces shared by the space transformations. Twin: the helpers at the top of
 // hf2glsl/library/transformations.cpp.
 
@@ -341,4 +353,8 @@ float hf_model(vec3 p) {
     for (int k = 0; k < 1; ++k) { s[k] = 0.0; }
     float f = hf_o_my_model(x, u_a, s);
     return hf_failed ? hf_nan() : f;
+}
+
+vec2 hf_model_interval(vec3 box_min, vec3 box_max) {
+    return hf_interval_unknown();
 }
