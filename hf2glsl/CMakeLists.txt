@@ -10,6 +10,8 @@ add_library(hf2glsl_core STATIC
     checker.cpp
     assignment_analysis.cpp
     evaluator.cpp
+    interval.cpp
+    squares.cpp
     glsl_emitter.cpp
     glsl_library.cpp
     glsl_sources.cpp

@@ -75,6 +75,9 @@ struct Expr {
     int constant_index = 0;
     /// Scalar or Element read that may see an unassigned value at run time.
     bool needs_init_check = false;
+    /// Multiply whose operands are the same expression without side effects (set by
+    /// mark_squares): interval back ends evaluate it once and square it.
+    bool is_square = false;
 };
 
 enum class StmtKind {

@@ -7,6 +7,7 @@
 #include <span>
 #include <string_view>
 
+#include "hf2glsl/interval.hpp"
 #include "hf2glsl/runtime.hpp"
 
 namespace hf {
@@ -50,6 +51,12 @@ enum class BuiltinGroup : std::uint8_t {
 /// caller's storage (mutating functions write through `data`). Run-time errors go to `status`.
 using CpuImpl = double (*)(std::span<const ArgValue> args, EvalStatus& status);
 
+/// Interval form on the CPU (docs/interval.md): bounds of the value over every combination of
+/// argument values within the argument intervals (arrays: every element within its interval).
+/// `status.fail` when every combination fails, `status.give_up` when nothing is known. Arrays the
+/// function writes into receive intervals that hold every value the point form writes.
+using IntervalImpl = Interval (*)(std::span<const IntervalArg> args, IntervalStatus& status);
+
 /// One built-in function.
 struct Builtin {
     /// Lower-case name as the scanner produces it ("hfsphere").
@@ -67,6 +74,13 @@ struct Builtin {
     std::string_view glsl_file;
     /// Comma-separated helper files of glsl/library/ that `glsl_file` needs ("" when none).
     std::string_view glsl_requires;
+    /// Interval form on the CPU; nullptr: a call gives up (the whole interval is unknown).
+    IntervalImpl interval = nullptr;
+    /// File in glsl/library/ that defines the interval form `glsl_name` + "_iv" (a template as
+    /// `glsl_file`, with vec2 intervals for reals and array elements); "": a call gives up.
+    std::string_view glsl_interval_file{};
+    /// Comma-separated helper files that `glsl_interval_file` needs.
+    std::string_view glsl_interval_requires{};
 };
 
 /// Every built-in, in LIBRARY.md order.

@@ -12,6 +12,7 @@
 #include "hf2glsl/glsl_validate.hpp"
 #include "hf2glsl/lexer.hpp"
 #include "hf2glsl/parser.hpp"
+#include "hf2glsl/squares.hpp"
 
 namespace hf {
 
@@ -107,6 +108,7 @@ CompileResult compile(const SourceFile& source, const CompileOptions& options) {
     }
     if (!sink.has_errors()) {
         program->layouts = check(program->program, sink);
+        mark_squares(program->program);
     }
     std::optional<int> main;
     if (!sink.has_errors()) {

@@ -15,6 +15,7 @@ namespace hf {
 
 struct CheckedProgram;
 class EvaluatorFrames;
+class IntervalFrames;
 
 /// Evaluates one checked program. Not thread-safe: give each thread its own Evaluator (they are
 /// cheap to copy-construct from the same program).
@@ -52,6 +53,7 @@ class Evaluator {
     std::shared_ptr<const CheckedProgram> program_;
     std::vector<double> params_;
     std::unique_ptr<EvaluatorFrames> frames_;
+    std::unique_ptr<IntervalFrames> interval_frames_;
     const char* last_error_ = nullptr;
     long long evaluations_ = 0;
     long long intervals_ = 0;

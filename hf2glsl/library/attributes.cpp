@@ -15,6 +15,11 @@ using library::k_real;
 /// What every attribute function computes until colour output exists.
 double eval_attribute_placeholder(Args, EvalStatus&) { return 0.0; }
 
+/// Its interval form: 0, arrays unchanged (docs/interval.md).
+Interval iv_attribute_placeholder(std::span<const IntervalArg>, IntervalStatus&) {
+    return iv::point(0.0);
+}
+
 /// An array argument of any length that the function only reads.
 constexpr ParamSpec k_array{ArgKind::Array, {.any = true}};
 /// An array argument of any length that the reference writes into (an output of attributes;
@@ -60,43 +65,44 @@ constexpr ParamSpec k_convert[] = {k_array, k_output};
 
 constexpr BuiltinGroup k_group = BuiltinGroup::Attribute;
 constexpr CpuImpl k_cpu = eval_attribute_placeholder;
+constexpr IntervalImpl k_interval = iv_attribute_placeholder;
 
 // hfA_SmoothStep is registered with arity 6 but only three kinds, so no call of it parses in
 // the reference; its code reads (f, a, b) as hfA_Clamp's does, which is the signature used here.
 constexpr Builtin k_rows[] = {
-    {"hfa_wave", "hfA_Wave", k_group, k_wave, k_cpu, "hf_a_wave", "a_wave.glsl", ""},
+    {"hfa_wave", "hfA_Wave", k_group, k_wave, k_cpu, "hf_a_wave", "a_wave.glsl", "", k_interval},
     {"hfa_checkerboard", "hfA_CheckerBoard", k_group, k_checker_board, k_cpu, "hf_a_checkerboard",
-     "a_checker_board.glsl", ""},
-    {"hfa_union", "hfA_Union", k_group, k_union, k_cpu, "hf_a_union", "a_union.glsl", ""},
+     "a_checker_board.glsl", "", k_interval},
+    {"hfa_union", "hfA_Union", k_group, k_union, k_cpu, "hf_a_union", "a_union.glsl", "", k_interval},
     {"hfa_crackles", "hfA_Crackles", k_group, k_crackles, k_cpu, "hf_a_crackles", "a_crackles.glsl",
-     ""},
-    {"hfa_circles", "hfA_Circles", k_group, k_circles, k_cpu, "hf_a_circles", "a_circles.glsl", ""},
-    {"hfa_noiseg", "hfA_NoiseG", k_group, k_noise_g, k_cpu, "hf_a_noiseg", "a_noise_g.glsl", ""},
-    {"hfa_noisep", "hfA_NoiseP", k_group, k_noise_p, k_cpu, "hf_a_noisep", "a_noise_p.glsl", ""},
+     "", k_interval},
+    {"hfa_circles", "hfA_Circles", k_group, k_circles, k_cpu, "hf_a_circles", "a_circles.glsl", "", k_interval},
+    {"hfa_noiseg", "hfA_NoiseG", k_group, k_noise_g, k_cpu, "hf_a_noiseg", "a_noise_g.glsl", "", k_interval},
+    {"hfa_noisep", "hfA_NoiseP", k_group, k_noise_p, k_cpu, "hf_a_noisep", "a_noise_p.glsl", "", k_interval},
     {"hfa_turbulence", "hfA_Turbulence", k_group, k_turbulence, k_cpu, "hf_a_turbulence",
-     "a_turbulence.glsl", ""},
+     "a_turbulence.glsl", "", k_interval},
     {"hfa_setcolor", "hfA_SetColor", k_group, k_set_color, k_cpu, "hf_a_setcolor",
-     "a_set_color.glsl", ""},
+     "a_set_color.glsl", "", k_interval},
     {"hfa_setattributes", "hfA_SetAttributes", k_group, k_set_attributes, k_cpu,
-     "hf_a_setattributes", "a_set_attributes.glsl", ""},
-    {"hfa_lerp", "hfA_Lerp", k_group, k_lerp, k_cpu, "hf_a_lerp", "a_lerp.glsl", ""},
-    {"hfa_cerp", "hfA_Cerp", k_group, k_lerp, k_cpu, "hf_a_cerp", "a_cerp.glsl", ""},
-    {"hfa_clamp", "hfA_Clamp", k_group, k_three_reals, k_cpu, "hf_a_clamp", "a_clamp.glsl", ""},
-    {"hfa_floor", "hfA_Floor", k_group, k_one_real, k_cpu, "hf_a_floor", "a_floor.glsl", ""},
-    {"hfa_pulse", "hfA_Pulse", k_group, k_three_reals, k_cpu, "hf_a_pulse", "a_pulse.glsl", ""},
+     "hf_a_setattributes", "a_set_attributes.glsl", "", k_interval},
+    {"hfa_lerp", "hfA_Lerp", k_group, k_lerp, k_cpu, "hf_a_lerp", "a_lerp.glsl", "", k_interval},
+    {"hfa_cerp", "hfA_Cerp", k_group, k_lerp, k_cpu, "hf_a_cerp", "a_cerp.glsl", "", k_interval},
+    {"hfa_clamp", "hfA_Clamp", k_group, k_three_reals, k_cpu, "hf_a_clamp", "a_clamp.glsl", "", k_interval},
+    {"hfa_floor", "hfA_Floor", k_group, k_one_real, k_cpu, "hf_a_floor", "a_floor.glsl", "", k_interval},
+    {"hfa_pulse", "hfA_Pulse", k_group, k_three_reals, k_cpu, "hf_a_pulse", "a_pulse.glsl", "", k_interval},
     {"hfa_lookuptable", "hfA_LookUpTable", k_group, k_look_up_table, k_cpu, "hf_a_lookuptable",
-     "a_look_up_table.glsl", ""},
+     "a_look_up_table.glsl", "", k_interval},
     {"hfa_smoothlookuptable", "hfA_SmoothLookUpTable", k_group, k_look_up_table, k_cpu,
-     "hf_a_smoothlookuptable", "a_smooth_look_up_table.glsl", ""},
-    {"hfa_step", "hfA_Step", k_group, k_two_reals, k_cpu, "hf_a_step", "a_step.glsl", ""},
+     "hf_a_smoothlookuptable", "a_smooth_look_up_table.glsl", "", k_interval},
+    {"hfa_step", "hfA_Step", k_group, k_two_reals, k_cpu, "hf_a_step", "a_step.glsl", "", k_interval},
     {"hfa_smoothstep", "hfA_SmoothStep", k_group, k_three_reals, k_cpu, "hf_a_smoothstep",
-     "a_smooth_step.glsl", ""},
-    {"hfa_modulo", "hfA_Modulo", k_group, k_two_reals, k_cpu, "hf_a_modulo", "a_modulo.glsl", ""},
-    {"hfa_spline", "hfA_Spline", k_group, k_spline, k_cpu, "hf_a_spline", "a_spline.glsl", ""},
+     "a_smooth_step.glsl", "", k_interval},
+    {"hfa_modulo", "hfA_Modulo", k_group, k_two_reals, k_cpu, "hf_a_modulo", "a_modulo.glsl", "", k_interval},
+    {"hfa_spline", "hfA_Spline", k_group, k_spline, k_cpu, "hf_a_spline", "a_spline.glsl", "", k_interval},
     {"hfa_rgbtohsv", "hfA_RGBToHSV", k_group, k_convert, k_cpu, "hf_a_rgbtohsv",
-     "a_rgb_to_hsv.glsl", ""},
+     "a_rgb_to_hsv.glsl", "", k_interval},
     {"hfa_hsvtorgb", "hfA_HSVToRGB", k_group, k_convert, k_cpu, "hf_a_hsvtorgb",
-     "a_hsv_to_rgb.glsl", ""},
+     "a_hsv_to_rgb.glsl", "", k_interval},
 };
 
 } // namespace

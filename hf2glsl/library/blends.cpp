@@ -31,15 +31,44 @@ double eval_blend_int(Args args, EvalStatus& status) {
            blend_bump(f1, f2, args[2].real, args[3].real, args[4].real, status);
 }
 
+// Interval forms (docs/interval.md): the union and intersection bounds (monotone) plus the
+// bump's (natural interval extension). Twins: glsl/library/iv_blend_uni.glsl, iv_blend_int.glsl,
+// iv_blend_bump.glsl.
+
+using library::IntervalArgs;
+
+Interval iv_blend_bump(Interval f1, Interval f2, Interval a0, Interval a1, Interval a2,
+                       IntervalStatus& status) {
+    const Interval s1 = iv::divide(f1, a1, status);
+    const Interval s2 = iv::divide(f2, a2, status);
+    const Interval denominator = iv::add(iv::add(iv::point(1.0), iv::square(s1)), iv::square(s2));
+    // denominator >= 1: the plain division of the point form never fails.
+    return iv::divide(a0, denominator, status);
+}
+
+Interval iv_blend_uni(IntervalArgs args, IntervalStatus& status) {
+    const Interval f1 = args[0].real;
+    const Interval f2 = args[1].real;
+    return iv::add(iv::set_union(f1, f2), iv_blend_bump(f1, f2, args[2].real, args[3].real,
+                                                        args[4].real, status));
+}
+
+Interval iv_blend_int(IntervalArgs args, IntervalStatus& status) {
+    const Interval f1 = args[0].real;
+    const Interval f2 = args[1].real;
+    return iv::add(iv::set_intersection(f1, f2), iv_blend_bump(f1, f2, args[2].real, args[3].real,
+                                                               args[4].real, status));
+}
+
 constexpr ParamSpec k_five[] = {k_real, k_real, k_real, k_real, k_real};
 
 constexpr BuiltinGroup k_group = BuiltinGroup::Blend;
 
 constexpr Builtin k_rows[] = {
     {"hfblenduni", "hfBlendUni", k_group, k_five, eval_blend_uni, "hf_blenduni", "blend_uni.glsl",
-     "blend_bump.glsl"},
+     "blend_bump.glsl", iv_blend_uni},
     {"hfblendint", "hfBlendInt", k_group, k_five, eval_blend_int, "hf_blendint", "blend_int.glsl",
-     "blend_bump.glsl"},
+     "blend_bump.glsl", iv_blend_int},
 };
 
 } // namespace

@@ -8,6 +8,7 @@
 // zero instead (S = 0 for segments and triangles, R = 0 for hfConvLineR, a triangle without
 // area) or read outside an array (hfConvMesh vertex indices), the evaluation fails too.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -51,6 +52,23 @@ double segment_kernel(dvec3 x, dvec3 b, dvec3 e, double s) {
     const double p = std::sqrt(p2);
     const double q2 = 1.0 + s2 * glm::dot(x - e, x - e);
     return t / (2.0 * p2 * (p2 + s2 * t * t)) + (l - t) / (2.0 * p2 * q2) +
+           (std::atan(s * t / p) + std::atan(s * (l - t) / p)) / (2.0 * s * p2 * p);
+}
+
+/// segment_kernel at squared distance r2 from the segment's line and position t along it
+/// (the same closed form: |x - e|^2 = r2 + (l - t)^2). Adds the magnitudes of its terms to
+/// `magnitude` (the scale of the point form's rounding).
+double segment_kernel_rt(double r2, double t, double l, double s, double& magnitude) {
+    const double s2 = s * s;
+    const double p2 = 1.0 + s2 * r2;
+    const double p = std::sqrt(p2);
+    const double q2 = 1.0 + s2 * (r2 + (l - t) * (l - t));
+    const double first = t / (2.0 * p2 * (p2 + s2 * t * t));
+    const double second = (l - t) / (2.0 * p2 * q2);
+    const double third = (std::abs(std::atan(s * t / p)) + std::abs(std::atan(s * (l - t) / p))) /
+                         std::abs(2.0 * s * p2 * p);
+    magnitude += std::abs(first) + std::abs(second) + third;
+    return first + second +
            (std::atan(s * t / p) + std::atan(s * (l - t) / p)) / (2.0 * s * p2 * p);
 }
 
@@ -344,6 +362,367 @@ double eval_conv_arc(Args args, EvalStatus&) {
     return f - args[7].real;
 }
 
+// Interval forms (docs/interval.md). Each primitive's contribution is the Cauchy kernel
+// k(r) = 1/(1 + S^2 r^2)^2, decreasing in the distance r, integrated over a point, segment,
+// triangle or arc, so it is bounded by the kernel at bounds of the box's distance to the
+// skeleton: from its centre's distance and the half-diagonal h (distance is 1-Lipschitz), and,
+// for segments, from the box's intervals of the coordinates along and across the line. Twins:
+// glsl/library/iv_conv_*.glsl, shared pieces in iv_conv.glsl.
+
+using library::IntervalArgs;
+using library::IntervalVec3;
+using library::interval_point;
+
+/// The box of an interval point: its centre and half-diagonal.
+struct BoxExtent {
+    dvec3 centre;
+    double half_diagonal;
+};
+
+BoxExtent box_extent(const IntervalVec3& p) {
+    const dvec3 lo(p.x.lo, p.y.lo, p.z.lo);
+    const dvec3 hi(p.x.hi, p.y.hi, p.z.hi);
+    return {0.5 * (lo + hi), 0.5 * glm::length(hi - lo)};
+}
+
+/// Triple k of an interval array as numbers; false when one is not a single number.
+bool point_triple(const IntervalArg& array, int k, dvec3& out) {
+    const Interval* v = array.data + 3 * k;
+    if (!iv::is_point(v[0]) || !iv::is_point(v[1]) || !iv::is_point(v[2])) {
+        return false;
+    }
+    out = {v[0].lo, v[1].lo, v[2].lo};
+    return true;
+}
+
+/// Element n of an interval array as a number; false when it is not a single number.
+bool point_element(const IntervalArg& array, int n, double& out) {
+    out = array.data[n].lo;
+    return iv::is_point(array.data[n]);
+}
+
+/// k(r) for r in [r_lo, r_hi] (r_lo >= 0): [k(r_hi), k(r_lo)].
+Interval cauchy_kernel(double r_lo, double r_hi, double s) {
+    auto k = [&](double r) {
+        const double q = 1.0 + s * s * r * r;
+        return 1.0 / (q * q);
+    };
+    return {k(r_hi), k(r_lo)};
+}
+
+/// The largest |k'(r)| = 4 S^2 r / (1 + S^2 r^2)^3 over [r_lo, r_hi] (its peak is at
+/// r = 1 / (|S| sqrt 5)).
+double kernel_slope(double r_lo, double r_hi, double s) {
+    const double r = std::clamp(1.0 / (std::abs(s) * std::sqrt(5.0)), r_lo, r_hi);
+    const double q = 1.0 + s * s * r * r;
+    return 4.0 * s * s * r / (q * q * q);
+}
+
+/// The common part of `a` and the value at the box's centre plus or minus slope times the
+/// half-diagonal (a Lipschitz bound, tight for small boxes).
+Interval with_slope(Interval a, double centre_value, double slope, double half_diagonal) {
+    const double reach = slope * half_diagonal;
+    const Interval lipschitz{centre_value - reach, centre_value + reach};
+    const Interval common{std::max(a.lo, lipschitz.lo), std::min(a.hi, lipschitz.hi)};
+    // Rounding of the closed form can put the centre's value just outside `a`.
+    return common.lo <= common.hi ? common : lipschitz;
+}
+
+/// One segment's kernel over the box `p`: decreasing in the distance r to the line and, along
+/// the line, largest at t = l/2 and decreasing away from it (its t-derivative is
+/// k(t) - k(t - l)).
+Interval iv_segment_kernel(const IntervalVec3& p, dvec3 b, dvec3 e, double s) {
+    const double l = glm::length(e - b);
+    const dvec3 axis = (e - b) / l;
+    const IntervalVec3 d = library::sub(p, {iv::point(b.x), iv::point(b.y), iv::point(b.z)});
+    auto along = [&](const dvec3& w) {
+        return iv::add(iv::add(iv::mul(d.x, iv::point(w.x)), iv::mul(d.y, iv::point(w.y))),
+                       iv::mul(d.z, iv::point(w.z)));
+    };
+    const Interval t = along(axis);
+    // d - t axis = (I - axis axis^T) d, one linear form per component.
+    const IntervalVec3 off{along(dvec3(1.0, 0.0, 0.0) - axis.x * axis),
+                           along(dvec3(0.0, 1.0, 0.0) - axis.y * axis),
+                           along(dvec3(0.0, 0.0, 1.0) - axis.z * axis)};
+    Interval r2 = library::sum_of_squares(off);
+    const BoxExtent box = box_extent(p);
+    const dvec3 dc = box.centre - b;
+    const double rc = glm::length(dc - glm::dot(dc, axis) * axis);
+    const double r_lo = std::max(0.0, rc - box.half_diagonal);
+    const double r_hi = rc + box.half_diagonal;
+    r2 = {std::max({r2.lo, r_lo * r_lo, 0.0}), std::min(r2.hi, r_hi * r_hi)};
+    const double top = std::clamp(0.5 * l, t.lo, t.hi);
+    double magnitude = 0.0;
+    const double upper = segment_kernel_rt(r2.lo, top, l, s, magnitude);
+    const double lower = std::min(segment_kernel_rt(r2.hi, t.lo, l, s, magnitude),
+                                  segment_kernel_rt(r2.hi, t.hi, l, s, magnitude));
+    return iv::widen({lower, upper}, 64.0 * magnitude);
+}
+
+Interval iv_conv_point(IntervalArgs args, IntervalStatus& status) {
+    const IntervalVec3 p = interval_point(args[0]);
+    const IntervalArg& s = args[2];
+    Interval f = iv::point(0.0);
+    for (int n = 0; n < s.length; ++n) {
+        const IntervalVec3 c{args[1].data[3 * n], args[1].data[3 * n + 1], args[1].data[3 * n + 2]};
+        const Interval r2 = library::sum_of_squares(library::sub(c, p));
+        const Interval k = iv::add(iv::point(1.0), iv::mul(iv::square(s.data[n]), r2));
+        f = iv::add(f, iv::divide(iv::point(1.0), iv::square(k), status));
+    }
+    return iv::sub(f, args[3].real);
+}
+
+/// The sum of the segment kernels of consecutive segments `ends(n)` (hfConvLine, hfConvCurve).
+template <class Ends>
+Interval iv_segments(IntervalArgs args, const IntervalArg& s, Ends ends, const char* zero_length,
+                     const char* zero_s, IntervalStatus& status) {
+    const IntervalVec3 p = interval_point(args[0]);
+    Interval f = iv::point(0.0);
+    for (int n = 0; n < s.length; ++n) {
+        dvec3 b;
+        dvec3 e;
+        double sn = 0.0;
+        if (!ends(n, b, e) || !point_element(s, n, sn)) {
+            status.give_up();
+            return k_unknown_interval;
+        }
+        if (glm::length(e - b) == 0.0) {
+            status.fail(zero_length);
+            return iv::point(0.0);
+        }
+        if (sn == 0.0) {
+            status.fail(zero_s);
+            return iv::point(0.0);
+        }
+        f = iv::add(f, iv_segment_kernel(p, b, e, sn));
+    }
+    return f;
+}
+
+Interval iv_conv_line(IntervalArgs args, IntervalStatus& status) {
+    const Interval f = iv_segments(
+        args, args[3],
+        [&](int n, dvec3& b, dvec3& e) {
+            return point_triple(args[1], n, b) && point_triple(args[2], n, e);
+        },
+        "hfConvLine: segment of zero length", "hfConvLine: S is zero", status);
+    return iv::sub(f, args[4].real);
+}
+
+Interval iv_conv_curve(IntervalArgs args, IntervalStatus& status) {
+    const Interval f = iv_segments(
+        args, args[2],
+        [&](int n, dvec3& b, dvec3& e) {
+            return point_triple(args[1], n, b) && point_triple(args[1], n + 1, e);
+        },
+        "hfConvCurve: segment of zero length", "hfConvCurve: S is zero", status);
+    return iv::sub(f, args[3].real);
+}
+
+/// The accumulation of eval_conv_line_r (add while below 1, clamp at 1) is increasing in each
+/// contribution, so it runs on the lower and the upper bounds alike.
+Interval iv_conv_line_r(IntervalArgs args, IntervalStatus& status) {
+    const IntervalVec3 p = interval_point(args[0]);
+    if (!iv::is_point(args[3].real)) {
+        status.give_up();
+        return k_unknown_interval;
+    }
+    const double r = args[3].real.lo;
+    if (r == 0.0) {
+        status.fail("hfConvLineR: R is zero");
+        return iv::point(0.0);
+    }
+    const double s = r < 1.0 ? 1.0 / r : 1.0;
+    Interval f = iv::point(0.0);
+    double threshold = 0.0;
+    for (int n = 0; n < args[2].length / 3; ++n) {
+        dvec3 b;
+        dvec3 e;
+        if (!point_triple(args[1], n, b) || !point_triple(args[2], n, e)) {
+            status.give_up();
+            return k_unknown_interval;
+        }
+        const double l = glm::length(e - b);
+        if (l == 0.0) {
+            status.fail("hfConvLineR: segment of zero length");
+            return iv::point(0.0);
+        }
+        const double pt2 = 1.0 + s * s * r * r;
+        const double pt = std::sqrt(pt2);
+        const double qt2 = 1.0 + s * s * (r * r + l * l);
+        threshold = l / (2.0 * pt2 * qt2) + std::atan(s * l / pt) / (2.0 * s * pt2 * pt);
+        const Interval contribution = iv_segment_kernel(p, b, e, s);
+        auto accumulate = [](double sum, double c) {
+            if (sum < 1.0) {
+                sum += c;
+                if (sum > 1.0) {
+                    sum = 1.0;
+                }
+            }
+            return sum;
+        };
+        f = iv::widen({accumulate(f.lo, contribution.lo), accumulate(f.hi, contribution.hi)});
+    }
+    return iv::sub(f, iv::point(threshold));
+}
+
+/// One triangle's s^3-scaled kernel over the box `p`: s^3 area [k(r_max), k(r_min)], with r_min
+/// below the distance of every box point to the triangle (through its plane and its bounding
+/// sphere about the centroid) and r_max above the largest distance to a vertex.
+Interval iv_triangle_kernel(const IntervalVec3& p, dvec3 a1, dvec3 a2, dvec3 a3, double s,
+                            IntervalStatus& status, const char* degenerate_message) {
+    bool degenerate = false;
+    triangle_kernel(a1, a1, a2, a3, s, degenerate);
+    if (degenerate) {
+        status.fail(degenerate_message);
+        return iv::point(0.0);
+    }
+    const BoxExtent box = box_extent(p);
+    const dvec3 normal = glm::cross(a2 - a1, a3 - a1);
+    const double area = 0.5 * glm::length(normal);
+    const double plane = std::abs(glm::dot(box.centre - a1, normal / (2.0 * area)));
+    const dvec3 centroid = (a1 + a2 + a3) / 3.0;
+    const double radius = std::max(
+        {glm::length(a1 - centroid), glm::length(a2 - centroid), glm::length(a3 - centroid)});
+    const double r_min = std::max({0.0, plane - box.half_diagonal,
+                                   glm::length(box.centre - centroid) - radius - box.half_diagonal});
+    const double r_max = std::max({glm::length(box.centre - a1), glm::length(box.centre - a2),
+                                   glm::length(box.centre - a3)}) +
+                         box.half_diagonal;
+    const double scale = s * s * s * area;
+    bool unused = false;
+    const Interval r = with_slope(iv::mul(iv::point(scale), cauchy_kernel(r_min, r_max, s)),
+                                  triangle_kernel(box.centre, a1, a2, a3, s, unused),
+                                  std::abs(scale) * kernel_slope(r_min, r_max, s),
+                                  box.half_diagonal);
+    // The point form's rounding at other points than the centre (none for a point box).
+    return box.half_diagonal > 0.0 ? iv::widen(r, 1024.0 * std::abs(scale)) : r;
+}
+
+Interval iv_conv_triangle(IntervalArgs args, IntervalStatus& status) {
+    const IntervalVec3 p = interval_point(args[0]);
+    const IntervalArg& s = args[2];
+    Interval f = iv::point(0.0);
+    for (int n = 0; n < s.length; ++n) {
+        dvec3 a1;
+        dvec3 a2;
+        dvec3 a3;
+        double sn = 0.0;
+        if (!point_triple(args[1], 3 * n, a1) || !point_triple(args[1], 3 * n + 1, a2) ||
+            !point_triple(args[1], 3 * n + 2, a3) || !point_element(s, n, sn)) {
+            status.give_up();
+            return k_unknown_interval;
+        }
+        if (sn == 0.0) {
+            status.fail("hfConvTriangle: S is zero");
+            return iv::point(0.0);
+        }
+        f = iv::add(f, iv_triangle_kernel(p, a1, a2, a3, sn, status,
+                                          "hfConvTriangle: triangle without area"));
+    }
+    return iv::sub(f, args[3].real);
+}
+
+Interval iv_conv_mesh(IntervalArgs args, IntervalStatus& status) {
+    const IntervalVec3 p = interval_point(args[0]);
+    const IntervalArg& tri = args[2];
+    const IntervalArg& s = args[3];
+    const int vertex_count = args[1].length / 3;
+    Interval f = iv::point(0.0);
+    for (int n = 0; n < s.length; ++n) {
+        std::array<dvec3, 3> corner{};
+        for (int j = 0; j < 3; ++j) {
+            double index = 0.0;
+            if (!point_element(tri, 3 * n + j, index)) {
+                status.give_up();
+                return k_unknown_interval;
+            }
+            if (!(index >= 1.0 && index < vertex_count + 1.0)) {
+                status.fail("hfConvMesh: vertex index out of range");
+                return iv::point(0.0);
+            }
+            if (!point_triple(args[1], static_cast<int>(index) - 1, corner[j])) {
+                status.give_up();
+                return k_unknown_interval;
+            }
+        }
+        double sn = 0.0;
+        if (!point_element(s, n, sn)) {
+            status.give_up();
+            return k_unknown_interval;
+        }
+        if (sn == 0.0) {
+            status.fail("hfConvMesh: S is zero");
+            return iv::point(0.0);
+        }
+        f = iv::add(f, iv_triangle_kernel(p, corner[0], corner[1], corner[2], sn, status,
+                                          "hfConvMesh: triangle without area"));
+    }
+    return iv::sub(f, args[4].real);
+}
+
+/// As eval_conv_arc, with the same updates of `angle` and `theta` (single numbers). Each arc's
+/// kernel integrated over its angle Theta lies in Theta [k(r_max), k(r_min)], with r_min below
+/// the box's distance to the whole circle and r_max above its largest distance to a point of
+/// the circle.
+Interval iv_conv_arc(IntervalArgs args, IntervalStatus& status) {
+    const IntervalVec3 p = interval_point(args[0]);
+    const BoxExtent box = box_extent(p);
+    const IntervalArg& radius = args[2];
+    const IntervalArg& theta = args[3];
+    const IntervalArg& angle = args[5];
+    const IntervalArg& s = args[6];
+    Interval f = iv::point(0.0);
+    for (int n = 0; n < s.length; ++n) {
+        dvec3 center;
+        dvec3 k;
+        double r = 0.0;
+        double th = 0.0;
+        double an = 0.0;
+        double sn = 0.0;
+        if (!point_triple(args[1], n, center) || !point_triple(args[4], n, k) ||
+            !point_element(radius, n, r) || !point_element(theta, n, th) ||
+            !point_element(angle, n, an) || !point_element(s, n, sn)) {
+            status.give_up();
+            return k_unknown_interval;
+        }
+        an += k_eps;
+        angle.data[n] = iv::point(an);
+        k += dvec3(k_eps);
+        double k_length = glm::length(k);
+        if (k_length < k_eps) {
+            k_length = k_eps;
+        }
+        k /= k_length;
+        const dvec3 local = rotate_about(k, std::cos(k_degree * -an), std::sin(k_degree * -an),
+                                         box.centre - center);
+        th = std::min(th, 360.0);
+        // Above 180 degrees the arc is two arcs (the excess and 180) of the same circle.
+        const double sweep = th * k_degree;
+        double centre_value = 0.0;
+        if (th > 180.0) {
+            const dvec3 turned = rotate_about(dvec3(0.0, 0.0, 1.0), std::cos(k_degree * -180.0),
+                                              std::sin(k_degree * -180.0), local);
+            centre_value += arc_kernel(turned, r, sn, (th - 180.0) * k_degree);
+            th = 180.0;
+        }
+        centre_value += arc_kernel(local, r, sn, th * k_degree);
+        theta.data[n] = iv::point(th);
+        const double rho = std::sqrt(local.x * local.x + local.y * local.y);
+        const double ring = std::abs(r);
+        const double near = std::sqrt((rho - ring) * (rho - ring) + local.z * local.z);
+        const double far = std::sqrt((rho + ring) * (rho + ring) + local.z * local.z);
+        const double r_min = std::max(0.0, near - box.half_diagonal);
+        const double r_max = far + box.half_diagonal;
+        const Interval bound = with_slope(iv::mul(iv::point(sweep), cauchy_kernel(r_min, r_max, sn)),
+                                          centre_value,
+                                          std::abs(sweep) * kernel_slope(r_min, r_max, sn),
+                                          box.half_diagonal);
+        f = iv::add(f, box.half_diagonal > 0.0 ? iv::widen(bound, 1024.0 * std::abs(sweep)) : bound);
+    }
+    return iv::sub(f, args[7].real);
+}
+
 /// A(3N): three elements per primitive.
 constexpr ParamSpec k_triples{ArgKind::Array, {.per_n = 3}};
 /// A(N): one element per primitive.
@@ -378,19 +757,19 @@ constexpr std::string_view k_triangle = "point.glsl,conv_triangle_kernel.glsl";
 
 constexpr Builtin k_rows[] = {
     {"hfconvpoint", "hfConvPoint", k_group, k_conv_point, eval_conv_point, "hf_convpoint",
-     "conv_point.glsl", "point.glsl"},
+     "conv_point.glsl", "point.glsl", iv_conv_point},
     {"hfconvline", "hfConvLine", k_group, k_conv_line, eval_conv_line, "hf_convline",
-     "conv_line.glsl", k_segment},
+     "conv_line.glsl", k_segment, iv_conv_line},
     {"hfconvcurve", "hfConvCurve", k_group, k_conv_curve, eval_conv_curve, "hf_convcurve",
-     "conv_curve.glsl", k_segment},
+     "conv_curve.glsl", k_segment, iv_conv_curve},
     {"hfconvliner", "hfConvLineR", k_group, k_conv_line_r, eval_conv_line_r, "hf_convliner",
-     "conv_line_r.glsl", k_segment},
+     "conv_line_r.glsl", k_segment, iv_conv_line_r},
     {"hfconvtriangle", "hfConvTriangle", k_group, k_conv_triangle, eval_conv_triangle,
-     "hf_convtriangle", "conv_triangle.glsl", k_triangle},
+     "hf_convtriangle", "conv_triangle.glsl", k_triangle, iv_conv_triangle},
     {"hfconvmesh", "hfConvMesh", k_group, k_conv_mesh, eval_conv_mesh, "hf_convmesh",
-     "conv_mesh.glsl", k_triangle},
+     "conv_mesh.glsl", k_triangle, iv_conv_mesh},
     {"hfconvarc", "hfConvArc", k_group, k_conv_arc, eval_conv_arc, "hf_convarc", "conv_arc.glsl",
-     "point.glsl,conv_arc_kernel.glsl"},
+     "point.glsl,conv_arc_kernel.glsl", iv_conv_arc},
 };
 
 } // namespace

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
@@ -418,6 +419,176 @@ double eval_sawtooth(Args args, EvalStatus& status) {
     return sum * (2.0 / (a * k_pi));
 }
 
+// Interval forms (docs/interval.md). Twins: glsl/library/iv_d_*.glsl and iv_sawtooth.glsl,
+// shared pieces in iv_distance.glsl. The cones and tori are natural interval extensions of their
+// formulas (the box's coordinates each appear once); hfDCylinder and hfDEllipsoid are distances
+// (1-Lipschitz), bounded by the value at the box's centre plus or minus its half-diagonal. The
+// SARDEF operations and stripe blends have no interval form (a call gives up).
+
+using library::IntervalArgs;
+using library::IntervalVec3;
+using library::interval_point;
+using library::relative_position;
+
+Interval iv_cone_distance(Interval axial, Interval u, Interval v, Interval r) {
+    IntervalStatus unused;
+    const Interval tau = iv::increasing(r, [](double t) { return std::atan(t); });
+    const Interval radial = iv::sqrt(iv::add(iv::square(u), iv::square(v)), unused);
+    return iv::neg(iv::sub(iv::mul(radial, iv::cos(tau)), iv::mul(iv::abs(axial), iv::sin(tau))));
+}
+
+Interval iv_torus_distance(Interval axial, Interval u, Interval v, Interval ring, Interval tube) {
+    IntervalStatus unused;
+    const Interval radial =
+        iv::sub(iv::sqrt(iv::add(iv::square(u), iv::square(v)), unused), ring);
+    return iv::neg(iv::sub(
+        iv::sqrt(iv::add(iv::square(radial), iv::square(axial)), unused), tube));
+}
+
+/// The box of the point array (argument 0) and the other arguments as numbers, for the forms
+/// that evaluate the point form at the box's centre; false when an argument other than the
+/// point array is not a single number.
+struct CentreCall {
+    double x[3];
+    std::vector<double> storage;
+    std::vector<ArgValue> args;
+    double half_diagonal = 0.0;
+};
+
+bool centre_call(IntervalArgs args, CentreCall& call) {
+    const IntervalVec3 p = interval_point(args[0]);
+    call.x[0] = 0.5 * (p.x.lo + p.x.hi);
+    call.x[1] = 0.5 * (p.y.lo + p.y.hi);
+    call.x[2] = 0.5 * (p.z.lo + p.z.hi);
+    call.half_diagonal =
+        0.5 * glm::length(dvec3(p.x.hi - p.x.lo, p.y.hi - p.y.lo, p.z.hi - p.z.lo));
+    std::size_t total = 0;
+    for (std::size_t k = 1; k < args.size(); ++k) {
+        total += static_cast<std::size_t>(args[k].length);
+    }
+    call.storage.resize(total);
+    call.args.assign(args.size(), ArgValue{});
+    call.args[0] = {0.0, call.x, 3};
+    std::size_t next = 0;
+    for (std::size_t k = 1; k < args.size(); ++k) {
+        if (args[k].data == nullptr) {
+            if (!iv::is_point(args[k].real)) {
+                return false;
+            }
+            call.args[k].real = args[k].real.lo;
+            continue;
+        }
+        call.args[k] = {0.0, call.storage.data() + next, args[k].length};
+        for (int i = 0; i < args[k].length; ++i) {
+            if (!iv::is_point(args[k].data[i])) {
+                return false;
+            }
+            call.storage[next++] = args[k].data[i].lo;
+        }
+    }
+    return std::isfinite(call.half_diagonal);
+}
+
+/// The value at the box's centre plus or minus the half-diagonal, for a 1-Lipschitz point form;
+/// widened (away from the centre) by the rounding of the point form at scale `magnitude`.
+Interval lipschitz_form(IntervalArgs args, CpuImpl point_form, IntervalStatus& status,
+                        double magnitude) {
+    CentreCall call;
+    if (!centre_call(args, call)) {
+        status.give_up();
+        return k_unknown_interval;
+    }
+    EvalStatus point_status;
+    const double centre = point_form(call.args, point_status);
+    if (call.half_diagonal == 0.0) {
+        if (point_status.failed()) {
+            status.fail(point_status.error);
+        }
+        return iv::point(centre);
+    }
+    if (point_status.failed() || !std::isfinite(centre)) {
+        return k_unknown_interval;
+    }
+    return iv::widen({centre - call.half_diagonal, centre + call.half_diagonal},
+                     1024.0 * (std::abs(centre) + call.half_diagonal + magnitude));
+}
+
+Interval iv_d_cone_x(IntervalArgs args, IntervalStatus&) {
+    const IntervalVec3 d = relative_position(args);
+    return iv_cone_distance(d.x, d.y, d.z, args[2].real);
+}
+
+Interval iv_d_cone_y(IntervalArgs args, IntervalStatus&) {
+    const IntervalVec3 d = relative_position(args);
+    return iv_cone_distance(d.y, d.x, d.z, args[2].real);
+}
+
+Interval iv_d_cone_z(IntervalArgs args, IntervalStatus&) {
+    const IntervalVec3 d = relative_position(args);
+    return iv_cone_distance(d.z, d.x, d.y, args[2].real);
+}
+
+Interval iv_d_cylinder(IntervalArgs args, IntervalStatus& status) {
+    const IntervalVec3 axis = interval_point(args[2]);
+    if (iv::is_point(axis.x) && iv::is_point(axis.y) && iv::is_point(axis.z) &&
+        axis.x.lo == 0.0 && axis.y.lo == 0.0 && axis.z.lo == 0.0) {
+        status.fail("hfDCylinder: axis of zero length");
+        return iv::point(0.0);
+    }
+    return lipschitz_form(args, eval_d_cylinder, status, std::abs(args[3].real.lo));
+}
+
+Interval iv_d_ellipsoid(IntervalArgs args, IntervalStatus& status) {
+    const double axes = std::max({std::abs(args[2].real.lo), std::abs(args[3].real.lo),
+                                  std::abs(args[4].real.lo)});
+    return lipschitz_form(args, eval_d_ellipsoid, status, axes);
+}
+
+Interval iv_d_torus_x(IntervalArgs args, IntervalStatus&) {
+    const IntervalVec3 d = relative_position(args);
+    return iv_torus_distance(d.x, d.y, d.z, args[2].real, args[3].real);
+}
+
+Interval iv_d_torus_y(IntervalArgs args, IntervalStatus&) {
+    const IntervalVec3 d = relative_position(args);
+    return iv_torus_distance(d.y, d.x, d.z, args[2].real, args[3].real);
+}
+
+Interval iv_d_torus_z(IntervalArgs args, IntervalStatus&) {
+    const IntervalVec3 d = relative_position(args);
+    return iv_torus_distance(d.z, d.x, d.y, args[2].real, args[3].real);
+}
+
+/// The sum of its terms over the interval t (n, a, f single numbers).
+Interval iv_sawtooth(IntervalArgs args, IntervalStatus& status) {
+    const Interval t = args[0].real;
+    if (!iv::is_point(args[1].real) || !iv::is_point(args[2].real) ||
+        !iv::is_point(args[3].real)) {
+        status.give_up();
+        return k_unknown_interval;
+    }
+    const double n = std::trunc(args[1].real.lo);
+    const double a = args[2].real.lo;
+    const Interval f = args[3].real;
+    if (n <= 1.0) {
+        return iv::point(0.0);
+    }
+    if (!(n <= k_loop_cap)) {
+        status.fail("hfSawtooth: more than 65000 terms");
+        return iv::point(0.0);
+    }
+    if (a == 0.0) {
+        status.fail("hfSawtooth: a is zero");
+        return iv::point(0.0);
+    }
+    Interval sum = iv::point(0.5);
+    for (int i = 1; i < static_cast<int>(n); ++i) {
+        const Interval angle = iv::mul(iv::mul(iv::point(2.0 * k_pi * i), f), t);
+        sum = iv::sub(sum, iv::divide(iv::sin(angle), iv::point(i), status));
+    }
+    return iv::mul(sum, iv::point(2.0 / (a * k_pi)));
+}
+
 constexpr ParamSpec k_cone[] = {k_point, k_center, k_real};
 constexpr ParamSpec k_cylinder[] = {k_point, k_center, k_center, k_real};
 constexpr ParamSpec k_ellipsoid[] = {k_point, k_center, k_real, k_real, k_real};
@@ -430,21 +601,21 @@ constexpr std::string_view k_shapes = "point.glsl,distance_shapes.glsl";
 
 constexpr Builtin k_rows[] = {
     {"hfdconex", "hfDConeX", k_group, k_cone, eval_d_cone_x, "hf_dconex", "d_cone_x.glsl",
-     k_shapes},
+     k_shapes, iv_d_cone_x},
     {"hfdconey", "hfDConeY", k_group, k_cone, eval_d_cone_y, "hf_dconey", "d_cone_y.glsl",
-     k_shapes},
+     k_shapes, iv_d_cone_y},
     {"hfdconez", "hfDConeZ", k_group, k_cone, eval_d_cone_z, "hf_dconez", "d_cone_z.glsl",
-     k_shapes},
+     k_shapes, iv_d_cone_z},
     {"hfdcylinder", "hfDCylinder", k_group, k_cylinder, eval_d_cylinder, "hf_dcylinder",
-     "d_cylinder.glsl", "point.glsl"},
+     "d_cylinder.glsl", "point.glsl", iv_d_cylinder},
     {"hfdellipsoid", "hfDEllipsoid", k_group, k_ellipsoid, eval_d_ellipsoid, "hf_dellipsoid",
-     "d_ellipsoid.glsl", "point.glsl"},
+     "d_ellipsoid.glsl", "point.glsl", iv_d_ellipsoid},
     {"hfdtorusx", "hfDTorusX", k_group, k_torus, eval_d_torus_x, "hf_dtorusx", "d_torus_x.glsl",
-     k_shapes},
+     k_shapes, iv_d_torus_x},
     {"hfdtorusy", "hfDTorusY", k_group, k_torus, eval_d_torus_y, "hf_dtorusy", "d_torus_y.glsl",
-     k_shapes},
+     k_shapes, iv_d_torus_y},
     {"hfdtorusz", "hfDTorusZ", k_group, k_torus, eval_d_torus_z, "hf_dtorusz", "d_torus_z.glsl",
-     k_shapes},
+     k_shapes, iv_d_torus_z},
     {"hfduni", "hfDUni", k_group, k_four, eval_d_uni, "hf_duni", "d_uni.glsl", "sardef.glsl"},
     {"hfdint", "hfDInt", k_group, k_four, eval_d_int, "hf_dint", "d_int.glsl", "sardef.glsl"},
     {"hfdsub", "hfDSub", k_group, k_four, eval_d_sub, "hf_dsub", "d_sub.glsl", "sardef.glsl"},
@@ -453,7 +624,7 @@ constexpr Builtin k_rows[] = {
     {"hfdblendint", "hfDBlendInt", k_group, k_three, eval_d_blend_int, "hf_dblendint",
      "d_blend_int.glsl", "sardef.glsl"},
     {"hfsawtooth", "hfSawtooth", k_group, k_four, eval_sawtooth, "hf_sawtooth", "sawtooth.glsl",
-     ""},
+     "", iv_sawtooth},
 };
 
 } // namespace

@@ -155,9 +155,20 @@ double eval_block(Args args, EvalStatus&) {
     return ops::set_intersection(ops::set_intersection(t.x, t.y), t.z);
 }
 
-/// 1 - (u + v)^(s2/s1) - w with u = |d1/a|^(2/s2), v = |d2/b|^(2/s2), w = |d3/c|^(2/s1). The
-/// first power is computed as m^(2/s1) (1 + (min/m)^(2/s2))^(s2/s1), m = max(|d1/a|, |d2/b|):
-/// the same value, but u and v cannot overflow a float for small s2 (the GLSL twin).
+/// 1 - (u + v)^(s2/s1) - w with u = |d1/a|^(2/s2), v = |d2/b|^(2/s2), w = |d3/c|^(2/s1), from
+/// the scaled distances s = |d / (a, b, c)|. The first power is computed as
+/// m^(2/s1) (1 + (min/m)^(2/s2))^(s2/s1), m = max(s.x, s.y): the same value, but u and v cannot
+/// overflow a float for small s2 (the GLSL twin).
+double superell_value(dvec3 s, double s1, double s2) {
+    const double big = std::max(s.x, s.y);
+    const double xy =
+        big == 0.0 ? 0.0
+                   : std::pow(big, 2.0 / s1) *
+                         std::pow(1.0 + std::pow(std::min(s.x, s.y) / big, 2.0 / s2), s2 / s1);
+    const double w = std::pow(s.z, 2.0 / s1);
+    return 1.0 - xy - w;
+}
+
 double eval_superell(Args args, EvalStatus&) {
     const double a = args[2].real;
     const double b = args[3].real;
@@ -168,14 +179,7 @@ double eval_superell(Args args, EvalStatus&) {
         std::abs(s2) < k_eps) {
         return k_sentinel;
     }
-    const dvec3 s = glm::abs((point(args[0]) - point(args[1])) / dvec3(a, b, c));
-    const double big = std::max(s.x, s.y);
-    const double xy =
-        big == 0.0 ? 0.0
-                   : std::pow(big, 2.0 / s1) *
-                         std::pow(1.0 + std::pow(std::min(s.x, s.y) / big, 2.0 / s2), s2 / s1);
-    const double w = std::pow(s.z, 2.0 / s1);
-    return 1.0 - xy - w;
+    return superell_value(glm::abs((point(args[0]) - point(args[1])) / dvec3(a, b, c)), s1, s2);
 }
 
 /// Centre i of an N-element primitive: (x0[i], y0[i], z0[i]).
@@ -195,6 +199,18 @@ double eval_blobby(Args args, EvalStatus&) {
     return sum - args[6].real;
 }
 
+/// The metaball kernel at distance r of an element of radius d > 0, times b.
+double metaball_term(double r, double b, double d) {
+    const double rd = r / d;
+    if (r <= d / 3.0) {
+        return b * (1.0 - 3.0 * rd * rd);
+    }
+    if (r < d) {
+        return 1.5 * b * (1.0 - rd) * (1.0 - rd);
+    }
+    return 0.0;
+}
+
 double eval_metaball(Args args, EvalStatus&) {
     const dvec3 p = point(args[0]);
     const double* b = args[4].data;
@@ -202,16 +218,20 @@ double eval_metaball(Args args, EvalStatus&) {
     double sum = 0.0;
     for (int i = 0; i < args[1].length; ++i) {
         if (d[i] > 0.0) {
-            const double r = glm::length(p - element_center(args, i));
-            const double rd = r / d[i];
-            if (r <= d[i] / 3.0) {
-                sum += b[i] * (1.0 - 3.0 * rd * rd);
-            } else if (r < d[i]) {
-                sum += 1.5 * b[i] * (1.0 - rd) * (1.0 - rd);
-            }
+            sum += metaball_term(glm::length(p - element_center(args, i)), b[i], d[i]);
         }
     }
     return sum - args[6].real;
+}
+
+/// The soft-object kernel at squared distance r2 of an element of radius d > 0.
+double soft_term(double r2, double d) {
+    if (!(std::sqrt(r2) <= d)) {
+        return 0.0;
+    }
+    const double d2 = d * d;
+    const double q = r2 / d2;
+    return 1.0 - 22.0 * q / 9.0 + 17.0 * q * q / 9.0 - 4.0 * q * q * q / 9.0;
 }
 
 /// An element with d = 0 contributes nothing (the reference divides 0 by 0 at its centre).
@@ -220,12 +240,9 @@ double eval_soft(Args args, EvalStatus&) {
     const double* d = args[4].data;
     double sum = 0.0;
     for (int i = 0; i < args[1].length; ++i) {
-        const dvec3 delta = p - element_center(args, i);
-        const double r2 = glm::dot(delta, delta);
-        if (d[i] > 0.0 && std::sqrt(r2) <= d[i]) {
-            const double d2 = d[i] * d[i];
-            const double q = r2 / d2;
-            sum += 1.0 - 22.0 * q / 9.0 + 17.0 * q * q / 9.0 - 4.0 * q * q * q / 9.0;
+        if (d[i] > 0.0) {
+            const dvec3 delta = p - element_center(args, i);
+            sum += soft_term(glm::dot(delta, delta), d[i]);
         }
     }
     return sum - args[5].real;
@@ -298,6 +315,412 @@ double eval_bezier_volume(Args args, EvalStatus& status) {
     return ops::set_intersection(cube, value);
 }
 
+// Interval forms (docs/interval.md). Twins: glsl/library/iv_<family>.glsl. Squares of the
+// box's coordinates are tight (one variable each), so the quadrics are exact up to rounding.
+
+using library::IntervalArgs;
+using library::IntervalVec3;
+using library::interval_point;
+using library::relative_position;
+using library::sum_of_squares;
+
+/// Whether |v| < EPS: 1 for every value of `a`, 0 for none, -1 for some.
+int below_eps(Interval a) {
+    if (a.lo > -k_eps && a.hi < k_eps) {
+        return 1;
+    }
+    return (a.lo >= k_eps || a.hi <= -k_eps) ? 0 : -1;
+}
+
+/// Combines sentinel tests: 1 when some test holds for every value, 0 when none holds for any,
+/// -1 otherwise (then the form gives up).
+int any_sentinel(std::initializer_list<int> tests) {
+    int result = 0;
+    for (const int test : tests) {
+        if (test == 1) {
+            return 1;
+        }
+        if (test < 0) {
+            result = -1;
+        }
+    }
+    return result;
+}
+
+/// Gives the sentinel, gives up, or lets the formula run (returns false), by `any_sentinel`.
+bool sentinel_decided(int sentinel, Interval& out, IntervalStatus& status) {
+    if (sentinel == 1) {
+        out = iv::point(k_sentinel);
+        return true;
+    }
+    if (sentinel < 0) {
+        status.give_up();
+        out = k_unknown_interval;
+        return true;
+    }
+    return false;
+}
+
+Interval iv_sphere(IntervalArgs args, IntervalStatus&) {
+    return iv::sub(iv::square(args[2].real), sum_of_squares(relative_position(args)));
+}
+
+Interval iv_ellipsoid(IntervalArgs args, IntervalStatus& status) {
+    const Interval a = args[2].real;
+    const Interval b = args[3].real;
+    const Interval c = args[4].real;
+    Interval out{};
+    if (sentinel_decided(any_sentinel({below_eps(a), below_eps(b), below_eps(c)}), out, status)) {
+        return out;
+    }
+    const IntervalVec3 d = relative_position(args);
+    const IntervalVec3 scaled{iv::divide(d.x, a, status), iv::divide(d.y, b, status),
+                              iv::divide(d.z, c, status)};
+    return iv::sub(iv::point(1.0), sum_of_squares(scaled));
+}
+
+Interval iv_cylinder(Interval u, Interval v, Interval r) {
+    return iv::sub(iv::sub(iv::square(r), iv::square(u)), iv::square(v));
+}
+
+Interval iv_cylinder_x(IntervalArgs args, IntervalStatus&) {
+    const IntervalVec3 d = relative_position(args);
+    return iv_cylinder(d.y, d.z, args[2].real);
+}
+
+Interval iv_cylinder_y(IntervalArgs args, IntervalStatus&) {
+    const IntervalVec3 d = relative_position(args);
+    return iv_cylinder(d.x, d.z, args[2].real);
+}
+
+Interval iv_cylinder_z(IntervalArgs args, IntervalStatus&) {
+    const IntervalVec3 d = relative_position(args);
+    return iv_cylinder(d.x, d.y, args[2].real);
+}
+
+Interval iv_ell_cyl(Interval u, Interval v, Interval a, Interval b, IntervalStatus& status) {
+    Interval out{};
+    if (sentinel_decided(any_sentinel({below_eps(a), below_eps(b)}), out, status)) {
+        return out;
+    }
+    const Interval su = iv::divide(u, a, status);
+    const Interval sv = iv::divide(v, b, status);
+    return iv::sub(iv::sub(iv::point(1.0), iv::square(su)), iv::square(sv));
+}
+
+Interval iv_ell_cyl_x(IntervalArgs args, IntervalStatus& status) {
+    const IntervalVec3 d = relative_position(args);
+    return iv_ell_cyl(d.y, d.z, args[2].real, args[3].real, status);
+}
+
+Interval iv_ell_cyl_y(IntervalArgs args, IntervalStatus& status) {
+    const IntervalVec3 d = relative_position(args);
+    return iv_ell_cyl(d.x, d.z, args[2].real, args[3].real, status);
+}
+
+Interval iv_ell_cyl_z(IntervalArgs args, IntervalStatus& status) {
+    const IntervalVec3 d = relative_position(args);
+    return iv_ell_cyl(d.x, d.y, args[2].real, args[3].real, status);
+}
+
+Interval iv_ell_cone(Interval axial, Interval u, Interval v, Interval a, Interval b,
+                     IntervalStatus& status) {
+    const Interval su = iv::divide(u, a, status);
+    const Interval sv = iv::divide(v, b, status);
+    return iv::sub(iv::sub(iv::square(axial), iv::square(su)), iv::square(sv));
+}
+
+Interval iv_cone_x(IntervalArgs args, IntervalStatus& status) {
+    const IntervalVec3 d = relative_position(args);
+    return iv_ell_cone(d.x, d.y, d.z, args[2].real, args[2].real, status);
+}
+
+Interval iv_cone_y(IntervalArgs args, IntervalStatus& status) {
+    const IntervalVec3 d = relative_position(args);
+    return iv_ell_cone(d.y, d.x, d.z, args[2].real, args[2].real, status);
+}
+
+Interval iv_cone_z(IntervalArgs args, IntervalStatus& status) {
+    const IntervalVec3 d = relative_position(args);
+    return iv_ell_cone(d.z, d.x, d.y, args[2].real, args[2].real, status);
+}
+
+Interval iv_ell_cone_x(IntervalArgs args, IntervalStatus& status) {
+    const IntervalVec3 d = relative_position(args);
+    return iv_ell_cone(d.x, d.y, d.z, args[2].real, args[3].real, status);
+}
+
+Interval iv_ell_cone_y(IntervalArgs args, IntervalStatus& status) {
+    const IntervalVec3 d = relative_position(args);
+    return iv_ell_cone(d.y, d.x, d.z, args[2].real, args[3].real, status);
+}
+
+Interval iv_ell_cone_z(IntervalArgs args, IntervalStatus& status) {
+    const IntervalVec3 d = relative_position(args);
+    return iv_ell_cone(d.z, d.x, d.y, args[2].real, args[3].real, status);
+}
+
+/// tube^2 - axial^2 - (rho - ring)^2 with rho = sqrt(u^2 + v^2): the point formula regrouped,
+/// so rho appears once. Widened by the magnitude of the point formula's terms, which it loses
+/// to cancellation.
+Interval iv_torus(Interval axial, Interval u, Interval v, Interval ring, Interval tube) {
+    IntervalStatus unused;
+    const Interval rho2 = iv::add(iv::square(u), iv::square(v));
+    const Interval rho = iv::sqrt(rho2, unused);
+    const Interval r = iv::sub(iv::sub(iv::square(tube), iv::square(axial)),
+                               iv::square(iv::sub(rho, ring)));
+    const double ring_max = std::max(std::abs(ring.lo), std::abs(ring.hi));
+    const double magnitude = std::max(std::abs(tube.lo), std::abs(tube.hi)) *
+                                 std::max(std::abs(tube.lo), std::abs(tube.hi)) +
+                             iv::square(axial).hi + rho2.hi + ring_max * ring_max +
+                             2.0 * ring_max * rho.hi;
+    return iv::widen(r, 4.0 * magnitude);
+}
+
+Interval iv_torus_x(IntervalArgs args, IntervalStatus&) {
+    const IntervalVec3 d = relative_position(args);
+    return iv_torus(d.x, d.y, d.z, args[2].real, args[3].real);
+}
+
+Interval iv_torus_y(IntervalArgs args, IntervalStatus&) {
+    const IntervalVec3 d = relative_position(args);
+    return iv_torus(d.y, d.x, d.z, args[2].real, args[3].real);
+}
+
+Interval iv_torus_z(IntervalArgs args, IntervalStatus&) {
+    const IntervalVec3 d = relative_position(args);
+    return iv_torus(d.z, d.x, d.y, args[2].real, args[3].real);
+}
+
+/// (p - lo) * (hi - p) over p in `p`: a concave parabola with its top at (lo + hi) / 2, exact
+/// for single numbers lo and `hi_bound`, the product of intervals otherwise.
+Interval iv_slab(Interval p, Interval lo, Interval hi_bound) {
+    if (!iv::is_point(lo) || !iv::is_point(hi_bound)) {
+        return iv::mul(iv::sub(p, lo), iv::sub(hi_bound, p));
+    }
+    const double l = lo.lo;
+    const double h = hi_bound.lo;
+    auto f = [&](double x) { return (x - l) * (h - x); };
+    Interval r = iv::hull(iv::point(f(p.lo)), iv::point(f(p.hi)));
+    const double top = 0.5 * (l + h);
+    if (p.lo < top && top < p.hi) {
+        r = iv::hull(r, iv::point(f(top)));
+    }
+    const double magnitude = std::max(std::abs(p.lo - l), std::abs(p.hi - l)) *
+                             std::max(std::abs(h - p.lo), std::abs(h - p.hi));
+    return iv::widen(r, 4.0 * magnitude);
+}
+
+int negative(Interval a) { return a.hi < 0.0 ? 1 : (a.lo >= 0.0 ? 0 : -1); }
+
+Interval iv_block(IntervalArgs args, IntervalStatus& status) {
+    const IntervalVec3 edges{args[2].real, args[3].real, args[4].real};
+    Interval out{};
+    if (sentinel_decided(any_sentinel({negative(edges.x), negative(edges.y), negative(edges.z)}),
+                         out, status)) {
+        return out;
+    }
+    const IntervalVec3 p = interval_point(args[0]);
+    const IntervalVec3 vertex = interval_point(args[1]);
+    const Interval tx = iv_slab(p.x, vertex.x, iv::add(vertex.x, edges.x));
+    const Interval ty = iv_slab(p.y, vertex.y, iv::add(vertex.y, edges.y));
+    const Interval tz = iv_slab(p.z, vertex.z, iv::add(vertex.z, edges.z));
+    return iv::set_intersection(iv::set_intersection(tx, ty), tz);
+}
+
+/// superell_value is decreasing in each scaled distance for s1 > 0 (increasing for s1 < 0):
+/// its values at the two extreme corners bound it. Needs single-number shape parameters.
+Interval iv_superell(IntervalArgs args, IntervalStatus& status) {
+    const Interval a = args[2].real;
+    const Interval b = args[3].real;
+    const Interval c = args[4].real;
+    const Interval s1 = args[5].real;
+    const Interval s2 = args[6].real;
+    Interval out{};
+    if (sentinel_decided(any_sentinel({below_eps(a), below_eps(b), below_eps(c), below_eps(s1),
+                                       below_eps(s2)}),
+                         out, status)) {
+        return out;
+    }
+    if (!iv::is_point(s1) || !iv::is_point(s2)) {
+        status.give_up();
+        return k_unknown_interval;
+    }
+    const IntervalVec3 d = relative_position(args);
+    const Interval sx = iv::abs(iv::divide(d.x, a, status));
+    const Interval sy = iv::abs(iv::divide(d.y, b, status));
+    const Interval sz = iv::abs(iv::divide(d.z, c, status));
+    const double near = superell_value({sx.lo, sy.lo, sz.lo}, s1.lo, s2.lo);
+    const double far = superell_value({sx.hi, sy.hi, sz.hi}, s1.lo, s2.lo);
+    const Interval r = iv::hull(iv::point(near), iv::point(far));
+    return iv::widen(r, 4.0 * (1.0 + iv::abs(r).hi));
+}
+
+/// Centre i of an N-element primitive, as intervals.
+IntervalVec3 interval_element_center(IntervalArgs args, int i) {
+    return {args[1].data[i], args[2].data[i], args[3].data[i]};
+}
+
+Interval iv_blobby(IntervalArgs args, IntervalStatus&) {
+    const IntervalVec3 p = interval_point(args[0]);
+    Interval sum = iv::point(0.0);
+    for (int i = 0; i < args[1].length; ++i) {
+        const Interval r2 = sum_of_squares(library::sub(p, interval_element_center(args, i)));
+        const Interval decay = iv::exp(iv::mul(iv::neg(args[4].data[i]), r2));
+        sum = iv::add(sum, iv::mul(args[5].data[i], decay));
+    }
+    return iv::sub(sum, args[6].real);
+}
+
+/// Whether d > 0: 1 for every value, 0 for none; gives up (-1) when it differs or d is not a
+/// single number (the kernels below need one radius).
+int positive_radius(Interval d) {
+    if (d.hi <= 0.0) {
+        return 0;
+    }
+    return iv::is_point(d) ? 1 : -1;
+}
+
+Interval iv_metaball(IntervalArgs args, IntervalStatus& status) {
+    const IntervalVec3 p = interval_point(args[0]);
+    Interval sum = iv::point(0.0);
+    for (int i = 0; i < args[1].length; ++i) {
+        const int positive = positive_radius(args[5].data[i]);
+        if (positive < 0) {
+            status.give_up();
+            return k_unknown_interval;
+        }
+        if (positive == 0) {
+            continue;
+        }
+        const double d = args[5].data[i].lo;
+        IntervalStatus unused;
+        const Interval r =
+            iv::sqrt(sum_of_squares(library::sub(p, interval_element_center(args, i))), unused);
+        // The kernel decreases with r (it is continuous at d/3 and d).
+        const Interval kernel = iv::widen({metaball_term(r.hi, 1.0, d), metaball_term(r.lo, 1.0, d)});
+        sum = iv::add(sum, iv::mul(args[4].data[i], kernel));
+    }
+    return iv::sub(sum, args[6].real);
+}
+
+Interval iv_soft(IntervalArgs args, IntervalStatus& status) {
+    const IntervalVec3 p = interval_point(args[0]);
+    Interval sum = iv::point(0.0);
+    for (int i = 0; i < args[1].length; ++i) {
+        const int positive = positive_radius(args[4].data[i]);
+        if (positive < 0) {
+            status.give_up();
+            return k_unknown_interval;
+        }
+        if (positive == 0) {
+            continue;
+        }
+        const double d = args[4].data[i].lo;
+        const Interval r2 = sum_of_squares(library::sub(p, interval_element_center(args, i)));
+        // 1 - 22q/9 + 17q^2/9 - 4q^3/9 decreases on [0, 1] (its derivative is 0 only at q = 1
+        // and 11/6) and is 0 at q = 1, where the cut-off is.
+        sum = iv::add(sum, iv::widen({soft_term(r2.hi, d), soft_term(std::max(r2.lo, 0.0), d)}, 4.0));
+    }
+    return iv::sub(sum, args[5].real);
+}
+
+Interval iv_noise_g(IntervalArgs args, IntervalStatus& status) {
+    const IntervalVec3 p = interval_point(args[0]);
+    const Interval amp = args[1].real;
+    const Interval freq = args[2].real;
+    const Interval phase = args[3].real;
+    const Interval sx = iv::sin(iv::mul(freq, p.x));
+    const Interval sy = iv::sin(iv::mul(freq, p.y));
+    const Interval sz = iv::sin(iv::mul(freq, p.z));
+    const Interval amp2 = iv::divide(amp, iv::point(1.17), status);
+    auto g = [&](Interval s, Interval coord, Interval other) {
+        const Interval angle =
+            iv::add(iv::divide(iv::mul(freq, coord), iv::point(1.35), status), iv::mul(phase, other));
+        return iv::add(iv::mul(amp, s), iv::mul(amp2, iv::sin(angle)));
+    };
+    const Interval gx = g(sx, p.x, sz);
+    const Interval gy = g(sy, p.y, sx);
+    const Interval gz = g(sz, p.z, sy);
+    return iv::mul(iv::mul(gx, gy), gz);
+}
+
+/// t^n for a whole n >= 0 (repeated products, as bernstein()): even powers are squares.
+Interval iv_whole_power(Interval t, int n) {
+    if (n == 0) {
+        return iv::point(1.0);
+    }
+    Interval r = n % 2 == 0 ? iv::square(t) : t;
+    for (int q = n % 2 == 0 ? 2 : 1; q < n; q += 2) {
+        r = iv::mul(r, iv::square(t));
+    }
+    return r;
+}
+
+/// bernstein(i, deg, t) over an interval t: C(deg, i) t^i (1 - t)^(deg - i), widened for the
+/// point form's other order of roundings.
+Interval iv_bernstein(int i, int deg, Interval t) {
+    double coefficient = 1.0;
+    for (int q = 1; q <= i; ++q) {
+        coefficient *= static_cast<double>(deg - i + q) / q;
+    }
+    const Interval r = iv::mul(iv::mul(iv::point(coefficient), iv_whole_power(t, i)),
+                               iv_whole_power(iv::sub(iv::point(1.0), t), deg - i));
+    return iv::widen(r, 8.0 * (deg + 1) * iv::abs(r).hi);
+}
+
+Interval iv_bezier_volume(IntervalArgs args, IntervalStatus& status) {
+    const Interval l = args[1].real;
+    const Interval m = args[2].real;
+    const Interval n = args[3].real;
+    const IntervalArg& bbox_arg = args[4];
+    for (int k = 0; k < 6; ++k) {
+        if (!iv::is_point(bbox_arg.data[k])) {
+            status.give_up();
+            return k_unknown_interval;
+        }
+    }
+    if (!iv::is_point(l) || !iv::is_point(m) || !iv::is_point(n)) {
+        status.give_up();
+        return k_unknown_interval;
+    }
+    const int w_length = args[5].length;
+    const double count_l = l.lo >= 1.0 ? std::trunc(l.lo) : 0.0;
+    const double count_m = m.lo >= 1.0 ? std::trunc(m.lo) : 0.0;
+    const double count_n = n.lo >= 1.0 ? std::trunc(n.lo) : 0.0;
+    if (count_l * count_m * count_n > w_length) {
+        status.fail("hfBezierVolume: weights array shorter than l*m*n");
+        return iv::point(0.0);
+    }
+    const int size_l = static_cast<int>(std::min(count_l, static_cast<double>(w_length)));
+    const int size_m = static_cast<int>(std::min(count_m, static_cast<double>(w_length)));
+    const int size_n = static_cast<int>(std::min(count_n, static_cast<double>(w_length)));
+    const IntervalVec3 p = interval_point(args[0]);
+    const Interval* bbox = bbox_arg.data;
+    const Interval u = iv::divide(iv::sub(p.x, bbox[0]), iv::sub(bbox[3], bbox[0]), status);
+    const Interval v = iv::divide(iv::sub(p.y, bbox[1]), iv::sub(bbox[4], bbox[1]), status);
+    const Interval t = iv::divide(iv::sub(p.z, bbox[2]), iv::sub(bbox[5], bbox[2]), status);
+    const Interval* w = args[5].data;
+    Interval value = iv::point(0.0);
+    for (int i = 0; i < size_l; ++i) {
+        const Interval bu = iv_bernstein(i, size_l - 1, u);
+        for (int j = 0; j < size_m; ++j) {
+            const Interval bt = iv_bernstein(j, size_m - 1, t);
+            const int row = (i * size_m + j) * size_n;
+            for (int k = 0; k < size_n; ++k) {
+                value = iv::add(value, iv::mul(iv::mul(iv::mul(bu, bt),
+                                                       iv_bernstein(k, size_n - 1, v)),
+                                               w[row + k]));
+            }
+        }
+    }
+    const Interval cx = iv_slab(p.x, bbox[0], bbox[3]);
+    const Interval cy = iv_slab(p.y, bbox[1], bbox[4]);
+    const Interval cz = iv_slab(p.z, bbox[2], bbox[5]);
+    const Interval cube = iv::set_intersection(iv::set_intersection(cx, cy), cz);
+    return iv::set_intersection(cube, value);
+}
+
 constexpr ParamSpec k_center_r[] = {k_point, k_center, k_real};
 constexpr ParamSpec k_center_rr[] = {k_point, k_center, k_real, k_real};
 constexpr ParamSpec k_center_rrr[] = {k_point, k_center, k_real, k_real, k_real};
@@ -319,49 +742,49 @@ constexpr std::string_view k_axis = "point.glsl,axis_shapes.glsl";
 
 constexpr Builtin k_rows[] = {
     {"hfsphere", "hfSphere", k_group, k_center_r, eval_sphere, "hf_sphere", "sphere.glsl",
-     "point.glsl"},
+     "point.glsl", iv_sphere},
     {"hfellipsoid", "hfEllipsoid", k_group, k_center_rrr, eval_ellipsoid, "hf_ellipsoid",
-     "ellipsoid.glsl", "point.glsl"},
+     "ellipsoid.glsl", "point.glsl", iv_ellipsoid},
     {"hfcylinderx", "hfCylinderX", k_group, k_center_r, eval_cylinder_x, "hf_cylinderx",
-     "cylinder_x.glsl", k_axis},
+     "cylinder_x.glsl", k_axis, iv_cylinder_x},
     {"hfcylindery", "hfCylinderY", k_group, k_center_r, eval_cylinder_y, "hf_cylindery",
-     "cylinder_y.glsl", k_axis},
+     "cylinder_y.glsl", k_axis, iv_cylinder_y},
     {"hfcylinderz", "hfCylinderZ", k_group, k_center_r, eval_cylinder_z, "hf_cylinderz",
-     "cylinder_z.glsl", k_axis},
+     "cylinder_z.glsl", k_axis, iv_cylinder_z},
     {"hfellcylx", "hfEllCylX", k_group, k_center_rr, eval_ell_cyl_x, "hf_ellcylx", "ell_cyl_x.glsl",
-     k_axis},
+     k_axis, iv_ell_cyl_x},
     {"hfellcyly", "hfEllCylY", k_group, k_center_rr, eval_ell_cyl_y, "hf_ellcyly", "ell_cyl_y.glsl",
-     k_axis},
+     k_axis, iv_ell_cyl_y},
     {"hfellcylz", "hfEllCylZ", k_group, k_center_rr, eval_ell_cyl_z, "hf_ellcylz", "ell_cyl_z.glsl",
-     k_axis},
-    {"hfconex", "hfConeX", k_group, k_center_r, eval_cone_x, "hf_conex", "cone_x.glsl", k_axis},
-    {"hfconey", "hfConeY", k_group, k_center_r, eval_cone_y, "hf_coney", "cone_y.glsl", k_axis},
-    {"hfconez", "hfConeZ", k_group, k_center_r, eval_cone_z, "hf_conez", "cone_z.glsl", k_axis},
+     k_axis, iv_ell_cyl_z},
+    {"hfconex", "hfConeX", k_group, k_center_r, eval_cone_x, "hf_conex", "cone_x.glsl", k_axis, iv_cone_x},
+    {"hfconey", "hfConeY", k_group, k_center_r, eval_cone_y, "hf_coney", "cone_y.glsl", k_axis, iv_cone_y},
+    {"hfconez", "hfConeZ", k_group, k_center_r, eval_cone_z, "hf_conez", "cone_z.glsl", k_axis, iv_cone_z},
     {"hfellconex", "hfEllConeX", k_group, k_center_rr, eval_ell_cone_x, "hf_ellconex",
-     "ell_cone_x.glsl", k_axis},
+     "ell_cone_x.glsl", k_axis, iv_ell_cone_x},
     {"hfellconey", "hfEllConeY", k_group, k_center_rr, eval_ell_cone_y, "hf_ellconey",
-     "ell_cone_y.glsl", k_axis},
+     "ell_cone_y.glsl", k_axis, iv_ell_cone_y},
     {"hfellconez", "hfEllConeZ", k_group, k_center_rr, eval_ell_cone_z, "hf_ellconez",
-     "ell_cone_z.glsl", k_axis},
+     "ell_cone_z.glsl", k_axis, iv_ell_cone_z},
     {"hftorusx", "hfTorusX", k_group, k_center_rr, eval_torus_x, "hf_torusx", "torus_x.glsl",
-     k_axis},
+     k_axis, iv_torus_x},
     {"hftorusy", "hfTorusY", k_group, k_center_rr, eval_torus_y, "hf_torusy", "torus_y.glsl",
-     k_axis},
+     k_axis, iv_torus_y},
     {"hftorusz", "hfTorusZ", k_group, k_center_rr, eval_torus_z, "hf_torusz", "torus_z.glsl",
-     k_axis},
+     k_axis, iv_torus_z},
     {"hfblock", "hfBlock", k_group, k_center_rrr, eval_block, "hf_block", "block.glsl",
-     "point.glsl"},
+     "point.glsl", iv_block},
     {"hfsuperell", "hfSuperell", k_group, k_center_5r, eval_superell, "hf_superell",
-     "superell.glsl", "point.glsl"},
+     "superell.glsl", "point.glsl", iv_superell},
     {"hfblobby", "hfBlobby", k_group, k_elements_5, eval_blobby, "hf_blobby", "blobby.glsl",
-     "point.glsl"},
+     "point.glsl", iv_blobby},
     {"hfmetaball", "hfMetaball", k_group, k_elements_5, eval_metaball, "hf_metaball",
-     "metaball.glsl", "point.glsl"},
-    {"hfsoft", "hfSoft", k_group, k_elements_4, eval_soft, "hf_soft", "soft.glsl", "point.glsl"},
+     "metaball.glsl", "point.glsl", iv_metaball},
+    {"hfsoft", "hfSoft", k_group, k_elements_4, eval_soft, "hf_soft", "soft.glsl", "point.glsl", iv_soft},
     {"hfnoiseg", "hfNoiseG", k_group, k_noise, eval_noise_g, "hf_noiseg", "noise_g.glsl",
-     "point.glsl"},
+     "point.glsl", iv_noise_g},
     {"hfbeziervolume", "hfBezierVolume", k_group, k_bezier, eval_bezier_volume, "hf_beziervolume",
-     "bezier_volume.glsl", "point.glsl,bernstein.glsl"},
+     "bezier_volume.glsl", "point.glsl,bernstein.glsl", iv_bezier_volume},
 };
 
 } // namespace

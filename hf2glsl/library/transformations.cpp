@@ -2,7 +2,9 @@
 // argument (elements 1..3) and returns 1. Twins: glsl/library/<name>.glsl, shared pieces in
 // glsl/library/transforms.glsl.
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -204,6 +206,220 @@ double eval_space_map_exp(Args args, EvalStatus& status) {
     return 1.0;
 }
 
+// Interval forms (docs/interval.md): the same maps applied to the box's intervals (natural
+// interval extension). Twins: glsl/library/iv_<name>.glsl, shared pieces in iv_transforms.glsl.
+
+using library::IntervalArgs;
+using library::IntervalVec3;
+using library::interval_point;
+using library::store_interval_point;
+
+/// rotate_pair over intervals: (a cos + b sin, -a sin + b cos).
+std::pair<Interval, Interval> iv_rotate_pair(Interval a, Interval b, Interval theta) {
+    const Interval c = iv::cos(theta);
+    const Interval s = iv::sin(theta);
+    return {iv::add(iv::mul(a, c), iv::mul(b, s)), iv::add(iv::neg(iv::mul(a, s)), iv::mul(b, c))};
+}
+
+IntervalVec3 iv_rotate_x(IntervalVec3 p, Interval theta) {
+    const auto [y, z] = iv_rotate_pair(p.y, p.z, theta);
+    return {p.x, y, z};
+}
+
+IntervalVec3 iv_rotate_y(IntervalVec3 p, Interval theta) {
+    const auto [z, x] = iv_rotate_pair(p.z, p.x, theta);
+    return {x, p.y, z};
+}
+
+IntervalVec3 iv_rotate_z(IntervalVec3 p, Interval theta) {
+    const auto [x, y] = iv_rotate_pair(p.x, p.y, theta);
+    return {x, y, p.z};
+}
+
+Interval iv_twist_angle(Interval coord, Interval c1, Interval c2, Interval theta1,
+                        Interval theta2, IntervalStatus& status) {
+    const Interval t = iv::divide(iv::sub(coord, c1), iv::sub(c2, c1), status);
+    return iv::add(iv::mul(iv::sub(iv::point(1.0), t), theta1), iv::mul(t, theta2));
+}
+
+/// taper_scale over an interval coordinate. Before small values are replaced, the scale is s1
+/// below c1, s2 above c2 and linear in between: a monotone function of the coordinate (a step
+/// when c2 <= c1), so for single-number parameters it lies between its values at the interval's
+/// ends. A scale of magnitude below EPS is 1.
+Interval iv_taper_scale(Interval coord, Interval c1, Interval c2, Interval s1, Interval s2,
+                        IntervalStatus& status) {
+    if (!iv::is_point(c1) || !iv::is_point(c2) || !iv::is_point(s1) || !iv::is_point(s2)) {
+        status.give_up();
+        return iv::point(1.0);
+    }
+    auto at = [&](double v) {
+        if (v < c1.lo) {
+            return s1.lo;
+        }
+        if (v > c2.lo) {
+            return s2.lo;
+        }
+        // Where c2 - c1 < EPS the points in [c1, c2] fail: any value will do.
+        const double t = c2.lo - c1.lo >= k_eps ? (v - c1.lo) / (c2.lo - c1.lo) : 0.0;
+        return (1.0 - t) * s1.lo + t * s2.lo;
+    };
+    const Interval s = iv::widen(iv::hull(iv::point(at(coord.lo)), iv::point(at(coord.hi))));
+    // Values of magnitude below EPS are replaced by 1.
+    Interval kept{k_inf, -k_inf};
+    if (s.lo <= -k_eps) {
+        kept = iv::hull(kept, {s.lo, std::min(s.hi, -k_eps)});
+    }
+    if (s.hi >= k_eps) {
+        kept = iv::hull(kept, {std::max(s.lo, k_eps), s.hi});
+    }
+    if (s.lo < k_eps && s.hi > -k_eps) {
+        kept = iv::hull(kept, iv::point(1.0));
+    }
+    return kept;
+}
+
+/// a / s for a scale s that keeps |s| >= EPS (never fails).
+Interval iv_scaled(Interval a, Interval s) {
+    IntervalStatus unused;
+    if (s.lo < 0.0 && s.hi > 0.0) {
+        // Both signs: each side of 0 on its own (s avoids (-EPS, EPS)).
+        return iv::hull(iv::divide(a, {s.lo, -k_eps}, unused), iv::divide(a, {k_eps, s.hi}, unused));
+    }
+    return iv::divide(a, s, unused);
+}
+
+Interval iv_scale3d(IntervalArgs args, IntervalStatus& status) {
+    const IntervalVec3 p = interval_point(args[0]);
+    store_interval_point(args[0], {iv::divide(p.x, args[1].real, status),
+                                   iv::divide(p.y, args[2].real, status),
+                                   iv::divide(p.z, args[3].real, status)});
+    return iv::point(1.0);
+}
+
+Interval iv_shift3d(IntervalArgs args, IntervalStatus&) {
+    const IntervalVec3 p = interval_point(args[0]);
+    store_interval_point(args[0], library::sub(p, {args[1].real, args[2].real, args[3].real}));
+    return iv::point(1.0);
+}
+
+Interval iv_rotate3d_x(IntervalArgs args, IntervalStatus&) {
+    store_interval_point(args[0], iv_rotate_x(interval_point(args[0]), args[1].real));
+    return iv::point(1.0);
+}
+
+Interval iv_rotate3d_y(IntervalArgs args, IntervalStatus&) {
+    store_interval_point(args[0], iv_rotate_y(interval_point(args[0]), args[1].real));
+    return iv::point(1.0);
+}
+
+Interval iv_rotate3d_z(IntervalArgs args, IntervalStatus&) {
+    store_interval_point(args[0], iv_rotate_z(interval_point(args[0]), args[1].real));
+    return iv::point(1.0);
+}
+
+Interval iv_twist_x(IntervalArgs args, IntervalStatus& status) {
+    const IntervalVec3 p = interval_point(args[0]);
+    const Interval theta = iv_twist_angle(p.x, args[1].real, args[2].real, args[3].real,
+                                          args[4].real, status);
+    store_interval_point(args[0], iv_rotate_x(p, theta));
+    return iv::point(1.0);
+}
+
+Interval iv_twist_y(IntervalArgs args, IntervalStatus& status) {
+    const IntervalVec3 p = interval_point(args[0]);
+    const Interval theta = iv_twist_angle(p.y, args[1].real, args[2].real, args[3].real,
+                                          args[4].real, status);
+    store_interval_point(args[0], iv_rotate_y(p, theta));
+    return iv::point(1.0);
+}
+
+Interval iv_twist_z(IntervalArgs args, IntervalStatus& status) {
+    const IntervalVec3 p = interval_point(args[0]);
+    const Interval theta = iv_twist_angle(p.z, args[1].real, args[2].real, args[3].real,
+                                          args[4].real, status);
+    store_interval_point(args[0], iv_rotate_z(p, theta));
+    return iv::point(1.0);
+}
+
+Interval iv_stretch3d(IntervalArgs args, IntervalStatus& status) {
+    const IntervalVec3 p = interval_point(args[0]);
+    const IntervalVec3 x0 = interval_point(args[1]);
+    store_interval_point(
+        args[0], {iv::add(x0.x, iv::divide(iv::sub(p.x, x0.x), args[2].real, status)),
+                  iv::add(x0.y, iv::divide(iv::sub(p.y, x0.y), args[3].real, status)),
+                  iv::add(x0.z, iv::divide(iv::sub(p.z, x0.z), args[4].real, status))});
+    return iv::point(1.0);
+}
+
+Interval iv_taper_x(IntervalArgs args, IntervalStatus& status) {
+    IntervalVec3 p = interval_point(args[0]);
+    const Interval s = iv_taper_scale(p.x, args[1].real, args[2].real, args[3].real,
+                                      args[4].real, status);
+    p.y = iv_scaled(p.y, s);
+    p.z = iv_scaled(p.z, s);
+    store_interval_point(args[0], p);
+    return iv::point(1.0);
+}
+
+Interval iv_taper_y(IntervalArgs args, IntervalStatus& status) {
+    IntervalVec3 p = interval_point(args[0]);
+    const Interval s = iv_taper_scale(p.y, args[1].real, args[2].real, args[3].real,
+                                      args[4].real, status);
+    p.z = iv_scaled(p.z, s);
+    p.x = iv_scaled(p.x, s);
+    store_interval_point(args[0], p);
+    return iv::point(1.0);
+}
+
+Interval iv_taper_z(IntervalArgs args, IntervalStatus& status) {
+    IntervalVec3 p = interval_point(args[0]);
+    const Interval s = iv_taper_scale(p.z, args[1].real, args[2].real, args[3].real,
+                                      args[4].real, status);
+    p.x = iv_scaled(p.x, s);
+    p.y = iv_scaled(p.y, s);
+    store_interval_point(args[0], p);
+    return iv::point(1.0);
+}
+
+/// Triple k of a 3K-element interval array.
+IntervalVec3 interval_triple(const IntervalArg& array, int k) {
+    return {array.data[3 * k], array.data[3 * k + 1], array.data[3 * k + 2]};
+}
+
+/// The displacement weight of a space map at the intervals e, by `weight` of |e|^2 (decreasing).
+template <class Weight>
+Interval iv_space_map(IntervalArgs args, IntervalStatus& status, Weight weight) {
+    IntervalVec3 p = interval_point(args[0]);
+    for (int k = 0; k < args[1].length / 3; ++k) {
+        const IntervalVec3 target = interval_triple(args[2], k);
+        const IntervalVec3 delta = library::sub(target, interval_triple(args[1], k));
+        const IntervalVec3 b = interval_triple(args[3], k);
+        auto e = [&](Interval coord, Interval t, Interval d, Interval bj) {
+            const Interval scale = iv::mul(bj, iv::add(iv::point(1.0), iv::abs(d)));
+            return iv::divide(iv::sub(coord, t), scale, status);
+        };
+        const Interval e2 = library::sum_of_squares(
+            {e(p.x, target.x, delta.x, b.x), e(p.y, target.y, delta.y, b.y),
+             e(p.z, target.z, delta.z, b.z)});
+        const Interval w = iv::widen({weight(e2.hi), weight(std::max(e2.lo, 0.0))});
+        p = library::sub(p, {iv::mul(w, delta.x), iv::mul(w, delta.y), iv::mul(w, delta.z)});
+    }
+    store_interval_point(args[0], p);
+    return iv::point(1.0);
+}
+
+/// (1 - rho)^3 / (1 + rho) for rho = |e| <= 1, else 0: decreasing in |e|^2.
+Interval iv_space_map_cubic(IntervalArgs args, IntervalStatus& status) {
+    return iv_space_map(args, status, [](double e2) {
+        const double rho = std::sqrt(e2);
+        return rho <= 1.0 ? (1.0 - rho) * (1.0 - rho) * (1.0 - rho) / (1.0 + rho) : 0.0;
+    });
+}
+
+Interval iv_space_map_exp(IntervalArgs args, IntervalStatus& status) {
+    return iv_space_map(args, status, [](double e2) { return std::exp(-e2); });
+}
+
 constexpr ParamSpec k_target_rrr[] = {k_target, k_real, k_real, k_real};
 constexpr ParamSpec k_target_r[] = {k_target, k_real};
 constexpr ParamSpec k_target_4r[] = {k_target, k_real, k_real, k_real, k_real};
@@ -218,33 +434,33 @@ constexpr std::string_view k_helpers = "transforms.glsl";
 
 constexpr Builtin k_rows[] = {
     {"hfscale3d", "hfScale3D", k_group, k_target_rrr, eval_scale3d, "hf_scale3d", "scale3d.glsl",
-     ""},
+     "", iv_scale3d},
     {"hfshift3d", "hfShift3D", k_group, k_target_rrr, eval_shift3d, "hf_shift3d", "shift3d.glsl",
-     ""},
+     "", iv_shift3d},
     {"hfrotate3dx", "hfRotate3DX", k_group, k_target_r, eval_rotate3d_x, "hf_rotate3dx",
-     "rotate3d_x.glsl", k_helpers},
+     "rotate3d_x.glsl", k_helpers, iv_rotate3d_x},
     {"hfrotate3dy", "hfRotate3DY", k_group, k_target_r, eval_rotate3d_y, "hf_rotate3dy",
-     "rotate3d_y.glsl", k_helpers},
+     "rotate3d_y.glsl", k_helpers, iv_rotate3d_y},
     {"hfrotate3dz", "hfRotate3DZ", k_group, k_target_r, eval_rotate3d_z, "hf_rotate3dz",
-     "rotate3d_z.glsl", k_helpers},
+     "rotate3d_z.glsl", k_helpers, iv_rotate3d_z},
     {"hftwistx", "hfTwistX", k_group, k_target_4r, eval_twist_x, "hf_twistx", "twist_x.glsl",
-     k_helpers},
+     k_helpers, iv_twist_x},
     {"hftwisty", "hfTwistY", k_group, k_target_4r, eval_twist_y, "hf_twisty", "twist_y.glsl",
-     k_helpers},
+     k_helpers, iv_twist_y},
     {"hftwistz", "hfTwistZ", k_group, k_target_4r, eval_twist_z, "hf_twistz", "twist_z.glsl",
-     k_helpers},
+     k_helpers, iv_twist_z},
     {"hfstretch3d", "hfStretch3D", k_group, k_stretch, eval_stretch3d, "hf_stretch3d",
-     "stretch3d.glsl", ""},
+     "stretch3d.glsl", "", iv_stretch3d},
     {"hftaperx", "hfTaperX", k_group, k_target_4r, eval_taper_x, "hf_taperx", "taper_x.glsl",
-     k_helpers},
+     k_helpers, iv_taper_x},
     {"hftapery", "hfTaperY", k_group, k_target_4r, eval_taper_y, "hf_tapery", "taper_y.glsl",
-     k_helpers},
+     k_helpers, iv_taper_y},
     {"hftaperz", "hfTaperZ", k_group, k_target_4r, eval_taper_z, "hf_taperz", "taper_z.glsl",
-     k_helpers},
+     k_helpers, iv_taper_z},
     {"hfspacemapcubic", "hfSpaceMapCubic", k_group, k_space_map, eval_space_map_cubic,
-     "hf_spacemapcubic", "space_map_cubic.glsl", k_helpers},
+     "hf_spacemapcubic", "space_map_cubic.glsl", k_helpers, iv_space_map_cubic},
     {"hfspacemapexp", "hfSpaceMapExp", k_group, k_space_map, eval_space_map_exp, "hf_spacemapexp",
-     "space_map_exp.glsl", k_helpers},
+     "space_map_exp.glsl", k_helpers, iv_space_map_exp},
 };
 
 } // namespace

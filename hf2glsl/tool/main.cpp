@@ -25,6 +25,7 @@ struct ToolOptions {
     bool dump_ast = false;
     bool eval = false;
     bool grad = false;
+    bool interval = false;
     bool no_validate = false;
 };
 
@@ -37,9 +38,10 @@ std::string format_number(double value) {
     return text;
 }
 
-// Reads "x y z" lines from stdin and prints f (and the gradient) for each.
+// Reads "x y z" lines from stdin and prints f (and the gradient) for each; with `boxes`, reads
+// "x0 y0 z0 x1 y1 z1" lines and prints the interval "lo hi" of f over each box.
 int evaluate_points(const hf::CompileResult& result, const std::vector<double>& params,
-                    bool with_gradient) {
+                    bool with_gradient, bool boxes) {
     hf::Evaluator evaluator(result.program, params);
     std::string line;
     int line_number = 0;
@@ -50,7 +52,20 @@ int evaluate_points(const hf::CompileResult& result, const std::vector<double>& 
         }
         std::istringstream fields(line);
         glm::dvec3 p;
+        glm::dvec3 q;
         std::string extra;
+        if (boxes) {
+            if (!(fields >> p.x >> p.y >> p.z >> q.x >> q.y >> q.z) || (fields >> extra) ||
+                !(p.x <= q.x && p.y <= q.y && p.z <= q.z)) {
+                std::cerr << "hf2glsl: stdin line " << line_number
+                          << ": expected six numbers 'x0 y0 z0 x1 y1 z1' with x0 <= x1, "
+                             "y0 <= y1, z0 <= z1\n";
+                return 2;
+            }
+            const hf::Interval bounds = evaluator.interval(p, q);
+            std::cout << format_number(bounds.lo) << " " << format_number(bounds.hi) << "\n";
+            continue;
+        }
         if (!(fields >> p.x >> p.y >> p.z) || (fields >> extra)) {
             std::cerr << "hf2glsl: stdin line " << line_number
                       << ": expected three numbers 'x y z'\n";
@@ -87,6 +102,9 @@ int main(int argc, char** argv) {
                  "with %.9g ('error' where the evaluation fails)");
     app.add_flag("--grad", opts.grad,
                  "With --eval: also print the gradient (central differences, h = 1e-5)");
+    app.add_flag("--interval", opts.interval,
+                 "Read boxes 'x0 y0 z0 x1 y1 z1' from standard input, one per line, and print "
+                 "the interval 'lo hi' of f over each (docs/interval.md; -inf inf: unknown)");
     app.add_flag("--no-validate", opts.no_validate,
                  "Skip the glslang check of the generated GLSL");
     app.footer("Exit status: 0 on success, 1 when the model has errors (printed as "
@@ -118,7 +136,7 @@ int main(int argc, char** argv) {
 
     hf::CompileOptions compile_options;
     compile_options.object = opts.object;
-    compile_options.emit_glsl = !opts.eval;
+    compile_options.emit_glsl = !opts.eval && !opts.interval;
     compile_options.validate_glsl = !opts.no_validate;
     const hf::CompileResult result = hf::compile(*source, compile_options);
     std::cerr << hf::format_diagnostics(*source, result.diagnostics);
@@ -139,8 +157,8 @@ int main(int argc, char** argv) {
         std::cerr << "hf2glsl: --grad needs --eval\n";
         return 2;
     }
-    if (opts.eval) {
-        return evaluate_points(result, params, opts.grad);
+    if (opts.eval || opts.interval) {
+        return evaluate_points(result, params, opts.grad && opts.eval, opts.interval);
     }
     if (opts.output.empty()) {
         std::cout << result.glsl;

@@ -9,8 +9,7 @@ add_executable(frontend_tests
     diagnostics_test.cpp
     reference_models_test.cpp
     model_coverage_test.cpp
-    limits_test.cpp
-    interval_test.cpp)
+    limits_test.cpp)
 target_link_libraries(frontend_tests PRIVATE hf2glsl_core GTest::gtest_main hfsketch_warnings)
 target_compile_definitions(frontend_tests PRIVATE
     HFSKETCH_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
