@@ -34,25 +34,25 @@ figure() {
 }
 
 echo "## Fig. 2: shading and silhouette of a sphere" >> "$index"
-figure "Fig. 2a: Lambert shading" fig2a_sphere_shaded.png models/sphere.hf --style shaded
-figure "Fig. 2b: silhouette, |cos| < 0.2" fig2b_sphere_silhouette.png models/sphere.hf --style silhouette --threshold 0.2
+figure "Fig. 2a: Lambert shading" fig2a_sphere_shaded.png models/sphere.hf --lines paper --style shaded
+figure "Fig. 2b: silhouette, |cos| < 0.2" fig2b_sphere_silhouette.png models/sphere.hf --lines paper --style silhouette --threshold 0.2
 
 echo "## Fig. 4: ordered dithering with two lights" >> "$index"
-figure "Fig. 4a: 8x8 dithering, main light only" fig4a_sphere_dither8_one_light.png models/sphere.hf --style dither8 --sub-light none
-figure "Fig. 4b: 8x8 dithering, main and sub light" fig4b_sphere_dither8.png models/sphere.hf --style dither8
-figure "Fig. 4c: 4x4 dithering, main light only" fig4c_sphere_dither4_one_light.png models/sphere.hf --style dither4 --sub-light none
-figure "Fig. 4d: 4x4 dithering, main and sub light" fig4d_sphere_dither4.png models/sphere.hf --style dither4
+figure "Fig. 4a: 8x8 dithering, main light only" fig4a_sphere_dither8_one_light.png models/sphere.hf --lines paper --style dither8 --sub-light none
+figure "Fig. 4b: 8x8 dithering, main and sub light" fig4b_sphere_dither8.png models/sphere.hf --lines paper --style dither8
+figure "Fig. 4c: 4x4 dithering, main light only" fig4c_sphere_dither4_one_light.png models/sphere.hf --lines paper --style dither4 --sub-light none
+figure "Fig. 4d: 4x4 dithering, main and sub light" fig4d_sphere_dither4.png models/sphere.hf --lines paper --style dither4
 
 echo "## Fig. 5: random dithering" >> "$index"
-figure "Fig. 5a: variation 10" fig5a_sphere_random10.png models/sphere.hf --style random --variation 10
-figure "Fig. 5b: variation 20" fig5b_sphere_random20.png models/sphere.hf --style random --variation 20
+figure "Fig. 5a: variation 10" fig5a_sphere_random10.png models/sphere.hf --lines paper --style random --variation 10
+figure "Fig. 5b: variation 20" fig5b_sphere_random20.png models/sphere.hf --lines paper --style random --variation 20
 
 echo "## Fig. 7: pencil strokes" >> "$index"
-figure "Fig. 7: strokes along v x grad f" fig7_sphere_strokes.png models/sphere.hf --style strokes
+figure "Fig. 7: strokes along v x grad f" fig7_sphere_strokes.png models/sphere.hf --lines paper --style strokes
 
 echo "## Fig. 8: the paper's subjects in pencil strokes" >> "$index"
-figure "Fig. 8a: chair" fig8a_chair.png models/chair.hf --style strokes --threshold 0.3
-figure "Fig. 8b: ant" fig8b_ant.png models/ant.hf --style strokes --threshold 0.3
-figure "Fig. 8c: tiger" fig8c_tiger.png models/tiger.hf --style strokes --threshold 0.4
-figure "Fig. 8d: sample HyperFun model" fig8d_sample.png models/sample.hf --style strokes --threshold 0.3
+figure "Fig. 8a: chair" fig8a_chair.png models/chair.hf --lines paper --style strokes --threshold 0.3
+figure "Fig. 8b: ant" fig8b_ant.png models/ant.hf --lines paper --style strokes --threshold 0.3
+figure "Fig. 8c: tiger" fig8c_tiger.png models/tiger.hf --lines paper --style strokes --threshold 0.4
+figure "Fig. 8d: sample HyperFun model" fig8d_sample.png models/sample.hf --lines paper --style strokes --threshold 0.3
 echo "gallery written to $out"

@@ -12,8 +12,10 @@ set(HF_GLSL_RENDER_FILES
     render/megapixels.glsl
     render/styles.glsl
     render/strokes.glsl
+    render/edges.glsl
     render/trace.frag
     render/stroke.vert
     render/stroke.frag
+    render/lines.frag
     render/composite.frag
     render/present.frag)

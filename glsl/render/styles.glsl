@@ -20,6 +20,11 @@ const int k_white = 255;
 const int k_black = 0;
 
 uniform int u_style;
+// u_lines: the values of enum class Lines. With k_lines_contour the pixel pass marks no
+// silhouette; the line pass (lines.frag) draws the lines and the composite inks them.
+const int k_lines_paper = 0;
+const int k_lines_contour = 1;
+uniform int u_lines;
 // Random dithering range R.
 uniform float u_variation;
 uniform uint u_seed;

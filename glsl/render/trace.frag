@@ -5,8 +5,11 @@
 // u_pass 0, the mega-pixel pass: fragment (bx, by) of a ceil(W/n) x ceil(H/n) target traces
 // block (bx, by)'s centre ray and writes its texel (megapixels.glsl).
 // u_pass 1, the pixel pass: fragment (i, j) of a W x H target traces pixel (i, j)'s ray and
-// writes (grey byte, class, steps, field evaluations); styles that dither read the block's
-// texel from the mega-pixel target.
+// writes (grey byte, class, steps, field evaluations) to output 0 and the surface texel
+// (unit outward normal, ray parameter t of the hit; t = -1 for a miss) to output 1, which the
+// line pass reads (edges.glsl); styles that dither read the block's texel from the mega-pixel
+// target. The mega-pixel target has a second attachment as well, so that both passes draw into
+// the same formats and llvmpipe compiles one shader variant.
 // Targets are stored top row first: fragment row j is image row j (y down), so no flip is
 // needed anywhere and the read-back is already in PNG order.
 
@@ -20,6 +23,7 @@ uniform int u_block;
 layout(binding = 0) uniform sampler2D u_megapixels;
 
 layout(location = 0) out vec4 o_texel;
+layout(location = 1) out vec4 o_surface;
 
 // Phases of trace_ray's evaluation loop.
 const int k_phase_start = 0;    // f at the entry point o + t0 v
@@ -162,10 +166,18 @@ void main() {
     vec2 point = (u_pass == k_pass_megapixels) ? megapixel_centre(u_block, cell.x, cell.y)
                                                : vec2(cell) + 0.5;
     RaySample result = trace_ray(point);
+    o_surface = vec4(0.0, 0.0, 0.0, -1.0);
     if (u_pass == k_pass_megapixels) {
         o_texel = encode_megapixel(megapixel_from_centre(result, u_right, u_up),
                                    result.evaluations);
         return;
+    }
+    if (result.hit) {
+        Ray ray = ray_at(point.x, point.y);
+        o_surface = vec4(result.n, dot(result.p - ray.origin, ray.direction));
+    }
+    if (u_lines == k_lines_contour) {
+        result.silhouette = false;
     }
     MegaPixel block = MegaPixel(false, 0.0, vec2(1.0, 0.0));
     if (u_style == k_style_dither8 || u_style == k_style_dither4 || u_style == k_style_random) {

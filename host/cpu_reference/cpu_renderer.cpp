@@ -5,7 +5,10 @@
 #include <stdexcept>
 #include <vector>
 
+#include <glm/geometric.hpp>
+
 #include "hf2glsl/evaluator.hpp"
+#include "host/cpu_reference/edges.hpp"
 #include "host/cpu_reference/megapixels.hpp"
 #include "host/cpu_reference/outline.hpp"
 #include "host/cpu_reference/parallel_rows.hpp"
@@ -76,10 +79,11 @@ BlockGrid megapixel_pass(const RenderSetup& setup, const hf::Evaluator& prototyp
     return grid;
 }
 
-/// Pass "pixels": every pixel's own ray and its grey in the style. Returns the hit mask.
+/// Pass "pixels": every pixel's own ray and its grey in the style, and its surfel (what the
+/// GPU's surface target holds). Returns the hit mask.
 std::vector<std::uint8_t> pixel_pass(const RenderSetup& setup, const hf::Evaluator& prototype,
                                      int threads, const BlockGrid& grid, RenderResult& result,
-                                     StepTally& tally) {
+                                     StepTally& tally, std::vector<Surfel>& surfels) {
     Clock::time_point start = Clock::now();
     const int width = setup.options_.width;
     const int height = setup.options_.height;
@@ -89,12 +93,24 @@ std::vector<std::uint8_t> pixel_pass(const RenderSetup& setup, const hf::Evaluat
     image.pixels.assign(index_of(0, height, width), k_white);
     std::vector<std::uint8_t> hit(image.pixels.size(), 0);
     std::vector<int> steps(image.pixels.size(), 0);
+    surfels.assign(image.pixels.size(), Surfel{});
+    const bool contour = setup.options_.lines == Lines::Contour;
     const MegaPixel no_block;
     result.stats.field_evaluations +=
         parallel_rows(height, threads, prototype, [&](hf::Evaluator& f, int j) {
             for (int i = 0; i < width; ++i) {
-                RaySample pixel =
-                    trace_ray(f, setup, static_cast<double>(i) + 0.5, static_cast<double>(j) + 0.5);
+                const double px = static_cast<double>(i) + 0.5;
+                const double py = static_cast<double>(j) + 0.5;
+                RaySample pixel = trace_ray(f, setup, px, py);
+                if (pixel.hit) {
+                    const Ray ray = setup.camera_.ray_at(px, py);
+                    surfels[index_of(i, j, width)] =
+                        make_surfel(setup.camera_, i, j, pixel.n,
+                                    glm::dot(pixel.p - ray.origin, ray.direction));
+                }
+                if (contour) {
+                    pixel.silhouette = false;
+                }
                 const MegaPixel& block =
                     grid.blocks.empty()
                         ? no_block
@@ -143,6 +159,23 @@ void stroke_pass(const RenderSetup& setup, const hf::Evaluator& prototype, int t
     result.stats.pass_ms.emplace_back("strokes", milliseconds_since(start));
 }
 
+/// Pass "lines" (--lines contour): the line mask from the surfels, drawn black in every style
+/// but shaded (the GPU does this in its composite pass).
+void line_pass(const RenderSetup& setup, const std::vector<Surfel>& surfels, RenderResult& result) {
+    Clock::time_point start = Clock::now();
+    const RenderOptions& options = setup.options_;
+    const std::vector<std::uint8_t> mask =
+        line_mask(surfels, options.width, options.height, options);
+    if (options.style != Style::Shaded) {
+        for (std::size_t k = 0; k < mask.size(); ++k) {
+            if (mask[k] != 0) {
+                result.image.pixels[k] = k_black;
+            }
+        }
+    }
+    result.stats.pass_ms.emplace_back("lines", milliseconds_since(start));
+}
+
 } // namespace
 
 RenderResult render_cpu(const CompileResult& model, const RenderOptions& options, int threads) {
@@ -158,8 +191,12 @@ RenderResult render_cpu(const CompileResult& model, const RenderOptions& options
     StepTally tally;
 
     const BlockGrid grid = megapixel_pass(setup, prototype, threads, result.stats, tally);
+    std::vector<Surfel> surfels;
     const std::vector<std::uint8_t> hit =
-        pixel_pass(setup, prototype, threads, grid, result, tally);
+        pixel_pass(setup, prototype, threads, grid, result, tally, surfels);
+    if (options.lines == Lines::Contour) {
+        line_pass(setup, surfels, result);
+    }
     if (options.style == Style::Strokes) {
         stroke_pass(setup, prototype, threads, grid, hit, result);
     }

@@ -6,26 +6,42 @@
 
 namespace hf::host {
 
-FloatTarget::FloatTarget(const GlFunctions& gl, GlTexture texture, GlFramebuffer framebuffer,
-                         int width, int height, int channels)
-    : gl_(&gl), texture_(std::move(texture)), framebuffer_(std::move(framebuffer)), width_(width),
+FloatTarget::FloatTarget(const GlFunctions& gl, std::vector<GlTexture> textures,
+                         GlFramebuffer framebuffer, int width, int height, int channels)
+    : gl_(&gl), textures_(std::move(textures)), framebuffer_(std::move(framebuffer)), width_(width),
       height_(height), channels_(channels) {}
 
 std::optional<FloatTarget> FloatTarget::create(const GlFunctions& gl, int width, int height,
-                                               int channels, std::string& error) {
+                                               int channels, std::string& error,
+                                               int attachments) {
     if (channels == 3) {
         error = "float target: GL_RGB32F is not colour-renderable; use 4 channels";
         return std::nullopt;
     }
-    std::optional<GlTexture> texture = create_float_texture(gl, width, height, channels, {}, error);
-    if (!texture) {
+    if (attachments < 1 || attachments > 4) {
+        error = "float target: 1 to 4 attachments";
         return std::nullopt;
+    }
+    std::vector<GlTexture> textures;
+    for (int k = 0; k < attachments; ++k) {
+        std::optional<GlTexture> texture =
+            create_float_texture(gl, width, height, channels, {}, error);
+        if (!texture) {
+            return std::nullopt;
+        }
+        textures.push_back(std::move(*texture));
     }
     GLuint id = 0;
     gl.glCreateFramebuffers(1, &id);
     GlFramebuffer framebuffer(gl, id);
-    gl.glNamedFramebufferTexture(id, GL_COLOR_ATTACHMENT0, texture->id(), 0);
-    gl.glNamedFramebufferDrawBuffer(id, GL_COLOR_ATTACHMENT0);
+    std::vector<GLenum> buffers;
+    for (int k = 0; k < attachments; ++k) {
+        const GLenum attachment = GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(k);
+        gl.glNamedFramebufferTexture(id, attachment, textures[static_cast<std::size_t>(k)].id(),
+                                     0);
+        buffers.push_back(attachment);
+    }
+    gl.glNamedFramebufferDrawBuffers(id, attachments, buffers.data());
     const GLenum status = gl.glCheckNamedFramebufferStatus(id, GL_DRAW_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
         char text[64];
@@ -34,7 +50,7 @@ std::optional<FloatTarget> FloatTarget::create(const GlFunctions& gl, int width,
         error = text;
         return std::nullopt;
     }
-    return FloatTarget(gl, std::move(*texture), std::move(framebuffer), width, height, channels);
+    return FloatTarget(gl, std::move(textures), std::move(framebuffer), width, height, channels);
 }
 
 void FloatTarget::bind() const {
@@ -42,8 +58,9 @@ void FloatTarget::bind() const {
     gl_->glViewport(0, 0, width_, height_);
 }
 
-std::optional<std::vector<float>> FloatTarget::read_back(std::string& error) const {
-    return read_float_texture(*gl_, texture_.id(), width_, height_, channels_, error);
+std::optional<std::vector<float>> FloatTarget::read_back(std::string& error,
+                                                        int attachment) const {
+    return read_float_texture(*gl_, texture(attachment), width_, height_, channels_, error);
 }
 
 } // namespace hf::host

@@ -52,6 +52,7 @@ using GlLoader = void* (*)(const char* name);
     X(PFNGLCREATEFRAMEBUFFERSPROC, glCreateFramebuffers)                                           \
     X(PFNGLNAMEDFRAMEBUFFERTEXTUREPROC, glNamedFramebufferTexture)                                 \
     X(PFNGLNAMEDFRAMEBUFFERDRAWBUFFERPROC, glNamedFramebufferDrawBuffer)                           \
+    X(PFNGLNAMEDFRAMEBUFFERDRAWBUFFERSPROC, glNamedFramebufferDrawBuffers)                         \
     X(PFNGLCHECKNAMEDFRAMEBUFFERSTATUSPROC, glCheckNamedFramebufferStatus)                         \
     X(PFNGLBINDFRAMEBUFFERPROC, glBindFramebuffer)                                                 \
     X(PFNGLDELETEFRAMEBUFFERSPROC, glDeleteFramebuffers)                                           \

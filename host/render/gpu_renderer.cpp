@@ -8,6 +8,7 @@
 #include <glm/vec3.hpp>
 
 #include "hf2glsl/glsl_sources.hpp"
+#include "host/cpu_reference/edges.hpp"
 #include "host/cpu_reference/megapixels.hpp"
 #include "host/cpu_reference/outline.hpp"
 #include "host/cpu_reference/shading.hpp"
@@ -35,6 +36,8 @@ constexpr std::string_view k_stroke_vertex_files[] = {
     "render/megapixels.glsl", "render/strokes.glsl",      "render/stroke.vert"};
 constexpr std::string_view k_stroke_fragment_files[] = {
     "render/hash.glsl", "render/stroke_rules.glsl", "render/stroke.frag"};
+constexpr std::string_view k_lines_files[] = {"render/camera.glsl", "render/edges.glsl",
+                                              "render/lines.frag"};
 constexpr std::string_view k_composite_files[] = {"render/hash.glsl",         "render/bayer.glsl",
                                                   "render/stroke_rules.glsl", "render/shading.glsl",
                                                   "render/megapixels.glsl",   "render/styles.glsl",
@@ -163,8 +166,31 @@ class Uniforms {
 void set_style_uniforms(const Uniforms& uniforms, const RenderOptions& options) {
     // styles.glsl's k_style_* follow the order of enum class Style.
     uniforms.set("u_style", static_cast<int>(options.style));
+    // styles.glsl's k_lines_* follow the order of enum class Lines.
+    uniforms.set("u_lines", static_cast<int>(options.lines));
     uniforms.set("u_variation", options.variation);
     uniforms.set("u_seed", options.seed);
+}
+
+/// camera.glsl's uniforms: the fields of Camera.
+void set_camera_uniforms(const Uniforms& uniforms, const Camera& camera) {
+    uniforms.set("u_width", camera.width_);
+    uniforms.set("u_height", camera.height_);
+    uniforms.set("u_box_min", camera.box_min_);
+    uniforms.set("u_box_max", camera.box_max_);
+    uniforms.set("u_centre", camera.centre_);
+    uniforms.set("u_diagonal", camera.diagonal_);
+    uniforms.set("u_right", camera.right_);
+    uniforms.set("u_up", camera.up_);
+    uniforms.set("u_forward", camera.forward_);
+    uniforms.set("u_back", camera.back_);
+    uniforms.set("u_perspective", camera.perspective_);
+    uniforms.set("u_left", camera.left_);
+    uniforms.set("u_top", camera.top_);
+    uniforms.set("u_pixel_size", camera.pixel_size_);
+    uniforms.set("u_start_back", camera.start_back_);
+    uniforms.set("u_eye", camera.eye_);
+    uniforms.set("u_tan_half_fov", camera.tan_half_fov_);
 }
 
 double milliseconds_since(Clock::time_point start) {
@@ -178,9 +204,10 @@ std::size_t texel_count(int width, int height) {
 } // namespace
 
 GpuRenderer::GpuRenderer(const host::GlFunctions& gl, host::GlProgram trace,
-                         host::GlProgram strokes, host::GlProgram composite,
-                         host::GlVertexArray vertex_array, int param_count)
-    : gl_(&gl), trace_(std::move(trace)), strokes_(std::move(strokes)),
+                         host::GlProgram strokes, host::GlProgram lines,
+                         host::GlProgram composite, host::GlVertexArray vertex_array,
+                         int param_count)
+    : gl_(&gl), trace_(std::move(trace)), strokes_(std::move(strokes)), lines_(std::move(lines)),
       composite_(std::move(composite)), vertex_array_(std::move(vertex_array)),
       param_count_(param_count) {
     GLint texture_size = 0;
@@ -201,6 +228,7 @@ std::optional<GpuRenderer> GpuRenderer::create(const host::GlFunctions& gl,
     StageText trace;
     StageText stroke_vertex;
     StageText stroke_fragment;
+    StageText lines;
     StageText composite;
     try {
         fullscreen =
@@ -209,6 +237,7 @@ std::optional<GpuRenderer> GpuRenderer::create(const host::GlFunctions& gl,
         trace.add_files(k_trace_files);
         stroke_vertex.add_files(k_stroke_vertex_files);
         stroke_fragment.add_files(k_stroke_fragment_files);
+        lines.add_files(k_lines_files);
         composite.add_files(k_composite_files);
     } catch (const std::runtime_error& e) {
         error = std::string("the renderer's shaders are missing: ") + e.what();
@@ -224,6 +253,10 @@ std::optional<GpuRenderer> GpuRenderer::create(const host::GlFunctions& gl,
     if (!stroke_program) {
         return std::nullopt;
     }
+    std::optional<host::GlProgram> lines_program = build(gl, fullscreen, lines, "line", error);
+    if (!lines_program) {
+        return std::nullopt;
+    }
     std::optional<host::GlProgram> composite_program =
         build(gl, fullscreen, composite, "composite", error);
     if (!composite_program) {
@@ -232,7 +265,7 @@ std::optional<GpuRenderer> GpuRenderer::create(const host::GlFunctions& gl,
     GLuint vertex_array = 0;
     gl.glCreateVertexArrays(1, &vertex_array);
     GpuRenderer renderer(gl, std::move(*trace_program), std::move(*stroke_program),
-                         std::move(*composite_program), host::GlVertexArray(gl, vertex_array),
+                         std::move(*lines_program), std::move(*composite_program), host::GlVertexArray(gl, vertex_array),
                          model.info.param_count);
     if (!host::check_gl_errors(gl, "creating the GPU renderer", error)) {
         return std::nullopt;
@@ -240,34 +273,40 @@ std::optional<GpuRenderer> GpuRenderer::create(const host::GlFunctions& gl,
     return renderer;
 }
 
+void GpuRenderer::release_targets() {
+    megapixels_.reset();
+    pixels_.reset();
+    ink_.reset();
+    line_mask_.reset();
+    image_.reset();
+}
+
 bool GpuRenderer::ensure_targets(int width, int height, int block, std::string& error) {
     if (width == width_ && height == height_ && block == block_) {
         return true;
     }
     width_ = 0;
-    megapixels_.reset();
-    pixels_.reset();
-    ink_.reset();
-    image_.reset();
-    megapixels_ =
-        host::FloatTarget::create(*gl_, megapixel_count(width, block),
-                                  megapixel_count(height, block), k_megapixel_channels, error);
+    release_targets();
+    // Both trace passes draw into two attachments (trace.frag's o_texel and o_surface).
+    megapixels_ = host::FloatTarget::create(*gl_, megapixel_count(width, block),
+                                            megapixel_count(height, block), k_megapixel_channels,
+                                            error, 2);
     if (megapixels_) {
-        pixels_ = host::FloatTarget::create(*gl_, width, height, k_pixel_channels, error);
+        pixels_ = host::FloatTarget::create(*gl_, width, height, k_pixel_channels, error, 2);
     }
     if (pixels_) {
         ink_ = host::FloatTarget::create(*gl_, width, height, 1, error);
     }
     if (ink_) {
+        line_mask_ = host::FloatTarget::create(*gl_, width, height, 1, error);
+    }
+    if (line_mask_) {
         image_ = host::FloatTarget::create(*gl_, width, height, 1, error);
     }
     if (!image_ || !host::check_gl_errors(*gl_, "creating the render targets", error)) {
         error = "cannot make the " + std::to_string(width) + "x" + std::to_string(height) +
                 " render targets: " + error;
-        megapixels_.reset();
-        pixels_.reset();
-        ink_.reset();
-        image_.reset();
+        release_targets();
         return false;
     }
     width_ = width;
@@ -286,24 +325,7 @@ void GpuRenderer::set_uniforms(const RenderOptions& options) const {
         params[k] = static_cast<float>(options.params[k]);
     }
     trace.set("u_a", params);
-    // camera.glsl: the fields of Camera.
-    trace.set("u_width", camera.width_);
-    trace.set("u_height", camera.height_);
-    trace.set("u_box_min", camera.box_min_);
-    trace.set("u_box_max", camera.box_max_);
-    trace.set("u_centre", camera.centre_);
-    trace.set("u_diagonal", camera.diagonal_);
-    trace.set("u_right", camera.right_);
-    trace.set("u_up", camera.up_);
-    trace.set("u_forward", camera.forward_);
-    trace.set("u_back", camera.back_);
-    trace.set("u_perspective", camera.perspective_);
-    trace.set("u_left", camera.left_);
-    trace.set("u_top", camera.top_);
-    trace.set("u_pixel_size", camera.pixel_size_);
-    trace.set("u_start_back", camera.start_back_);
-    trace.set("u_eye", camera.eye_);
-    trace.set("u_tan_half_fov", camera.tan_half_fov_);
+    set_camera_uniforms(trace, camera);
     // lighting.glsl: the fields of Lights.
     trace.set("u_light_main", setup.lights_.main);
     trace.set("u_light_has_sub", setup.lights_.has_sub);
@@ -324,6 +346,11 @@ void GpuRenderer::set_uniforms(const RenderOptions& options) const {
                 static_cast<double>(options.height));
     strokes.set("u_stroke_length", options.stroke_length);
     strokes.set("u_seed", options.seed);
+
+    const Uniforms lines(*gl_, lines_.id());
+    set_camera_uniforms(lines, camera);
+    lines.set("u_line_width", options.line_width);
+    lines.set("u_cos_crease", cos_crease(options));
 
     set_style_uniforms(Uniforms(*gl_, composite_.id()), options);
 }
@@ -392,14 +419,22 @@ bool GpuRenderer::draw(const RenderOptions& options, std::string& error) {
         gl_->glDisable(GL_BLEND);
         end_pass("strokes");
     }
-    // (d) Composite.
+    // (d) Lines (--lines contour), from the pixel pass's surface texels.
+    if (options.lines == Lines::Contour) {
+        gl_->glBindTextureUnit(0, pixels_->texture(1));
+        draw_fullscreen(lines_.id(), *line_mask_);
+        end_pass("lines");
+    }
+    // (e) Composite.
     gl_->glBindTextureUnit(0, pixels_->texture());
     gl_->glBindTextureUnit(1, ink_->texture());
+    gl_->glBindTextureUnit(2, line_mask_->texture());
     draw_fullscreen(composite_.id(), *image_);
     end_pass("composite");
 
     gl_->glBindTextureUnit(0, 0);
     gl_->glBindTextureUnit(1, 0);
+    gl_->glBindTextureUnit(2, 0);
     gl_->glUseProgram(0);
     gl_->glBindVertexArray(0);
     gl_->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);

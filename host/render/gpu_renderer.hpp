@@ -18,11 +18,13 @@ namespace hf::render {
 /// One model's shaders and the render targets, kept between frames. Belongs to the context
 /// that was current at create(), which must be current whenever it is used or destroyed.
 ///
-/// A frame is four passes: (a) mega-pixels: one ray per n x n block centre into a
+/// A frame is five passes: (a) mega-pixels: one ray per n x n block centre into a
 /// ceil(W/n) x ceil(H/n) RGBA32F target (styles dither8, dither4, random, strokes); (b) pixels:
-/// one ray per pixel into a W x H RGBA32F target (grey, class, steps, evaluations); (c) strokes:
-/// instanced quads, up to 3 per block, inked with GL_MIN blending into an R32F target (style
-/// strokes); (d) composite: the final grey into an R32F target. Every target stores the image's
+/// one ray per pixel into a W x H RGBA32F target of two attachments (grey, class, steps,
+/// evaluations; the surface texel: normal and t); (c) strokes: instanced quads, up to 3 per
+/// block, inked with GL_MIN blending into an R32F target (style strokes); (d) lines (--lines
+/// contour): the line mask from the surface texels into an R32F target; (e) composite: the
+/// final grey into an R32F target. Every target stores the image's
 /// top row first. Passes (a) and (b) are one program (glsl/render/trace.frag), in which every
 /// field evaluation goes through a single hf_model call, so a model is compiled once.
 class GpuRenderer {
@@ -53,7 +55,11 @@ class GpuRenderer {
 
   private:
     GpuRenderer(const host::GlFunctions& gl, host::GlProgram trace, host::GlProgram strokes,
-                host::GlProgram composite, host::GlVertexArray vertex_array, int param_count);
+                host::GlProgram lines, host::GlProgram composite,
+                host::GlVertexArray vertex_array, int param_count);
+
+    /// Drops every render target.
+    void release_targets();
 
     /// (Re)creates the targets for a W x H image with n x n mega-pixels when they differ.
     bool ensure_targets(int width, int height, int block, std::string& error);
@@ -67,6 +73,7 @@ class GpuRenderer {
     const host::GlFunctions* gl_;
     host::GlProgram trace_;
     host::GlProgram strokes_;
+    host::GlProgram lines_;
     host::GlProgram composite_;
     host::GlVertexArray vertex_array_;
     /// Length of the model's u_a array.
@@ -79,6 +86,7 @@ class GpuRenderer {
     std::optional<host::FloatTarget> megapixels_;
     std::optional<host::FloatTarget> pixels_;
     std::optional<host::FloatTarget> ink_;
+    std::optional<host::FloatTarget> line_mask_;
     std::optional<host::FloatTarget> image_;
     /// Timings of the last draw(), in pass order.
     std::vector<std::pair<std::string, double>> pass_ms_;

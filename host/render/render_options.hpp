@@ -21,6 +21,12 @@ enum class Marching {
     Lipschitz, ///< the paper's: step |f| / L
 };
 
+/// How outlines are found (docs/rendering.md, "Lines").
+enum class Lines {
+    Paper,   ///< the paper's: a hit pixel is silhouette where |cos(n, v)| < threshold
+    Contour, ///< contours and creases from neighbouring pixels, drawn line_width pixels wide
+};
+
 enum class Backend { Gpu, Cpu };
 enum class GlApi { Egl, Osmesa };
 
@@ -30,8 +36,15 @@ struct RenderOptions {
     int height = 600;
     /// The box the camera frames and rays are clipped to (model comment, else 10).
     Bbox bbox{};
-    /// Silhouette when |cos(n, v)| < threshold.
+    /// Lines::Paper: silhouette when |cos(n, v)| < threshold.
     double threshold = 0.2;
+    /// How outlines are found; Lines::Paper ignores line_width and crease_angle.
+    Lines lines = Lines::Contour;
+    /// Lines::Contour: width of contour and crease lines in pixels (1 to 16).
+    double line_width = 2;
+    /// Lines::Contour: a crease line where the normals of neighbouring pixels of one surface
+    /// differ by more than this many degrees (0 to 180; 180 draws no creases).
+    double crease_angle = 60;
     /// Point lights in the camera frame around the bbox centre (docs/rendering.md).
     std::array<double, 3> light{60, 60, 100};
     std::optional<std::array<double, 3>> sub_light = std::array<double, 3>{60, -60, 50};

@@ -65,6 +65,16 @@ Style parse_style(const std::string& text) {
     throw UsageError{"unknown --style '" + text + "' (one of " + names + ")"};
 }
 
+render::Lines parse_lines(const std::string& text) {
+    if (text == "paper") {
+        return render::Lines::Paper;
+    }
+    if (text == "contour") {
+        return render::Lines::Contour;
+    }
+    throw UsageError{"unknown --lines '" + text + "' (one of paper, contour)"};
+}
+
 /// "WxH" as positive integers, checked against the project's size limit.
 void parse_size(const std::string& text, render::RenderOptions& options) {
     const std::size_t x = text.find_first_of("xX");
@@ -117,6 +127,21 @@ void add_render_options(CLI::App& command, RenderOptionArguments& arguments) {
     command
         .add_option("--threshold", arguments.threshold,
                     "Silhouette where |cos(normal, view)| is below this (0..1)")
+        ->capture_default_str();
+    command
+        .add_option("--lines", arguments.lines,
+                    "paper (silhouette where |cos(normal, view)| < --threshold, the paper's) or "
+                    "contour (contours and creases found between neighbouring pixels, drawn "
+                    "--line-width pixels wide)")
+        ->capture_default_str();
+    command
+        .add_option("--line-width", arguments.line_width,
+                    "Width of contour and crease lines in pixels, 1 to 16 (--lines contour)")
+        ->capture_default_str();
+    command
+        .add_option("--crease-angle", arguments.crease_angle,
+                    "Crease line where the normals of neighbouring pixels differ by more than "
+                    "this many degrees, 0 to 180; 180: no creases (--lines contour)")
         ->capture_default_str();
     command
         .add_option("--light", arguments.light,
@@ -173,6 +198,15 @@ render::RenderOptions make_render_options(const RenderOptionArguments& arguments
         throw UsageError{"bad --threshold: expected a number from 0 to 1"};
     }
     options.threshold = arguments.threshold;
+    options.lines = parse_lines(arguments.lines);
+    if (!(arguments.line_width >= 1 && arguments.line_width <= 16)) {
+        throw UsageError{"bad --line-width: expected a number of pixels from 1 to 16"};
+    }
+    options.line_width = arguments.line_width;
+    if (!(arguments.crease_angle >= 0 && arguments.crease_angle <= 180)) {
+        throw UsageError{"bad --crease-angle: expected a number of degrees from 0 to 180"};
+    }
+    options.crease_angle = arguments.crease_angle;
     options.light = parse_point("--light", arguments.light);
     if (arguments.sub_light == "none") {
         options.sub_light.reset();

@@ -19,6 +19,9 @@ struct RenderOptionArguments {
     std::string size = "600x600";
     std::string bbox;
     double threshold = 0.2;
+    std::string lines = "contour";
+    double line_width = 2;
+    double crease_angle = 60;
     std::string light = "60,60,100";
     std::string sub_light = "60,-60,50";
     double variation = 10;
@@ -36,7 +39,8 @@ struct UsageError {
     std::string message;
 };
 
-/// Adds the shared options (--style, --size, --bbox, --threshold, --light, --sub-light,
+/// Adds the shared options (--style, --size, --bbox, --threshold, --lines, --line-width,
+/// --crease-angle, --light, --sub-light,
 /// --variation, --seed, --lipschitz, -a, --object, --view, --perspective, --stroke-length) to
 /// `command`, filling `arguments` when it is parsed.
 void add_render_options(CLI::App& command, RenderOptionArguments& arguments);

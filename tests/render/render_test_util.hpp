@@ -39,10 +39,13 @@ inline CompileResult compile_text(const std::string& text) {
     return result;
 }
 
-/// Options for `model` at `size` x `size` in `style`, its bbox comment as the box.
+/// Options for `model` at `size` x `size` in `style` with the paper's lines, its bbox comment
+/// as the box.
 inline RenderOptions options_for(const CompileResult& model, Style style, int size) {
     RenderOptions options;
     options.style = style;
+    // The paper's lines unless a test asks for others.
+    options.lines = Lines::Paper;
     options.width = size;
     options.height = size;
     if (model.info.bbox) {

@@ -60,12 +60,13 @@ constexpr Style k_styles[] = {Style::Shaded,  Style::Silhouette, Style::Dither8,
 using Case = std::tuple<ModelSize, Style>;
 
 /// Renders one case on the GPU through `gl_api` and on the CPU, and compares the pictures.
-void expect_gpu_matches_cpu(const Case& test_case, GlApi gl_api) {
+void expect_gpu_matches_cpu(const Case& test_case, GlApi gl_api, Lines lines = Lines::Paper) {
     const auto& [model_size, style] = test_case;
     std::string error;
     const std::optional<CompileResult> model = compile_project_model(model_size.name, error);
     ASSERT_TRUE(model) << error;
     RenderOptions options = options_for(*model, style, model_size.size);
+    options.lines = lines;
     options.params = model->info.params.value_or(std::vector<double>{});
     const std::optional<RenderResult> gpu =
         render_model(*model, options, Backend::Gpu, gl_api, error);
@@ -88,6 +89,24 @@ TEST_P(EglMatchesCpu, render) { expect_gpu_matches_cpu(GetParam(), GlApi::Egl); 
 
 INSTANTIATE_TEST_SUITE_P(AllModels, EglMatchesCpu,
                          testing::Combine(testing::ValuesIn(k_cases), testing::ValuesIn(k_styles)),
+                         case_name);
+
+// --lines contour: the line pass (lines.frag) against edges.cpp.
+class EglContourMatchesCpu : public testing::TestWithParam<Case> {};
+
+TEST_P(EglContourMatchesCpu, render) {
+    expect_gpu_matches_cpu(GetParam(), GlApi::Egl, Lines::Contour);
+}
+
+constexpr ModelSize k_contour_cases[] = {
+    {"sphere", 200}, {"cube", 200, k_flat_strokes_tolerance}, {"torus", 160},
+    {"chair", 128},  {"ant", 72},
+};
+
+INSTANTIATE_TEST_SUITE_P(Models, EglContourMatchesCpu,
+                         testing::Combine(testing::ValuesIn(k_contour_cases),
+                                          testing::Values(Style::Silhouette, Style::Dither8,
+                                                          Style::Strokes)),
                          case_name);
 
 /// One way of setting the options that the defaults leave untouched.
@@ -128,6 +147,15 @@ const OptionCase k_option_cases[] = {
          o.light = {-40, 80, 60};
          o.sub_light.reset();
          o.threshold = 0.35;
+     }},
+    {"contour_perspective_width_crease",
+     [](RenderOptions& o) {
+         o.lines = Lines::Contour;
+         o.perspective_fov = 35;
+         o.azimuth = 30;
+         o.elevation = 25;
+         o.line_width = 3;
+         o.crease_angle = 45;
      }},
     {"seed_variation_stroke_length",
      [](RenderOptions& o) {

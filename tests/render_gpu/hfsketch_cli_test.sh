@@ -40,7 +40,7 @@ check "the SVG has stroke lines" grep -q '<line x1=' "$work/render.svg"
 check "the SVG has the outline" grep -q '<polyline stroke="black" points=' "$work/render.svg"
 check "--stats prints one line" test "$(lines "$work/stats.err")" -eq 1
 check "--stats prints a JSON object with the counters" grep -Eq \
-    '^\{"backend":"gpu","pixels":4800,"hits":[0-9]+,"mean_steps":[0-9.]+,"max_steps":[0-9]+,"field_evaluations":[0-9]+,"ms":\{"context":[0-9.]+,"shaders":[0-9.]+,"megapixels":[0-9.]+,"pixels":[0-9.]+,"strokes":[0-9.]+,"composite":[0-9.]+,"readback":[0-9.]+,"outlines":[0-9.]+\}\}$' \
+    '^\{"backend":"gpu","pixels":4800,"hits":[0-9]+,"mean_steps":[0-9.]+,"max_steps":[0-9]+,"field_evaluations":[0-9]+,"ms":\{"context":[0-9.]+,"shaders":[0-9.]+,"megapixels":[0-9.]+,"pixels":[0-9.]+,"strokes":[0-9.]+,"lines":[0-9.]+,"composite":[0-9.]+,"readback":[0-9.]+,"outlines":[0-9.]+\}\}$' \
     "$work/stats.err"
 for style in shaded silhouette dither8 dither4 random; do
     "$hfsketch" render "$sphere" -o "$work/$style.png" --style "$style" --size 40x40 2> "$work/$style.err"
@@ -54,7 +54,8 @@ check "--backend cpu with every option writes a PNG" test "$(png_size "$work/cpu
 check "--gl osmesa writes a PNG" test "$(png_size "$work/osmesa.png")" = "32 24"
 "$hfsketch" render --help > "$work/help.txt"
 for option in --style --size --bbox --threshold --light --sub-light --variation --seed \
-    --lipschitz -a --object --view --perspective --backend --gl --stroke-length --svg --stats; do
+    --lipschitz -a --object --view --perspective --backend --gl --stroke-length --svg --stats \
+    --lines --line-width --crease-angle; do
     check "--help describes $option" grep -q -- "$option" "$work/help.txt"
 done
 check "--help names the styles" grep -q "dither4" "$work/help.txt"
@@ -85,6 +86,15 @@ expect_failure "size 100000x100000" 2 \
     "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --size 100000x100000
 expect_failure "a malformed size" 2 "^hfsketch render: bad --size 'big': expected WIDTHxHEIGHT" \
     "$sphere" -o "$work/keep.png" --size big
+expect_failure "unknown lines" 2 \
+    "^hfsketch render: unknown --lines 'thick' \(one of paper, contour\)$" \
+    "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --lines thick
+expect_failure "a line width of 0" 2 \
+    "^hfsketch render: bad --line-width: expected a number of pixels from 1 to 16$" \
+    "$sphere" -o "$work/keep.png" --line-width 0
+expect_failure "a crease angle over 180" 2 \
+    "^hfsketch render: bad --crease-angle: expected a number of degrees from 0 to 180$" \
+    "$sphere" -o "$work/keep.png" --crease-angle 190
 expect_failure "a bad light" 2 "^hfsketch render: bad --light '1,2': expected X,Y,Z$" \
     "$sphere" -o "$work/keep.png" --light 1,2
 expect_failure "an unknown option" 2 "^hfsketch: .*--bogus" "$sphere" -o "$work/keep.png" --bogus

@@ -1,0 +1,93 @@
+// The line pass of the GPU renderer (--lines contour): fragment (i, j) of a W x H R32F target
+// is 1 where pixel (i, j) is on a contour or crease line, else 0 (docs/rendering.md, "Lines").
+// Compiled after "#version 450" and camera and edges.glsl. C++ twin:
+// host/cpu_reference/edges.cpp (edge_flags, is_line_pixel).
+
+// The pixel pass's surface target: (n, t) per pixel, t < 0 for a miss.
+layout(binding = 0) uniform sampler2D u_surface;
+
+layout(location = 0) out float o_line;
+
+bool inside_image(ivec2 q) {
+    return q.x >= 0 && q.y >= 0 && q.x < u_width && q.y < u_height;
+}
+
+Surfel surfel_at(ivec2 q) {
+    return surfel_from_texel(texelFetch(u_surface, q, 0), q.x, q.y);
+}
+
+// 4-neighbour k of a pixel: +x, -x, +y, -y.
+ivec2 neighbour_step(int k) {
+    return (k < 2) ? ivec2(k == 0 ? 1 : -1, 0) : ivec2(0, k == 2 ? 1 : -1);
+}
+
+// What pixel a owns of the edges to its 4-neighbours inside the image: contour_bit(k) and
+// crease_bit(k) per neighbour k, and k_edge_crease_centre where an axis has no crease to either
+// neighbour but one through a.
+int edge_flags(ivec2 a) {
+    Surfel sa = surfel_at(a);
+    if (!sa.hit) {
+        return 0;
+    }
+    int flags = 0;
+    for (int axis = 0; axis < 2; ++axis) {
+        ivec2 step = neighbour_step(2 * axis);
+        bool has_plus = inside_image(a + step);
+        bool has_minus = inside_image(a - step);
+        Surfel plus = surfel_at(has_plus ? a + step : a);
+        Surfel minus = surfel_at(has_minus ? a - step : a);
+        int edge_plus = has_plus ? pair_edge(sa, plus) : 0;
+        int edge_minus = has_minus ? pair_edge(sa, minus) : 0;
+        flags |= edge_bits(2 * axis, edge_plus) | edge_bits(2 * axis + 1, edge_minus);
+        if (edge_plus != k_edge_crease && edge_minus != k_edge_crease && has_plus && has_minus &&
+            crease_through(sa, minus, plus)) {
+            flags |= k_edge_crease_centre;
+        }
+    }
+    return flags;
+}
+
+// Pixel p is on a line when it hit and some pixel a of one surface with p (p itself, or one
+// without a depth break to p) owns an edge near p: a contour whose site (the midpoint of the
+// pixel edge between a and its neighbour) is closer than w to p's centre, a crease whose site
+// is closer than w / 2, or a crease through a whose centre is closer than w / 2 + 0.5
+// (w = u_line_width). So a contour line is w pixels across on the near side, a crease w
+// pixels centred on it (w + 1 through pixels).
+bool is_line_pixel(ivec2 p) {
+    Surfel sp = surfel_at(p);
+    if (!sp.hit) {
+        return false;
+    }
+    float w = u_line_width;
+    int reach = int(ceil(w + 0.5));
+    float owner_r2 = (w + 0.5) * (w + 0.5);
+    for (int dy = -reach; dy <= reach; ++dy) {
+        for (int dx = -reach; dx <= reach; ++dx) {
+            ivec2 a = p + ivec2(dx, dy);
+            float d2 = float(dx * dx + dy * dy);
+            if (d2 >= owner_r2 || !inside_image(a)) {
+                continue;
+            }
+            int flags = edge_flags(a);
+            if (flags == 0) {
+                continue;
+            }
+            bool owned = (flags & k_edge_crease_centre) != 0 && d2 < (0.5 * w + 0.5) * (0.5 * w + 0.5);
+            for (int k = 0; k < 4; ++k) {
+                vec2 site = vec2(a) + 0.5 * vec2(neighbour_step(k));
+                vec2 offset = vec2(p) - site;
+                float s2 = dot(offset, offset);
+                owned = owned || ((flags & contour_bit(k)) != 0 && s2 < w * w) ||
+                        ((flags & crease_bit(k)) != 0 && s2 < 0.25 * w * w);
+            }
+            if (owned && (d2 == 0.0 || !depth_break(sp, surfel_at(a), sqrt(d2)))) {
+                return true;
+            }
+        }
+    }
+    return false;
+}
+
+void main() {
+    o_line = is_line_pixel(ivec2(gl_FragCoord.xy)) ? 1.0 : 0.0;
+}
