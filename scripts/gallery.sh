@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
-# Renders docs/gallery/: our answers to the paper's figures (2, 4, 5, 7, 8), each with the command
-# that made it, and writes docs/gallery/README.md listing them. Usage: scripts/gallery.sh
+# Renders docs/gallery/: our answers to the paper's figures (2, 4, 5, 7, 8) with the paper's
+# rules (--lines paper --stroke-direction paper --stroke-anchor screen), then before/after
+# pictures of the three problems the paper leaves open (issue 7: line width, creases, strokes on
+# flat faces), each with the command that made it, and writes docs/gallery/README.md listing
+# them. Usage: scripts/gallery.sh
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 hfsketch_setup
@@ -48,11 +51,27 @@ figure "Fig. 5a: variation 10" fig5a_sphere_random10.png models/sphere.hf --line
 figure "Fig. 5b: variation 20" fig5b_sphere_random20.png models/sphere.hf --lines paper --style random --variation 20
 
 echo "## Fig. 7: pencil strokes" >> "$index"
-figure "Fig. 7: strokes along v x grad f" fig7_sphere_strokes.png models/sphere.hf --lines paper --style strokes
+figure "Fig. 7: strokes along v x grad f" fig7_sphere_strokes.png models/sphere.hf --lines paper --stroke-direction paper --stroke-anchor screen --style strokes
 
 echo "## Fig. 8: the paper's subjects in pencil strokes" >> "$index"
-figure "Fig. 8a: chair" fig8a_chair.png models/chair.hf --lines paper --style strokes --threshold 0.3
-figure "Fig. 8b: ant" fig8b_ant.png models/ant.hf --lines paper --style strokes --threshold 0.3
-figure "Fig. 8c: tiger" fig8c_tiger.png models/tiger.hf --lines paper --style strokes --threshold 0.4
-figure "Fig. 8d: sample HyperFun model" fig8d_sample.png models/sample.hf --lines paper --style strokes --threshold 0.3
+figure "Fig. 8a: chair" fig8a_chair.png models/chair.hf --lines paper --stroke-direction paper --stroke-anchor screen --style strokes --threshold 0.3
+figure "Fig. 8b: ant" fig8b_ant.png models/ant.hf --lines paper --stroke-direction paper --stroke-anchor screen --style strokes --threshold 0.3
+figure "Fig. 8c: tiger" fig8c_tiger.png models/tiger.hf --lines paper --stroke-direction paper --stroke-anchor screen --style strokes --threshold 0.4
+figure "Fig. 8d: sample HyperFun model" fig8d_sample.png models/sample.hf --lines paper --stroke-direction paper --stroke-anchor screen --style strokes --threshold 0.3
+echo "## Beyond the paper: even lines, creases, strokes on flat faces" >> "$index"
+echo "Each pair: the paper's rule, then ours (the defaults)." >> "$index"
+figure "1 before: the paper's silhouette, |cos| < 0.3 (thin or missing on the flat parts)" \
+    beyond1_chair_silhouette_paper.png models/chair.hf --lines paper --style silhouette --threshold 0.3
+figure "1 after: contour lines 2 pixels wide" \
+    beyond1_chair_silhouette_contour.png models/chair.hf --style silhouette
+figure "2 before: the paper's silhouette finds no edge of the cube" \
+    beyond2_cube_paper.png models/cube.hf --lines paper --style silhouette
+figure "2 after: contour and crease lines (--crease-angle 60)" \
+    beyond2_cube_contour.png models/cube.hf --style silhouette
+figure "3 before: a face towards the viewer, s = v x grad f vanishes: (1, 0) everywhere" \
+    beyond3_cube_facing_paper.png models/cube.hf --view 0,54.7344 --lines paper --stroke-direction paper
+figure "3 after: the face's own hatch tangent (--stroke-direction form), contour lines" \
+    beyond3_cube_facing_form.png models/cube.hf --view 0,54.7344
+figure "3 after, a round model: the ant with --crosshatch" \
+    beyond3_ant_crosshatch.png models/ant.hf --crosshatch
 echo "gallery written to $out"

@@ -49,6 +49,23 @@ Ray ray_at(float px, float py) {
     return ray;
 }
 
+// The image point (pixel units, as ray_at takes them) that world point q projects to;
+// perspective: q must lie in front of the eye.
+vec2 image_point(vec3 q) {
+    if (u_perspective) {
+        vec3 d = q - u_eye;
+        float z = dot(d, u_forward);
+        float aspect = float(u_width) / float(u_height);
+        float a = dot(d, u_right) / z;
+        float b = dot(d, u_up) / z;
+        return vec2((a / (u_tan_half_fov * aspect) + 1.0) * 0.5 * float(u_width),
+                    (1.0 - b / u_tan_half_fov) * 0.5 * float(u_height));
+    }
+    vec3 d = q - u_centre;
+    return vec2((dot(d, u_right) - u_left) / u_pixel_size,
+                (u_top - dot(d, u_up)) / u_pixel_size);
+}
+
 // Clips ray to the box [box_min, box_max] (slab test). On success returns true with the
 // parameter interval [t0, t1] (t0 >= 0) and entry_normal, the outward normal of the box face
 // the ray enters through (-direction when the origin is already inside). Returns false when the

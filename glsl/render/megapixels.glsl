@@ -4,7 +4,16 @@
 //
 // The mega-pixel target holds one RGBA32F texel per block, block (bx, by) at texel (bx, by):
 // (E, direction.x, direction.y, field evaluations of the centre ray). A block without a centre
-// hit has direction (0, 0); every other direction is a unit vector.
+// hit has direction (0, 0); every other direction is a unit vector. Its second attachment
+// holds (anchor.x, anchor.y, key, 1 with a key else 0) (encode_anchor; StrokeAnchor::Surface).
+
+// u_stroke_direction: the values of enum class StrokeDirection; u_stroke_anchor: StrokeAnchor.
+const int k_direction_paper = 0;
+const int k_direction_form = 1;
+const int k_anchor_screen = 0;
+const int k_anchor_surface = 1;
+uniform int u_stroke_direction;
+uniform int u_stroke_anchor;
 
 // What a block's centre ray found.
 struct MegaPixel {
@@ -13,7 +22,18 @@ struct MegaPixel {
     float e;
     // Unit screen stroke direction (x right, y down).
     vec2 direction;
+    // StrokeAnchor::Surface: where the strokes sit relative to the block's stroke centre
+    // (pixels, each axis within +-k_anchor_reach), and the key of the cell the centre ray hit;
+    // (0, 0) and no key otherwise.
+    vec2 anchor;
+    bool has_key;
+    uint key;
 };
+
+// A block without a centre hit.
+MegaPixel no_megapixel() {
+    return MegaPixel(false, 0.0, vec2(1.0, 0.0), vec2(0.0), false, 0u);
+}
 
 // The image point of block (bx, by)'s centre ray: (n bx + n/2, n by + n/2).
 vec2 megapixel_centre(int n, int bx, int by) {
@@ -24,13 +44,15 @@ vec2 megapixel_centre(int n, int bx, int by) {
 // The block that centre ray `centre` found (shade_megapixel without the tracing); right and up
 // are the camera's view frame.
 MegaPixel megapixel_from_centre(RaySample centre, vec3 right, vec3 up) {
-    MegaPixel block = MegaPixel(false, 0.0, vec2(1.0, 0.0));
+    MegaPixel block = no_megapixel();
     if (!centre.hit || centre.cut) {
         return block;
     }
     block.has_centre = true;
     block.e = centre.e;
-    block.direction = stroke_direction(centre.v, centre.n, right, up);
+    block.direction = (u_stroke_direction == k_direction_form)
+                          ? form_direction(centre.v, centre.n, right, up)
+                          : stroke_direction(centre.v, centre.n, right, up);
     return block;
 }
 
@@ -43,7 +65,19 @@ vec4 encode_megapixel(MegaPixel block, int evaluations) {
 // The block stored in a texel of the mega-pixel target.
 MegaPixel decode_megapixel(vec4 texel) {
     if (texel.yz == vec2(0.0)) {
-        return MegaPixel(false, 0.0, vec2(1.0, 0.0));
+        return no_megapixel();
     }
-    return MegaPixel(true, texel.x, texel.yz);
+    return MegaPixel(true, texel.x, texel.yz, vec2(0.0), false, 0u);
+}
+
+// The second attachment's texel of block (the key is below 2^24, exact in float).
+vec4 encode_anchor(MegaPixel block) {
+    return vec4(block.anchor, float(block.key), block.has_key ? 1.0 : 0.0);
+}
+
+// Sets the anchor and key of block from its second attachment's texel.
+void decode_anchor(inout MegaPixel block, vec4 texel) {
+    block.anchor = texel.xy;
+    block.has_key = texel.w > 0.5;
+    block.key = uint(texel.z);
 }

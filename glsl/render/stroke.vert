@@ -1,10 +1,12 @@
 // Pass (c) of the GPU renderer: the pencil strokes, drawn as one quad per possible stroke.
 // Compiled after "#version 450" and hash, stroke_rules, shading, megapixels and strokes.glsl.
-// Drawn with glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, blocks * k_max_strokes) and an
-// empty vertex array: instance b * k_max_strokes + k is stroke k of block b (row-major). A
+// Drawn with glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, blocks * k_max_block_strokes) and
+// an empty vertex array: instance b * k_max_block_strokes + k is stroke k of block b (row-major). A
 // stroke the block does not have is moved outside the clip volume, so nothing is drawn for it.
 
 layout(binding = 0) uniform sampler2D u_megapixels;
+// The mega-pixel target's second attachment: the anchors (megapixels.glsl).
+layout(binding = 1) uniform sampler2D u_megapixel_anchors;
 // W and H of the image, in pixels.
 uniform vec2 u_image_size;
 uniform float u_stroke_length;
@@ -20,12 +22,13 @@ layout(location = 2) flat out float v_grey;
 const float k_quad_margin = 1.0;
 
 void main() {
-    int block_index = gl_InstanceID / k_max_strokes;
-    int k = gl_InstanceID % k_max_strokes;
+    int block_index = gl_InstanceID / k_max_block_strokes;
+    int k = gl_InstanceID % k_max_block_strokes;
     int blocks_x = textureSize(u_megapixels, 0).x;
     int bx = block_index % blocks_x;
     int by = block_index / blocks_x;
     MegaPixel block = decode_megapixel(texelFetch(u_megapixels, ivec2(bx, by), 0));
+    decode_anchor(block, texelFetch(u_megapixel_anchors, ivec2(bx, by), 0));
     if (k >= block_stroke_count(block)) {
         gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
         return;
@@ -38,8 +41,9 @@ void main() {
     // Corner (gl_VertexID & 1, gl_VertexID >> 1) of the segment's rectangle, widened by the
     // half width and the margin along and across the stroke.
     float reach = k_stroke_half_width + k_quad_margin;
-    vec2 along = block.direction * reach;
-    vec2 across = vec2(-block.direction.y, block.direction.x) * reach;
+    vec2 direction = normalize(segment.to - segment.from);
+    vec2 along = direction * reach;
+    vec2 across = vec2(-direction.y, direction.x) * reach;
     vec2 end = ((gl_VertexID & 1) == 0) ? segment.from - along : segment.to + along;
     vec2 corner = end + (((gl_VertexID >> 1) == 0) ? -across : across);
     // Pixel coordinates (y down) to clip space; framebuffer row 0 is image row 0 (trace.frag).

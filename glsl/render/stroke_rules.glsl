@@ -2,14 +2,25 @@
 // extra strokes, the ink grey and the point-to-segment distance that decides inked pixels.
 // C++ twin: host/render/stroke_rules.hpp (same names, same order). Needs hash.glsl.
 
-// Most strokes a mega-pixel can get (Table 1).
+// Most strokes a mega-pixel can get from Table 1.
 const int k_max_strokes = 3;
+// Most strokes a mega-pixel can get with --crosshatch: Table 1's 3 and 2 across them.
+const int k_max_block_strokes = 5;
 // Ink grey of a stroke is this times E_block (0 black .. 1 white).
 const float k_stroke_ink = 0.75;
 // A pixel is inked when its centre is closer than this to the stroke segment (pixels).
 const float k_stroke_half_width = 0.5;
 // Below this length the screen stroke direction falls back to (1, 0).
 const float k_min_direction_length = 1e-6;
+// StrokeDirection::Form: below this screen length of s the direction turns towards the
+// surface's hatch tangent, fully at 0.
+const float k_flat_direction = 0.5;
+// StrokeAnchor::Surface: where the cell grid starts, in cells from the box's min corner
+// (stroke_rules.hpp); the cells' side comes as u_cell_size (anchors.glsl).
+const vec3 k_cell_phase = vec3(0.31831, 0.27183, 0.14142);
+// StrokeAnchor::Surface: how far the strokes of a block may move from the block centre along
+// each axis (pixels).
+const float k_anchor_reach = 6.0;
 
 // #{entries of D(8) greater than intensity}, i.e. the dither count of a mega-pixel with
 // intensity I = 64 E: D(8) holds each of 0..63 once, so this is clamp(63 - floor(I), 0, 64).
@@ -44,16 +55,57 @@ vec2 stroke_direction(vec3 v, vec3 n, vec3 right, vec3 up) {
     return screen / len;
 }
 
-// Farthest a stroke of a block can ink from the block centre, in pixels: the offset
-// (|p (2.5 + u1) + s (u2 - 0.5) 2| < 3.5 + 1), half the stroke length and the half width.
+// Farthest a stroke of a block can ink from the block centre, in pixels: the anchor
+// (|anchor| <= k_anchor_reach sqrt 2), the offset (|p (2.5 + u1) + s (u2 - 0.5) 2| < 3.5 + 1;
+// a cross stroke's 2.5), half the stroke length and the half width.
 float stroke_reach(float stroke_length) {
-    return 4.5 + 0.5 * stroke_length + k_stroke_half_width;
+    return k_anchor_reach * 1.4142135623730951 + 4.5 + 0.5 * stroke_length + k_stroke_half_width;
+}
+
+// The tangent that hatching follows where s is short: cross(n, e), e the coordinate axis least
+// aligned with the unit normal n (x before y before z on ties), normalized. It depends on the
+// normal alone, so a flat face has one hatching direction on the surface, whatever the view.
+vec3 hatch_tangent(vec3 n) {
+    vec3 a = abs(n);
+    vec3 e = (a.x <= a.y && a.x <= a.z) ? vec3(1.0, 0.0, 0.0)
+             : (a.y <= a.z)             ? vec3(0.0, 1.0, 0.0)
+                                        : vec3(0.0, 0.0, 1.0);
+    return normalize(cross(n, e));
+}
+
+// A unit screen direction as a doubled angle (cos 2a, sin 2a): strokes have no sense, so
+// directions u and -u are the same and blend without cancelling.
+vec2 doubled_angle(vec2 u) {
+    return vec2(u.x * u.x - u.y * u.y, 2.0 * u.x * u.y);
+}
+
+// StrokeDirection::Form: the screen direction of s (as stroke_direction) blended, by doubled
+// angles, with that of hatch_tangent(n) with weight clamp(1 - |s_screen| / k_flat_direction,
+// 0, 1); (1, 0) when the blend vanishes.
+vec2 form_direction(vec3 v, vec3 n, vec3 right, vec3 up) {
+    vec3 s = cross(v, -n);
+    vec2 screen = vec2(dot(s, right), -dot(s, up));
+    float len = length(screen);
+    vec3 h = hatch_tangent(n);
+    vec2 hatch = vec2(dot(h, right), -dot(h, up));
+    float hatch_len = length(hatch);
+    float weight = clamp(1.0 - len / k_flat_direction, 0.0, 1.0);
+    vec2 a = len >= k_min_direction_length ? doubled_angle(screen / len) : vec2(0.0);
+    vec2 b = hatch_len >= k_min_direction_length ? doubled_angle(hatch / hatch_len) : vec2(0.0);
+    vec2 d = (1.0 - weight) * a + weight * b;
+    if (length(d) < k_min_direction_length) {
+        return vec2(1.0, 0.0);
+    }
+    float angle = 0.5 * atan(d.y, d.x);
+    return vec2(cos(angle), sin(angle));
 }
 
 // Centre offset of stroke k (0, 1, 2) of block (bx, by) from the block centre, in pixels; s is
 // the unit screen direction. offset_0 = 0; with p = (-s.y, s.x),
 // u1 = hash01(bx, by, seed + 2k), u2 = hash01(bx, by, seed + 2k + 1):
 // offset_1 = p (2.5 + u1) + s (u2 - 0.5) 2, offset_2 = -p (2.5 + u1) + s (u2 - 0.5) 2.
+// Cross strokes k = 3, 4 (which run along p): offset = +-s (1.5 + u1).
+// StrokeAnchor::Surface passes (key, 0) of the block's cell as (bx, by).
 vec2 stroke_offset(int k, vec2 s, uint bx, uint by, uint seed) {
     if (k == 0) {
         return vec2(0.0);
@@ -61,6 +113,9 @@ vec2 stroke_offset(int k, vec2 s, uint bx, uint by, uint seed) {
     vec2 p = vec2(-s.y, s.x);
     float u1 = hash01(bx, by, seed + 2u * uint(k));
     float u2 = hash01(bx, by, seed + 2u * uint(k) + 1u);
+    if (k >= k_max_strokes) {
+        return (k == 3 ? 1.0 : -1.0) * s * (1.5 + u1);
+    }
     float side = (k == 1) ? 1.0 : -1.0;
     return side * p * (2.5 + u1) + s * (u2 - 0.5) * 2.0;
 }

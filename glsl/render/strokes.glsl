@@ -13,24 +13,35 @@ struct StrokeSegment {
     float grey; // 0 black .. 1 white
 };
 
-// Number of strokes of a block (0..3): none without a centre hit, else Table 1's count for
-// I = 64 E_block.
+// --crosshatch: two cross strokes more in the blocks of 3.
+uniform bool u_crosshatch;
+
+// Number of strokes of a block (0..5): none without a centre hit, else Table 1's count for
+// I = 64 E_block, and 2 cross strokes more for a block of 3 with u_crosshatch.
 int block_stroke_count(MegaPixel block) {
     if (!block.has_centre) {
         return 0;
     }
-    return strokes_for_black_count(black_count(64.0 * block.e));
+    int count = strokes_for_black_count(black_count(64.0 * block.e));
+    return (u_crosshatch && count == k_max_strokes) ? k_max_block_strokes : count;
 }
 
-// Stroke k (< block_stroke_count) of block (bx, by): centred at the block centre plus offset_k,
-// along the block's direction, stroke_length long, grey 0.75 E_block.
+// Stroke k (< block_stroke_count) of block (bx, by): centred at the block centre plus the
+// anchor plus offset_k (hashed from the block, or from its cell's key), along the block's
+// direction (cross strokes 3 and 4 across it), stroke_length long, grey 0.75 E_block.
 StrokeSegment block_stroke(MegaPixel block, int bx, int by, int k, float stroke_length,
                            uint seed) {
     // The centre of pixel (n bx + n/2, n by + n/2): see host/cpu_reference/strokes.cpp.
     vec2 centre = vec2(float(k_stroke_block * bx) + 0.5 * float(k_stroke_block) + 0.5,
                        float(k_stroke_block * by) + 0.5 * float(k_stroke_block) + 0.5);
-    vec2 half_stroke = block.direction * (0.5 * stroke_length);
-    vec2 mid = centre + stroke_offset(k, block.direction, uint(bx), uint(by), seed);
+    centre += block.anchor;
+    // The offsets' hash: the block, or the cell its centre ray hit.
+    uint a = block.has_key ? block.key : uint(bx);
+    uint b = block.has_key ? 0u : uint(by);
+    vec2 along = (k >= k_max_strokes) ? vec2(-block.direction.y, block.direction.x)
+                                      : block.direction;
+    vec2 half_stroke = along * (0.5 * stroke_length);
+    vec2 mid = centre + stroke_offset(k, block.direction, a, b, seed);
     StrokeSegment segment;
     segment.from = mid - half_stroke;
     segment.to = mid + half_stroke;

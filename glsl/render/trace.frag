@@ -1,9 +1,10 @@
 // Passes (a) and (b) of the GPU renderer (host/render/gpu_renderer.cpp): one ray per fragment.
 // Compiled after "#version 450", the model's GLSL (float hf_model(vec3 p), bool hf_failed) and
-// hash, bayer, camera, lighting, stroke_rules, marching, shading, megapixels and styles.glsl.
+// hash, bayer, camera, lighting, stroke_rules, marching, shading, megapixels, anchors and
+// styles.glsl.
 //
 // u_pass 0, the mega-pixel pass: fragment (bx, by) of a ceil(W/n) x ceil(H/n) target traces
-// block (bx, by)'s centre ray and writes its texel (megapixels.glsl).
+// block (bx, by)'s centre ray and writes its texel to output 0 and the anchor texel to output 1 (megapixels.glsl).
 // u_pass 1, the pixel pass: fragment (i, j) of a W x H target traces pixel (i, j)'s ray and
 // writes (grey byte, class, steps, field evaluations) to output 0 and the surface texel
 // (unit outward normal, ray parameter t of the hit; t = -1 for a miss) to output 1, which the
@@ -168,8 +169,12 @@ void main() {
     RaySample result = trace_ray(point);
     o_surface = vec4(0.0, 0.0, 0.0, -1.0);
     if (u_pass == k_pass_megapixels) {
-        o_texel = encode_megapixel(megapixel_from_centre(result, u_right, u_up),
-                                   result.evaluations);
+        MegaPixel centre_block = megapixel_from_centre(result, u_right, u_up);
+        if (centre_block.has_centre && u_stroke_anchor == k_anchor_surface) {
+            surface_anchor(result.p, point, centre_block);
+        }
+        o_texel = encode_megapixel(centre_block, result.evaluations);
+        o_surface = encode_anchor(centre_block);
         return;
     }
     if (result.hit) {
@@ -179,7 +184,7 @@ void main() {
     if (u_lines == k_lines_contour) {
         result.silhouette = false;
     }
-    MegaPixel block = MegaPixel(false, 0.0, vec2(1.0, 0.0));
+    MegaPixel block = no_megapixel();
     if (u_style == k_style_dither8 || u_style == k_style_dither4 || u_style == k_style_random) {
         block = decode_megapixel(texelFetch(u_megapixels, cell / u_block, 0));
     }

@@ -197,6 +197,10 @@ RenderResult render_cpu(const CompileResult& model, const RenderOptions& options
     if (options.lines == Lines::Contour) {
         line_pass(setup, surfels, result);
     }
+    result.hit_t.resize(surfels.size());
+    for (std::size_t k = 0; k < surfels.size(); ++k) {
+        result.hit_t[k] = static_cast<float>(surfels[k].t);
+    }
     if (options.style == Style::Strokes) {
         stroke_pass(setup, prototype, threads, grid, hit, result);
     }

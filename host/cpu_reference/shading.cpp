@@ -1,15 +1,21 @@
 #include "host/cpu_reference/shading.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
+
+#include "host/render/stroke_rules.hpp"
 
 namespace hf::render {
 
 RenderSetup::RenderSetup(const RenderOptions& options)
     : options_(options), camera_(options), lights_(make_lights(camera_, options)),
       march_(make_march_settings(options, camera_.diagonal_)),
-      gradient_step_(camera_.diagonal_ * std::ldexp(1.0, -13)) {}
+      gradient_step_(camera_.diagonal_ * std::ldexp(1.0, -13)),
+      cell_size_(k_cell_pixels * camera_.diagonal_ /
+                 (std::sqrt(3.0) * static_cast<double>(std::max(options.width, options.height)) *
+                  options.zoom)) {}
 
 glm::dvec3 field_gradient(hf::Evaluator& f, const glm::dvec3& p, double e) {
     glm::dvec3 dx(e, 0.0, 0.0);

@@ -13,24 +13,37 @@ constexpr int k_block = 8;
 
 } // namespace
 
+int block_stroke_count(const MegaPixel& block, bool crosshatch) {
+    if (!block.has_centre) {
+        return 0;
+    }
+    int count = strokes_for_black_count(black_count(64.0 * block.e));
+    return (crosshatch && count == k_max_strokes) ? k_max_block_strokes : count;
+}
+
 BlockStrokes block_strokes(const MegaPixel& block, int bx, int by, const RenderOptions& options) {
     BlockStrokes strokes;
-    if (!block.has_centre) {
-        return strokes;
-    }
-    strokes.count = strokes_for_black_count(black_count(64.0 * block.e));
+    strokes.count = block_stroke_count(block, options.crosshatch);
     // The centre of pixel (n bx + n/2, n by + n/2), half a pixel off the block's corner-point
     // centre, so that a horizontal or vertical stroke inks one row or column, not none.
     glm::dvec2 centre(static_cast<double>(k_block * bx) + 0.5 * k_block + 0.5,
                       static_cast<double>(k_block * by) + 0.5 * k_block + 0.5);
-    glm::dvec2 half = block.direction * (0.5 * options.stroke_length);
+    centre += block.anchor;
+    // The offsets' hash: the block, or the cell its centre ray hit.
+    const std::uint32_t a = block.has_key ? block.key : static_cast<std::uint32_t>(bx);
+    const std::uint32_t b = block.has_key ? 0u : static_cast<std::uint32_t>(by);
     for (int k = 0; k < strokes.count; ++k) {
-        glm::dvec2 mid = centre + stroke_offset(k, block.direction, static_cast<std::uint32_t>(bx),
-                                                static_cast<std::uint32_t>(by), options.seed);
+        const glm::dvec2 along = k >= k_max_strokes
+                                     ? glm::dvec2(-block.direction.y, block.direction.x)
+                                     : block.direction;
+        const glm::dvec2 half = along * (0.5 * options.stroke_length);
+        glm::dvec2 mid = centre + stroke_offset(k, block.direction, a, b, options.seed);
         StrokeSegment& segment = strokes.segments[static_cast<std::size_t>(k)];
         segment.from = mid - half;
         segment.to = mid + half;
         segment.grey = stroke_grey(block.e);
+        segment.block_x = bx;
+        segment.block_y = by;
     }
     return strokes;
 }

@@ -8,18 +8,24 @@
 #include "host/cpu_reference/megapixels.hpp"
 #include "host/render/image.hpp"
 #include "host/render/render_options.hpp"
+#include "host/render/stroke_rules.hpp"
 
 namespace hf::render {
 
-/// The strokes of one block (count 0..3 from Table 1).
+/// The strokes of one block (count 0..3 from Table 1, 5 with --crosshatch).
 struct BlockStrokes {
     int count = 0;
-    std::array<StrokeSegment, 3> segments{};
+    std::array<StrokeSegment, k_max_block_strokes> segments{};
 };
 
-/// The strokes of block (bx, by): none without a centre hit, else Table 1's count for
-/// I = 64 E_block, stroke k centred at the block centre plus offset_k, along the block's
-/// direction, `options.stroke_length` long, grey 0.75 E_block.
+/// Number of strokes of a block (0..5): none without a centre hit, else Table 1's count for
+/// I = 64 E_block, and 2 cross strokes more for a block of 3 with `crosshatch`.
+int block_stroke_count(const MegaPixel& block, bool crosshatch);
+
+/// The strokes of block (bx, by): block_stroke_count of them, stroke k centred at the block
+/// centre plus the anchor plus offset_k (hashed from the block, or from its cell's key), along
+/// the block's direction (cross strokes 3 and 4 across it), `options.stroke_length` long, grey
+/// 0.75 E_block.
 BlockStrokes block_strokes(const MegaPixel& block, int bx, int by, const RenderOptions& options);
 
 /// Darkest grey (0..1) of the strokes of the blocks around pixel (i, j) whose segment passes

@@ -66,6 +66,21 @@ Camera::Camera(const RenderOptions& options)
     }
 }
 
+glm::dvec2 Camera::image_point(const glm::dvec3& q) const {
+    if (perspective_) {
+        glm::dvec3 d = q - eye_;
+        double z = glm::dot(d, forward_);
+        double aspect = static_cast<double>(width_) / static_cast<double>(height_);
+        double a = glm::dot(d, right_) / z;
+        double b = glm::dot(d, up_) / z;
+        return glm::dvec2((a / (tan_half_fov_ * aspect) + 1.0) * 0.5 * static_cast<double>(width_),
+                          (1.0 - b / tan_half_fov_) * 0.5 * static_cast<double>(height_));
+    }
+    glm::dvec3 d = q - centre_;
+    return glm::dvec2((glm::dot(d, right_) - left_) / pixel_size_,
+                      (top_ - glm::dot(d, up_)) / pixel_size_);
+}
+
 Ray Camera::ray_at(double px, double py) const {
     Ray ray;
     if (perspective_) {

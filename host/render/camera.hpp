@@ -4,6 +4,7 @@
 // GLSL twin: glsl/render/camera.glsl (the host uploads the Camera fields as uniforms; ray_at
 // and clip_to_box are written line for line there).
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "host/render/render_options.hpp"
@@ -25,6 +26,10 @@ struct Camera {
     /// The ray of image point (px, py) in pixel units (x right, y down, pixel (i, j) has its
     /// centre at (i + 0.5, j + 0.5)).
     Ray ray_at(double px, double py) const;
+
+    /// The image point (pixel units, as ray_at takes them) that world point `q` projects to;
+    /// perspective: q must lie in front of the eye.
+    glm::dvec2 image_point(const glm::dvec3& q) const;
 
     int width_ = 0;
     int height_ = 0;

@@ -30,7 +30,8 @@ constexpr std::string_view k_trace_files[] = {"render/hash.glsl",         "rende
                                               "render/camera.glsl",       "render/lighting.glsl",
                                               "render/stroke_rules.glsl", "render/marching.glsl",
                                               "render/shading.glsl",      "render/megapixels.glsl",
-                                              "render/styles.glsl",       "render/trace.frag"};
+                                              "render/anchors.glsl",      "render/styles.glsl",
+                                              "render/trace.frag"};
 constexpr std::string_view k_stroke_vertex_files[] = {
     "render/hash.glsl",       "render/stroke_rules.glsl", "render/shading.glsl",
     "render/megapixels.glsl", "render/strokes.glsl",      "render/stroke.vert"};
@@ -340,12 +341,18 @@ void GpuRenderer::set_uniforms(const RenderOptions& options) const {
     trace.set("u_gradient_step", setup.gradient_step_);
     set_style_uniforms(trace, options);
     trace.set("u_block", megapixel_size(options.style));
+    // megapixels.glsl's k_direction_* and k_anchor_* follow enum classes StrokeDirection and
+    // StrokeAnchor; anchors.glsl.
+    trace.set("u_stroke_direction", static_cast<int>(options.stroke_direction));
+    trace.set("u_stroke_anchor", static_cast<int>(options.stroke_anchor));
+    trace.set("u_cell_size", setup.cell_size_);
 
     const Uniforms strokes(*gl_, strokes_.id());
     strokes.set("u_image_size", static_cast<double>(options.width),
                 static_cast<double>(options.height));
     strokes.set("u_stroke_length", options.stroke_length);
     strokes.set("u_seed", options.seed);
+    strokes.set("u_crosshatch", options.crosshatch);
 
     const Uniforms lines(*gl_, lines_.id());
     set_camera_uniforms(lines, camera);
@@ -406,7 +413,7 @@ bool GpuRenderer::draw(const RenderOptions& options, std::string& error) {
     gl_->glBindTextureUnit(0, megapixels_->texture());
     draw_fullscreen(trace, *pixels_);
     end_pass("pixels");
-    // (c) Strokes: up to k_max_strokes quads per block, the darkest ink wins.
+    // (c) Strokes: up to k_max_block_strokes quads per block, the darkest ink wins.
     const float white = 1.0f;
     gl_->glClearNamedFramebufferfv(ink_->framebuffer(), GL_COLOR, 0, &white);
     if (options.style == Style::Strokes) {
@@ -414,8 +421,11 @@ bool GpuRenderer::draw(const RenderOptions& options, std::string& error) {
         gl_->glEnable(GL_BLEND);
         gl_->glBlendEquation(GL_MIN);
         gl_->glUseProgram(strokes_.id());
+        gl_->glBindTextureUnit(0, megapixels_->texture());
+        gl_->glBindTextureUnit(1, megapixels_->texture(1));
         gl_->glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4,
-                                   megapixels_->width() * megapixels_->height() * k_max_strokes);
+                                   megapixels_->width() * megapixels_->height() *
+                                       k_max_block_strokes);
         gl_->glDisable(GL_BLEND);
         end_pass("strokes");
     }
@@ -448,14 +458,17 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options, st
     const Clock::time_point readback_start = Clock::now();
     std::optional<std::vector<float>> image = image_->read_back(error);
     std::optional<std::vector<float>> pixels = image ? pixels_->read_back(error) : std::nullopt;
+    std::optional<std::vector<float>> surface = pixels ? pixels_->read_back(error, 1) : std::nullopt;
     std::optional<std::vector<float>> blocks;
-    if (pixels && uses_megapixels(options.style)) {
+    std::optional<std::vector<float>> anchors;
+    if (surface && uses_megapixels(options.style)) {
         blocks = megapixels_->read_back(error);
-        if (!blocks) {
+        anchors = blocks ? megapixels_->read_back(error, 1) : std::nullopt;
+        if (!anchors) {
             return std::nullopt;
         }
     }
-    if (!pixels) {
+    if (!surface) {
         return std::nullopt;
     }
 
@@ -484,6 +497,12 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options, st
                 block.e = texel[0];
                 block.direction =
                     block.has_centre ? glm::dvec2(texel[1], texel[2]) : glm::dvec2(1.0, 0.0);
+                const float* anchor = anchors->data() +
+                                      k_megapixel_channels * texel_count(blocks_x, by) +
+                                      k_megapixel_channels * static_cast<std::size_t>(bx);
+                block.anchor = glm::dvec2(anchor[0], anchor[1]);
+                block.has_key = anchor[3] > 0.5f;
+                block.key = static_cast<std::uint32_t>(anchor[2]);
                 const auto evaluations = static_cast<long long>(texel[3]);
                 add_ray(evaluations - (block.has_centre ? k_gradient_evaluations : 0), evaluations);
                 if (options.style == Style::Strokes) {
@@ -501,7 +520,9 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options, st
     result.image.height = options.height;
     result.image.pixels.resize(count);
     std::vector<std::uint8_t> hit(count, 0);
+    result.hit_t.resize(count);
     for (std::size_t k = 0; k < count; ++k) {
+        result.hit_t[k] = (*surface)[k_pixel_channels * k + 3];
         result.image.pixels[k] = static_cast<std::uint8_t>((*image)[k]);
         const float* texel = pixels->data() + k_pixel_channels * k;
         hit[k] = texel[1] != k_class_background ? 1 : 0;

@@ -26,6 +26,9 @@ struct StrokeSegment {
     glm::dvec2 from;
     glm::dvec2 to;
     double grey = 0; ///< 0 black .. 1 white
+    /// The mega-pixel (bx, by) the stroke belongs to.
+    int block_x = 0;
+    int block_y = 0;
 };
 
 /// Counters of one render (--stats).
@@ -45,6 +48,9 @@ struct RenderResult {
     GreyImage image;
     std::vector<StrokeSegment> strokes;
     std::vector<std::vector<glm::dvec2>> outlines;
+    /// Ray parameter t of each pixel's hit (row-major, as the image), -1 for a miss: with the
+    /// camera, the point every pixel shows.
+    std::vector<float> hit_t;
     RenderStats stats;
 };
 

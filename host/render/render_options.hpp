@@ -27,6 +27,18 @@ enum class Lines {
     Contour, ///< contours and creases from neighbouring pixels, drawn line_width pixels wide
 };
 
+/// Which way the pencil strokes of a block run (docs/rendering.md, "Strokes").
+enum class StrokeDirection {
+    Paper, ///< the paper's s = v x grad f; (1, 0) where it vanishes (a face towards the viewer)
+    Form,  ///< s, turned towards a tangent fixed on the surface where s is short (flat, facing)
+};
+
+/// What the strokes of a block are placed and seeded by (docs/rendering.md, "Strokes").
+enum class StrokeAnchor {
+    Screen,  ///< the paper's: the block centre, offsets hashed from the block (bx, by)
+    Surface, ///< the object-space cell that the centre ray hits: strokes move with the surface
+};
+
 enum class Backend { Gpu, Cpu };
 enum class GlApi { Egl, Osmesa };
 
@@ -66,6 +78,10 @@ struct RenderOptions {
     std::array<double, 2> pan{0, 0};
     /// Stroke length in pixels (default: the mega-pixel width, 8).
     double stroke_length = 8;
+    StrokeDirection stroke_direction = StrokeDirection::Form;
+    StrokeAnchor stroke_anchor = StrokeAnchor::Screen;
+    /// Two more strokes across the three of the darkest blocks (Table 1's 49-64 black points).
+    bool crosshatch = false;
     /// a[1], a[2], ... of the model.
     std::vector<double> params;
 };

@@ -15,14 +15,30 @@
 
 namespace hf::render {
 
-/// Most strokes a mega-pixel can get (Table 1).
+/// Most strokes a mega-pixel can get from Table 1.
 inline constexpr int k_max_strokes = 3;
+/// Most strokes a mega-pixel can get with --crosshatch: Table 1's 3 and 2 across them.
+inline constexpr int k_max_block_strokes = 5;
 /// Ink grey of a stroke is this times E_block (0 black .. 1 white).
 inline constexpr double k_stroke_ink = 0.75;
 /// A pixel is inked when its centre is closer than this to the stroke segment (pixels).
 inline constexpr double k_stroke_half_width = 0.5;
 /// Below this length the screen stroke direction falls back to (1, 0).
 inline constexpr double k_min_direction_length = 1e-6;
+/// StrokeDirection::Form: below this screen length of s the direction turns towards the
+/// surface's hatch tangent, fully at 0.
+inline constexpr double k_flat_direction = 0.5;
+/// StrokeAnchor::Surface: the side of the object-space cells, in pixels of the unzoomed view
+/// 0,0 of a cube's box: a block's width, so that a surface facing the viewer has about one
+/// cell per block.
+inline constexpr double k_cell_pixels = 8.0;
+/// StrokeAnchor::Surface: where the cell grid starts, in cells from the box's min corner: not
+/// a simple fraction, so that no row of block centres lies on a cell boundary (where float and
+/// double would pick different cells).
+inline constexpr double k_cell_phase[3] = {0.31831, 0.27183, 0.14142};
+/// StrokeAnchor::Surface: how far the strokes of a block may move from the block centre along
+/// each axis (pixels).
+inline constexpr double k_anchor_reach = 6.0;
 
 /// #{entries of D(8) greater than `intensity`}, i.e. the dither count of a mega-pixel with
 /// intensity I = 64 E: D(8) holds each of 0..63 once, so this is clamp(63 - floor(I), 0, 64).
@@ -58,16 +74,59 @@ inline glm::dvec2 stroke_direction(const glm::dvec3& v, const glm::dvec3& n,
     return screen / len;
 }
 
-/// Farthest a stroke of a block can ink from the block centre, in pixels: the offset
-/// (|p (2.5 + u1) + s (u2 - 0.5) 2| < 3.5 + 1), half the stroke length and the half width.
+/// Farthest a stroke of a block can ink from the block centre, in pixels: the anchor
+/// (|anchor| <= k_anchor_reach sqrt 2), the offset (|p (2.5 + u1) + s (u2 - 0.5) 2| < 3.5 + 1;
+/// a cross stroke's 2.5), half the stroke length and the half width.
 inline double stroke_reach(double stroke_length) {
-    return 4.5 + 0.5 * stroke_length + k_stroke_half_width;
+    return k_anchor_reach * 1.4142135623730951 + 4.5 + 0.5 * stroke_length + k_stroke_half_width;
+}
+
+/// The tangent that hatching follows where s is short: cross(n, e), e the coordinate axis least
+/// aligned with the unit normal n (x before y before z on ties), normalized. It depends on the
+/// normal alone, so a flat face has one hatching direction on the surface, whatever the view.
+inline glm::dvec3 hatch_tangent(const glm::dvec3& n) {
+    glm::dvec3 a = glm::abs(n);
+    glm::dvec3 e = (a.x <= a.y && a.x <= a.z) ? glm::dvec3(1.0, 0.0, 0.0)
+                   : (a.y <= a.z)             ? glm::dvec3(0.0, 1.0, 0.0)
+                                              : glm::dvec3(0.0, 0.0, 1.0);
+    return glm::normalize(glm::cross(n, e));
+}
+
+/// A unit screen direction as a doubled angle (cos 2a, sin 2a): strokes have no sense, so
+/// directions u and -u are the same and blend without cancelling.
+inline glm::dvec2 doubled_angle(glm::dvec2 u) {
+    return glm::dvec2(u.x * u.x - u.y * u.y, 2.0 * u.x * u.y);
+}
+
+/// StrokeDirection::Form: the screen direction of s (as stroke_direction) blended, by doubled
+/// angles, with that of hatch_tangent(n) with weight clamp(1 - |s_screen| / k_flat_direction,
+/// 0, 1); (1, 0) when the blend vanishes.
+inline glm::dvec2 form_direction(const glm::dvec3& v, const glm::dvec3& n, const glm::dvec3& right,
+                                 const glm::dvec3& up) {
+    glm::dvec3 s = glm::cross(v, -n);
+    glm::dvec2 screen = glm::dvec2(glm::dot(s, right), -glm::dot(s, up));
+    double len = glm::length(screen);
+    glm::dvec3 h = hatch_tangent(n);
+    glm::dvec2 hatch = glm::dvec2(glm::dot(h, right), -glm::dot(h, up));
+    double hatch_len = glm::length(hatch);
+    double weight = std::clamp(1.0 - len / k_flat_direction, 0.0, 1.0);
+    glm::dvec2 a = len >= k_min_direction_length ? doubled_angle(screen / len) : glm::dvec2(0.0);
+    glm::dvec2 b =
+        hatch_len >= k_min_direction_length ? doubled_angle(hatch / hatch_len) : glm::dvec2(0.0);
+    glm::dvec2 d = (1.0 - weight) * a + weight * b;
+    if (glm::length(d) < k_min_direction_length) {
+        return glm::dvec2(1.0, 0.0);
+    }
+    double angle = 0.5 * std::atan2(d.y, d.x);
+    return glm::dvec2(std::cos(angle), std::sin(angle));
 }
 
 /// Centre offset of stroke `k` (0, 1, 2) of block (bx, by) from the block centre, in pixels;
 /// `s` is the unit screen direction. offset_0 = 0; with p = (-s.y, s.x),
 /// u1 = hash01(bx, by, seed + 2k), u2 = hash01(bx, by, seed + 2k + 1):
 /// offset_1 = p (2.5 + u1) + s (u2 - 0.5) 2, offset_2 = -p (2.5 + u1) + s (u2 - 0.5) 2.
+/// Cross strokes k = 3, 4 (which run along p): offset = +-s (1.5 + u1).
+/// StrokeAnchor::Surface passes (key, 0) of the block's cell as (bx, by).
 inline glm::dvec2 stroke_offset(int k, glm::dvec2 s, std::uint32_t bx, std::uint32_t by,
                                 std::uint32_t seed) {
     if (k == 0) {
@@ -76,6 +135,9 @@ inline glm::dvec2 stroke_offset(int k, glm::dvec2 s, std::uint32_t bx, std::uint
     glm::dvec2 p = glm::dvec2(-s.y, s.x);
     double u1 = hash01(bx, by, seed + 2u * static_cast<std::uint32_t>(k));
     double u2 = hash01(bx, by, seed + 2u * static_cast<std::uint32_t>(k) + 1u);
+    if (k >= k_max_strokes) {
+        return (k == 3 ? 1.0 : -1.0) * s * (1.5 + u1);
+    }
     double side = (k == 1) ? 1.0 : -1.0;
     return side * p * (2.5 + u1) + s * (u2 - 0.5) * 2.0;
 }

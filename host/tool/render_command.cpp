@@ -1,5 +1,6 @@
 #include "host/tool/render_command.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -40,12 +41,25 @@ std::string stats_json(const render::RenderStats& stats, const std::string& back
     return json + "}}";
 }
 
+/// Most frames --turntable takes.
+constexpr int k_max_turntable_frames = 1000;
+
 int fail(const std::string& message, int status) {
     std::cerr << "hfsketch render: " << message << "\n";
     return status;
 }
 
 } // namespace
+
+std::string turntable_path(const std::string& path, int frame, int frames) {
+    const std::filesystem::path file(path);
+    char number[16];
+    std::snprintf(number, sizeof number, frames > 100 ? "_%03d" : "_%02d", frame);
+    std::filesystem::path name = file.stem();
+    name += number;
+    name += file.extension();
+    return (file.parent_path() / name).string();
+}
 
 CLI::App* add_render_command(CLI::App& app, RenderArguments& arguments) {
     CLI::App* render = app.add_subcommand(
@@ -67,6 +81,11 @@ CLI::App* add_render_command(CLI::App& app, RenderArguments& arguments) {
         ->capture_default_str();
     render->add_option("--svg", arguments.svg,
                        "Also write the strokes and the silhouette outline as SVG to this file");
+    render->add_option("--turntable", arguments.turntable,
+                       "Render N frames instead of one, the camera's azimuth turned by 360/N "
+                       "degrees from each frame to the next starting at --view, written as "
+                       "NAME_00.png, NAME_01.png, ... for -o NAME.png (and NAME_00.svg, ... for "
+                       "--svg); 1 to 1000");
     render->add_flag("--stats", arguments.stats,
                      "Print one JSON line on standard error: pixels, hits, mean_steps, max_steps, "
                      "field_evaluations and the milliseconds of each pass (ms)");
@@ -92,10 +111,24 @@ int run_render(const RenderArguments& arguments) {
     } catch (const UsageError& e) {
         return fail(e.message, k_exit_usage);
     }
+    if (arguments.turntable < 0 || arguments.turntable > k_max_turntable_frames) {
+        return fail("bad --turntable: expected 1 to " + std::to_string(k_max_turntable_frames) +
+                        " frames",
+                    k_exit_usage);
+    }
+    const int frames = std::max(arguments.turntable, 1);
+    // The files of every frame: -o and --svg themselves without --turntable.
+    auto frame_path = [&](const std::string& path, int frame) {
+        return arguments.turntable == 0 || path.empty()
+                   ? path
+                   : turntable_path(path, frame, arguments.turntable);
+    };
     std::string error;
-    for (const std::string* path : {&arguments.output, &arguments.svg}) {
-        if (!path->empty() && !output_writable(*path, error)) {
-            return fail(error, k_exit_failed);
+    for (int frame = 0; frame < frames; ++frame) {
+        for (const std::string* path : {&arguments.output, &arguments.svg}) {
+            if (!path->empty() && !output_writable(frame_path(*path, frame), error)) {
+                return fail(error, k_exit_failed);
+            }
         }
     }
 
@@ -111,27 +144,32 @@ int run_render(const RenderArguments& arguments) {
     if (!model.ok) {
         return k_exit_failed;
     }
-    const render::RenderOptions options = make_render_options(arguments, model.info);
+    const render::RenderOptions first = make_render_options(arguments, model.info);
 
-    const std::optional<render::RenderResult> result =
-        render::render_model(model, options, backend, gl_api, error);
-    if (!result) {
-        return fail(error, k_exit_failed);
-    }
-    // The SVG first: when the PNG then fails, the SVG is removed again if it is new.
-    const bool svg_existed = !arguments.svg.empty() && std::filesystem::exists(arguments.svg);
-    if (!arguments.svg.empty() &&
-        !write_file_atomically(arguments.svg, render::render_svg(*result), error)) {
-        return fail(error, k_exit_failed);
-    }
-    if (!render::write_png(arguments.output, result->image, error)) {
-        if (!arguments.svg.empty() && !svg_existed) {
-            std::filesystem::remove(arguments.svg);
+    for (int frame = 0; frame < frames; ++frame) {
+        render::RenderOptions options = first;
+        options.azimuth = first.azimuth + 360.0 * frame / frames;
+        const std::string output = frame_path(arguments.output, frame);
+        const std::string svg = frame_path(arguments.svg, frame);
+        const std::optional<render::RenderResult> result =
+            render::render_model(model, options, backend, gl_api, error);
+        if (!result) {
+            return fail(error, k_exit_failed);
         }
-        return fail(error, k_exit_failed);
-    }
-    if (arguments.stats) {
-        std::cerr << stats_json(result->stats, arguments.backend) << "\n";
+        // The SVG first: when the PNG then fails, the SVG is removed again if it is new.
+        const bool svg_existed = !svg.empty() && std::filesystem::exists(svg);
+        if (!svg.empty() && !write_file_atomically(svg, render::render_svg(*result), error)) {
+            return fail(error, k_exit_failed);
+        }
+        if (!render::write_png(output, result->image, error)) {
+            if (!svg.empty() && !svg_existed) {
+                std::filesystem::remove(svg);
+            }
+            return fail(error, k_exit_failed);
+        }
+        if (arguments.stats) {
+            std::cerr << stats_json(result->stats, arguments.backend) << "\n";
+        }
     }
     return 0;
 }

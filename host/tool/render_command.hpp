@@ -18,11 +18,17 @@ struct RenderArguments : RenderOptionArguments {
     std::string backend = "gpu";
     std::string gl = "egl";
     bool stats = false;
+    /// Frames of a turntable; 0: one picture.
+    int turntable = 0;
 };
 
 /// Adds the `render` subcommand with every option (and its --help text) to `app`, filling
 /// `arguments` when it is parsed.
 CLI::App* add_render_command(CLI::App& app, RenderArguments& arguments);
+
+/// The file of frame `frame` of a turntable of `frames` frames written to `path`: NAME_00.png
+/// for NAME.png (two digits, three from 101 frames on), the extension kept.
+std::string turntable_path(const std::string& path, int frame, int frames);
 
 /// Runs `hfsketch render`. Prints one line "hfsketch render: <why>" on standard error (or the
 /// model's diagnostics) when it fails and writes no file then. Returns the exit status: 0

@@ -178,6 +178,19 @@ void add_render_options(CLI::App& command, RenderOptionArguments& arguments) {
         .add_option("--stroke-length", arguments.stroke_length,
                     "Length of a pencil stroke in pixels (style strokes)")
         ->capture_default_str();
+    command
+        .add_option("--stroke-direction", arguments.stroke_direction,
+                    "paper (s = v x grad f, the paper's) or form (s, turned towards a tangent "
+                    "fixed on the surface where the surface faces the viewer; style strokes)")
+        ->capture_default_str();
+    command
+        .add_option("--stroke-anchor", arguments.stroke_anchor,
+                    "screen (strokes at the block centre, offsets from the block, the paper's) "
+                    "or surface (strokes placed and seeded by the object-space cell the block's "
+                    "centre ray hits, so they move with the model; style strokes)")
+        ->capture_default_str();
+    command.add_flag("--crosshatch", arguments.crosshatch,
+                     "Two strokes across the three of the darkest blocks (style strokes)");
 }
 
 render::RenderOptions make_render_options(const RenderOptionArguments& arguments,
@@ -237,6 +250,22 @@ render::RenderOptions make_render_options(const RenderOptionArguments& arguments
         throw UsageError{"bad --stroke-length: expected a positive number of pixels"};
     }
     options.stroke_length = arguments.stroke_length;
+    if (arguments.stroke_direction == "paper" || arguments.stroke_direction == "form") {
+        options.stroke_direction = arguments.stroke_direction == "paper"
+                                       ? render::StrokeDirection::Paper
+                                       : render::StrokeDirection::Form;
+    } else {
+        throw UsageError{"unknown --stroke-direction '" + arguments.stroke_direction +
+                         "' (paper or form)"};
+    }
+    if (arguments.stroke_anchor == "screen" || arguments.stroke_anchor == "surface") {
+        options.stroke_anchor = arguments.stroke_anchor == "screen" ? render::StrokeAnchor::Screen
+                                                                    : render::StrokeAnchor::Surface;
+    } else {
+        throw UsageError{"unknown --stroke-anchor '" + arguments.stroke_anchor +
+                         "' (screen or surface)"};
+    }
+    options.crosshatch = arguments.crosshatch;
     options.params = info.params.value_or(std::vector<double>{});
     if (!arguments.params.empty()) {
         std::string error;

@@ -32,6 +32,9 @@ struct RenderOptionArguments {
     std::string view = "0,0";
     std::string perspective; ///< empty: not given (orthographic)
     double stroke_length = 8;
+    std::string stroke_direction = "form";
+    std::string stroke_anchor = "screen";
+    bool crosshatch = false;
 };
 
 /// A bad option value; `message` is the whole line after "hfsketch <command>: ".
@@ -41,7 +44,8 @@ struct UsageError {
 
 /// Adds the shared options (--style, --size, --bbox, --threshold, --lines, --line-width,
 /// --crease-angle, --light, --sub-light,
-/// --variation, --seed, --lipschitz, -a, --object, --view, --perspective, --stroke-length) to
+/// --variation, --seed, --lipschitz, -a, --object, --view, --perspective, --stroke-length,
+/// --stroke-direction, --stroke-anchor, --crosshatch) to
 /// `command`, filling `arguments` when it is parsed.
 void add_render_options(CLI::App& command, RenderOptionArguments& arguments);
 

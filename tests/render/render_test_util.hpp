@@ -44,8 +44,10 @@ inline CompileResult compile_text(const std::string& text) {
 inline RenderOptions options_for(const CompileResult& model, Style style, int size) {
     RenderOptions options;
     options.style = style;
-    // The paper's lines unless a test asks for others.
+    // The paper's lines and strokes unless a test asks for others.
     options.lines = Lines::Paper;
+    options.stroke_direction = StrokeDirection::Paper;
+    options.stroke_anchor = StrokeAnchor::Screen;
     options.width = size;
     options.height = size;
     if (model.info.bbox) {

@@ -67,6 +67,11 @@ void expect_gpu_matches_cpu(const Case& test_case, GlApi gl_api, Lines lines = L
     ASSERT_TRUE(model) << error;
     RenderOptions options = options_for(*model, style, model_size.size);
     options.lines = lines;
+    if (lines == Lines::Contour) {
+        // With the contour lines, the strokes of the defaults and surface anchors.
+        options.stroke_direction = StrokeDirection::Form;
+        options.stroke_anchor = StrokeAnchor::Surface;
+    }
     options.params = model->info.params.value_or(std::vector<double>{});
     const std::optional<RenderResult> gpu =
         render_model(*model, options, Backend::Gpu, gl_api, error);
@@ -156,6 +161,13 @@ const OptionCase k_option_cases[] = {
          o.elevation = 25;
          o.line_width = 3;
          o.crease_angle = 45;
+     }},
+    {"form_surface_crosshatch",
+     [](RenderOptions& o) {
+         o.stroke_direction = StrokeDirection::Form;
+         o.stroke_anchor = StrokeAnchor::Surface;
+         o.crosshatch = true;
+         o.azimuth = 20;
      }},
     {"seed_variation_stroke_length",
      [](RenderOptions& o) {

@@ -52,10 +52,19 @@ done
 check "--backend cpu with every option writes a PNG" test "$(png_size "$work/cpu.png")" = "32 32"
 "$hfsketch" render "$sphere" -o "$work/osmesa.png" --gl osmesa --size 32x24 2> "$work/osmesa.err"
 check "--gl osmesa writes a PNG" test "$(png_size "$work/osmesa.png")" = "32 24"
+"$hfsketch" render "$sphere" -o "$work/turn.png" --svg "$work/turn.svg" --size 24x24 \
+    --turntable 3 --crosshatch --stroke-anchor surface 2> "$work/turn.err"
+check "--turntable 3 exits 0" test $? -eq 0
+for frame in 00 01 02; do
+    check "--turntable 3 writes frame $frame" test "$(png_size "$work/turn_$frame.png")" = "24 24"
+    check "--turntable 3 writes the SVG of frame $frame" test -s "$work/turn_$frame.svg"
+done
+check "--turntable writes no unnumbered picture" test ! -e "$work/turn.png"
 "$hfsketch" render --help > "$work/help.txt"
 for option in --style --size --bbox --threshold --light --sub-light --variation --seed \
     --lipschitz -a --object --view --perspective --backend --gl --stroke-length --svg --stats \
-    --lines --line-width --crease-angle; do
+    --lines --line-width --crease-angle --stroke-direction --stroke-anchor --crosshatch \
+    --turntable; do
     check "--help describes $option" grep -q -- "$option" "$work/help.txt"
 done
 check "--help names the styles" grep -q "dither4" "$work/help.txt"
@@ -95,6 +104,12 @@ expect_failure "a line width of 0" 2 \
 expect_failure "a crease angle over 180" 2 \
     "^hfsketch render: bad --crease-angle: expected a number of degrees from 0 to 180$" \
     "$sphere" -o "$work/keep.png" --crease-angle 190
+expect_failure "an unknown stroke direction" 2 \
+    "^hfsketch render: unknown --stroke-direction 'up' \(paper or form\)$" \
+    "$sphere" -o "$work/keep.png" --stroke-direction up
+expect_failure "a negative turntable" 2 \
+    "^hfsketch render: bad --turntable: expected 1 to 1000 frames$" \
+    "$sphere" -o "$work/keep.png" --turntable -1
 expect_failure "a bad light" 2 "^hfsketch render: bad --light '1,2': expected X,Y,Z$" \
     "$sphere" -o "$work/keep.png" --light 1,2
 expect_failure "an unknown option" 2 "^hfsketch: .*--bogus" "$sphere" -o "$work/keep.png" --bogus

@@ -12,11 +12,11 @@
 #include <glm/trigonometric.hpp>
 #include <gtest/gtest.h>
 
-#include "hf2glsl/evaluator.hpp"
 #include "host/render/camera.hpp"
 #include "host/render/renderer.hpp"
 #include "tests/render/line_measure.hpp"
 #include "tests/render/render_test_util.hpp"
+#include "tests/render_gpu/cube_geometry.hpp"
 #include "tests/render_gpu/gpu_test_util.hpp"
 
 namespace hf::render::test {
@@ -94,39 +94,6 @@ INSTANTIATE_TEST_SUITE_P(Models, SilhouetteWidth,
                          testing::Values(WidthCase{"sphere", 0.2, 2}, WidthCase{"torus", 0.2, 2},
                                          WidthCase{"chair", 0.3, 2, true}, WidthCase{"sphere", 0.2, 5}),
                          width_case_name);
-
-/// The corners of models/cube.hf in world coordinates: the block [-3, 3]^3 under the model's
-/// two rotations. Which way each turn goes is read off the field itself: of the eight ways to
-/// compose the turns, the one whose corners lie on the surface.
-std::vector<glm::dvec3> cube_corners(const CompileResult& model) {
-    hf::Evaluator f(model.program, std::vector<double>{0.0});
-    const auto turn_x = [](glm::dvec3 p, double a) {
-        return glm::dvec3(p.x, std::cos(a) * p.y - std::sin(a) * p.z,
-                          std::sin(a) * p.y + std::cos(a) * p.z);
-    };
-    const auto turn_y = [](glm::dvec3 p, double a) {
-        return glm::dvec3(std::cos(a) * p.x + std::sin(a) * p.z, p.y,
-                          -std::sin(a) * p.x + std::cos(a) * p.z);
-    };
-    for (int variant = 0; variant < 8; ++variant) {
-        const double ax = (variant & 1) ? -0.6155 : 0.6155;
-        const double ay = (variant & 2) ? -0.7854 : 0.7854;
-        const bool x_first = (variant & 4) != 0;
-        std::vector<glm::dvec3> corners;
-        bool fits = true;
-        for (int k = 0; k < 8; ++k) {
-            glm::dvec3 c((k & 1) ? 3.0 : -3.0, (k & 2) ? 3.0 : -3.0, (k & 4) ? 3.0 : -3.0);
-            glm::dvec3 w = x_first ? turn_y(turn_x(c, ax), ay) : turn_x(turn_y(c, ay), ax);
-            fits = fits && f.value(w * 0.99) >= 0 && f.value(w * 1.01) < 0;
-            corners.push_back(w);
-        }
-        if (fits) {
-            return corners;
-        }
-    }
-    ADD_FAILURE() << "no composition of the turns puts the cube's corners on its surface";
-    return {};
-}
 
 /// Image point of world point q under the orthographic camera.
 glm::dvec2 project(const Camera& camera, const glm::dvec3& q) {
