@@ -69,9 +69,24 @@ figure "2 before: the paper's silhouette finds no edge of the cube" \
 figure "2 after: contour and crease lines (--crease-angle 60)" \
     beyond2_cube_contour.png models/cube.hf --style silhouette
 figure "3 before: a face towards the viewer, s = v x grad f vanishes: (1, 0) everywhere" \
-    beyond3_cube_facing_paper.png models/cube.hf --view 0,54.7344 --lines paper --stroke-direction paper
+    beyond3_cube_facing_paper.png models/cube.hf --view 0,54.7344 --lines paper --stroke-direction paper --stroke-anchor screen
 figure "3 after: the face's own hatch tangent (--stroke-direction form), contour lines" \
     beyond3_cube_facing_form.png models/cube.hf --view 0,54.7344
 figure "3 after, a round model: the ant with --crosshatch" \
     beyond3_ant_crosshatch.png models/ant.hf --crosshatch
+# The ant's turntable: 12 frames, 30 degrees apart (strokes on surface particles).
+mkdir -p "$out/turntable"
+"$hfsketch" render models/ant.hf --turntable 12 --size 300x300 -o "$out/turntable/ant.png"
+{
+    echo "### Turntable: the ant, 12 frames 30 degrees apart (300x300)"
+    echo
+    for frame in 00 01 02 03 04 05 06 07 08 09 10 11; do
+        echo "![frame $frame](turntable/ant_$frame.png)"
+    done
+    echo
+    echo '```sh'
+    echo "hfsketch render models/ant.hf --turntable 12 --size 300x300 -o docs/gallery/turntable/ant.png"
+    echo '```'
+    echo
+} >> "$index"
 echo "gallery written to $out"

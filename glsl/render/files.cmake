@@ -10,7 +10,7 @@ set(HF_GLSL_RENDER_FILES
     render/marching.glsl
     render/shading.glsl
     render/megapixels.glsl
-    render/anchors.glsl
+    render/particles.glsl
     render/styles.glsl
     render/strokes.glsl
     render/edges.glsl

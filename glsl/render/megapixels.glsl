@@ -4,8 +4,9 @@
 //
 // The mega-pixel target holds one RGBA32F texel per block, block (bx, by) at texel (bx, by):
 // (E, direction.x, direction.y, field evaluations of the centre ray). A block without a centre
-// hit has direction (0, 0); every other direction is a unit vector. Its second attachment
-// holds (anchor.x, anchor.y, key, 1 with a key else 0) (encode_anchor; StrokeAnchor::Surface).
+// hit has direction (0, 0); every other direction is a unit vector. The target's second and
+// third attachments hold the particles (encode_particles; StrokeAnchor::Surface):
+// (particle 0, particle 1) and (particle 2, particle count, 0).
 
 // u_stroke_direction: the values of enum class StrokeDirection; u_stroke_anchor: StrokeAnchor.
 const int k_direction_paper = 0;
@@ -22,17 +23,15 @@ struct MegaPixel {
     float e;
     // Unit screen stroke direction (x right, y down).
     vec2 direction;
-    // StrokeAnchor::Surface: where the strokes sit relative to the block's stroke centre
-    // (pixels, each axis within +-k_anchor_reach), and the key of the cell the centre ray hit;
-    // (0, 0) and no key otherwise.
-    vec2 anchor;
-    bool has_key;
-    uint key;
+    // StrokeAnchor::Surface: image points of the (up to 3) surface particles the block owns,
+    // lowest rank first, and how many (0 to 3); none otherwise.
+    vec2 particles[3];
+    int particle_count;
 };
 
 // A block without a centre hit.
 MegaPixel no_megapixel() {
-    return MegaPixel(false, 0.0, vec2(1.0, 0.0), vec2(0.0), false, 0u);
+    return MegaPixel(false, 0.0, vec2(1.0, 0.0), vec2[3](vec2(0.0), vec2(0.0), vec2(0.0)), 0);
 }
 
 // The image point of block (bx, by)'s centre ray: (n bx + n/2, n by + n/2).
@@ -67,17 +66,25 @@ MegaPixel decode_megapixel(vec4 texel) {
     if (texel.yz == vec2(0.0)) {
         return no_megapixel();
     }
-    return MegaPixel(true, texel.x, texel.yz, vec2(0.0), false, 0u);
+    MegaPixel block = no_megapixel();
+    block.has_centre = true;
+    block.e = texel.x;
+    block.direction = texel.yz;
+    return block;
 }
 
-// The second attachment's texel of block (the key is below 2^24, exact in float).
-vec4 encode_anchor(MegaPixel block) {
-    return vec4(block.anchor, float(block.key), block.has_key ? 1.0 : 0.0);
+// The second and third attachments' texels of block.
+vec4 encode_particles_01(MegaPixel block) {
+    return vec4(block.particles[0], block.particles[1]);
+}
+vec4 encode_particles_2(MegaPixel block) {
+    return vec4(block.particles[2], float(block.particle_count), 0.0);
 }
 
-// Sets the anchor and key of block from its second attachment's texel.
-void decode_anchor(inout MegaPixel block, vec4 texel) {
-    block.anchor = texel.xy;
-    block.has_key = texel.w > 0.5;
-    block.key = uint(texel.z);
+// Sets the particles of block from its second and third attachments' texels.
+void decode_particles(inout MegaPixel block, vec4 texel_01, vec4 texel_2) {
+    block.particles[0] = texel_01.xy;
+    block.particles[1] = texel_01.zw;
+    block.particles[2] = texel_2.xy;
+    block.particle_count = int(texel_2.z);
 }

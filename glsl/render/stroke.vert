@@ -5,8 +5,9 @@
 // stroke the block does not have is moved outside the clip volume, so nothing is drawn for it.
 
 layout(binding = 0) uniform sampler2D u_megapixels;
-// The mega-pixel target's second attachment: the anchors (megapixels.glsl).
-layout(binding = 1) uniform sampler2D u_megapixel_anchors;
+// The mega-pixel target's second and third attachments: the particles (megapixels.glsl).
+layout(binding = 1) uniform sampler2D u_particles_01;
+layout(binding = 2) uniform sampler2D u_particles_2;
 // W and H of the image, in pixels.
 uniform vec2 u_image_size;
 uniform float u_stroke_length;
@@ -28,7 +29,8 @@ void main() {
     int bx = block_index % blocks_x;
     int by = block_index / blocks_x;
     MegaPixel block = decode_megapixel(texelFetch(u_megapixels, ivec2(bx, by), 0));
-    decode_anchor(block, texelFetch(u_megapixel_anchors, ivec2(bx, by), 0));
+    decode_particles(block, texelFetch(u_particles_01, ivec2(bx, by), 0),
+                     texelFetch(u_particles_2, ivec2(bx, by), 0));
     if (k >= block_stroke_count(block)) {
         gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
         return;

@@ -15,12 +15,14 @@ const float k_min_direction_length = 1e-6;
 // StrokeDirection::Form: below this screen length of s the direction turns towards the
 // surface's hatch tangent, fully at 0.
 const float k_flat_direction = 0.5;
-// StrokeAnchor::Surface: where the cell grid starts, in cells from the box's min corner
-// (stroke_rules.hpp); the cells' side comes as u_cell_size (anchors.glsl).
+// StrokeAnchor::Surface (particles.glsl): where the cell grid starts, in cells from the box's
+// min corner; the particle search's reach; farthest a particle a block owns lies from the
+// block's stroke centre (stroke_rules.hpp says why).
 const vec3 k_cell_phase = vec3(0.31831, 0.27183, 0.14142);
-// StrokeAnchor::Surface: how far the strokes of a block may move from the block centre along
-// each axis (pixels).
-const float k_anchor_reach = 6.0;
+const float k_block_half_diagonal = 5.656854249492381;
+const float k_min_particle_facing = 0.35;
+const int k_max_particle_radius = 6;
+const float k_particle_reach = 6.4;
 
 // #{entries of D(8) greater than intensity}, i.e. the dither count of a mega-pixel with
 // intensity I = 64 E: D(8) holds each of 0..63 once, so this is clamp(63 - floor(I), 0, 64).
@@ -55,11 +57,11 @@ vec2 stroke_direction(vec3 v, vec3 n, vec3 right, vec3 up) {
     return screen / len;
 }
 
-// Farthest a stroke of a block can ink from the block centre, in pixels: the anchor
-// (|anchor| <= k_anchor_reach sqrt 2), the offset (|p (2.5 + u1) + s (u2 - 0.5) 2| < 3.5 + 1;
-// a cross stroke's 2.5), half the stroke length and the half width.
+// Farthest a stroke of a block can ink from the block centre, in pixels: the stroke's centre
+// (a particle within k_particle_reach, or the offset |p (2.5 + u1) + s (u2 - 0.5) 2| < 4.5),
+// half the stroke length and the half width.
 float stroke_reach(float stroke_length) {
-    return k_anchor_reach * 1.4142135623730951 + 4.5 + 0.5 * stroke_length + k_stroke_half_width;
+    return k_particle_reach + 0.5 * stroke_length + k_stroke_half_width;
 }
 
 // The tangent that hatching follows where s is short: cross(n, e), e the coordinate axis least
@@ -105,7 +107,6 @@ vec2 form_direction(vec3 v, vec3 n, vec3 right, vec3 up) {
 // u1 = hash01(bx, by, seed + 2k), u2 = hash01(bx, by, seed + 2k + 1):
 // offset_1 = p (2.5 + u1) + s (u2 - 0.5) 2, offset_2 = -p (2.5 + u1) + s (u2 - 0.5) 2.
 // Cross strokes k = 3, 4 (which run along p): offset = +-s (1.5 + u1).
-// StrokeAnchor::Surface passes (key, 0) of the block's cell as (bx, by).
 vec2 stroke_offset(int k, vec2 s, uint bx, uint by, uint seed) {
     if (k == 0) {
         return vec2(0.0);

@@ -26,22 +26,22 @@ int block_stroke_count(MegaPixel block) {
     return (u_crosshatch && count == k_max_strokes) ? k_max_block_strokes : count;
 }
 
-// Stroke k (< block_stroke_count) of block (bx, by): centred at the block centre plus the
-// anchor plus offset_k (hashed from the block, or from its cell's key), along the block's
-// direction (cross strokes 3 and 4 across it), stroke_length long, grey 0.75 E_block.
+// Stroke k (< block_stroke_count) of block (bx, by): centred on the block's particle k (cross
+// strokes 3 and 4 on particles 0 and 1) when it has one, else at the block centre plus
+// offset_k, along the block's direction (cross strokes across it), stroke_length long, grey
+// 0.75 E_block.
 StrokeSegment block_stroke(MegaPixel block, int bx, int by, int k, float stroke_length,
                            uint seed) {
     // The centre of pixel (n bx + n/2, n by + n/2): see host/cpu_reference/strokes.cpp.
     vec2 centre = vec2(float(k_stroke_block * bx) + 0.5 * float(k_stroke_block) + 0.5,
                        float(k_stroke_block * by) + 0.5 * float(k_stroke_block) + 0.5);
-    centre += block.anchor;
-    // The offsets' hash: the block, or the cell its centre ray hit.
-    uint a = block.has_key ? block.key : uint(bx);
-    uint b = block.has_key ? 0u : uint(by);
     vec2 along = (k >= k_max_strokes) ? vec2(-block.direction.y, block.direction.x)
                                       : block.direction;
     vec2 half_stroke = along * (0.5 * stroke_length);
-    vec2 mid = centre + stroke_offset(k, block.direction, a, b, seed);
+    int particle = (k < k_max_strokes) ? k : k - k_max_strokes;
+    vec2 mid = (particle < block.particle_count)
+                   ? block.particles[particle]
+                   : centre + stroke_offset(k, block.direction, uint(bx), uint(by), seed);
     StrokeSegment segment;
     segment.from = mid - half_stroke;
     segment.to = mid + half_stroke;

@@ -1,10 +1,11 @@
 // Passes (a) and (b) of the GPU renderer (host/render/gpu_renderer.cpp): one ray per fragment.
 // Compiled after "#version 450", the model's GLSL (float hf_model(vec3 p), bool hf_failed) and
-// hash, bayer, camera, lighting, stroke_rules, marching, shading, megapixels, anchors and
-// styles.glsl.
+// hash, bayer, camera, lighting, stroke_rules, marching, shading, megapixels, styles and
+// particles.glsl.
 //
 // u_pass 0, the mega-pixel pass: fragment (bx, by) of a ceil(W/n) x ceil(H/n) target traces
-// block (bx, by)'s centre ray and writes its texel to output 0 and the anchor texel to output 1 (megapixels.glsl).
+// block (bx, by)'s centre ray and writes its texel to output 0 and its particles to outputs 1 and 2
+// (megapixels.glsl).
 // u_pass 1, the pixel pass: fragment (i, j) of a W x H target traces pixel (i, j)'s ray and
 // writes (grey byte, class, steps, field evaluations) to output 0 and the surface texel
 // (unit outward normal, ray parameter t of the hit; t = -1 for a miss) to output 1, which the
@@ -25,6 +26,7 @@ layout(binding = 0) uniform sampler2D u_megapixels;
 
 layout(location = 0) out vec4 o_texel;
 layout(location = 1) out vec4 o_surface;
+layout(location = 2) out vec4 o_particles;
 
 // Phases of trace_ray's evaluation loop.
 const int k_phase_start = 0;    // f at the entry point o + t0 v
@@ -168,13 +170,16 @@ void main() {
                                                : vec2(cell) + 0.5;
     RaySample result = trace_ray(point);
     o_surface = vec4(0.0, 0.0, 0.0, -1.0);
+    o_particles = vec4(0.0);
     if (u_pass == k_pass_megapixels) {
         MegaPixel centre_block = megapixel_from_centre(result, u_right, u_up);
-        if (centre_block.has_centre && u_stroke_anchor == k_anchor_surface) {
-            surface_anchor(result.p, point, centre_block);
+        if (centre_block.has_centre && u_stroke_anchor == k_anchor_surface &&
+            u_style == k_style_strokes) {
+            select_particles(result.p, result.n, result.v, cell.x, cell.y, centre_block);
         }
         o_texel = encode_megapixel(centre_block, result.evaluations);
-        o_surface = encode_anchor(centre_block);
+        o_surface = encode_particles_01(centre_block);
+        o_particles = encode_particles_2(centre_block);
         return;
     }
     if (result.hit) {

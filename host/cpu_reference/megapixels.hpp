@@ -3,6 +3,7 @@
 // centre gives the block's E and stroke direction.
 // Shader counterpart: glsl/render/megapixels.glsl.
 
+#include <array>
 #include <cstdint>
 
 #include <glm/vec2.hpp>
@@ -19,12 +20,10 @@ struct MegaPixel {
     double e = 0;
     /// Unit screen stroke direction (x right, y down).
     glm::dvec2 direction{1.0, 0.0};
-    /// StrokeAnchor::Surface: where the strokes sit relative to the block's stroke centre
-    /// (pixels, each axis within +-k_anchor_reach), and the key of the cell the centre ray hit;
-    /// (0, 0) and no key otherwise.
-    glm::dvec2 anchor{0.0};
-    bool has_key = false;
-    std::uint32_t key = 0;
+    /// StrokeAnchor::Surface: image points of the (up to 3) surface particles the block owns,
+    /// lowest rank first, and how many (0 to 3); none otherwise.
+    std::array<glm::dvec2, 3> particles{};
+    int particle_count = 0;
     int steps = 0;
 };
 
@@ -37,12 +36,13 @@ bool uses_megapixels(Style style);
 /// Number of blocks across `pixels` pixels (the last block may be partial).
 int megapixel_count(int pixels, int n);
 
-/// StrokeAnchor::Surface: sets the key and anchor of `block` whose centre ray (image point
-/// `point`) hit p: the cell is (cx, cy, cz) = floor((p - box min) / cell + k_cell_phase), key =
-/// hash(cx, cy, cz) >> 8, and the anchor is the image point of the cell's centre minus `point`,
-/// each axis clamped to +-k_anchor_reach.
-void surface_anchor(const RenderSetup& setup, const glm::dvec3& p, glm::dvec2 point,
-                    MegaPixel& block);
+/// StrokeAnchor::Surface: the particles of block (bx, by) (8x8) whose centre ray hit p with
+/// unit outward normal n along v (docs/rendering.md, "Strokes"): every cell of side
+/// particle_size_ holds one particle at a hashed point; those within half a cell of the tangent
+/// plane at p, moved onto it, whose image point lies in the block, are the block's; it keeps
+/// the 3 of lowest rank.
+void select_particles(const RenderSetup& setup, const glm::dvec3& p, const glm::dvec3& n,
+                      const glm::dvec3& v, int bx, int by, MegaPixel& block);
 
 /// Casts the centre ray of block (bx, by) of size n, image point (n bx + n/2, n by + n/2).
 MegaPixel shade_megapixel(hf::Evaluator& f, const RenderSetup& setup, int n, int bx, int by);

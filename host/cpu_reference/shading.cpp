@@ -13,7 +13,7 @@ RenderSetup::RenderSetup(const RenderOptions& options)
     : options_(options), camera_(options), lights_(make_lights(camera_, options)),
       march_(make_march_settings(options, camera_.diagonal_)),
       gradient_step_(camera_.diagonal_ * std::ldexp(1.0, -13)),
-      cell_size_(k_cell_pixels * camera_.diagonal_ /
+      particle_size_(k_particle_pixels * camera_.diagonal_ /
                  (std::sqrt(3.0) * static_cast<double>(std::max(options.width, options.height)) *
                   options.zoom)) {}
 

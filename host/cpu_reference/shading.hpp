@@ -21,9 +21,9 @@ struct RenderSetup {
     MarchSettings march_;
     /// Central-difference step e = D * 2^-13.
     double gradient_step_ = 0;
-    /// StrokeAnchor::Surface: side of the object-space cells,
-    /// k_cell_pixels D / (sqrt(3) max(W, H) zoom).
-    double cell_size_ = 0;
+    /// StrokeAnchor::Surface: side of the particle cells,
+    /// k_particle_pixels D / (sqrt(3) max(W, H) zoom).
+    double particle_size_ = 0;
 };
 
 /// One ray's answer.

@@ -28,16 +28,19 @@ BlockStrokes block_strokes(const MegaPixel& block, int bx, int by, const RenderO
     // centre, so that a horizontal or vertical stroke inks one row or column, not none.
     glm::dvec2 centre(static_cast<double>(k_block * bx) + 0.5 * k_block + 0.5,
                       static_cast<double>(k_block * by) + 0.5 * k_block + 0.5);
-    centre += block.anchor;
-    // The offsets' hash: the block, or the cell its centre ray hit.
-    const std::uint32_t a = block.has_key ? block.key : static_cast<std::uint32_t>(bx);
-    const std::uint32_t b = block.has_key ? 0u : static_cast<std::uint32_t>(by);
     for (int k = 0; k < strokes.count; ++k) {
         const glm::dvec2 along = k >= k_max_strokes
                                      ? glm::dvec2(-block.direction.y, block.direction.x)
                                      : block.direction;
         const glm::dvec2 half = along * (0.5 * options.stroke_length);
-        glm::dvec2 mid = centre + stroke_offset(k, block.direction, a, b, options.seed);
+        // Stroke k sits on particle k (cross strokes on particles 0 and 1) when the block owns
+        // it, else at the block centre plus offset_k.
+        const int particle = k < k_max_strokes ? k : k - k_max_strokes;
+        const glm::dvec2 mid =
+            particle < block.particle_count
+                ? block.particles[static_cast<std::size_t>(particle)]
+                : centre + stroke_offset(k, block.direction, static_cast<std::uint32_t>(bx),
+                                         static_cast<std::uint32_t>(by), options.seed);
         StrokeSegment& segment = strokes.segments[static_cast<std::size_t>(k)];
         segment.from = mid - half;
         segment.to = mid + half;

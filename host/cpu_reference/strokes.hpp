@@ -22,10 +22,10 @@ struct BlockStrokes {
 /// I = 64 E_block, and 2 cross strokes more for a block of 3 with `crosshatch`.
 int block_stroke_count(const MegaPixel& block, bool crosshatch);
 
-/// The strokes of block (bx, by): block_stroke_count of them, stroke k centred at the block
-/// centre plus the anchor plus offset_k (hashed from the block, or from its cell's key), along
-/// the block's direction (cross strokes 3 and 4 across it), `options.stroke_length` long, grey
-/// 0.75 E_block.
+/// The strokes of block (bx, by): block_stroke_count of them, stroke k centred on the block's
+/// particle k (cross strokes 3 and 4 on particles 0 and 1) when it has one, else at the block
+/// centre plus offset_k, along the block's direction (cross strokes across it),
+/// `options.stroke_length` long, grey 0.75 E_block.
 BlockStrokes block_strokes(const MegaPixel& block, int bx, int by, const RenderOptions& options);
 
 /// Darkest grey (0..1) of the strokes of the blocks around pixel (i, j) whose segment passes

@@ -26,12 +26,11 @@ using Clock = std::chrono::steady_clock;
 
 // The shader files of each program, in the order they are concatenated after "#version 450"
 // (and, for the trace pass, the model). Each file needs the ones before it.
-constexpr std::string_view k_trace_files[] = {"render/hash.glsl",         "render/bayer.glsl",
-                                              "render/camera.glsl",       "render/lighting.glsl",
-                                              "render/stroke_rules.glsl", "render/marching.glsl",
-                                              "render/shading.glsl",      "render/megapixels.glsl",
-                                              "render/anchors.glsl",      "render/styles.glsl",
-                                              "render/trace.frag"};
+constexpr std::string_view k_trace_files[] = {
+    "render/hash.glsl",     "render/bayer.glsl",      "render/camera.glsl",
+    "render/lighting.glsl", "render/stroke_rules.glsl", "render/marching.glsl",
+    "render/shading.glsl",  "render/megapixels.glsl", "render/styles.glsl",
+    "render/particles.glsl", "render/trace.frag"};
 constexpr std::string_view k_stroke_vertex_files[] = {
     "render/hash.glsl",       "render/stroke_rules.glsl", "render/shading.glsl",
     "render/megapixels.glsl", "render/strokes.glsl",      "render/stroke.vert"};
@@ -288,12 +287,13 @@ bool GpuRenderer::ensure_targets(int width, int height, int block, std::string& 
     }
     width_ = 0;
     release_targets();
-    // Both trace passes draw into two attachments (trace.frag's o_texel and o_surface).
+    // Both trace passes draw into three attachments (trace.frag's o_texel, o_surface and
+    // o_particles).
     megapixels_ = host::FloatTarget::create(*gl_, megapixel_count(width, block),
                                             megapixel_count(height, block), k_megapixel_channels,
-                                            error, 2);
+                                            error, 3);
     if (megapixels_) {
-        pixels_ = host::FloatTarget::create(*gl_, width, height, k_pixel_channels, error, 2);
+        pixels_ = host::FloatTarget::create(*gl_, width, height, k_pixel_channels, error, 3);
     }
     if (pixels_) {
         ink_ = host::FloatTarget::create(*gl_, width, height, 1, error);
@@ -342,10 +342,10 @@ void GpuRenderer::set_uniforms(const RenderOptions& options) const {
     set_style_uniforms(trace, options);
     trace.set("u_block", megapixel_size(options.style));
     // megapixels.glsl's k_direction_* and k_anchor_* follow enum classes StrokeDirection and
-    // StrokeAnchor; anchors.glsl.
+    // StrokeAnchor; particles.glsl.
     trace.set("u_stroke_direction", static_cast<int>(options.stroke_direction));
     trace.set("u_stroke_anchor", static_cast<int>(options.stroke_anchor));
-    trace.set("u_cell_size", setup.cell_size_);
+    trace.set("u_particle_size", setup.particle_size_);
 
     const Uniforms strokes(*gl_, strokes_.id());
     strokes.set("u_image_size", static_cast<double>(options.width),
@@ -423,6 +423,7 @@ bool GpuRenderer::draw(const RenderOptions& options, std::string& error) {
         gl_->glUseProgram(strokes_.id());
         gl_->glBindTextureUnit(0, megapixels_->texture());
         gl_->glBindTextureUnit(1, megapixels_->texture(1));
+        gl_->glBindTextureUnit(2, megapixels_->texture(2));
         gl_->glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4,
                                    megapixels_->width() * megapixels_->height() *
                                        k_max_block_strokes);
@@ -460,11 +461,13 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options, st
     std::optional<std::vector<float>> pixels = image ? pixels_->read_back(error) : std::nullopt;
     std::optional<std::vector<float>> surface = pixels ? pixels_->read_back(error, 1) : std::nullopt;
     std::optional<std::vector<float>> blocks;
-    std::optional<std::vector<float>> anchors;
+    std::optional<std::vector<float>> particles_01;
+    std::optional<std::vector<float>> particles_2;
     if (surface && uses_megapixels(options.style)) {
         blocks = megapixels_->read_back(error);
-        anchors = blocks ? megapixels_->read_back(error, 1) : std::nullopt;
-        if (!anchors) {
+        particles_01 = blocks ? megapixels_->read_back(error, 1) : std::nullopt;
+        particles_2 = particles_01 ? megapixels_->read_back(error, 2) : std::nullopt;
+        if (!particles_2) {
             return std::nullopt;
         }
     }
@@ -497,12 +500,13 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options, st
                 block.e = texel[0];
                 block.direction =
                     block.has_centre ? glm::dvec2(texel[1], texel[2]) : glm::dvec2(1.0, 0.0);
-                const float* anchor = anchors->data() +
-                                      k_megapixel_channels * texel_count(blocks_x, by) +
-                                      k_megapixel_channels * static_cast<std::size_t>(bx);
-                block.anchor = glm::dvec2(anchor[0], anchor[1]);
-                block.has_key = anchor[3] > 0.5f;
-                block.key = static_cast<std::uint32_t>(anchor[2]);
+                const std::size_t at = k_megapixel_channels * texel_count(blocks_x, by) +
+                                       k_megapixel_channels * static_cast<std::size_t>(bx);
+                const float* p01 = particles_01->data() + at;
+                const float* p2 = particles_2->data() + at;
+                block.particles = {glm::dvec2(p01[0], p01[1]), glm::dvec2(p01[2], p01[3]),
+                                   glm::dvec2(p2[0], p2[1])};
+                block.particle_count = static_cast<int>(p2[2]);
                 const auto evaluations = static_cast<long long>(texel[3]);
                 add_ray(evaluations - (block.has_centre ? k_gradient_evaluations : 0), evaluations);
                 if (options.style == Style::Strokes) {

@@ -36,7 +36,7 @@ enum class StrokeDirection {
 /// What the strokes of a block are placed and seeded by (docs/rendering.md, "Strokes").
 enum class StrokeAnchor {
     Screen,  ///< the paper's: the block centre, offsets hashed from the block (bx, by)
-    Surface, ///< the object-space cell that the centre ray hits: strokes move with the surface
+    Surface, ///< particles fixed in object space, owned by the block they land in on screen
 };
 
 enum class Backend { Gpu, Cpu };
@@ -79,7 +79,7 @@ struct RenderOptions {
     /// Stroke length in pixels (default: the mega-pixel width, 8).
     double stroke_length = 8;
     StrokeDirection stroke_direction = StrokeDirection::Form;
-    StrokeAnchor stroke_anchor = StrokeAnchor::Screen;
+    StrokeAnchor stroke_anchor = StrokeAnchor::Surface;
     /// Two more strokes across the three of the darkest blocks (Table 1's 49-64 black points).
     bool crosshatch = false;
     /// a[1], a[2], ... of the model.

@@ -28,17 +28,24 @@ inline constexpr double k_min_direction_length = 1e-6;
 /// StrokeDirection::Form: below this screen length of s the direction turns towards the
 /// surface's hatch tangent, fully at 0.
 inline constexpr double k_flat_direction = 0.5;
-/// StrokeAnchor::Surface: the side of the object-space cells, in pixels of the unzoomed view
-/// 0,0 of a cube's box: a block's width, so that a surface facing the viewer has about one
-/// cell per block.
-inline constexpr double k_cell_pixels = 8.0;
+/// StrokeAnchor::Surface: the side of the object-space cells that hold one stroke particle
+/// each, in pixels of the unzoomed view 0,0 of a cube's box: a face towards the viewer has
+/// about 6 particles per 8x8 block, more than Table 1's 3 strokes.
+inline constexpr double k_particle_pixels = 3.2;
+/// StrokeAnchor::Surface: the particle search reaches this far on screen from the centre ray's
+/// image point (half a block's diagonal, pixels) ...
+inline constexpr double k_block_half_diagonal = 5.656854249492381;
+/// ... divided by |cos(n, v)|, but by no less than this (grazing surfaces may get fewer), and
+/// never more than this many cells along each axis.
+inline constexpr double k_min_particle_facing = 0.35;
+inline constexpr int k_max_particle_radius = 6;
 /// StrokeAnchor::Surface: where the cell grid starts, in cells from the box's min corner: not
 /// a simple fraction, so that no row of block centres lies on a cell boundary (where float and
 /// double would pick different cells).
 inline constexpr double k_cell_phase[3] = {0.31831, 0.27183, 0.14142};
-/// StrokeAnchor::Surface: how far the strokes of a block may move from the block centre along
-/// each axis (pixels).
-inline constexpr double k_anchor_reach = 6.0;
+/// StrokeAnchor::Surface: farthest a particle a block owns lies from the block's stroke centre
+/// (the half diagonal from the image point (8 bx + 4, 8 by + 4) and the half pixel to C).
+inline constexpr double k_particle_reach = 6.4;
 
 /// #{entries of D(8) greater than `intensity`}, i.e. the dither count of a mega-pixel with
 /// intensity I = 64 E: D(8) holds each of 0..63 once, so this is clamp(63 - floor(I), 0, 64).
@@ -74,11 +81,11 @@ inline glm::dvec2 stroke_direction(const glm::dvec3& v, const glm::dvec3& n,
     return screen / len;
 }
 
-/// Farthest a stroke of a block can ink from the block centre, in pixels: the anchor
-/// (|anchor| <= k_anchor_reach sqrt 2), the offset (|p (2.5 + u1) + s (u2 - 0.5) 2| < 3.5 + 1;
-/// a cross stroke's 2.5), half the stroke length and the half width.
+/// Farthest a stroke of a block can ink from the block centre, in pixels: the stroke's centre
+/// (a particle within k_particle_reach, or the offset |p (2.5 + u1) + s (u2 - 0.5) 2| < 4.5),
+/// half the stroke length and the half width.
 inline double stroke_reach(double stroke_length) {
-    return k_anchor_reach * 1.4142135623730951 + 4.5 + 0.5 * stroke_length + k_stroke_half_width;
+    return k_particle_reach + 0.5 * stroke_length + k_stroke_half_width;
 }
 
 /// The tangent that hatching follows where s is short: cross(n, e), e the coordinate axis least
@@ -126,7 +133,6 @@ inline glm::dvec2 form_direction(const glm::dvec3& v, const glm::dvec3& n, const
 /// u1 = hash01(bx, by, seed + 2k), u2 = hash01(bx, by, seed + 2k + 1):
 /// offset_1 = p (2.5 + u1) + s (u2 - 0.5) 2, offset_2 = -p (2.5 + u1) + s (u2 - 0.5) 2.
 /// Cross strokes k = 3, 4 (which run along p): offset = +-s (1.5 + u1).
-/// StrokeAnchor::Surface passes (key, 0) of the block's cell as (bx, by).
 inline glm::dvec2 stroke_offset(int k, glm::dvec2 s, std::uint32_t bx, std::uint32_t by,
                                 std::uint32_t seed) {
     if (k == 0) {

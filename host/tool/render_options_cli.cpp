@@ -186,8 +186,8 @@ void add_render_options(CLI::App& command, RenderOptionArguments& arguments) {
     command
         .add_option("--stroke-anchor", arguments.stroke_anchor,
                     "screen (strokes at the block centre, offsets from the block, the paper's) "
-                    "or surface (strokes placed and seeded by the object-space cell the block's "
-                    "centre ray hits, so they move with the model; style strokes)")
+                    "or surface (strokes on particles fixed in object space, owned by the block "
+                    "they land in, so they move with the model; style strokes)")
         ->capture_default_str();
     command.add_flag("--crosshatch", arguments.crosshatch,
                      "Two strokes across the three of the darkest blocks (style strokes)");

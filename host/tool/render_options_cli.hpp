@@ -33,7 +33,7 @@ struct RenderOptionArguments {
     std::string perspective; ///< empty: not given (orthographic)
     double stroke_length = 8;
     std::string stroke_direction = "form";
-    std::string stroke_anchor = "screen";
+    std::string stroke_anchor = "surface";
     bool crosshatch = false;
 };
 
