@@ -120,7 +120,9 @@ CompileResult compile(const SourceFile& source, const CompileOptions& options) {
         result.info.object = object.name;
         result.info.param_count = object.a_length;
         if (options.emit_glsl) {
-            result.glsl = emit_glsl(*program);
+            GlslText glsl = emit_glsl(*program);
+            result.glsl = std::move(glsl.text);
+            result.glsl_line_offsets = std::move(glsl.line_offsets);
             if (options.validate_glsl) {
                 const GlslCheck validation = validate_glsl_fragment(
                     "#version 450\n" + result.glsl +
@@ -144,6 +146,7 @@ CompileResult compile(const SourceFile& source, const CompileOptions& options) {
         result.program = std::move(program);
     } else {
         result.glsl.clear();
+        result.glsl_line_offsets.clear();
     }
     return result;
 }

@@ -34,6 +34,10 @@ struct CompileResult {
     /// `vec2 hf_model_interval(vec3 box_min, vec3 box_max)` (docs/interval.md) and
     /// `uniform float u_a[N]` with N = `info.param_count`.
     std::string glsl;
+    /// Per line of `glsl` (index 0 is line 1): the byte offset in the source of the statement
+    /// or object header it was made from, or k_no_source_offset (glsl_emitter.hpp) for library
+    /// code. A GL driver's complaint about a line of `glsl` can so be reported at the model.
+    std::vector<std::size_t> glsl_line_offsets;
     /// The chosen object and the model's metadata comments.
     ModelInfo info;
 };

@@ -1,10 +1,28 @@
 #include "hf2glsl/model_info.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
 namespace hf {
+
+namespace {
+
+/// The number in the fewest significant digits that read back the same (%.17g at most).
+std::string shortest(double value) {
+    char text[32];
+    for (int digits = 1; digits <= 17; ++digits) {
+        std::snprintf(text, sizeof text, "%.*g", digits, value);
+        if (std::strtod(text, nullptr) == value) {
+            break;
+        }
+    }
+    return text;
+}
+
+} // namespace
 
 std::optional<std::vector<double>> parse_number_list(const std::string& text,
                                                      std::string& error) {
@@ -62,9 +80,29 @@ std::optional<Bbox> parse_bbox(const std::string& text, std::string& error) {
         error = "the bounding box must be 1, 2, 3 or 6 numbers, not " + std::to_string(v.size());
         return std::nullopt;
     }
-    for (int axis = 0; axis < 3; ++axis) {
-        if (!(box.max[static_cast<std::size_t>(axis)] > box.min[static_cast<std::size_t>(axis)])) {
-            error = std::string("the bounding box is empty or inverted along ") + "xyz"[axis];
+    double largest = 0;
+    for (std::size_t axis = 0; axis < 3; ++axis) {
+        for (const double coordinate : {box.min[axis], box.max[axis]}) {
+            if (std::abs(coordinate) > k_bbox_max_coordinate) {
+                error = "the bounding box coordinate " + shortest(coordinate) +
+                        " is beyond +-1e15 (the GPU computes in single precision)";
+                return std::nullopt;
+            }
+            largest = std::max(largest, std::abs(coordinate));
+        }
+    }
+    for (std::size_t axis = 0; axis < 3; ++axis) {
+        const char name = "xyz"[axis];
+        const double side = box.max[axis] - box.min[axis];
+        if (!(side > 0)) {
+            error = std::string("the bounding box is empty or inverted along ") + name;
+            return std::nullopt;
+        }
+        if (side < k_bbox_min_side || side < k_bbox_min_relative_side * largest) {
+            error = std::string("the bounding box is too thin along ") + name + " (" +
+                    shortest(side) +
+                    "): single precision needs a side of at least 1e-15 and at least 1e-6 of "
+                    "the largest coordinate";
             return std::nullopt;
         }
     }

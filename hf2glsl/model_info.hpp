@@ -26,10 +26,18 @@ struct ModelInfo {
     std::optional<std::vector<double>> params;
 };
 
+/// Limits of a bounding box, so that the GPU's single-precision floats can hold it: lengths
+/// between 1e-15 and 1e15 (fields scale with their squares, which then stay within float range)
+/// and every side at least 1e-6 of the largest coordinate (about 8 float steps; a thinner box
+/// cannot be told apart from a plane).
+inline constexpr double k_bbox_max_coordinate = 1e15;
+inline constexpr double k_bbox_min_side = 1e-15;
+inline constexpr double k_bbox_min_relative_side = 1e-6;
+
 /// Parses the polygonizer's -b syntax: 1 number (cube [-v,v]^3), 2 (every axis [v1,v2]), 3
 /// (half-extents per axis) or 6 (xmin,ymin,zmin,xmax,ymax,zmax), separated by commas or spaces.
-/// Returns nullopt and sets `error` (a plain sentence) when the text is not one of those or the
-/// box is empty or inverted.
+/// Returns nullopt and sets `error` (a plain sentence) when the text is not one of those, the
+/// box is empty or inverted, or it is beyond the limits above.
 std::optional<Bbox> parse_bbox(const std::string& text, std::string& error);
 
 /// Parses a comma-separated list of numbers (-a syntax).

@@ -26,7 +26,9 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(BboxCase{"10", {{-10, -10, -10}, {10, 10, 10}}},
                       BboxCase{"-1,2", {{-1, -1, -1}, {2, 2, 2}}},
                       BboxCase{"1 2 3", {{-1, -2, -3}, {1, 2, 3}}},
-                      BboxCase{"-1,-2,-3,4,5,6", {{-1, -2, -3}, {4, 5, 6}}}));
+                      BboxCase{"-1,-2,-3,4,5,6", {{-1, -2, -3}, {4, 5, 6}}},
+                      BboxCase{"1e15", {{-1e15, -1e15, -1e15}, {1e15, 1e15, 1e15}}},
+                      BboxCase{"1e-15,2e-15", {{1e-15, 1e-15, 1e-15}, {2e-15, 2e-15, 2e-15}}}));
 
 struct BadBboxCase {
     const char* text;
@@ -48,7 +50,17 @@ INSTANTIATE_TEST_SUITE_P(
         BadBboxCase{"1,2,3,4", "the bounding box must be 1, 2, 3 or 6 numbers, not 4"},
         BadBboxCase{"0", "the bounding box is empty or inverted along x"},
         BadBboxCase{"1,1,1,2,0,2", "the bounding box is empty or inverted along y"},
-        BadBboxCase{"1,q", "the bounding box must be 1, 2, 3 or 6 numbers: 'q' is not a number"}));
+        BadBboxCase{"1,q", "the bounding box must be 1, 2, 3 or 6 numbers: 'q' is not a number"},
+        BadBboxCase{"1e300", "the bounding box coordinate -1e+300 is beyond +-1e15 (the GPU "
+                             "computes in single precision)"},
+        BadBboxCase{"0,0,0,1,2e15,1", "the bounding box coordinate 2e+15 is beyond +-1e15 (the "
+                                      "GPU computes in single precision)"},
+        BadBboxCase{"1e-16", "the bounding box is too thin along x (2e-16): single precision "
+                             "needs a side of at least 1e-15 and at least 1e-6 of the largest "
+                             "coordinate"},
+        BadBboxCase{"0,0,1024,1,1,1024.0009765625",
+                    "the bounding box is too thin along z (0.0009765625): single precision needs "
+                    "a side of at least 1e-15 and at least 1e-6 of the largest coordinate"}));
 
 TEST(ModelInfo, CommentsAreRead) {
     const auto result = test::compile_text("-- bbox: 1,2,3\n-- Params: 0.5, 2\n"

@@ -5,8 +5,10 @@
 //   - a failed compilation has at least one error and no program or GLSL; a successful one has
 //     both and no error;
 //   - every diagnostic points inside the text (its offset is at most the text's length);
-//   - no "internal error" (the generated GLSL must always compile).
+//   - no "internal error" (the generated GLSL must always compile);
+//   - every line of the GLSL maps to a place inside the text or to none (glsl_line_offsets).
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -15,6 +17,7 @@
 
 #include "hf2glsl/compile.hpp"
 #include "hf2glsl/evaluator.hpp"
+#include "hf2glsl/glsl_emitter.hpp"
 
 namespace {
 
@@ -58,6 +61,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     if (result.program == nullptr || result.glsl.empty()) {
         violated("a successful compilation returned no program or no GLSL", "");
+    }
+    if (result.glsl_line_offsets.size() !=
+        static_cast<std::size_t>(std::count(result.glsl.begin(), result.glsl.end(), '\n'))) {
+        violated("glsl_line_offsets does not have one entry per GLSL line", "");
+    }
+    for (const std::size_t offset : result.glsl_line_offsets) {
+        if (offset != hf::k_no_source_offset && offset > source.text.size()) {
+            violated("a GLSL line maps past the end of the text", std::to_string(offset));
+        }
     }
 
     hf::Evaluator evaluator(result.program, result.info.params.value_or(std::vector<double>{}));
