@@ -15,6 +15,7 @@
 #include "host/cpu_reference/strokes.hpp"
 #include "host/gl/gl_errors.hpp"
 #include "host/gl/shader_program.hpp"
+#include "host/render/driver_log.hpp"
 #include "host/render/renderer.hpp"
 #include "host/render/stroke_rules.hpp"
 
@@ -111,17 +112,23 @@ class StageText {
 };
 
 /// Builds a program of a vertex and a fragment stage; on failure `error` ends with the legend
-/// of the stage that failed.
+/// of the stage that failed. When `model` is given, source string 0 of the fragment stage is its
+/// GLSL: the driver's errors about it come first, as diagnostics at the model's statements.
 std::optional<host::GlProgram> build(const host::GlFunctions& gl, const StageText& vertex,
                                      const StageText& fragment, const char* what,
-                                     std::string& error) {
+                                     const CompileResult* model, std::string& error) {
     const host::ShaderStage stages[] = {vertex.stage(GL_VERTEX_SHADER),
                                         fragment.stage(GL_FRAGMENT_SHADER)};
     std::optional<host::GlProgram> program = host::build_program(gl, stages, error);
     if (!program) {
         const bool vertex_failed = error.rfind("vertex", 0) == 0;
+        const std::string at_model =
+            model != nullptr && !vertex_failed ? map_driver_log(error, 0, *model) : "";
         error = std::string("the ") + what + " shaders did not build: " + error + "(" +
                 (vertex_failed ? vertex : fragment).legend() + ")";
+        if (!at_model.empty()) {
+            error = "the GL driver rejected the GLSL made from the model:\n" + at_model + error;
+        }
     }
     return program;
 }
@@ -244,21 +251,22 @@ std::optional<GpuRenderer> GpuRenderer::create(const host::GlFunctions& gl,
         return std::nullopt;
     }
     std::optional<host::GlProgram> trace_program =
-        build(gl, fullscreen, trace, "ray tracing", error);
+        build(gl, fullscreen, trace, "ray tracing", &model, error);
     if (!trace_program) {
         return std::nullopt;
     }
     std::optional<host::GlProgram> stroke_program =
-        build(gl, stroke_vertex, stroke_fragment, "stroke", error);
+        build(gl, stroke_vertex, stroke_fragment, "stroke", nullptr, error);
     if (!stroke_program) {
         return std::nullopt;
     }
-    std::optional<host::GlProgram> lines_program = build(gl, fullscreen, lines, "line", error);
+    std::optional<host::GlProgram> lines_program =
+        build(gl, fullscreen, lines, "line", nullptr, error);
     if (!lines_program) {
         return std::nullopt;
     }
     std::optional<host::GlProgram> composite_program =
-        build(gl, fullscreen, composite, "composite", error);
+        build(gl, fullscreen, composite, "composite", nullptr, error);
     if (!composite_program) {
         return std::nullopt;
     }

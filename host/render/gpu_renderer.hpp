@@ -31,7 +31,8 @@ class GpuRenderer {
   public:
     /// Compiles the programs for `model` (a successful compile) with the functions of the
     /// current context. Returns nullopt and sets `error` (with the driver's info log) when a
-    /// shader does not compile or link.
+    /// shader does not compile or link; when the driver rejects lines made from the model,
+    /// `error` starts with them as diagnostics at the model (file:line:col: error: ...).
     static std::optional<GpuRenderer> create(const host::GlFunctions& gl,
                                              const CompileResult& model, std::string& error);
 

@@ -188,5 +188,34 @@ TEST(GpuRenderer, reports_a_shader_that_does_not_build) {
         << error;
 }
 
+TEST(GpuRenderer, maps_the_drivers_errors_back_to_the_model) {
+    // glslang accepted the generated GLSL; a line changed afterwards gets a real complaint from
+    // the driver (Mesa here), which must come back at the model statement that made the line.
+    const std::string text = "-- bbox: 3\n"
+                             "m(x[3], a[1]) {\n"
+                             "  r = 2;\n"
+                             "  m = r * r - x[1] * x[1];\n"
+                             "}\n";
+    CompileResult model = compile(SourceFile{"rejected.hf", text}, CompileOptions{});
+    ASSERT_TRUE(model.ok);
+    const std::string line = "v_r = 2.0;";
+    const std::size_t at = model.glsl.find(line);
+    ASSERT_NE(at, std::string::npos) << model.glsl;
+    model.glsl.replace(at, line.size(), "v_r = hf_no_such_function(2.0);");
+    std::string error;
+    const std::unique_ptr<host::GlContext> context = host::create_egl_surfaceless_context(error);
+    ASSERT_NE(context, nullptr) << error;
+    EXPECT_FALSE(GpuRenderer::create(context->gl(), model, error));
+    const std::string expected_start =
+        "the GL driver rejected the GLSL made from the model:\n"
+        "rejected.hf:3:3: error: the GL driver rejected the GLSL made from here: ";
+    EXPECT_EQ(error.substr(0, expected_start.size()), expected_start) << error;
+    EXPECT_NE(error.find("hf_no_such_function"), std::string::npos) << error;
+    EXPECT_NE(error.find("\n    r = 2;\n    ^\nthe ray tracing shaders did not build: fragment "
+                         "shader did not compile:\n"),
+              std::string::npos)
+        << error;
+}
+
 } // namespace
 } // namespace hf::render::test
