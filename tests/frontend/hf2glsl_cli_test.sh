@@ -7,17 +7,8 @@ shared=$2
 models=$3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-failures=0
-check() { # description, then a command that must succeed
-    local what=$1
-    shift
-    if "$@"; then
-        echo "ok: $what"
-    else
-        echo "FAILED: $what"
-        failures=$((failures + 1))
-    fi
-}
+# shellcheck source=tests/check.sh
+source "$(dirname "${BASH_SOURCE[0]}")/../check.sh"
 
 # GLSL to stdout and to a file.
 "$hf2glsl" "$shared/hyperfun/models/sphere.hf" > "$work/sphere.glsl"
@@ -65,8 +56,4 @@ check "--help describes --eval" grep -q -- "--eval" "$work/help.txt"
 "$hf2glsl" "$models/sphere.hf" --bogus 2> /dev/null
 check "an unknown option exits 2" test $? -eq 2
 
-if [ "$failures" -gt 0 ]; then
-    echo "$failures check(s) failed"
-    exit 1
-fi
-echo "all hf2glsl command checks passed"
+finish_checks "all hf2glsl command checks passed"

@@ -7,17 +7,8 @@ hfsketch=$1
 models=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-failures=0
-check() { # description, then a command that must succeed
-    local what=$1
-    shift
-    if "$@"; then
-        echo "ok: $what"
-    else
-        echo "FAILED: $what"
-        failures=$((failures + 1))
-    fi
-}
+# shellcheck source=tests/check.sh
+source "$(dirname "${BASH_SOURCE[0]}")/../check.sh"
 # Width and height from a PNG's IHDR chunk ("W H"); nothing when the file is not a PNG.
 png_size() {
     [ "$(od -An -tx1 -N8 "$1" | tr -d ' \n')" = "89504e470d0a1a0a" ] || return 1
@@ -60,6 +51,10 @@ for frame in 00 01 02; do
     check "--turntable 3 writes the SVG of frame $frame" test -s "$work/turn_$frame.svg"
 done
 check "--turntable writes no unnumbered picture" test ! -e "$work/turn.png"
+# The largest size, which GL (llvmpipe too) must allow.
+"$hfsketch" render "$sphere" -o "$work/widest.png" --style shaded --size 16384x1 \
+    2> "$work/widest.err"
+check "--size 16384x1 writes a PNG" test "$(png_size "$work/widest.png")" = "16384 1"
 "$hfsketch" render --help > "$work/help.txt"
 for option in --style --size --bbox --threshold --light --sub-light --variation --seed \
     --lipschitz -a --object --view --perspective --backend --gl --stroke-length --svg --stats \
@@ -126,6 +121,78 @@ run_with=(env __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json)
 expect_failure "no GL available" 1 "^hfsketch render: no GL context available: " \
     "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --size 16x16 --gl egl
 run_with=()
+expect_failure "an empty --bbox" 2 \
+    "^hfsketch render: bad --bbox '0': the bounding box is empty or inverted along x$" \
+    "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --bbox 0
+expect_failure "an inverted --bbox" 2 \
+    "^hfsketch render: bad --bbox '-1,-1,1,1,-2,2': the bounding box is empty or inverted along y$" \
+    "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --bbox -1,-1,1,1,-2,2
+expect_failure "a --bbox beyond single precision" 2 \
+    "^hfsketch render: bad --bbox '1e300': the bounding box coordinate -1e\+300 is beyond \+-1e15 \(the GPU computes in single precision\)$" \
+    "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --bbox 1e300
+expect_failure "a --bbox too thin for single precision" 2 \
+    "^hfsketch render: bad --bbox '1e-16': the bounding box is too thin along x \(2e-16\): single precision needs a side of at least 1e-15 and at least 1e-6 of the largest coordinate$" \
+    "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --bbox 1e-16
+expect_failure "a size one over the limit" 2 \
+    "^hfsketch render: bad --size '16385x8': the image size 16385x8 is too large: at most 16384 pixels per side$" \
+    "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --size 16385x8
+# A model whose bbox comment is inverted: a diagnostic at the comment, the source line, a caret.
+printf -- '-- bbox: 2,1\nm(x[3], a[1]) {\n  m = 1;\n}\n' > "$work/inverted.hf"
+"$hfsketch" render "$work/inverted.hf" -o "$work/keep.png" --svg "$work/new.svg" \
+    2> "$work/inverted.err"
+check "an inverted bbox comment exits 1" test $? -eq 1
+check "an inverted bbox comment is reported at the comment" test "$(cat "$work/inverted.err")" = \
+    "$work/inverted.hf:1:1: error: malformed '-- bbox:' comment: the bounding box is empty or inverted along x
+  -- bbox: 2,1
+  ^"
+check "an inverted bbox comment leaves the output untouched" \
+    test "$(cat "$work/keep.png")" = "old picture"
+check "an inverted bbox comment writes no SVG" test ! -e "$work/new.svg"
+
+# Fields with no value or infinite values render, on both back ends: a field that fails
+# everywhere (sqrt of a negative number) and one that is -inf everywhere are the background,
+# exactly as an empty model; +inf everywhere fills the box (its front face, a cut hit).
+field_model() { # name, expression of m
+    printf -- '-- bbox: 2\nm(x[3], a[1]) {\n  m = %s;\n}\n' "$2" > "$work/$1.hf"
+}
+field_model empty "-1"
+field_model no_value "sqrt(-1 - x[1] * x[1])"
+field_model minus_inf "-exp(1000) + x[1]"
+field_model plus_inf "exp(1000) + x[1]"
+field_model cube "1"
+for backend in gpu cpu; do
+    for name in empty no_value minus_inf plus_inf cube; do
+        "$hfsketch" render "$work/$name.hf" -o "$work/$name.$backend.png" --size 24x16 \
+            --style shaded --backend "$backend" --stats 2> "$work/$name.$backend.err"
+        check "$name renders on the $backend (exit 0)" test $? -eq 0
+    done
+    check "a field with no value renders as the background ($backend)" \
+        cmp -s "$work/no_value.$backend.png" "$work/empty.$backend.png"
+    check "a field with no value hits nothing ($backend)" \
+        grep -q '"hits":0,' "$work/no_value.$backend.err"
+    check "a field of -inf renders as the background ($backend)" \
+        cmp -s "$work/minus_inf.$backend.png" "$work/empty.$backend.png"
+    check "a field of +inf fills the box as a constant 1 does ($backend)" \
+        cmp -s "$work/plus_inf.$backend.png" "$work/cube.$backend.png"
+done
+
+# A loop that never ends where z < -3.9 (behind the sphere of radius 2): there every evaluation
+# stops at the 65000-iteration budget and fails (outside), on both back ends, so the picture is
+# the sphere's. Only rays that miss the sphere get there. (On llvmpipe all loops of a shader
+# invocation share one count of 65535 iterations, so a runaway loop also ends the marching of
+# the pixels evaluated with it; docs/language.md. Here those pixels are background anyway.)
+printf -- '-- bbox: 4\nm(x[3], a[1]) {\n  i = 0;\n  while x[3] < -3.9 loop\n    i = i + 1;\n  endloop;\n  m = 4 - x[1] * x[1] - x[2] * x[2] - x[3] * x[3] - i;\n}\n' > "$work/endless.hf"
+printf -- '-- bbox: 4\nm(x[3], a[1]) {\n  m = 4 - x[1] * x[1] - x[2] * x[2] - x[3] * x[3];\n}\n' > "$work/ball.hf"
+for backend in gpu cpu; do
+    for name in endless ball; do
+        "$hfsketch" render "$work/$name.hf" -o "$work/$name.$backend.png" --size 8x8 \
+            --style shaded --backend "$backend" 2> "$work/$name.$backend.err"
+        check "the $name model renders on the $backend (exit 0)" test $? -eq 0
+    done
+    check "a loop that never ends stops at the budget, outside ($backend)" \
+        cmp -s "$work/endless.$backend.png" "$work/ball.$backend.png"
+done
+
 printf 'm(x[3], a[1]) {\n  m = hfSphere(x);\n}\n' > "$work/bad.hf"
 "$hfsketch" render "$work/bad.hf" -o "$work/keep.png" --svg "$work/new.svg" 2> "$work/bad.err"
 check "a model error exits 1" test $? -eq 1
@@ -133,14 +200,46 @@ check "the diagnostic names file, line and column" \
     grep -qx "$work/bad.hf:2:7: error: hfSphere takes 3 arguments but 1 were given" "$work/bad.err"
 check "a model error leaves the output untouched" test "$(cat "$work/keep.png")" = "old picture"
 check "a model error writes no SVG" test ! -e "$work/new.svg"
+# /proc takes no new files, but the folder looks writable to the early check (root, or mode
+# bits), so these fail at the write, after the render: the SVG is written first and removed
+# again when the PNG then fails; a failed SVG leaves the existing PNG as it was.
+expect_failure "a PNG that cannot be created after the render" 1 \
+    "^hfsketch render: cannot write '/proc/hfsketch_test.png': " \
+    "$sphere" -o /proc/hfsketch_test.png --svg "$work/new.svg" --size 16x16
+check "the failed PNG is not there" test ! -e /proc/hfsketch_test.png
+expect_failure "an SVG that cannot be created after the render" 1 \
+    "^hfsketch render: cannot write '/proc/hfsketch_test.svg': " \
+    "$sphere" -o "$work/keep.png" --svg /proc/hfsketch_test.svg --size 16x16
+# A read-only folder holding the output: refused before any work, the old file kept. Root
+# writes whatever the mode bits say, so as root the render runs as nobody (setpriv).
+readonly_folder=$work/readonly
+mkdir "$readonly_folder"
+printf 'old picture' > "$readonly_folder/keep.png"
+chmod 555 "$readonly_folder"
+as_user=()
+if [ "$(id -u)" -eq 0 ]; then
+    as_user=(setpriv --reuid=65534 --regid=65534 --clear-groups)
+    chmod 755 "$work"
+fi
+if [ "$(id -u)" -eq 0 ] && ! command -v setpriv > /dev/null; then
+    echo "setpriv not found (util-linux): the read-only folder check is skipped as root"
+else
+    "${as_user[@]}" "$hfsketch" render "$sphere" -o "$readonly_folder/keep.png" --size 16x16 \
+        2> "$work/readonly.err"
+    check "a read-only folder exits 1" test $? -eq 1
+    check "a read-only folder says why" test "$(cat "$work/readonly.err")" = \
+        "hfsketch render: cannot write '$readonly_folder/keep.png': the folder '$readonly_folder' is not writable"
+    check "a read-only folder keeps the old file" \
+        test "$(cat "$readonly_folder/keep.png")" = "old picture"
+    check "a read-only folder gets no new file" \
+        test "$(find "$readonly_folder" -type f | wc -l)" -eq 1
+fi
+chmod 755 "$readonly_folder"
+
 "$hfsketch" render "$sphere" -o /dev/full --size 16x16 2> "$work/full.err"
 check "writing to /dev/full exits 1" test $? -eq 1
 check "writing to /dev/full says why" \
     grep -qx "hfsketch render: cannot write '/dev/full': No space left on device" "$work/full.err"
 check "/dev/full is still a device" test -c /dev/full
 
-if [ "$failures" -gt 0 ]; then
-    echo "$failures check(s) failed"
-    exit 1
-fi
-echo "all hfsketch command checks passed"
+finish_checks "all hfsketch command checks passed"
