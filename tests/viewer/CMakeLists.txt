@@ -2,7 +2,8 @@
 # controls, keys, hot reload, titles and the camera's zoom and pan without a window;
 # hfsketch_view runs `hfsketch view` end to end under an Xvfb of its own (skipped when Xvfb is
 # not installed) and compares its screenshots with `hfsketch render` through image_compare;
-# fake_input drives its mouse and keys through XTEST.
+# fake_input drives its mouse and keys through XTEST. hfsketch_view_garbage writes 200 seeded
+# corruptions of the model while the viewer runs, then a good model, which must be shown.
 if(NOT TARGET hfsketch_viewer)
     return()
 endif()
@@ -28,3 +29,10 @@ add_test(NAME hfsketch_view
             ${CMAKE_CURRENT_BINARY_DIR}/diffs)
 set_tests_properties(hfsketch_view PROPERTIES LABELS gpu SKIP_RETURN_CODE 77 TIMEOUT 1500
                                                ENVIRONMENT "${HFSKETCH_GL_TEST_ENVIRONMENT}")
+
+add_test(NAME hfsketch_view_garbage
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_garbage_test.sh $<TARGET_FILE:hfsketch>
+            $<TARGET_FILE:image_compare> ${PROJECT_SOURCE_DIR}/models
+            ${CMAKE_CURRENT_BINARY_DIR}/diffs)
+set_tests_properties(hfsketch_view_garbage PROPERTIES LABELS gpu SKIP_RETURN_CODE 77 TIMEOUT 1500
+                                                       ENVIRONMENT "${HFSKETCH_GL_TEST_ENVIRONMENT}")

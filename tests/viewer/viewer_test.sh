@@ -15,60 +15,8 @@ image_compare=$2
 fake_input=$3
 models=$4
 diffs=$5
-work=$(mktemp -d)
-xvfb_pid=""
-viewer_pid=""
-cleanup() {
-    if [ -n "$viewer_pid" ]; then
-        kill "$viewer_pid" 2> /dev/null
-        wait "$viewer_pid" 2> /dev/null
-    fi
-    if [ -n "$xvfb_pid" ]; then
-        kill "$xvfb_pid" 2> /dev/null
-        wait "$xvfb_pid" 2> /dev/null
-    fi
-    rm -rf "$work"
-}
-trap cleanup EXIT
-failures=0
-check() { # description, then a command that must succeed
-    local what=$1
-    shift
-    if "$@"; then
-        echo "ok: $what"
-    else
-        echo "FAILED: $what"
-        failures=$((failures + 1))
-    fi
-}
-# Seconds any one wait may take: shader compiles on a busy machine with software GL are slow.
-timeout_s=300
-# wait_for DESCRIPTION COMMAND...: polls COMMAND until it succeeds. Fails the test (and stops
-# waiting) after timeout_s seconds, or as soon as Xvfb or the viewer under test has exited.
-wait_for() {
-    local what=$1
-    shift
-    local start=$SECONDS
-    until "$@"; do
-        if [ $((SECONDS - start)) -ge "$timeout_s" ]; then
-            echo "FAILED: $what (nothing after ${timeout_s}s)"
-            failures=$((failures + 1))
-            return 1
-        fi
-        if [ -n "$xvfb_pid" ] && ! kill -0 "$xvfb_pid" 2> /dev/null; then
-            echo "FAILED: $what (Xvfb exited: $(tr '\n' ' ' < "$work/xvfb.log"))"
-            failures=$((failures + 1))
-            return 1
-        fi
-        if [ -n "$viewer_pid" ] && ! kill -0 "$viewer_pid" 2> /dev/null; then
-            echo "FAILED: $what (the viewer exited)"
-            failures=$((failures + 1))
-            return 1
-        fi
-        sleep 0.1
-    done
-    echo "ok: $what"
-}
+# shellcheck source=tests/viewer/xvfb_harness.sh
+source "$(dirname "${BASH_SOURCE[0]}")/xvfb_harness.sh"
 # The window of the one viewer running ("" until it is mapped) and its title.
 viewer_window() {
     xwininfo -root -tree 2> /dev/null | awk '/"hfsketch view/ { print $1; exit }'
@@ -77,17 +25,7 @@ window_title() { xprop -id "$1" WM_NAME 2> /dev/null | sed 's/^[^"]*"//; s/"$//'
 title_has() { window_title "$1" | grep -qF -- "$2"; }
 title_lacks() { ! window_title "$1" | grep -qF -- "$2"; }
 
-if ! command -v Xvfb > /dev/null; then
-    echo "Xvfb not found (install xvfb): skipped"
-    exit 77
-fi
-# Xvfb writes the display number to fd 3 once it accepts connections.
-Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp 3> "$work/display" 2> "$work/xvfb.log" &
-xvfb_pid=$!
-wait_for "Xvfb reports its display" test -s "$work/display" || exit 1
-DISPLAY=:$(head -n 1 "$work/display")
-export DISPLAY
-echo "Xvfb on display $DISPLAY"
+start_xvfb
 have_x_tools=yes
 if ! command -v xprop > /dev/null || ! command -v xwininfo > /dev/null; then
     have_x_tools=no
@@ -300,8 +238,4 @@ for option in --style --size --bbox --threshold --light --sub-light --variation 
     check "--help describes $option" grep -q -- "$option" "$work/help.txt"
 done
 
-if [ "$failures" -gt 0 ]; then
-    echo "$failures check(s) failed"
-    exit 1
-fi
-echo "all hfsketch view checks passed"
+finish_checks "all hfsketch view checks passed"
