@@ -42,6 +42,11 @@ std::string object_function(const Object& object) {
     return mangle("hf_o_", "hf_w_", object.name);
 }
 
+// The object's interval form (docs/interval.md): "hf_oi_" cannot collide with "hf_o_" + a name.
+std::string object_interval_function(const Object& object) {
+    return mangle("hf_oi_", "hf_wi_", object.name);
+}
+
 // Array lengths of a built-in call's array arguments, in parameter order.
 std::vector<int> call_array_lengths(const Expr& call, const ObjectLayout& layout) {
     std::vector<int> lengths;
@@ -96,11 +101,14 @@ std::vector<std::string> split_list(std::string_view list) {
 // instances (each signature once), in order of first use.
 class LibraryCollector {
   public:
-    void use(const Builtin& builtin, const std::vector<int>& lengths) {
-        for (const std::string& file : split_list(builtin.glsl_requires)) {
+    /// The point form of `builtin` (or, with `interval`, its interval form) for these lengths.
+    void use(const Builtin& builtin, const std::vector<int>& lengths, bool interval = false) {
+        const std::string_view requires_list =
+            interval ? builtin.glsl_interval_requires : builtin.glsl_requires;
+        for (const std::string& file : split_list(requires_list)) {
             use_helper(file);
         }
-        const std::string file(builtin.glsl_file);
+        const std::string file(interval ? builtin.glsl_interval_file : builtin.glsl_file);
         const std::string text = glsl_library_file(file);
         if (!is_template(text)) {
             use_helper(file);
@@ -109,9 +117,11 @@ class LibraryCollector {
         for (const std::string& required : declared_requirements(text)) {
             use_helper(required);
         }
-        const std::string name = glsl_instance_name(builtin, lengths);
+        const std::string name = interval ? glsl_interval_instance_name(builtin, lengths)
+                                          : glsl_instance_name(builtin, lengths);
         if (instances_seen_.insert(name).second) {
-            instances_.push_back(glsl_instance_text(builtin, lengths));
+            instances_.push_back(interval ? glsl_interval_instance_text(builtin, lengths)
+                                          : glsl_instance_text(builtin, lengths));
         }
     }
 
@@ -146,21 +156,25 @@ class LibraryCollector {
     std::set<std::string> instances_seen_;
 };
 
-// Emits one object as a GLSL function.
+// Emits one object as a GLSL function: its point form (float values), or with `interval` its
+// interval form (vec2 intervals, the operators of interval_core.glsl, docs/interval.md).
 class ObjectEmitter {
   public:
-    ObjectEmitter(const CheckedProgram& program, int index, LibraryCollector& library)
+    ObjectEmitter(const CheckedProgram& program, int index, LibraryCollector& library,
+                  bool interval)
         : program_(program), object_(program.program.objects[static_cast<std::size_t>(index)]),
-          layout_(program.layouts[static_cast<std::size_t>(index)]), library_(library) {}
+          layout_(program.layouts[static_cast<std::size_t>(index)]), library_(library),
+          interval_(interval), type_(interval ? "vec2" : "float") {}
 
     /// The object's function; its lines' source offsets are appended to `line_offsets`.
     std::string run(std::vector<std::size_t>& line_offsets) {
         line_offsets_ = &line_offsets;
         source_offset_ = object_.offset;
-        line(0, "float " + object_function(object_) + "(float hf_x[" +
-                    std::to_string(object_.x_length) + "], float hf_a[" +
-                    std::to_string(object_.a_length) + "], float hf_s[" +
-                    std::to_string(object_.s_length) + "]) {");
+        const std::string name =
+            interval_ ? object_interval_function(object_) : object_function(object_);
+        line(0, type_ + " " + name + "(" + type_ + " hf_x[" + std::to_string(object_.x_length) +
+                    "], " + type_ + " hf_a[" + std::to_string(object_.a_length) + "], " + type_ +
+                    " hf_s[" + std::to_string(object_.s_length) + "]) {");
         declare_locals();
         const std::size_t last = object_.body.size() - 1;
         for (std::size_t i = 0; i < last; ++i) {
@@ -207,9 +221,19 @@ class ObjectEmitter {
 
     std::string temporary() { return "t" + std::to_string(++temporaries_); }
 
+    // A number as a value of this form.
+    std::string literal(double value) const {
+        return interval_ ? "vec2(" + float_literal(value) + ")" : float_literal(value);
+    }
+    const char* index_function() const { return interval_ ? "hf_iv_index" : "hf_index"; }
+    const char* unassigned() const { return interval_ ? "hf_iv_unassigned()" : "hf_unassigned()"; }
+    const char* truthy() const { return interval_ ? "hf_iv_truthy" : "hf_truthy"; }
+    // What ends a loop: a failure, or (intervals) giving up.
+    const char* stop() const { return interval_ ? "hf_failed || hf_gave_up" : "hf_failed"; }
+
     void declare_locals() {
         for (std::size_t slot = 0; slot < layout_.scalars.size(); ++slot) {
-            line(1, "float " + scalar_name(static_cast<int>(slot)) + " = 0.0;");
+            line(1, type_ + " " + scalar_name(static_cast<int>(slot)) + " = " + literal(0.0) + ";");
             if (layout_.scalars[slot].tracked) {
                 line(1, "bool " + scalar_flag(static_cast<int>(slot)) + " = false;");
             }
@@ -218,12 +242,12 @@ class ObjectEmitter {
             const ArraySlot& local = layout_.arrays[slot];
             const std::string length = std::to_string(local.length);
             const int index = static_cast<int>(slot);
-            line(1, "float " + array_name(index) + "[" + length + "];");
+            line(1, type_ + " " + array_name(index) + "[" + length + "];");
             if (local.tracked) {
                 line(1, "bool " + array_flags(index) + "[" + length + "];");
             }
             // Arrays start zeroed so no path can observe undefined GLSL values.
-            std::string body = array_name(index) + "[k] = 0.0;";
+            std::string body = array_name(index) + "[k] = " + literal(0.0) + ";";
             if (local.tracked) {
                 body += " " + array_flags(index) + "[k] = false;";
             }
@@ -255,8 +279,9 @@ class ObjectEmitter {
                 index = std::to_string(stmt.constant_index);
             } else {
                 index = "i" + std::to_string(++temporaries_);
-                line(depth, "int " + index + " = hf_index(" + value_of(*stmt.index, depth) +
-                                ", " + std::to_string(array(stmt.slot).length) + ");");
+                line(depth, "int " + index + " = " + index_function() + "(" +
+                                value_of(*stmt.index, depth) + ", " +
+                                std::to_string(array(stmt.slot).length) + ");");
             }
             line(depth, array_name(stmt.slot) + "[" + index + "] = " + value + ";");
             if (array(stmt.slot).tracked) {
@@ -267,7 +292,7 @@ class ObjectEmitter {
         case StmtKind::AssignList: {
             for (std::size_t i = 0; i < stmt.list.size(); ++i) {
                 line(depth, array_name(stmt.slot) + "[" + std::to_string(i) +
-                                "] = " + float_literal(stmt.list[i]) + ";");
+                                "] = " + literal(stmt.list[i]) + ";");
             }
             if (array(stmt.slot).tracked) {
                 line(depth, "for (int k = 0; k < " + std::to_string(stmt.list.size()) +
@@ -276,7 +301,7 @@ class ObjectEmitter {
             return;
         }
         case StmtKind::If:
-            line(depth, "if (hf_truthy(" + value_of(*stmt.value, depth) + ")) {");
+            line(depth, std::string("if (") + truthy() + "(" + value_of(*stmt.value, depth) + ")) {");
             statements(stmt.body, depth + 1);
             if (stmt.has_else) {
                 source_offset_ = stmt.offset;
@@ -288,13 +313,13 @@ class ObjectEmitter {
             return;
         case StmtKind::While:
             line(depth, "for (;;) {");
-            line(depth + 1, "if (!hf_truthy(" + value_of(*stmt.value, depth + 1) +
-                                ") || hf_failed) break;");
+            line(depth + 1, std::string("if (!") + truthy() + "(" +
+                                value_of(*stmt.value, depth + 1) + ") || " + stop() + ") break;");
             line(depth + 1, "if (hf_loop_budget <= 0) { hf_fail(); break; }");
             line(depth + 1, "--hf_loop_budget;");
             statements(stmt.body, depth + 1);
             source_offset_ = stmt.offset;
-            line(depth + 1, "if (hf_failed) break;");
+            line(depth + 1, std::string("if (") + stop() + ") break;");
             line(depth, "}");
             return;
         }
@@ -340,7 +365,7 @@ class ObjectEmitter {
             return text;
         }
         const std::string name = temporary();
-        line(depth, "float " + name + " = " + text + ";");
+        line(depth, type_ + " " + name + " = " + text + ";");
         return name;
     }
 
@@ -368,19 +393,27 @@ class ObjectEmitter {
         return "0.0";
     }
 
-    [[gnu::noinline]] static std::string number_literal(const Expr& expr) {
-        return float_literal(expr.number);
+    [[gnu::noinline]] std::string number_literal(const Expr& expr) const {
+        return literal(expr.number);
     }
 
     [[gnu::noinline]] std::string unary_value(const Expr& expr, int depth) {
         const std::string operand = emit(*expr.operands[0], depth);
-        return settle(unary(expr.unary_op, operand), depth);
+        return settle(interval_ ? interval_unary(expr.unary_op, operand)
+                                : unary(expr.unary_op, operand),
+                      depth);
     }
 
     [[gnu::noinline]] std::string binary_value(const Expr& expr, int depth) {
+        // e * e of one expression without side effects: its interval is a square.
+        if (interval_ && expr.is_square) {
+            return settle("hf_iv_square(" + emit(*expr.operands[0], depth) + ")", depth);
+        }
         const std::string right = emit(*expr.operands[1], depth);
         const std::string left = emit(*expr.operands[0], depth);
-        return settle(binary(expr.binary_op, left, right), depth);
+        return settle(interval_ ? interval_binary(expr.binary_op, left, right)
+                                : binary(expr.binary_op, left, right),
+                      depth);
     }
 
     [[gnu::noinline]] std::string scalar_read(const Expr& expr) {
@@ -388,7 +421,7 @@ class ObjectEmitter {
         if (!expr.needs_init_check) {
             return name;
         }
-        return "(" + scalar_flag(expr.slot) + " ? " + name + " : hf_unassigned())";
+        return "(" + scalar_flag(expr.slot) + " ? " + name + " : " + unassigned() + ")";
     }
 
     [[gnu::noinline]] std::string element_read(const Expr& expr, int depth) {
@@ -398,20 +431,22 @@ class ObjectEmitter {
             if (!expr.needs_init_check) {
                 return settle(name + at, depth);
             }
-            return settle("(" + array_flags(expr.slot) + at + " ? " + name + at +
-                              " : hf_unassigned())",
+            return settle("(" + array_flags(expr.slot) + at + " ? " + name + at + " : " +
+                              unassigned() + ")",
                           depth);
         }
         const std::string index_value = emit(*expr.operands[0], depth);
         const std::string length = std::to_string(array(expr.slot).length);
         if (!expr.needs_init_check) {
-            return settle(name + "[hf_index(" + index_value + ", " + length + ")]", depth);
+            return settle(name + "[" + index_function() + "(" + index_value + ", " + length + ")]",
+                          depth);
         }
         // Sequencing mode is on here (needs_sequencing), so the index has its own variable.
         const std::string index = "i" + std::to_string(++temporaries_);
-        line(depth, "int " + index + " = hf_index(" + index_value + ", " + length + ");");
+        line(depth, "int " + index + " = " + index_function() + "(" + index_value + ", " +
+                        length + ");");
         return settle("(" + array_flags(expr.slot) + "[" + index + "] ? " + name + "[" + index +
-                          "] : hf_unassigned())",
+                          "] : " + unassigned() + ")",
                       depth);
     }
 
@@ -456,6 +491,46 @@ class ObjectEmitter {
         return left;
     }
 
+    [[gnu::noinline]] static std::string interval_unary(UnaryOp op, const std::string& operand) {
+        switch (op) {
+        case UnaryOp::Plus: return operand;
+        case UnaryOp::Minus:
+        case UnaryOp::Negate: return "hf_iv_neg(" + operand + ")";
+        case UnaryOp::Not: return "hf_iv_not(" + operand + ")";
+        }
+        return operand;
+    }
+
+    [[gnu::noinline]] static std::string interval_binary(BinaryOp op, const std::string& left,
+                                                         const std::string& right) {
+        auto call = [&](const char* name) {
+            return std::string(name) + "(" + left + ", " + right + ")";
+        };
+        auto swapped = [&](const char* name) {
+            return std::string(name) + "(" + right + ", " + left + ")";
+        };
+        switch (op) {
+        case BinaryOp::Add: return call("hf_iv_add");
+        case BinaryOp::Subtract: return call("hf_iv_sub");
+        case BinaryOp::Multiply: return call("hf_iv_mul");
+        case BinaryOp::Divide: return call("hf_iv_divide");
+        case BinaryOp::Power: return call("hf_iv_power");
+        case BinaryOp::Union: return call("hf_iv_set_union");
+        case BinaryOp::Intersection:
+        case BinaryOp::Product: return call("hf_iv_set_intersection");
+        case BinaryOp::Difference: return call("hf_iv_set_subtraction");
+        case BinaryOp::Less: return call("hf_iv_less");
+        case BinaryOp::Greater: return swapped("hf_iv_less");
+        case BinaryOp::LessEqual: return call("hf_iv_less_equal");
+        case BinaryOp::GreaterEqual: return swapped("hf_iv_less_equal");
+        case BinaryOp::Equal: return call("hf_iv_equal");
+        case BinaryOp::NotEqual: return call("hf_iv_not_equal");
+        case BinaryOp::And: return call("hf_iv_and");
+        case BinaryOp::Or: return call("hf_iv_or");
+        }
+        return left;
+    }
+
     // The GLSL argument for a whole-array argument, checking it is completely assigned first.
     std::string array_argument(const Expr& arg, int depth) {
         if (arg.needs_init_check) {
@@ -468,14 +543,20 @@ class ObjectEmitter {
     [[gnu::noinline]] std::string builtin_call(const Expr& expr, int depth) {
         const Builtin& builtin = *expr.builtin;
         const std::vector<int> lengths = call_array_lengths(expr, layout_);
-        library_.use(builtin, lengths);
+        if (interval_ && builtin.glsl_interval_file.empty()) {
+            // No interval form: the whole evaluation gives up (its arguments do not matter).
+            return settle("hf_iv_no_form()", depth);
+        }
+        library_.use(builtin, lengths, interval_);
         std::vector<std::string> args(expr.operands.size());
         for (std::size_t k = expr.operands.size(); k-- > 0;) {
             const Expr& arg = *expr.operands[k];
             args[k] = builtin.params[k].kind == ArgKind::Array ? array_argument(arg, depth)
                                                                 : emit(arg, depth);
         }
-        std::string text = glsl_instance_name(builtin, lengths) + "(";
+        std::string text = (interval_ ? glsl_interval_instance_name(builtin, lengths)
+                                      : glsl_instance_name(builtin, lengths)) +
+                           "(";
         for (std::size_t k = 0; k < args.size(); ++k) {
             text += (k == 0 ? "" : ", ") + args[k];
         }
@@ -489,17 +570,19 @@ class ObjectEmitter {
             args[k] = array_argument(*expr.operands[k], depth);
         }
         if (args.size() == 2) {
-            args.push_back("float[1](0.0)");
+            args.push_back(type_ + "[1](" + literal(0.0) + ")");
         }
-        return settle(object_function(callee) + "(" + args[0] + ", " + args[1] + ", " + args[2] +
-                          ")",
-                      depth);
+        const std::string name =
+            interval_ ? object_interval_function(callee) : object_function(callee);
+        return settle(name + "(" + args[0] + ", " + args[1] + ", " + args[2] + ")", depth);
     }
 
     const CheckedProgram& program_;
     const Object& object_;
     const ObjectLayout& layout_;
     LibraryCollector& library_;
+    const bool interval_;
+    const std::string type_;
     std::ostringstream out_;
     std::vector<std::size_t>* line_offsets_ = nullptr;
     std::size_t source_offset_ = 0;
@@ -529,7 +612,35 @@ std::string model_entry(const Object& main) {
         << "    return hf_failed ? hf_nan() : f;\n"
         << "}\n\n"
         << "vec2 hf_model_interval(vec3 box_min, vec3 box_max) {\n"
-        << "    return hf_interval_unknown();\n"
+        << "    hf_failed = false;\n"
+        << "    hf_gave_up = false;\n"
+        << "    hf_loop_budget = HF_LOOP_CAP;\n"
+        << "    vec2 x[" << main.x_length << "];\n";
+    // The box is widened by a rounding step, so that no value computed from it is a single
+    // number: those are the constants, which interval_core.glsl computes unwidened.
+    for (int i = 0; i < main.x_length; ++i) {
+        const std::string lo = std::string("box_min.") + (i < 3 ? axes[i] : 'x');
+        const std::string hi = std::string("box_max.") + (i < 3 ? axes[i] : 'x');
+        out << "    x[" << i << "] = "
+            << (i < 3 ? "vec2(hf_iv_lo(" + lo + ", abs(" + lo + ")), hf_iv_hi(" + hi + ", abs(" +
+                            hi + ")))"
+                      : std::string("vec2(0.0)"))
+            << ";\n";
+    }
+    out << "    vec2 a[" << main.a_length << "];\n"
+        << "    for (int k = 0; k < " << main.a_length << "; ++k) { a[k] = vec2(u_a[k]); }\n"
+        << "    vec2 s[" << main.s_length << "];\n"
+        << "    for (int k = 0; k < " << main.s_length << "; ++k) { s[k] = vec2(0.0); }\n"
+        << "    vec2 f = " << object_interval_function(main) << "(x, a, s);\n"
+        << "    if (hf_gave_up) {\n"
+        << "        return vec2(-hf_inf(), hf_inf());\n"
+        << "    }\n"
+        << "    if (hf_failed) {\n"
+        << "        return vec2(-hf_inf());\n"
+        << "    }\n"
+        << "    // The operations keep bounds finite (an infinite constant is the largest float):\n"
+        << "    // beyond HF_IV_HUGE a bound stands for infinity.\n"
+        << "    return vec2(f.x <= -HF_IV_HUGE ? -hf_inf() : f.x, f.y >= HF_IV_HUGE ? hf_inf() : f.y);\n"
         << "}\n";
     return out.str();
 }
@@ -541,7 +652,11 @@ GlslText emit_glsl(const CheckedProgram& program) {
     std::string objects;
     std::vector<std::size_t> object_offsets;
     for (int i = 0; i <= program.main_object; ++i) {
-        objects += ObjectEmitter(program, i, library).run(object_offsets) + "\n";
+        objects += ObjectEmitter(program, i, library, false).run(object_offsets) + "\n";
+        object_offsets.push_back(k_no_source_offset);
+    }
+    for (int i = 0; i <= program.main_object; ++i) {
+        objects += ObjectEmitter(program, i, library, true).run(object_offsets) + "\n";
         object_offsets.push_back(k_no_source_offset);
     }
     const Object& main = program.program.objects[static_cast<std::size_t>(program.main_object)];

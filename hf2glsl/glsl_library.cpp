@@ -53,9 +53,13 @@ std::string glsl_instance_name(const Builtin& builtin, std::span<const int> arra
     return std::string(builtin.glsl_name) + suffix(array_lengths);
 }
 
-std::string glsl_instance_text(const Builtin& builtin, std::span<const int> array_lengths) {
+namespace {
+
+/// `file` (a template of `builtin`) with HF_SUFFIX and HF_LEN_<k> replaced.
+std::string instantiate(const Builtin& builtin, std::string_view file,
+                        std::span<const int> array_lengths) {
     const std::vector<int> lengths = lengths_by_parameter(builtin, array_lengths);
-    const std::string text = glsl_library_file(builtin.glsl_file);
+    const std::string text = glsl_library_file(file);
     const std::string name_suffix = suffix(array_lengths);
     std::string out;
     out.reserve(text.size());
@@ -75,7 +79,7 @@ std::string glsl_instance_text(const Builtin& builtin, std::span<const int> arra
             const std::size_t k = digits.empty() ? lengths.size() : std::stoul(digits);
             if (k >= lengths.size() || lengths[k] < 0) {
                 throw std::logic_error(
-                    std::string(builtin.glsl_file) + " uses " + std::string(rest.substr(0, end)) +
+                    std::string(file) + " uses " + std::string(rest.substr(0, end)) +
                     ", which is not an array parameter of " + std::string(builtin.display_name));
             }
             out += std::to_string(lengths[k]);
@@ -86,6 +90,23 @@ std::string glsl_instance_text(const Builtin& builtin, std::span<const int> arra
         }
     }
     return out;
+}
+
+} // namespace
+
+std::string glsl_instance_text(const Builtin& builtin, std::span<const int> array_lengths) {
+    return instantiate(builtin, builtin.glsl_file, array_lengths);
+}
+
+std::string glsl_interval_instance_name(const Builtin& builtin,
+                                        std::span<const int> array_lengths) {
+    lengths_by_parameter(builtin, array_lengths);
+    return std::string(builtin.glsl_name) + "_iv" + suffix(array_lengths);
+}
+
+std::string glsl_interval_instance_text(const Builtin& builtin,
+                                        std::span<const int> array_lengths) {
+    return instantiate(builtin, builtin.glsl_interval_file, array_lengths);
 }
 
 std::string glsl_library_file(std::string_view file) {

@@ -19,8 +19,16 @@ double divide(double a, double b, EvalStatus& status) {
 
 namespace {
 
-/// base^n for a whole number n >= 0, by squaring: at most about 1100 steps for any double n.
+/// base^n for a whole number n >= 0, by squaring: at most about 1100 steps for any double n. Up
+/// to n = 4 the same products written out, as the GLSL twin does (it avoids a loop there).
 double whole_power(double base, double n) {
+    if (n <= 4.0) {
+        return n == 0.0   ? 1.0
+               : n == 1.0 ? base
+               : n == 2.0 ? base * base
+               : n == 3.0 ? base * (base * base)
+                          : (base * base) * (base * base);
+    }
     double result = 1.0;
     while (n > 0.0) {
         const double half = std::floor(n * 0.5);

@@ -29,11 +29,22 @@ FieldProbe::FieldProbe(const GlFunctions& gl, GlProgram program, GlVertexArray v
 
 std::optional<FieldProbe> FieldProbe::create(const GlFunctions& gl, std::string_view model_glsl,
                                              std::string& error) {
+    return build(gl, model_glsl, "render/field_probe_main.glsl", error);
+}
+
+std::optional<FieldProbe> FieldProbe::create_interval(const GlFunctions& gl,
+                                                      std::string_view model_glsl,
+                                                      std::string& error) {
+    return build(gl, model_glsl, "render/field_probe_interval_main.glsl", error);
+}
+
+std::optional<FieldProbe> FieldProbe::build(const GlFunctions& gl, std::string_view model_glsl,
+                                            const char* main_file, std::string& error) {
     std::string vertex;
     std::string probe_main;
     try {
         vertex = glsl_source("render/fullscreen.vert");
-        probe_main = glsl_source("render/field_probe_main.glsl");
+        probe_main = glsl_source(main_file);
     } catch (const std::runtime_error& e) {
         error = std::string("the field probe's shaders are missing: ") + e.what();
         return std::nullopt;
@@ -54,52 +65,90 @@ std::optional<FieldProbe> FieldProbe::create(const GlFunctions& gl, std::string_
     return FieldProbe(gl, std::move(*program), GlVertexArray(gl, vertex_array));
 }
 
-std::optional<std::vector<float>> FieldProbe::evaluate(std::span<const glm::vec3> points,
-                                                       std::span<const float> params,
-                                                       std::string& error) const {
+void FieldProbe::set_params(std::span<const float> params) const {
     if (params_location_ >= 0 && !params.empty()) {
         // Elements past the end of u_a are ignored by GL (OpenGL 4.5, section 7.6.1).
         gl_->glProgramUniform1fv(program_.id(), params_location_,
                                  static_cast<GLsizei>(params.size()), params.data());
     }
+}
+
+std::optional<std::vector<float>> FieldProbe::evaluate(std::span<const glm::vec3> points,
+                                                       std::span<const float> params,
+                                                       std::string& error) const {
+    set_params(params);
     std::vector<float> values(points.size());
     constexpr std::size_t k_batch = std::size_t{k_batch_width} * k_batch_height;
     for (std::size_t start = 0; start < points.size(); start += k_batch) {
         const std::size_t count = std::min(k_batch, points.size() - start);
-        if (!evaluate_batch(points.subspan(start, count), values.data() + start, error)) {
+        const std::span<const glm::vec3> inputs[] = {points.subspan(start, count)};
+        if (!evaluate_batch(inputs, 1, values.data() + start, error)) {
             return std::nullopt;
         }
     }
     return values;
 }
 
-bool FieldProbe::evaluate_batch(std::span<const glm::vec3> points, float* values,
-                                std::string& error) const {
-    const int count = static_cast<int>(points.size());
+std::optional<std::vector<glm::vec2>> FieldProbe::evaluate_boxes(std::span<const glm::vec3> lo,
+                                                                 std::span<const glm::vec3> hi,
+                                                                 std::span<const float> params,
+                                                                 std::string& error) const {
+    if (lo.size() != hi.size()) {
+        error = "interval probe: as many minimum as maximum corners are needed";
+        return std::nullopt;
+    }
+    set_params(params);
+    std::vector<float> values(2 * lo.size());
+    constexpr std::size_t k_batch = std::size_t{k_batch_width} * k_batch_height;
+    for (std::size_t start = 0; start < lo.size(); start += k_batch) {
+        const std::size_t count = std::min(k_batch, lo.size() - start);
+        const std::span<const glm::vec3> inputs[] = {lo.subspan(start, count),
+                                                     hi.subspan(start, count)};
+        if (!evaluate_batch(inputs, 2, values.data() + 2 * start, error)) {
+            return std::nullopt;
+        }
+    }
+    std::vector<glm::vec2> intervals(lo.size());
+    for (std::size_t i = 0; i < lo.size(); ++i) {
+        intervals[i] = {values[2 * i], values[2 * i + 1]};
+    }
+    return intervals;
+}
+
+bool FieldProbe::evaluate_batch(std::span<const std::span<const glm::vec3>> inputs, int channels,
+                                float* values, std::string& error) const {
+    const int count = static_cast<int>(inputs[0].size());
     const int width = std::min(count, k_batch_width);
     const int height = (count + width - 1) / width;
-    std::vector<float> texels(static_cast<std::size_t>(width) * height * 3, 0.0f);
-    for (std::size_t i = 0; i < points.size(); ++i) {
-        texels[3 * i] = points[i].x;
-        texels[3 * i + 1] = points[i].y;
-        texels[3 * i + 2] = points[i].z;
+    std::vector<GlTexture> textures;
+    for (const std::span<const glm::vec3> points : inputs) {
+        std::vector<float> texels(static_cast<std::size_t>(width) * height * 3, 0.0f);
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            texels[3 * i] = points[i].x;
+            texels[3 * i + 1] = points[i].y;
+            texels[3 * i + 2] = points[i].z;
+        }
+        std::optional<GlTexture> texture = create_float_texture(*gl_, width, height, 3, texels, error);
+        if (!texture) {
+            return false;
+        }
+        textures.push_back(std::move(*texture));
     }
-    std::optional<GlTexture> point_texture =
-        create_float_texture(*gl_, width, height, 3, texels, error);
-    if (!point_texture) {
-        return false;
-    }
-    std::optional<FloatTarget> target = FloatTarget::create(*gl_, width, height, 1, error);
+    std::optional<FloatTarget> target = FloatTarget::create(*gl_, width, height, channels, error);
     if (!target) {
         return false;
     }
     target->bind();
     gl_->glUseProgram(program_.id());
-    gl_->glBindTextureUnit(0, point_texture->id());
+    for (std::size_t unit = 0; unit < textures.size(); ++unit) {
+        gl_->glBindTextureUnit(static_cast<GLuint>(unit), textures[unit].id());
+    }
     gl_->glBindVertexArray(vertex_array_.id());
     gl_->glDrawArrays(GL_TRIANGLES, 0, 3);
     gl_->glBindVertexArray(0);
-    gl_->glBindTextureUnit(0, 0);
+    for (std::size_t unit = 0; unit < textures.size(); ++unit) {
+        gl_->glBindTextureUnit(static_cast<GLuint>(unit), 0);
+    }
     gl_->glUseProgram(0);
     gl_->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
     if (!check_gl_errors(*gl_, "field probe draw", error)) {
@@ -109,7 +158,7 @@ bool FieldProbe::evaluate_batch(std::span<const glm::vec3> points, float* values
     if (!result) {
         return false;
     }
-    std::copy_n(result->begin(), count, values);
+    std::copy_n(result->begin(), static_cast<std::size_t>(count) * channels, values);
     return true;
 }
 

@@ -1,6 +1,8 @@
 #pragma once
 // Evaluating a model's GLSL on the GPU at given points: one fragment per point reads its point
-// from a float texture and writes hf_model(p) into an R32F target, which is read back.
+// from a float texture and writes hf_model(p) into an R32F target, which is read back. The
+// interval probe does the same with boxes (two textures, their corners) and
+// hf_model_interval into an RG32F target.
 
 #include <optional>
 #include <span>
@@ -8,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "host/gl/gl_object.hpp"
@@ -24,6 +27,12 @@ class FieldProbe {
     static std::optional<FieldProbe> create(const GlFunctions& gl, std::string_view model_glsl,
                                             std::string& error);
 
+    /// As create(), for evaluate_boxes(): the model must define
+    /// `vec2 hf_model_interval(vec3 box_min, vec3 box_max)` (docs/interval.md).
+    static std::optional<FieldProbe> create_interval(const GlFunctions& gl,
+                                                     std::string_view model_glsl,
+                                                     std::string& error);
+
     /// hf_model at each point, in order; NaN where the shader returns NaN. `params` are the
     /// values of u_a[0], u_a[1], ... (ignored when the shader does not use u_a). Returns
     /// nullopt and sets `error` when GL reports an error.
@@ -31,11 +40,26 @@ class FieldProbe {
                                                std::span<const float> params,
                                                std::string& error) const;
 
+    /// hf_model_interval over each box [lo[i], hi[i]] (as long as `lo`), in order: (lo, hi) per
+    /// box. Only for a probe made by create_interval(); errors as evaluate().
+    std::optional<std::vector<glm::vec2>> evaluate_boxes(std::span<const glm::vec3> lo,
+                                                         std::span<const glm::vec3> hi,
+                                                         std::span<const float> params,
+                                                         std::string& error) const;
+
   private:
     FieldProbe(const GlFunctions& gl, GlProgram program, GlVertexArray vertex_array);
 
-    /// Evaluates one batch of at most k_batch_width * k_batch_height points into `values`.
-    bool evaluate_batch(std::span<const glm::vec3> points, float* values, std::string& error) const;
+    static std::optional<FieldProbe> build(const GlFunctions& gl, std::string_view model_glsl,
+                                           const char* main_file, std::string& error);
+
+    /// Sets u_a from `params`.
+    void set_params(std::span<const float> params) const;
+
+    /// Evaluates one batch of at most k_batch_width * k_batch_height inputs (one point list per
+    /// input texture, all as long) into `values`, `channels` floats per input.
+    bool evaluate_batch(std::span<const std::span<const glm::vec3>> inputs, int channels,
+                        float* values, std::string& error) const;
 
     const GlFunctions* gl_;
     GlProgram program_;

@@ -31,8 +31,14 @@ float hf_divide(float a, float b) {
     return a / b;
 }
 
-// base^n for a whole number n >= 0, by squaring; a float n has at most 128 halvings.
+// base^n for a whole number n >= 0, by squaring; a float n has at most 128 halvings. Up to n = 4
+// the same products without the loop: inlined at every `^` with a constant exponent, the loop
+// made llvmpipe's compile time grow steeply with the number of powers (14 took seconds).
 float hf_whole_power(float base, float n) {
+    if (n <= 4.0) {
+        return n == 0.0 ? 1.0 : n == 1.0 ? base : n == 2.0 ? base * base
+             : n == 3.0 ? base * (base * base) : (base * base) * (base * base);
+    }
     float result = 1.0;
     for (int i = 0; i < 128 && n > 0.0; ++i) {
         float half_n = floor(n * 0.5);

@@ -9,6 +9,7 @@ set(HF_GLSL_LIBRARY_FILES
     library/bernstein.glsl
     library/transforms.glsl
     library/blend_bump.glsl
+    library/superell_value.glsl
     # section 2: primitives
     library/sphere.glsl
     library/ellipsoid.glsl
@@ -103,4 +104,91 @@ set(HF_GLSL_LIBRARY_FILES
     library/a_modulo.glsl
     library/a_spline.glsl
     library/a_rgb_to_hsv.glsl
-    library/a_hsv_to_rgb.glsl)
+    library/a_hsv_to_rgb.glsl
+    # interval forms (docs/interval.md)
+    library/iv_a_cerp.glsl
+    library/iv_a_checker_board.glsl
+    library/iv_a_circles.glsl
+    library/iv_a_clamp.glsl
+    library/iv_a_crackles.glsl
+    library/iv_a_floor.glsl
+    library/iv_a_hsv_to_rgb.glsl
+    library/iv_a_lerp.glsl
+    library/iv_a_look_up_table.glsl
+    library/iv_a_modulo.glsl
+    library/iv_a_noise_g.glsl
+    library/iv_a_noise_p.glsl
+    library/iv_a_pulse.glsl
+    library/iv_a_rgb_to_hsv.glsl
+    library/iv_a_set_attributes.glsl
+    library/iv_a_set_color.glsl
+    library/iv_a_smooth_look_up_table.glsl
+    library/iv_a_smooth_step.glsl
+    library/iv_a_spline.glsl
+    library/iv_a_step.glsl
+    library/iv_a_turbulence.glsl
+    library/iv_a_union.glsl
+    library/iv_a_wave.glsl
+    library/iv_bezier_volume.glsl
+    library/iv_blend_bump.glsl
+    library/iv_blend_int.glsl
+    library/iv_blend_uni.glsl
+    library/iv_blobby.glsl
+    library/iv_block.glsl
+    library/iv_cone_x.glsl
+    library/iv_cone_y.glsl
+    library/iv_cone_z.glsl
+    library/iv_conv.glsl
+    library/iv_conv_arc.glsl
+    library/iv_conv_curve.glsl
+    library/iv_conv_line.glsl
+    library/iv_conv_line_r.glsl
+    library/iv_conv_mesh.glsl
+    library/iv_conv_point.glsl
+    library/iv_conv_triangle.glsl
+    library/iv_conv_triangle_bound.glsl
+    library/iv_cylinder_x.glsl
+    library/iv_cylinder_y.glsl
+    library/iv_cylinder_z.glsl
+    library/iv_d_cone_x.glsl
+    library/iv_d_cone_y.glsl
+    library/iv_d_cone_z.glsl
+    library/iv_d_cylinder.glsl
+    library/iv_d_ellipsoid.glsl
+    library/iv_d_torus_x.glsl
+    library/iv_d_torus_y.glsl
+    library/iv_d_torus_z.glsl
+    library/iv_distance.glsl
+    library/iv_ell_cone_x.glsl
+    library/iv_ell_cone_y.glsl
+    library/iv_ell_cone_z.glsl
+    library/iv_ell_cyl_x.glsl
+    library/iv_ell_cyl_y.glsl
+    library/iv_ell_cyl_z.glsl
+    library/iv_ellipsoid.glsl
+    library/iv_math.glsl
+    library/iv_metaball.glsl
+    library/iv_noise_g.glsl
+    library/iv_rotate3d_x.glsl
+    library/iv_rotate3d_y.glsl
+    library/iv_rotate3d_z.glsl
+    library/iv_sawtooth.glsl
+    library/iv_scale3d.glsl
+    library/iv_shapes.glsl
+    library/iv_shift3d.glsl
+    library/iv_soft.glsl
+    library/iv_space_map_cubic.glsl
+    library/iv_space_map_exp.glsl
+    library/iv_sphere.glsl
+    library/iv_stretch3d.glsl
+    library/iv_superell.glsl
+    library/iv_taper_x.glsl
+    library/iv_taper_y.glsl
+    library/iv_taper_z.glsl
+    library/iv_torus_x.glsl
+    library/iv_torus_y.glsl
+    library/iv_torus_z.glsl
+    library/iv_transforms.glsl
+    library/iv_twist_x.glsl
+    library/iv_twist_y.glsl
+    library/iv_twist_z.glsl)

@@ -7,11 +7,5 @@ float hf_superellHF_SUFFIX(float x[HF_LEN_0], float center[HF_LEN_1], float a, f
         abs(s2) < HF_EPS) {
         return HF_SENTINEL;
     }
-    vec3 s = abs((hf_point(x) - hf_point(center)) / vec3(a, b, c));
-    float big = max(s.x, s.y);
-    float xy = big == 0.0 ? 0.0
-                          : pow(big, 2.0 / s1) *
-                                pow(1.0 + pow(min(s.x, s.y) / big, 2.0 / s2), s2 / s1);
-    float w = pow(s.z, 2.0 / s1);
-    return 1.0 - xy - w;
+    return hf_superell_value(abs((hf_point(x) - hf_point(center)) / vec3(a, b, c)), s1, s2);
 }

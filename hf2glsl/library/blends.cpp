@@ -66,9 +66,9 @@ constexpr BuiltinGroup k_group = BuiltinGroup::Blend;
 
 constexpr Builtin k_rows[] = {
     {"hfblenduni", "hfBlendUni", k_group, k_five, eval_blend_uni, "hf_blenduni", "blend_uni.glsl",
-     "blend_bump.glsl", iv_blend_uni},
+     "blend_bump.glsl", iv_blend_uni, "iv_blend_uni.glsl", "iv_blend_bump.glsl"},
     {"hfblendint", "hfBlendInt", k_group, k_five, eval_blend_int, "hf_blendint", "blend_int.glsl",
-     "blend_bump.glsl", iv_blend_int},
+     "blend_bump.glsl", iv_blend_int, "iv_blend_int.glsl", "iv_blend_bump.glsl"},
 };
 
 } // namespace

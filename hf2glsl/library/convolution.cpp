@@ -754,22 +754,25 @@ constexpr ParamSpec k_conv_arc[] = {
 constexpr BuiltinGroup k_group = BuiltinGroup::Convolution;
 constexpr std::string_view k_segment = "point.glsl,conv_segment.glsl";
 constexpr std::string_view k_triangle = "point.glsl,conv_triangle_kernel.glsl";
+constexpr std::string_view k_iv_triangle =
+    "point.glsl,conv_triangle_kernel.glsl,iv_conv.glsl,iv_conv_triangle_bound.glsl";
+constexpr std::string_view k_iv_arc = "point.glsl,conv_arc_kernel.glsl,iv_conv.glsl";
 
 constexpr Builtin k_rows[] = {
     {"hfconvpoint", "hfConvPoint", k_group, k_conv_point, eval_conv_point, "hf_convpoint",
-     "conv_point.glsl", "point.glsl", iv_conv_point},
+     "conv_point.glsl", "point.glsl", iv_conv_point, "iv_conv_point.glsl", ""},
     {"hfconvline", "hfConvLine", k_group, k_conv_line, eval_conv_line, "hf_convline",
-     "conv_line.glsl", k_segment, iv_conv_line},
+     "conv_line.glsl", k_segment, iv_conv_line, "iv_conv_line.glsl", "iv_conv.glsl"},
     {"hfconvcurve", "hfConvCurve", k_group, k_conv_curve, eval_conv_curve, "hf_convcurve",
-     "conv_curve.glsl", k_segment, iv_conv_curve},
+     "conv_curve.glsl", k_segment, iv_conv_curve, "iv_conv_curve.glsl", "iv_conv.glsl"},
     {"hfconvliner", "hfConvLineR", k_group, k_conv_line_r, eval_conv_line_r, "hf_convliner",
-     "conv_line_r.glsl", k_segment, iv_conv_line_r},
+     "conv_line_r.glsl", k_segment, iv_conv_line_r, "iv_conv_line_r.glsl", "iv_conv.glsl"},
     {"hfconvtriangle", "hfConvTriangle", k_group, k_conv_triangle, eval_conv_triangle,
-     "hf_convtriangle", "conv_triangle.glsl", k_triangle, iv_conv_triangle},
+     "hf_convtriangle", "conv_triangle.glsl", k_triangle, iv_conv_triangle, "iv_conv_triangle.glsl", k_iv_triangle},
     {"hfconvmesh", "hfConvMesh", k_group, k_conv_mesh, eval_conv_mesh, "hf_convmesh",
-     "conv_mesh.glsl", k_triangle, iv_conv_mesh},
+     "conv_mesh.glsl", k_triangle, iv_conv_mesh, "iv_conv_mesh.glsl", k_iv_triangle},
     {"hfconvarc", "hfConvArc", k_group, k_conv_arc, eval_conv_arc, "hf_convarc", "conv_arc.glsl",
-     "point.glsl,conv_arc_kernel.glsl", iv_conv_arc},
+     "point.glsl,conv_arc_kernel.glsl", iv_conv_arc, "iv_conv_arc.glsl", k_iv_arc},
 };
 
 } // namespace

@@ -598,24 +598,25 @@ constexpr ParamSpec k_four[] = {k_real, k_real, k_real, k_real};
 
 constexpr BuiltinGroup k_group = BuiltinGroup::Distance;
 constexpr std::string_view k_shapes = "point.glsl,distance_shapes.glsl";
+constexpr std::string_view k_iv_lipschitz = "iv_conv.glsl,iv_distance.glsl";
 
 constexpr Builtin k_rows[] = {
     {"hfdconex", "hfDConeX", k_group, k_cone, eval_d_cone_x, "hf_dconex", "d_cone_x.glsl",
-     k_shapes, iv_d_cone_x},
+     k_shapes, iv_d_cone_x, "iv_d_cone_x.glsl", "iv_distance.glsl"},
     {"hfdconey", "hfDConeY", k_group, k_cone, eval_d_cone_y, "hf_dconey", "d_cone_y.glsl",
-     k_shapes, iv_d_cone_y},
+     k_shapes, iv_d_cone_y, "iv_d_cone_y.glsl", "iv_distance.glsl"},
     {"hfdconez", "hfDConeZ", k_group, k_cone, eval_d_cone_z, "hf_dconez", "d_cone_z.glsl",
-     k_shapes, iv_d_cone_z},
+     k_shapes, iv_d_cone_z, "iv_d_cone_z.glsl", "iv_distance.glsl"},
     {"hfdcylinder", "hfDCylinder", k_group, k_cylinder, eval_d_cylinder, "hf_dcylinder",
-     "d_cylinder.glsl", "point.glsl", iv_d_cylinder},
+     "d_cylinder.glsl", "point.glsl", iv_d_cylinder, "iv_d_cylinder.glsl", k_iv_lipschitz},
     {"hfdellipsoid", "hfDEllipsoid", k_group, k_ellipsoid, eval_d_ellipsoid, "hf_dellipsoid",
-     "d_ellipsoid.glsl", "point.glsl", iv_d_ellipsoid},
+     "d_ellipsoid.glsl", "point.glsl", iv_d_ellipsoid, "iv_d_ellipsoid.glsl", k_iv_lipschitz},
     {"hfdtorusx", "hfDTorusX", k_group, k_torus, eval_d_torus_x, "hf_dtorusx", "d_torus_x.glsl",
-     k_shapes, iv_d_torus_x},
+     k_shapes, iv_d_torus_x, "iv_d_torus_x.glsl", "iv_distance.glsl"},
     {"hfdtorusy", "hfDTorusY", k_group, k_torus, eval_d_torus_y, "hf_dtorusy", "d_torus_y.glsl",
-     k_shapes, iv_d_torus_y},
+     k_shapes, iv_d_torus_y, "iv_d_torus_y.glsl", "iv_distance.glsl"},
     {"hfdtorusz", "hfDTorusZ", k_group, k_torus, eval_d_torus_z, "hf_dtorusz", "d_torus_z.glsl",
-     k_shapes, iv_d_torus_z},
+     k_shapes, iv_d_torus_z, "iv_d_torus_z.glsl", "iv_distance.glsl"},
     {"hfduni", "hfDUni", k_group, k_four, eval_d_uni, "hf_duni", "d_uni.glsl", "sardef.glsl"},
     {"hfdint", "hfDInt", k_group, k_four, eval_d_int, "hf_dint", "d_int.glsl", "sardef.glsl"},
     {"hfdsub", "hfDSub", k_group, k_four, eval_d_sub, "hf_dsub", "d_sub.glsl", "sardef.glsl"},
@@ -624,7 +625,7 @@ constexpr Builtin k_rows[] = {
     {"hfdblendint", "hfDBlendInt", k_group, k_three, eval_d_blend_int, "hf_dblendint",
      "d_blend_int.glsl", "sardef.glsl"},
     {"hfsawtooth", "hfSawtooth", k_group, k_four, eval_sawtooth, "hf_sawtooth", "sawtooth.glsl",
-     "", iv_sawtooth},
+     "", iv_sawtooth, "iv_sawtooth.glsl", ""},
 };
 
 } // namespace

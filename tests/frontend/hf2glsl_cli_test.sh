@@ -38,6 +38,17 @@ check "--grad gives f and the gradient" grep -qx "11 -2 -4 -6" "$work/grad.out"
 echo "0 0 0" | "$hf2glsl" "$models/sphere.hf" -a 3 --eval > /dev/null
 check "-a is accepted" test $? -eq 0
 
+# --interval prints the bounds over each box (docs/interval.md): 25 - |p|^2 over [0, 1]^3 and
+# [3, 4] x [0, 0] x [0, 0].
+printf '0 0 0 1 1 1\n3 0 0 4 0 0\n' | "$hf2glsl" "$models/sphere.hf" --interval > "$work/interval.out"
+check "--interval bounds the sphere over boxes" \
+    awk 'NR == 1 { ok = $1 > 21.999 && $1 <= 22 && $2 >= 25 && $2 < 25.001 }
+         NR == 2 { ok = ok && $1 > 8.999 && $1 <= 9 && $2 >= 16 && $2 < 16.001 }
+         END { exit !(ok && NR == 2) }' "$work/interval.out"
+echo "1 1 1 0 0 0" | "$hf2glsl" "$models/sphere.hf" --interval 2> "$work/box.err" > /dev/null
+check "an inverted box exits 2" test $? -eq 2
+check "an inverted box is explained" grep -q "stdin line 1: expected six numbers" "$work/box.err"
+
 # Errors: a non-zero exit and a message, nothing written.
 printf 'm(x[3], a[1]) {\n  m = hfSphere(x);\n}\n' > "$work/bad.hf"
 "$hf2glsl" "$work/bad.hf" -o "$work/bad.glsl" 2> "$work/bad.err"

@@ -33,8 +33,14 @@ float hf_divide(float a, float b) {
     return a / b;
 }
 
-// base^n for a whole number n >= 0, by squaring; a float n has at most 128 halvings.
+// base^n for a whole number n >= 0, by squaring; a float n has at most 128 halvings. Up to n = 4
+// the same products without the loop: inlined at every `^` with a constant exponent, the loop
+// made llvmpipe's compile time grow steeply with the number of powers (14 took seconds).
 float hf_whole_power(float base, float n) {
+    if (n <= 4.0) {
+        return n == 0.0 ? 1.0 : n == 1.0 ? base : n == 2.0 ? base * base
+             : n == 3.0 ? base * (base * base) : (base * base) * (base * base);
+    }
     float result = 1.0;
     for (int i = 0; i < 128 && n > 0.0; ++i) {
         float half_n = floor(n * 0.5);
@@ -118,16 +124,420 @@ float hf_unassigned() {
     return 0.0;
 }
 
-// Prelude of hf_model_interval: interval values are vec2(lo, hi) (docs/interval.md). Emitted
-// after core.glsl in every generated shader.
+// Prelude of hf_model_interval (docs/interval.md): intervals are vec2(lo, hi). Emitted after
+// core.glsl in every generated shader. Twin: hf2glsl/interval.cpp (the CPU forms, in double).
+//
+// Widening: hf_model_interval widens the box itself by one step, so a single number (lo == hi)
+// is always a constant (numbers, u_a, loop counters, what is computed from them alone); an
+// operation on two constants gives the number the same float operation gives, unwidened. Any
+// other bound is moved outward by HF_IV_REL times the magnitude of its operands (8 float ulps)
+// plus HF_IV_TINY, which covers the rounding of the operation, flushed denormals, GLSL's
+// built-ins that are not exactly monotone and the multiply-adds the driver fuses differently in
+// hf_model and here (a constant that hf_model computes one rounding apart is covered by the
+// widening of the first operation that combines it with the box). Functions with looser precision
+// (exp, log, sin, cos, ...) widen by more (iv_math.glsl). Bounds stay finite (hf_iv_out).
+
+const float HF_IV_REL = 9.5367431640625e-7; // 2^-20
+const float HF_IV_TINY = 1e-36;
+const float HF_FLT_MAX = 3.40282347e38;
+// hf_model_interval reports a bound beyond this as infinite: an infinite constant (exp(1000))
+// is HF_FLT_MAX here, so its multiples are huge but finite, where hf_model's are infinite.
+const float HF_IV_HUGE = 1e30;
+
+// Set when the interval evaluation knows nothing (a condition or index that differs within the
+// box, a function without interval form); hf_model_interval then returns hf_interval_unknown().
+// hf_failed set by an interval form means that every point of the box fails.
+bool hf_gave_up;
+
+void hf_give_up() {
+    hf_gave_up = true;
+}
 
 float hf_inf() {
     return uintBitsToFloat(0x7f800000u);
 }
 
-// The interval that says nothing: true infinities (-inf, +inf).
+// NaN test on the bits, which no float optimisation can remove.
+bool hf_is_nan(float v) {
+    return (floatBitsToUint(v) & 0x7fffffffu) > 0x7f800000u;
+}
+
+// The interval that says nothing, as the operations represent it (finite bounds); the value of
+// hf_model_interval is then (-inf, +inf).
 vec2 hf_interval_unknown() {
-    return vec2(-hf_inf(), hf_inf());
+    return vec2(-HF_FLT_MAX, HF_FLT_MAX);
+}
+
+// A function without interval form: the evaluation gives up.
+vec2 hf_iv_no_form() {
+    hf_give_up();
+    return hf_interval_unknown();
+}
+
+// The bounds of r moved outward by m * HF_IV_REL + HF_IV_TINY (m per bound; not for an exact
+// result) and kept within [-HF_FLT_MAX, HF_FLT_MAX]. Every interval operation ends here, so
+// bounds are always finite: -inf and +inf are represented by -HF_FLT_MAX and HF_FLT_MAX, and no
+// operation on finite bounds gives NaN (finite + finite, finite * finite and finite / finite
+// with |divisor| >= EPS never do). Branch-free and short: the shader's size (llvmpipe's compile
+// time) grows with this function's.
+vec2 hf_iv_out(vec2 r, vec2 m, bool exact) {
+    // A finite step: r -+ step is then never NaN (r is finite or an overflow to +-inf).
+    vec2 step = exact ? vec2(0.0) : min(m, vec2(HF_FLT_MAX)) * HF_IV_REL + HF_IV_TINY;
+    return clamp(vec2(r.x - step.x, r.y + step.y), vec2(-HF_FLT_MAX), vec2(HF_FLT_MAX));
+}
+
+// Lower bound `v` moved down by m HF_IV_REL + HF_IV_TINY.
+float hf_iv_lo(float v, float m) {
+    return hf_iv_out(vec2(v, 0.0), vec2(m, 0.0), false).x;
+}
+
+// Upper bound `v` moved up by m HF_IV_REL + HF_IV_TINY.
+float hf_iv_hi(float v, float m) {
+    return hf_iv_out(vec2(0.0, v), vec2(0.0, m), false).y;
+}
+
+// Both bounds widened by `m`.
+vec2 hf_iv_widen_by(vec2 a, float m) {
+    return hf_iv_out(a, vec2(m), false);
+}
+
+// Each bound widened by its own magnitude.
+vec2 hf_iv_widen(vec2 a) {
+    return hf_iv_out(a, abs(a), false);
+}
+
+bool hf_iv_is_point(vec2 a) {
+    return a.x == a.y;
+}
+
+// The result of an operation on single numbers (unknown for NaN).
+vec2 hf_iv_exact(float v) {
+    return hf_iv_out(vec2(v), vec2(0.0), true);
+}
+
+vec2 hf_iv_hull(vec2 a, vec2 b) {
+    return vec2(min(a.x, b.x), max(a.y, b.y));
+}
+
+// Smallest and largest of four bounds, widened by their magnitude unless `exact`.
+vec2 hf_iv_corners4(vec4 c, bool exact) {
+    vec2 r = vec2(min(min(c.x, c.y), min(c.z, c.w)), max(max(c.x, c.y), max(c.z, c.w)));
+    return hf_iv_out(r, abs(r), exact);
+}
+
+// Smallest and largest of four bounds, unwidened.
+vec2 hf_iv_corners(float p, float q, float r, float s) {
+    return vec2(min(min(p, q), min(r, s)), max(max(p, q), max(r, s)));
+}
+
+vec2 hf_iv_neg(vec2 a) {
+    return vec2(-a.y, -a.x);
+}
+
+// An operation on two single numbers is exact (the same float operation as hf_model's).
+bool hf_iv_both_points(vec2 a, vec2 b) {
+    return a.x == a.y && b.x == b.y;
+}
+
+vec2 hf_iv_add(vec2 a, vec2 b) {
+    return hf_iv_out(a + b, abs(a) + abs(b), hf_iv_both_points(a, b));
+}
+
+vec2 hf_iv_sub(vec2 a, vec2 b) {
+    return hf_iv_out(a - b.yx, abs(a) + abs(b.yx), hf_iv_both_points(a, b));
+}
+
+vec2 hf_iv_mul(vec2 a, vec2 b) {
+    return hf_iv_corners4(a.xxyy * b.xyxy, hf_iv_both_points(a, b));
+}
+
+// a * a: [0, max^2] across 0; never below 0.
+vec2 hf_iv_square(vec2 a) {
+    vec2 q = a * a;
+    vec2 r = a.x >= 0.0 ? q : (a.y <= 0.0 ? q.yx : vec2(0.0, max(q.x, q.y)));
+    r = hf_iv_out(r, r, hf_iv_is_point(a));
+    return vec2(max(r.x, 0.0), r.y);
+}
+
+// a / b for b of one sign, |b| >= EPS.
+vec2 hf_iv_divide_one_sign(vec2 a, vec2 b) {
+    return hf_iv_corners4(a.xxyy / b.xyxy, hf_iv_both_points(a, b));
+}
+
+// a / b over the points with |b| >= EPS (the others fail); fails when there are none.
+vec2 hf_iv_divide(vec2 a, vec2 b) {
+    bool negative = b.x <= -HF_EPS;
+    bool positive = b.y >= HF_EPS;
+    if (!negative && !positive) {
+        hf_fail();
+        return vec2(0.0);
+    }
+    if (negative && positive) {
+        return hf_iv_hull(hf_iv_divide_one_sign(a, vec2(b.x, -HF_EPS)),
+                          hf_iv_divide_one_sign(a, vec2(HF_EPS, b.y)));
+    }
+    return negative ? hf_iv_divide_one_sign(a, vec2(b.x, min(b.y, -HF_EPS)))
+                    : hf_iv_divide_one_sign(a, vec2(max(b.x, HF_EPS), b.y));
+}
+
+// hf_power(v, e) for |v| >= EPS without a loop (hf_whole_power's loop, inlined at every bound,
+// made shaders with a few powers take minutes to compile): small whole exponents by products, as
+// hf_whole_power multiplies, larger ones and real exponents through exp and log; `m` gets the
+// magnitude the bound must be widened by. A negative whole power that underflows is +-inf here
+// (hf_power fails there: such points do not count).
+float hf_iv_power_at(float v, float e, bool whole, out float m) {
+    if (!whole) {
+        float l = log(v);
+        float r = exp(e * l);
+        m = abs(r) * (8.0 + 2.0 * abs(e * l));
+        return r;
+    }
+    float n = hf_round_half_up(abs(e));
+    float a = abs(v);
+    float r = 1.0;
+    if (n <= 4.0) {
+        r = n == 0.0 ? 1.0 : n == 1.0 ? a : n == 2.0 ? a * a : n == 3.0 ? a * (a * a)
+                                                                      : (a * a) * (a * a);
+        m = abs(r) * 16.0;
+    } else {
+        float l = log2(a);
+        r = exp2(n * l);
+        m = abs(r) * (8.0 + 2.0 * abs(n * l));
+    }
+    if (e < 0.0) {
+        // The reciprocal keeps the relative error and adds its own.
+        float relative = m / max(abs(r), 1e-30);
+        r = 1.0 / r;
+        m = abs(r) * (relative + 4.0);
+    }
+    return (v < 0.0 && n - 2.0 * floor(0.5 * n) > 0.5) ? -r : r;
+}
+
+// hf_power over [lo, hi] (one sign, |v| >= EPS), where it is monotone, e a single number;
+// `exact` when it is hf_power's value (a single number, the same operations).
+vec2 hf_iv_power_one_sign(float lo, float hi, float e, bool whole, bool exact) {
+    float m_lo;
+    float m_hi;
+    float at_lo = hf_iv_power_at(lo, e, whole, m_lo);
+    float at_hi = hf_iv_power_at(hi, e, whole, m_hi);
+    vec2 r = hf_iv_corners(at_lo, at_hi, at_lo, at_hi);
+    return hf_iv_out(r, vec2(max(m_lo, m_hi)), exact);
+}
+
+// a ^ b; gives up unless b is a single number. A constant a gives hf_power's value for a real
+// exponent or a whole one up to 4 (the same operations as hf_whole_power), else a value widened
+// by its rounding.
+vec2 hf_iv_power(vec2 a, vec2 b) {
+    if (!hf_iv_is_point(b)) {
+        return hf_iv_no_form();
+    }
+    float e = b.x;
+    bool whole = e - floor(e) < HF_EPS;
+    bool exact = hf_iv_is_point(a) && (!whole || hf_round_half_up(abs(e)) <= 4.0);
+    // Branch-free (llvmpipe took minutes to compile a few dozen powers with branches): each
+    // part is computed and kept when it exists.
+    bool zero = a.x < HF_EPS && a.y > -HF_EPS && e > HF_EPS;
+    bool positive = a.y >= HF_EPS;
+    bool negative = a.x <= -HF_EPS && whole;
+    vec2 on_positive = hf_iv_power_one_sign(max(a.x, HF_EPS), max(a.y, HF_EPS), e, whole, exact);
+    vec2 on_negative = hf_iv_power_one_sign(min(a.x, -HF_EPS), min(a.y, -HF_EPS), e, whole, exact);
+    vec2 r = zero ? vec2(0.0) : vec2(HF_FLT_MAX, -HF_FLT_MAX);
+    r = positive ? hf_iv_hull(r, on_positive) : r;
+    r = negative ? hf_iv_hull(r, on_negative) : r;
+    if (!zero && !positive && !negative) {
+        hf_fail();
+    }
+    return r;
+}
+
+// The R-functions are monotone non-decreasing in both arguments.
+vec2 hf_iv_set_union(vec2 f1, vec2 f2) {
+    if (hf_iv_is_point(f1) && hf_iv_is_point(f2)) {
+        return hf_iv_exact(hf_set_union(f1.x, f2.x));
+    }
+    return hf_iv_widen_by(vec2(hf_set_union(f1.x, f2.x), hf_set_union(f1.y, f2.y)),
+                          4.0 * max(max(abs(f1.x), abs(f1.y)), max(abs(f2.x), abs(f2.y))));
+}
+
+vec2 hf_iv_set_intersection(vec2 f1, vec2 f2) {
+    if (hf_iv_is_point(f1) && hf_iv_is_point(f2)) {
+        return hf_iv_exact(hf_set_intersection(f1.x, f2.x));
+    }
+    return hf_iv_widen_by(vec2(hf_set_intersection(f1.x, f2.x), hf_set_intersection(f1.y, f2.y)),
+                          4.0 * max(max(abs(f1.x), abs(f1.y)), max(abs(f2.x), abs(f2.y))));
+}
+
+vec2 hf_iv_set_subtraction(vec2 f1, vec2 f2) {
+    return hf_iv_set_intersection(f1, hf_iv_neg(f2));
+}
+
+vec2 hf_iv_max(vec2 a, vec2 b) {
+    return vec2(a.x > b.x ? a.x : b.x, a.y > b.y ? a.y : b.y);
+}
+
+vec2 hf_iv_min(vec2 a, vec2 b) {
+    return vec2(a.x < b.x ? a.x : b.x, a.y < b.y ? a.y : b.y);
+}
+
+vec2 hf_iv_abs(vec2 a) {
+    if (a.x >= 0.0) {
+        return a;
+    }
+    if (a.y <= 0.0) {
+        return hf_iv_neg(a);
+    }
+    return vec2(0.0, max(-a.x, a.y));
+}
+
+vec2 hf_iv_sqrt(vec2 a) {
+    if (a.y < 0.0) {
+        hf_fail();
+        return vec2(0.0);
+    }
+    if (hf_iv_is_point(a)) {
+        return hf_iv_exact(sqrt(a.x));
+    }
+    vec2 r = vec2(sqrt(max(a.x, 0.0)), sqrt(a.y));
+    return hf_iv_widen_by(r, 4.0 * r.y);
+}
+
+// exp: GLSL promises 3 + 2|x| ulps.
+vec2 hf_iv_exp(vec2 a) {
+    if (hf_iv_is_point(a)) {
+        return hf_iv_exact(exp(a.x));
+    }
+    vec2 r = vec2(exp(a.x), exp(a.y));
+    return vec2(hf_iv_lo(r.x, abs(r.x) * (1.0 + 0.25 * abs(a.x))),
+                hf_iv_hi(r.y, abs(r.y) * (1.0 + 0.25 * abs(a.y))));
+}
+
+// Whether some x0 + 2 k pi lies in [lo, hi] (generous near the ends).
+bool hf_iv_holds_phase(float lo, float hi, float x0) {
+    float two_pi = 6.28318530717958648;
+    float margin = 1e-5 * (abs(lo) + abs(hi) + 1.0);
+    float k = ceil((lo - margin - x0) / two_pi);
+    return x0 + k * two_pi <= hi + margin;
+}
+
+// sin (top = pi/2) or cos (top = 0) of the bounds `at` over [lo, hi], widened for the
+// built-ins' absolute error; 1 and -1 where a maximum or minimum lies inside.
+vec2 hf_iv_periodic(vec2 a, vec2 at, float top) {
+    if (!(a.y - a.x < 6.28318530717958648)) {
+        return vec2(-1.0 - 1e-5, 1.0 + 1e-5);
+    }
+    vec2 r = hf_iv_corners(at.x, at.y, at.x, at.y);
+    float m = 16.0 + abs(a.x) + abs(a.y);
+    r = vec2(hf_iv_lo(r.x, m), hf_iv_hi(r.y, m));
+    if (hf_iv_holds_phase(a.x, a.y, top)) {
+        r.y = max(r.y, 1.0 + 1e-5);
+    }
+    if (hf_iv_holds_phase(a.x, a.y, top + 3.14159265358979324)) {
+        r.x = min(r.x, -1.0 - 1e-5);
+    }
+    return r;
+}
+
+vec2 hf_iv_sin(vec2 a) {
+    if (hf_iv_is_point(a)) {
+        return hf_iv_exact(sin(a.x));
+    }
+    return hf_iv_periodic(a, vec2(sin(a.x), sin(a.y)), 1.57079632679489662);
+}
+
+vec2 hf_iv_cos(vec2 a) {
+    if (hf_iv_is_point(a)) {
+        return hf_iv_exact(cos(a.x));
+    }
+    return hf_iv_periodic(a, vec2(cos(a.x), cos(a.y)), 0.0);
+}
+
+vec2 hf_iv_round_half_up(vec2 a) {
+    return vec2(hf_round_half_up(a.x), hf_round_half_up(a.y));
+}
+
+// Truth of a condition value (|v| >= EPS): 1 for every point, 0 for none, -1 when it differs.
+int hf_iv_truth(vec2 v) {
+    if (v.x >= HF_EPS || v.y <= -HF_EPS) {
+        return 1;
+    }
+    if (v.x > -HF_EPS && v.y < HF_EPS) {
+        return 0;
+    }
+    return -1;
+}
+
+vec2 hf_iv_truth_value(int truth) {
+    return truth < 0 ? vec2(0.0, 1.0) : vec2(truth > 0 ? 1.0 : 0.0);
+}
+
+// The truth of an if/while condition; gives up (and says false) when it differs within the box.
+bool hf_iv_truthy(vec2 v) {
+    int truth = hf_iv_truth(v);
+    if (truth < 0) {
+        hf_give_up();
+    }
+    return truth > 0;
+}
+
+vec2 hf_iv_not(vec2 v) {
+    int truth = hf_iv_truth(v);
+    return hf_iv_truth_value(truth < 0 ? -1 : 1 - truth);
+}
+
+vec2 hf_iv_and(vec2 a, vec2 b) {
+    int l = hf_iv_truth(a);
+    int r = hf_iv_truth(b);
+    if (l == 0 || r == 0) {
+        return vec2(0.0);
+    }
+    return hf_iv_truth_value(l < 0 || r < 0 ? -1 : 1);
+}
+
+vec2 hf_iv_or(vec2 a, vec2 b) {
+    int l = hf_iv_truth(a);
+    int r = hf_iv_truth(b);
+    if (l == 1 || r == 1) {
+        return vec2(1.0);
+    }
+    return hf_iv_truth_value(l < 0 || r < 0 ? -1 : 0);
+}
+
+vec2 hf_iv_less(vec2 a, vec2 b) {
+    return hf_iv_truth_value(a.y < b.x ? 1 : (a.x >= b.y ? 0 : -1));
+}
+
+vec2 hf_iv_less_equal(vec2 a, vec2 b) {
+    return hf_iv_truth_value(a.y <= b.x ? 1 : (a.x > b.y ? 0 : -1));
+}
+
+vec2 hf_iv_equal(vec2 a, vec2 b) {
+    vec2 d = hf_iv_sub(a, b);
+    if (d.x > -HF_EPS && d.y < HF_EPS) {
+        return vec2(1.0);
+    }
+    return hf_iv_truth_value(d.x >= HF_EPS || d.y <= -HF_EPS ? 0 : -1);
+}
+
+vec2 hf_iv_not_equal(vec2 a, vec2 b) {
+    vec2 e = hf_iv_equal(a, b);
+    return vec2(1.0 - e.y, 1.0 - e.x);
+}
+
+// hf_index of an index interval: it must be one number for the whole box, else the evaluation
+// gives up.
+int hf_iv_index(vec2 e, int len) {
+    vec2 r = hf_iv_round_half_up(e);
+    if (r.x != r.y) {
+        hf_give_up();
+        return 0;
+    }
+    return hf_index(r.x, len);
+}
+
+// A read of a value that was never assigned: the same for every point of the box.
+vec2 hf_iv_unassigned() {
+    hf_fail();
+    return vec2(0.0);
 }
 
 // Pieces shared by the space transformations. Twin: the helpers at the top of
@@ -348,6 +758,554 @@ float hf_frac(float v) {
     return v - trunc(v);
 }
 
+// Pieces shared by the interval forms of the space transformations (docs/interval.md). Twin:
+// the iv_* helpers of hf2glsl/library/transformations.cpp.
+
+// hf_rotate_pair over intervals: (a cos + b sin, -a sin + b cos), as two intervals in a mat2
+// (columns).
+mat2 hf_iv_rotate_pair(vec2 a, vec2 b, vec2 theta) {
+    vec2 c = hf_iv_cos(theta);
+    vec2 s = hf_iv_sin(theta);
+    return mat2(hf_iv_add(hf_iv_mul(a, c), hf_iv_mul(b, s)),
+                hf_iv_add(hf_iv_neg(hf_iv_mul(a, s)), hf_iv_mul(b, c)));
+}
+
+vec2 hf_iv_twist_angle(vec2 coord, vec2 c1, vec2 c2, vec2 theta1, vec2 theta2) {
+    vec2 t = hf_iv_divide(hf_iv_sub(coord, c1), hf_iv_sub(c2, c1));
+    return hf_iv_add(hf_iv_mul(hf_iv_sub(vec2(1.0), t), theta1), hf_iv_mul(t, theta2));
+}
+
+// hf_taper_scale over an interval coordinate: before small values are replaced it is monotone in
+// the coordinate (s1 below c1, linear, s2 above c2; a step when c2 <= c1), so it lies between its
+// values at the interval's ends; a scale of magnitude below EPS is 1. Needs single-number
+// parameters.
+vec2 hf_iv_taper_scale(vec2 coord, vec2 c1, vec2 c2, vec2 s1, vec2 s2) {
+    if (!hf_iv_is_point(c1) || !hf_iv_is_point(c2) || !hf_iv_is_point(s1) || !hf_iv_is_point(s2)) {
+        hf_give_up();
+        return vec2(1.0);
+    }
+    vec2 at = vec2(0.0);
+    for (int k = 0; k < 2; ++k) {
+        float v = k == 0 ? coord.x : coord.y;
+        float t = c2.x - c1.x >= HF_EPS ? (v - c1.x) / (c2.x - c1.x) : 0.0;
+        at[k] = v < c1.x ? s1.x : (v > c2.x ? s2.x : (1.0 - t) * s1.x + t * s2.x);
+    }
+    vec2 s = hf_iv_widen_by(vec2(min(at.x, at.y), max(at.x, at.y)),
+                            4.0 * max(abs(s1.x), abs(s2.x)));
+    vec2 kept = vec2(hf_inf(), -hf_inf());
+    if (s.x <= -HF_EPS) {
+        kept = hf_iv_hull(kept, vec2(s.x, min(s.y, -HF_EPS)));
+    }
+    if (s.y >= HF_EPS) {
+        kept = hf_iv_hull(kept, vec2(max(s.x, HF_EPS), s.y));
+    }
+    if (s.x < HF_EPS && s.y > -HF_EPS) {
+        kept = hf_iv_hull(kept, vec2(1.0));
+    }
+    return kept;
+}
+
+// a / s for a scale s that avoids (-EPS, EPS) (never fails).
+vec2 hf_iv_scaled(vec2 a, vec2 s) {
+    bool was_failed = hf_failed;
+    vec2 r = s.x < 0.0 && s.y > 0.0
+                 ? hf_iv_hull(hf_iv_divide(a, vec2(s.x, -HF_EPS)), hf_iv_divide(a, vec2(HF_EPS, s.y)))
+                 : hf_iv_divide(a, s);
+    hf_failed = was_failed;
+    return r;
+}
+
+// One displacement of a space map over the interval point p (three intervals, the columns of
+// a mat3x2): p minus w delta, the weight w decreasing in |e|^2 (the cubic fall-off, cut at 1, or
+// exp(-|e|^2)) bounded at the ends of e^2's interval. Needs single-number target, source and b
+// (each a column triple); gives up otherwise.
+mat3x2 hf_iv_space_map_step(mat3x2 p, mat3x2 target, mat3x2 source, mat3x2 b, bool cubic) {
+    vec3 t = vec3(target[0].x, target[1].x, target[2].x);
+    vec3 delta = t - vec3(source[0].x, source[1].x, source[2].x);
+    vec2 e2 = vec2(0.0);
+    for (int j = 0; j < 3; ++j) {
+        if (!hf_iv_is_point(target[j]) || !hf_iv_is_point(source[j]) || !hf_iv_is_point(b[j])) {
+            hf_give_up();
+        }
+        vec2 scale = hf_iv_mul(vec2(b[j].x), hf_iv_add(vec2(1.0), vec2(abs(delta[j]))));
+        e2 = hf_iv_add(e2, hf_iv_square(hf_iv_divide(hf_iv_sub(p[j], vec2(t[j])), scale)));
+    }
+    vec2 rho = sqrt(max(e2, vec2(0.0)));
+    vec2 w = cubic ? vec2(rho.y <= 1.0 ? (1.0 - rho.y) * (1.0 - rho.y) * (1.0 - rho.y) / (1.0 + rho.y)
+                                       : 0.0,
+                          rho.x <= 1.0 ? (1.0 - rho.x) * (1.0 - rho.x) * (1.0 - rho.x) / (1.0 + rho.x)
+                                       : 0.0)
+                   : vec2(exp(-e2.y), exp(-max(e2.x, 0.0)));
+    w = hf_iv_widen_by(w, 8.0);
+    for (int j = 0; j < 3; ++j) {
+        p[j] = hf_iv_sub(p[j], hf_iv_mul(w, vec2(delta[j])));
+    }
+    return p;
+}
+
+// Formulas shared by the axis-aligned primitive families (cylinders, elliptic cylinders, cones,
+// tori). `axial` is the coordinate along the axis, `u` and `v` the two others, all relative to
+// the centre. Twin: the helpers at the top of hf2glsl/library/primitives.cpp.
+
+float hf_cylinder_value(float u, float v, float r) {
+    return r * r - u * u - v * v;
+}
+
+float hf_ell_cyl_value(float u, float v, float a, float b) {
+    if (abs(a) < HF_EPS || abs(b) < HF_EPS) {
+        return HF_SENTINEL;
+    }
+    float su = u / a;
+    float sv = v / b;
+    return 1.0 - su * su - sv * sv;
+}
+
+float hf_ell_cone_value(float axial, float u, float v, float a, float b) {
+    float su = hf_divide(u, a);
+    float sv = hf_divide(v, b);
+    return axial * axial - su * su - sv * sv;
+}
+
+float hf_torus_value(float axial, float u, float v, float ring, float tube) {
+    return tube * tube - axial * axial - u * u - v * v - ring * ring +
+           2.0 * ring * sqrt(u * u + v * v);
+}
+
+// requires: axis_shapes.glsl
+// Pieces shared by the interval forms of the primitives (section 2, docs/interval.md). Twin: the
+// iv_* helpers of hf2glsl/library/primitives.cpp.
+
+// dot(d, d) as a sum of squares (each square is tight).
+vec2 hf_iv_sum_of_squares(vec2 dx, vec2 dy, vec2 dz) {
+    return hf_iv_add(hf_iv_add(hf_iv_square(dx), hf_iv_square(dy)), hf_iv_square(dz));
+}
+
+// Whether |v| < EPS: 1 for every value of a, 0 for none, -1 for some.
+int hf_iv_below_eps(vec2 a) {
+    if (a.x > -HF_EPS && a.y < HF_EPS) {
+        return 1;
+    }
+    return (a.x >= HF_EPS || a.y <= -HF_EPS) ? 0 : -1;
+}
+
+// Whether v < 0: 1 for every value, 0 for none, -1 for some.
+int hf_iv_negative(vec2 a) {
+    return a.y < 0.0 ? 1 : (a.x >= 0.0 ? 0 : -1);
+}
+
+// Two sentinel tests combined: 1 when one holds for every value, 0 when none holds, else -1.
+int hf_iv_any_sentinel(int a, int b) {
+    if (a == 1 || b == 1) {
+        return 1;
+    }
+    return (a < 0 || b < 0) ? -1 : 0;
+}
+
+// The sentinel (1), giving up (-1), or the formula's value (0) for a combined sentinel test.
+vec2 hf_iv_sentinel_or(int sentinel, vec2 formula) {
+    if (sentinel == 1) {
+        return vec2(HF_SENTINEL);
+    }
+    if (sentinel < 0) {
+        return hf_iv_no_form();
+    }
+    return formula;
+}
+
+vec2 hf_iv_cylinder_value(vec2 u, vec2 v, vec2 r) {
+    return hf_iv_sub(hf_iv_sub(hf_iv_square(r), hf_iv_square(u)), hf_iv_square(v));
+}
+
+vec2 hf_iv_ell_cyl_value(vec2 u, vec2 v, vec2 a, vec2 b) {
+    int sentinel = hf_iv_any_sentinel(hf_iv_below_eps(a), hf_iv_below_eps(b));
+    if (sentinel != 0) {
+        return hf_iv_sentinel_or(sentinel, vec2(0.0));
+    }
+    vec2 su = hf_iv_divide(u, a);
+    vec2 sv = hf_iv_divide(v, b);
+    return hf_iv_sub(hf_iv_sub(vec2(1.0), hf_iv_square(su)), hf_iv_square(sv));
+}
+
+vec2 hf_iv_ell_cone_value(vec2 axial, vec2 u, vec2 v, vec2 a, vec2 b) {
+    vec2 su = hf_iv_divide(u, a);
+    vec2 sv = hf_iv_divide(v, b);
+    return hf_iv_sub(hf_iv_sub(hf_iv_square(axial), hf_iv_square(su)), hf_iv_square(sv));
+}
+
+// tube^2 - axial^2 - (rho - ring)^2, rho = sqrt(u^2 + v^2): the point formula regrouped, widened
+// by the magnitude of the point formula's terms (it loses them to cancellation).
+vec2 hf_iv_torus_value(vec2 axial, vec2 u, vec2 v, vec2 ring, vec2 tube) {
+    if (hf_iv_is_point(axial) && hf_iv_is_point(u) && hf_iv_is_point(v) && hf_iv_is_point(ring) &&
+        hf_iv_is_point(tube)) {
+        return hf_iv_exact(hf_torus_value(axial.x, u.x, v.x, ring.x, tube.x));
+    }
+    vec2 rho2 = hf_iv_add(hf_iv_square(u), hf_iv_square(v));
+    vec2 rho = hf_iv_sqrt(rho2);
+    vec2 r = hf_iv_sub(hf_iv_sub(hf_iv_square(tube), hf_iv_square(axial)),
+                       hf_iv_square(hf_iv_sub(rho, ring)));
+    float ring_max = max(abs(ring.x), abs(ring.y));
+    float tube_max = max(abs(tube.x), abs(tube.y));
+    float magnitude = tube_max * tube_max + hf_iv_square(axial).y + rho2.y + ring_max * ring_max +
+                      2.0 * ring_max * rho.y;
+    return hf_iv_widen_by(r, 8.0 * magnitude);
+}
+
+// (p - lo) (hi - p) over p: a concave parabola with its top at (lo + hi) / 2, exact for single
+// numbers lo and hi, the product of intervals otherwise.
+vec2 hf_iv_slab(vec2 p, vec2 lo, vec2 hi) {
+    if (!hf_iv_is_point(lo) || !hf_iv_is_point(hi) || hf_iv_is_point(p)) {
+        return hf_iv_mul(hf_iv_sub(p, lo), hf_iv_sub(hi, p));
+    }
+    float l = lo.x;
+    float h = hi.x;
+    float at_lo = (p.x - l) * (h - p.x);
+    float at_hi = (p.y - l) * (h - p.y);
+    vec2 r = vec2(min(at_lo, at_hi), max(at_lo, at_hi));
+    float top = 0.5 * (l + h);
+    if (p.x < top && top < p.y) {
+        r.y = max(r.y, (top - l) * (h - top));
+    }
+    float magnitude = max(abs(p.x - l), abs(p.y - l)) * max(abs(h - p.x), abs(h - p.y));
+    return hf_iv_widen_by(r, 8.0 * magnitude);
+}
+
+// metaball_term of primitives.cpp: the metaball kernel at distance r of an element of radius
+// d > 0, times b.
+float hf_metaball_term(float r, float b, float d) {
+    float rd = r / d;
+    if (r <= d / 3.0) {
+        return b * (1.0 - 3.0 * rd * rd);
+    }
+    if (r < d) {
+        return 1.5 * b * (1.0 - rd) * (1.0 - rd);
+    }
+    return 0.0;
+}
+
+// soft_term of primitives.cpp: the soft-object kernel at squared distance r2, radius d > 0.
+float hf_soft_term(float r2, float d) {
+    if (!(sqrt(r2) <= d)) {
+        return 0.0;
+    }
+    float d2 = d * d;
+    float q = r2 / d2;
+    return 1.0 - 22.0 * q / 9.0 + 17.0 * q * q / 9.0 - 4.0 * q * q * q / 9.0;
+}
+
+// Whether d > 0: 1 for every value, 0 for none, -1 when it differs or d is not a single number.
+int hf_iv_positive_radius(vec2 d) {
+    if (d.y <= 0.0) {
+        return 0;
+    }
+    return hf_iv_is_point(d) ? 1 : -1;
+}
+
+// t^n for a whole n >= 0 by squares.
+vec2 hf_iv_whole_power(vec2 t, int n) {
+    if (n == 0) {
+        return vec2(1.0);
+    }
+    vec2 r = n % 2 == 0 ? hf_iv_square(t) : t;
+    for (int q = n % 2 == 0 ? 2 : 1; q < n; q += 2) {
+        r = hf_iv_mul(r, hf_iv_square(t));
+    }
+    return r;
+}
+
+// hf_bernstein(i, deg, t) over an interval t, widened for the point form's order of roundings.
+vec2 hf_iv_bernstein(int i, int deg, vec2 t) {
+    float coefficient = 1.0;
+    for (int q = 1; q <= i; ++q) {
+        coefficient *= float(deg - i + q) / float(q);
+    }
+    vec2 r = hf_iv_mul(hf_iv_mul(vec2(coefficient), hf_iv_whole_power(t, i)),
+                       hf_iv_whole_power(hf_iv_sub(vec2(1.0), t), deg - i));
+    return hf_iv_widen_by(r, 8.0 * float(deg + 1) * max(abs(r.x), abs(r.y)));
+}
+
+// Pieces shared by the interval forms of the convolution surfaces (docs/interval.md): the Cauchy
+// kernel k(r) = 1/(1 + S^2 r^2)^2 decreases in the distance r, so a primitive's contribution is
+// bounded by the kernel at bounds of the box's distance to its skeleton. Twin: the iv_* helpers
+// of hf2glsl/library/convolution.cpp.
+
+// The centre of the box of an interval point.
+vec3 hf_iv_box_centre(vec2 x[3]) {
+    return 0.5 * vec3(x[0].x + x[0].y, x[1].x + x[1].y, x[2].x + x[2].y);
+}
+
+// Half the diagonal of the box of an interval point.
+float hf_iv_box_half_diagonal(vec2 x[3]) {
+    return 0.5 * length(vec3(x[0].y - x[0].x, x[1].y - x[1].x, x[2].y - x[2].x));
+}
+
+// Whether three intervals are single numbers; `v` gets them.
+bool hf_iv_point3(vec2 a, vec2 b, vec2 c, out vec3 v) {
+    v = vec3(a.x, b.x, c.x);
+    return hf_iv_is_point(a) && hf_iv_is_point(b) && hf_iv_is_point(c);
+}
+
+// k(r) for r in [r_lo, r_hi], r_lo >= 0: [k(r_hi), k(r_lo)].
+vec2 hf_iv_cauchy_kernel(float r_lo, float r_hi, float s) {
+    float q_lo = 1.0 + s * s * r_hi * r_hi;
+    float q_hi = 1.0 + s * s * r_lo * r_lo;
+    return vec2(1.0 / (q_lo * q_lo), 1.0 / (q_hi * q_hi));
+}
+
+// The largest |k'(r)| = 4 S^2 r / (1 + S^2 r^2)^3 over [r_lo, r_hi] (its peak is at
+// r = 1 / (|S| sqrt 5)).
+float hf_iv_kernel_slope(float r_lo, float r_hi, float s) {
+    float r = clamp(1.0 / (abs(s) * 2.2360679775), r_lo, r_hi);
+    float q = 1.0 + s * s * r * r;
+    return 4.0 * s * s * r / (q * q * q);
+}
+
+// The common part of `a` and the value at the box's centre plus or minus slope times the
+// half-diagonal; the latter alone when rounding makes them disjoint.
+vec2 hf_iv_with_slope(vec2 a, float centre_value, float slope, float half_diagonal) {
+    float reach = slope * half_diagonal;
+    vec2 lipschitz = vec2(centre_value - reach, centre_value + reach);
+    vec2 both = vec2(max(a.x, lipschitz.x), min(a.y, lipschitz.y));
+    return both.x <= both.y ? both : lipschitz;
+}
+
+// The segment kernel at squared distance r2 from the segment's line and position t along it;
+// adds the magnitudes of its terms to `magnitude`.
+float hf_iv_segment_kernel_rt(float r2, float t, float l, float s, inout float magnitude) {
+    float s2 = s * s;
+    float p2 = 1.0 + s2 * r2;
+    float p = sqrt(p2);
+    float q2 = 1.0 + s2 * (r2 + (l - t) * (l - t));
+    float first = t / (2.0 * p2 * (p2 + s2 * t * t));
+    float second = (l - t) / (2.0 * p2 * q2);
+    float a1 = atan(s * t / p);
+    float a2 = atan(s * (l - t) / p);
+    float denominator = 2.0 * s * p2 * p;
+    magnitude += abs(first) + abs(second) + (abs(a1) + abs(a2)) / abs(denominator);
+    return first + second + (a1 + a2) / denominator;
+}
+
+// One segment's kernel over the box x: decreasing in the distance r to the line and, along the
+// line, largest at t = l/2 and decreasing away from it.
+vec2 hf_iv_segment_kernel(vec2 x[3], vec3 b, vec3 e, float s) {
+    float l = length(e - b);
+    vec3 axis = (e - b) / l;
+    vec2 d[3] = vec2[3](hf_iv_sub(x[0], vec2(b.x)), hf_iv_sub(x[1], vec2(b.y)),
+                        hf_iv_sub(x[2], vec2(b.z)));
+    vec2 t = vec2(0.0);
+    vec2 r2 = vec2(0.0);
+    for (int i = 0; i < 3; ++i) {
+        t = hf_iv_add(t, hf_iv_mul(d[i], vec2(axis[i])));
+        // Component i of d - t axis = (I - axis axis^T) d.
+        vec3 row = -axis[i] * axis;
+        row[i] += 1.0;
+        vec2 off = hf_iv_add(hf_iv_add(hf_iv_mul(d[0], vec2(row.x)), hf_iv_mul(d[1], vec2(row.y))),
+                             hf_iv_mul(d[2], vec2(row.z)));
+        r2 = hf_iv_add(r2, hf_iv_square(off));
+    }
+    vec3 dc = hf_iv_box_centre(x) - b;
+    float h = hf_iv_box_half_diagonal(x);
+    float rc = length(dc - dot(dc, axis) * axis);
+    float r_lo = max(0.0, rc - h);
+    float r_hi = rc + h;
+    r2 = vec2(max(max(r2.x, r_lo * r_lo), 0.0), min(r2.y, r_hi * r_hi));
+    float top = clamp(0.5 * l, t.x, t.y);
+    float magnitude = 0.0;
+    float upper = hf_iv_segment_kernel_rt(r2.x, top, l, s, magnitude);
+    float lower = min(hf_iv_segment_kernel_rt(r2.y, t.x, l, s, magnitude),
+                      hf_iv_segment_kernel_rt(r2.y, t.y, l, s, magnitude));
+    return hf_iv_widen_by(vec2(lower, upper), 64.0 * magnitude);
+}
+
+// The displacement of the blends over intervals (docs/interval.md). Twin: iv_blend_bump() in
+// hf2glsl/library/blends.cpp.
+vec2 hf_iv_blend_bump(vec2 f1, vec2 f2, vec2 a0, vec2 a1, vec2 a2) {
+    vec2 s1 = hf_iv_divide(f1, a1);
+    vec2 s2 = hf_iv_divide(f2, a2);
+    // The denominator is at least 1: the point form's plain division never fails.
+    return hf_iv_divide(a0, hf_iv_add(hf_iv_add(vec2(1.0), hf_iv_square(s1)), hf_iv_square(s2)));
+}
+
+// requires: math.glsl
+// Interval forms of LIBRARY.md section 1 (docs/interval.md). Twin: the iv_* functions of
+// hf2glsl/library/math.cpp. Monotone functions take their bounds' values, widened by GLSL's
+// precision of the built-in (exp 3 + 2|x| ulps, log 2^-21 absolute near 1, the others inherited
+// from them); a single number gives exactly hf_model's value. The domain errors exclude the
+// points they fail at, and fail for the whole box when no point is left.
+
+// An increasing built-in's values `at` the bounds of `a`, widened by m.
+vec2 hf_iv_increasing(vec2 a, vec2 at, float m) {
+    if (hf_iv_is_point(a)) {
+        return hf_iv_exact(at.x);
+    }
+    return hf_iv_widen_by(hf_iv_corners(at.x, at.y, at.x, at.y), m);
+}
+
+// The largest magnitude of the bounds of `a`.
+float hf_iv_magnitude(vec2 a) {
+    return max(abs(a.x), abs(a.y));
+}
+
+vec2 hf_sqrt_iv(vec2 v) {
+    return hf_iv_sqrt(v);
+}
+
+vec2 hf_exp_iv(vec2 v) {
+    return hf_iv_exp(v);
+}
+
+// An increasing logarithm over the positive part of v.
+vec2 hf_iv_positive_log(vec2 v, vec2 at) {
+    if (!(v.y > 0.0)) {
+        hf_fail();
+        return vec2(0.0);
+    }
+    vec2 r = hf_iv_increasing(v, at, 8.0 * (1.0 + hf_iv_magnitude(at)));
+    return vec2(v.x > 0.0 ? r.x : -HF_FLT_MAX, r.y);
+}
+
+vec2 hf_log_iv(vec2 v) {
+    vec2 p = max(v, vec2(1e-38));
+    return hf_iv_positive_log(v, vec2(log(p.x), log(p.y)));
+}
+
+vec2 hf_logd_iv(vec2 v) {
+    vec2 p = max(v, vec2(1e-38));
+    return hf_iv_positive_log(v, vec2(log2(p.x), log2(p.y)) * 0.30102999566398120);
+}
+
+vec2 hf_sin_iv(vec2 v) {
+    return hf_iv_sin(v);
+}
+
+vec2 hf_cos_iv(vec2 v) {
+    return hf_iv_cos(v);
+}
+
+// Increasing on each branch between two poles; unknown across a pole.
+vec2 hf_tan_iv(vec2 v) {
+    if (hf_iv_is_point(v)) {
+        return hf_iv_exact(hf_tan(v.x));
+    }
+    float pi = 3.14159265358979324;
+    if (floor((v.x + 0.5 * pi) / pi) != floor((v.y + 0.5 * pi) / pi)) {
+        return hf_interval_unknown();
+    }
+    vec2 at = vec2(tan(v.x), tan(v.y));
+    return hf_iv_increasing(v, at, 16.0 * (1.0 + hf_iv_magnitude(at)) * (1.0 + hf_iv_magnitude(at)));
+}
+
+// v clipped to [-1, 1]; fails when nothing is left.
+vec2 hf_iv_unit_domain(vec2 v) {
+    if (v.x > 1.0 || v.y < -1.0) {
+        hf_fail();
+        return vec2(0.0);
+    }
+    return clamp(v, vec2(-1.0), vec2(1.0));
+}
+
+vec2 hf_asin_iv(vec2 v) {
+    vec2 u = hf_iv_unit_domain(v);
+    return hf_iv_increasing(u, vec2(asin(u.x), asin(u.y)), 64.0);
+}
+
+vec2 hf_acos_iv(vec2 v) {
+    vec2 u = hf_iv_unit_domain(v);
+    return hf_iv_increasing(u, vec2(acos(u.y), acos(u.x)), 64.0);
+}
+
+vec2 hf_atan_iv(vec2 v) {
+    return hf_iv_increasing(v, vec2(atan(v.x), atan(v.y)), 64.0);
+}
+
+vec2 hf_abs_iv(vec2 v) {
+    return hf_iv_abs(v);
+}
+
+vec2 hf_sinh_iv(vec2 v) {
+    vec2 at = vec2(sinh(v.x), sinh(v.y));
+    return hf_iv_increasing(v, at, (1.0 + hf_iv_magnitude(at)) * (4.0 + hf_iv_magnitude(v)));
+}
+
+// Even, increasing in |v|.
+vec2 hf_cosh_iv(vec2 v) {
+    if (hf_iv_is_point(v)) {
+        return hf_iv_exact(cosh(v.x));
+    }
+    vec2 u = hf_iv_abs(v);
+    vec2 at = vec2(cosh(u.x), cosh(u.y));
+    return hf_iv_increasing(u, at, (1.0 + hf_iv_magnitude(at)) * (4.0 + hf_iv_magnitude(v)));
+}
+
+vec2 hf_tanh_iv(vec2 v) {
+    return hf_iv_increasing(v, vec2(hf_tanh(v.x), hf_tanh(v.y)), 16.0);
+}
+
+vec2 hf_sign_iv(vec2 v) {
+    return vec2(hf_sign(v.x), hf_sign(v.y));
+}
+
+// fmod of the rounded arguments: exact for single numbers; otherwise it has the sign of ra,
+// |fmod| <= |ra| and |fmod| <= |rb| - 1.
+vec2 hf_mod_iv(vec2 a, vec2 b) {
+    vec2 ra = hf_iv_round_half_up(a);
+    vec2 rb = hf_iv_round_half_up(b);
+    if (rb.x == 0.0 && rb.y == 0.0) {
+        hf_fail();
+        return vec2(0.0);
+    }
+    if (hf_iv_is_point(ra) && hf_iv_is_point(rb)) {
+        return hf_iv_exact(hf_mod(a.x, b.x));
+    }
+    float limit = hf_iv_magnitude(rb) - 1.0;
+    return vec2(ra.x >= 0.0 ? 0.0 : max(ra.x, -limit), ra.y <= 0.0 ? 0.0 : min(ra.y, limit));
+}
+
+vec2 hf_max_iv(vec2 a, vec2 b) {
+    return hf_iv_max(a, b);
+}
+
+vec2 hf_min_iv(vec2 a, vec2 b) {
+    return hf_iv_min(a, b);
+}
+
+// The angle of a rectangle that holds neither the origin nor a point of the cut (x < 0, y = 0)
+// lies between its corners' angles; otherwise [-pi, pi].
+vec2 hf_atan2_iv(vec2 y, vec2 x) {
+    if (hf_iv_is_point(y) && hf_iv_is_point(x)) {
+        return hf_iv_exact(hf_atan2(y.x, x.x));
+    }
+    float pi = 3.14159265358979324;
+    vec2 full = vec2(-pi - 1e-5, pi + 1e-5);
+    if (y.x <= 0.0 && y.y >= 0.0 && x.x <= 0.0) {
+        return full;
+    }
+    vec2 r = hf_iv_corners(hf_atan2(y.x, x.x), hf_atan2(y.x, x.y), hf_atan2(y.y, x.x),
+                           hf_atan2(y.y, x.y));
+    r = hf_iv_widen_by(r, 64.0);
+    return vec2(max(r.x, full.x), min(r.y, full.y));
+}
+
+vec2 hf_ceil_iv(vec2 v) {
+    return vec2(ceil(v.x), ceil(v.y));
+}
+
+vec2 hf_floor_iv(vec2 v) {
+    return vec2(floor(v.x), floor(v.y));
+}
+
+vec2 hf_int_iv(vec2 v) {
+    return vec2(trunc(v.x), trunc(v.y));
+}
+
+// v - int(v): monotone where int(v) is the same over the interval, else within (-1, 1) with
+// the sign of v.
+vec2 hf_frac_iv(vec2 v) {
+    if (trunc(v.x) == trunc(v.y)) {
+        return hf_iv_sub(v, vec2(trunc(v.x)));
+    }
+    return vec2(v.x >= 0.0 ? 0.0 : -1.0, v.y <= 0.0 ? 0.0 : 1.0);
+}
+
 // hfShift3D(xt, dx, dy, dz): X -= dx, Y -= dy, Z -= dz (the object moves by +d).
 float hf_shift3d_3(inout float xt[3], float dx, float dy, float dz) {
     vec3 p = vec3(xt[0], xt[1], xt[2]) - vec3(dx, dy, dz);
@@ -510,6 +1468,172 @@ float hf_rotate3dy_3(inout float xt[3], float theta) {
     xt[1] = p.y;
     xt[2] = p.z;
     return 1.0;
+}
+
+// Interval form of hfShift3D (docs/interval.md). Twin: iv_shift3d() in
+// hf2glsl/library/transformations.cpp.
+vec2 hf_shift3d_iv_3(inout vec2 xt[3], vec2 dx, vec2 dy, vec2 dz) {
+    xt[0] = hf_iv_sub(xt[0], dx);
+    xt[1] = hf_iv_sub(xt[1], dy);
+    xt[2] = hf_iv_sub(xt[2], dz);
+    return vec2(1.0);
+}
+
+// Interval form of hfRotate3DZ (docs/interval.md). Twin: iv_rotate3d_z() in
+// hf2glsl/library/transformations.cpp.
+vec2 hf_rotate3dz_iv_3(inout vec2 xt[3], vec2 theta) {
+    mat2 r = hf_iv_rotate_pair(xt[0], xt[1], theta);
+    xt[0] = r[0];
+    xt[1] = r[1];
+    return vec2(1.0);
+}
+
+// Interval form of hfTaperY (docs/interval.md). Twin: iv_taper_y() in
+// hf2glsl/library/transformations.cpp.
+vec2 hf_tapery_iv_3(inout vec2 xt[3], vec2 c1, vec2 c2, vec2 s1, vec2 s2) {
+    vec2 s = hf_iv_taper_scale(xt[1], c1, c2, s1, s2);
+    xt[2] = hf_iv_scaled(xt[2], s);
+    xt[0] = hf_iv_scaled(xt[0], s);
+    return vec2(1.0);
+}
+
+// Interval form of hfEllipsoid (docs/interval.md). Twin: iv_ellipsoid() in
+// hf2glsl/library/primitives.cpp.
+vec2 hf_ellipsoid_iv_3_3(vec2 x[3], vec2 center[3], vec2 a, vec2 b, vec2 c) {
+    int sentinel = hf_iv_any_sentinel(hf_iv_any_sentinel(hf_iv_below_eps(a), hf_iv_below_eps(b)),
+                                      hf_iv_below_eps(c));
+    if (sentinel != 0) {
+        return hf_iv_sentinel_or(sentinel, vec2(0.0));
+    }
+    vec2 sx = hf_iv_divide(hf_iv_sub(x[0], center[0]), a);
+    vec2 sy = hf_iv_divide(hf_iv_sub(x[1], center[1]), b);
+    vec2 sz = hf_iv_divide(hf_iv_sub(x[2], center[2]), c);
+    return hf_iv_sub(vec2(1.0), hf_iv_sum_of_squares(sx, sy, sz));
+}
+
+// Interval form of hfSphere (docs/interval.md): R^2 - |p - c|^2 with a square per axis, exact
+// up to rounding. Twin: iv_sphere() in hf2glsl/library/primitives.cpp.
+vec2 hf_sphere_iv_3_3(vec2 x[3], vec2 center[3], vec2 r) {
+    return hf_iv_sub(hf_iv_square(r), hf_iv_sum_of_squares(hf_iv_sub(x[0], center[0]),
+                                                           hf_iv_sub(x[1], center[1]),
+                                                           hf_iv_sub(x[2], center[2])));
+}
+
+// Interval form of hfConvLine (docs/interval.md). Needs single-number segments and S. Twin:
+// iv_conv_line() in hf2glsl/library/convolution.cpp.
+vec2 hf_convline_iv_3_6_6_2(vec2 x[3], vec2 begin_points[6],
+                             vec2 end_points[6], vec2 s[2], vec2 t) {
+    vec2 f = vec2(0.0);
+    for (int n = 0; n < 2; ++n) {
+        vec3 b;
+        vec3 e;
+        if (!hf_iv_point3(begin_points[3 * n], begin_points[3 * n + 1], begin_points[3 * n + 2], b) ||
+            !hf_iv_point3(end_points[3 * n], end_points[3 * n + 1], end_points[3 * n + 2], e) ||
+            !hf_iv_is_point(s[n])) {
+            return hf_iv_no_form();
+        }
+        if (length(e - b) == 0.0 || s[n].x == 0.0) {
+            hf_fail();
+            return vec2(0.0);
+        }
+        f = hf_iv_add(f, hf_iv_segment_kernel(x, b, e, s[n].x));
+    }
+    return hf_iv_sub(f, t);
+}
+
+// Interval form of hfBlendInt (docs/interval.md). Twin: iv_blend_int() in
+// hf2glsl/library/blends.cpp.
+vec2 hf_blendint_iv(vec2 f1, vec2 f2, vec2 a0, vec2 a1, vec2 a2) {
+    return hf_iv_add(hf_iv_set_intersection(f1, f2), hf_iv_blend_bump(f1, f2, a0, a1, a2));
+}
+
+// Interval form of hfBlendUni (docs/interval.md). Twin: iv_blend_uni() in
+// hf2glsl/library/blends.cpp.
+vec2 hf_blenduni_iv(vec2 f1, vec2 f2, vec2 a0, vec2 a1, vec2 a2) {
+    return hf_iv_add(hf_iv_set_union(f1, f2), hf_iv_blend_bump(f1, f2, a0, a1, a2));
+}
+
+// Interval form of hfScale3D (docs/interval.md). Twin: iv_scale3d() in
+// hf2glsl/library/transformations.cpp.
+vec2 hf_scale3d_iv_3(inout vec2 xt[3], vec2 sx, vec2 sy, vec2 sz) {
+    xt[0] = hf_iv_divide(xt[0], sx);
+    xt[1] = hf_iv_divide(xt[1], sy);
+    xt[2] = hf_iv_divide(xt[2], sz);
+    return vec2(1.0);
+}
+
+// Interval form of hfRotate3DX (docs/interval.md). Twin: iv_rotate3d_x() in
+// hf2glsl/library/transformations.cpp.
+vec2 hf_rotate3dx_iv_3(inout vec2 xt[3], vec2 theta) {
+    mat2 r = hf_iv_rotate_pair(xt[1], xt[2], theta);
+    xt[1] = r[0];
+    xt[2] = r[1];
+    return vec2(1.0);
+}
+
+// Interval form of hfConvLine (docs/interval.md). Needs single-number segments and S. Twin:
+// iv_conv_line() in hf2glsl/library/convolution.cpp.
+vec2 hf_convline_iv_3_18_18_6(vec2 x[3], vec2 begin_points[18],
+                             vec2 end_points[18], vec2 s[6], vec2 t) {
+    vec2 f = vec2(0.0);
+    for (int n = 0; n < 6; ++n) {
+        vec3 b;
+        vec3 e;
+        if (!hf_iv_point3(begin_points[3 * n], begin_points[3 * n + 1], begin_points[3 * n + 2], b) ||
+            !hf_iv_point3(end_points[3 * n], end_points[3 * n + 1], end_points[3 * n + 2], e) ||
+            !hf_iv_is_point(s[n])) {
+            return hf_iv_no_form();
+        }
+        if (length(e - b) == 0.0 || s[n].x == 0.0) {
+            hf_fail();
+            return vec2(0.0);
+        }
+        f = hf_iv_add(f, hf_iv_segment_kernel(x, b, e, s[n].x));
+    }
+    return hf_iv_sub(f, t);
+}
+
+// Interval form of hfConvCurve (docs/interval.md). Needs single-number points and S. Twin:
+// iv_conv_curve() in hf2glsl/library/convolution.cpp.
+vec2 hf_convcurve_iv_3_36_11(vec2 x[3], vec2 vect[36], vec2 s[11], vec2 t) {
+    vec2 f = vec2(0.0);
+    for (int n = 0; n < 11; ++n) {
+        vec3 b;
+        vec3 e;
+        if (!hf_iv_point3(vect[3 * n], vect[3 * n + 1], vect[3 * n + 2], b) ||
+            !hf_iv_point3(vect[3 * n + 3], vect[3 * n + 4], vect[3 * n + 5], e) ||
+            !hf_iv_is_point(s[n])) {
+            return hf_iv_no_form();
+        }
+        if (length(e - b) == 0.0 || s[n].x == 0.0) {
+            hf_fail();
+            return vec2(0.0);
+        }
+        f = hf_iv_add(f, hf_iv_segment_kernel(x, b, e, s[n].x));
+    }
+    return hf_iv_sub(f, t);
+}
+
+// Interval form of hfBlobby (docs/interval.md): each element's b exp(-a r^2) over the box's
+// interval of r^2. Twin: iv_blobby() in hf2glsl/library/primitives.cpp.
+vec2 hf_blobby_iv_3_12_12_12_12_12(vec2 x[3], vec2 x0[12], vec2 y0[12],
+                           vec2 z0[12], vec2 a[12], vec2 b[12], vec2 t) {
+    vec2 sum = vec2(0.0);
+    for (int i = 0; i < 12; ++i) {
+        vec2 r2 = hf_iv_sum_of_squares(hf_iv_sub(x[0], x0[i]), hf_iv_sub(x[1], y0[i]),
+                                       hf_iv_sub(x[2], z0[i]));
+        sum = hf_iv_add(sum, hf_iv_mul(b[i], hf_iv_exp(hf_iv_mul(hf_iv_neg(a[i]), r2))));
+    }
+    return hf_iv_sub(sum, t);
+}
+
+// Interval form of hfRotate3DY (docs/interval.md). Twin: iv_rotate3d_y() in
+// hf2glsl/library/transformations.cpp.
+vec2 hf_rotate3dy_iv_3(inout vec2 xt[3], vec2 theta) {
+    mat2 r = hf_iv_rotate_pair(xt[2], xt[0], theta);
+    xt[2] = r[0];
+    xt[0] = r[1];
+    return vec2(1.0);
 }
 
 float hf_o_tigerleg(float hf_x[3], float hf_a[4], float hf_s[1]) {
@@ -1118,6 +2242,612 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     return hf_blenduni(v_animal, hf_o_tigertail(v_xt, hf_a, float[1](0.0)), 0.2, 0.4, 0.4);
 }
 
+vec2 hf_oi_tigerleg(vec2 hf_x[3], vec2 hf_a[4], vec2 hf_s[1]) {
+    vec2 v_dummy = vec2(0.0);
+    vec2 v_upper = vec2(0.0);
+    vec2 v_joints = vec2(0.0);
+    vec2 v_pawx = vec2(0.0);
+    vec2 v_shank = vec2(0.0);
+    vec2 v_paw = vec2(0.0);
+    vec2 v_t = vec2(0.0);
+    vec2 v_toe = vec2(0.0);
+    vec2 v_toes = vec2(0.0);
+    bool d_toes = false;
+    vec2 v_limb = vec2(0.0);
+    vec2 v_p[3];
+    for (int k = 0; k < 3; ++k) { v_p[k] = vec2(0.0); }
+    vec2 v_q[3];
+    for (int k = 0; k < 3; ++k) { v_q[k] = vec2(0.0); }
+    vec2 v_c[3];
+    for (int k = 0; k < 3; ++k) { v_c[k] = vec2(0.0); }
+    vec2 v_b[6];
+    for (int k = 0; k < 6; ++k) { v_b[k] = vec2(0.0); }
+    vec2 v_e[6];
+    for (int k = 0; k < 6; ++k) { v_e[k] = vec2(0.0); }
+    vec2 v_sz[2];
+    for (int k = 0; k < 2; ++k) { v_sz[k] = vec2(0.0); }
+    v_p[0] = hf_x[0];
+    v_p[1] = hf_x[1];
+    v_p[2] = hf_x[2];
+    vec2 t1 = hf_a[1];
+    vec2 t2 = hf_a[0];
+    vec2 t3 = hf_shift3d_iv_3(v_p, t2, vec2(0.3), t1);
+    v_dummy = t3;
+    vec2 t4 = hf_a[2];
+    vec2 t5 = hf_rotate3dz_iv_3(v_p, t4);
+    v_dummy = t5;
+    if (hf_iv_truthy(hf_iv_less(vec2(0.0), hf_a[3]))) {
+        v_q[0] = v_p[0];
+        v_q[1] = v_p[1];
+        v_q[2] = v_p[2];
+        vec2 t6 = hf_iv_neg(vec2(2.2));
+        vec2 t7 = hf_tapery_iv_3(v_q, t6, vec2(0.4), vec2(0.7), vec2(1.15));
+        v_dummy = t7;
+        v_c[0] = vec2(0.0);
+        v_c[1] = vec2(-0.8);
+        v_c[2] = vec2(0.0);
+        v_upper = hf_ellipsoid_iv_3_3(v_q, v_c, vec2(0.75), vec2(1.35), vec2(0.55));
+        v_c[0] = vec2(-0.15);
+        v_c[1] = vec2(-1.95);
+        v_c[2] = vec2(0.0);
+        v_joints = hf_sphere_iv_3_3(v_p, v_c, vec2(0.42));
+        v_b[0] = vec2(-0.15);
+        v_b[1] = vec2(-1.95);
+        v_b[2] = vec2(0.0);
+        v_b[3] = vec2(0.05);
+        v_b[4] = vec2(-4.1);
+        v_b[5] = vec2(0.0);
+        v_e[0] = vec2(0.05);
+        v_e[1] = vec2(-4.1);
+        v_e[2] = vec2(0.0);
+        v_e[3] = vec2(0.3);
+        v_e[4] = vec2(-4.6);
+        v_e[5] = vec2(0.0);
+        v_sz[0] = vec2(3.6);
+        v_sz[1] = vec2(4.0);
+        v_pawx = vec2(0.3);
+    } else {
+        v_q[0] = v_p[0];
+        v_q[1] = v_p[1];
+        v_q[2] = v_p[2];
+        vec2 t8 = hf_iv_neg(vec2(2.2));
+        vec2 t9 = hf_tapery_iv_3(v_q, t8, vec2(0.6), vec2(0.6), vec2(1.2));
+        v_dummy = t9;
+        v_c[0] = vec2(0.1);
+        v_c[1] = vec2(-0.75);
+        v_c[2] = vec2(0.0);
+        v_upper = hf_ellipsoid_iv_3_3(v_q, v_c, vec2(1.1), vec2(1.5), vec2(0.65));
+        v_c[0] = vec2(0.55);
+        v_c[1] = vec2(-2.05);
+        v_c[2] = vec2(0.0);
+        v_joints = hf_sphere_iv_3_3(v_p, v_c, vec2(0.42));
+        v_c[0] = vec2(-0.55);
+        v_c[1] = vec2(-3.25);
+        v_c[2] = vec2(0.0);
+        v_joints = hf_iv_set_union(v_joints, hf_sphere_iv_3_3(v_p, v_c, vec2(0.3)));
+        v_b[0] = vec2(0.55);
+        v_b[1] = vec2(-2.05);
+        v_b[2] = vec2(0.0);
+        v_b[3] = vec2(-0.55);
+        v_b[4] = vec2(-3.25);
+        v_b[5] = vec2(0.0);
+        v_e[0] = vec2(-0.55);
+        v_e[1] = vec2(-3.25);
+        v_e[2] = vec2(0.0);
+        v_e[3] = vec2(-0.1);
+        v_e[4] = vec2(-4.6);
+        v_e[5] = vec2(0.0);
+        v_sz[0] = vec2(3.8);
+        v_sz[1] = vec2(4.2);
+        v_pawx = hf_iv_neg(vec2(0.1));
+    }
+    v_shank = hf_iv_mul(vec2(8.0), hf_convline_iv_3_6_6_2(v_p, v_b, v_e, v_sz, vec2(0.1)));
+    v_c[0] = vec2(0.1);
+    v_c[1] = vec2(-2.3);
+    v_c[2] = vec2(0.0);
+    v_shank = hf_iv_set_intersection(v_shank, hf_ellipsoid_iv_3_3(v_p, v_c, vec2(2.2), vec2(3.8), vec2(1.3)));
+    v_c[0] = hf_iv_add(v_pawx, vec2(0.15));
+    v_c[1] = hf_iv_neg(vec2(4.75));
+    v_c[2] = vec2(0.0);
+    v_paw = hf_ellipsoid_iv_3_3(v_p, v_c, vec2(0.62), vec2(0.36), vec2(0.5));
+    v_paw = hf_blendint_iv(v_paw, hf_iv_add(v_p[1], vec2(4.95)), vec2(0.2), vec2(0.3), vec2(0.3));
+    v_t = vec2(1.0);
+    for (;;) {
+        if (!hf_iv_truthy(hf_iv_less_equal(v_t, vec2(4.0))) || hf_failed || hf_gave_up) break;
+        if (hf_loop_budget <= 0) { hf_fail(); break; }
+        --hf_loop_budget;
+        v_c[0] = hf_iv_sub(hf_iv_add(v_pawx, vec2(0.62)), hf_iv_mul(vec2(0.06), hf_abs_iv(hf_iv_sub(v_t, vec2(2.5)))));
+        v_c[1] = hf_iv_neg(vec2(4.78));
+        v_c[2] = hf_iv_mul(hf_iv_sub(v_t, vec2(2.5)), vec2(0.22));
+        v_toe = hf_sphere_iv_3_3(v_p, v_c, vec2(0.17));
+        if (hf_iv_truthy(hf_iv_equal(v_t, vec2(1.0)))) {
+            v_toes = v_toe;
+            d_toes = true;
+        } else {
+            v_toes = hf_iv_set_union((d_toes ? v_toes : hf_iv_unassigned()), v_toe);
+            d_toes = true;
+        }
+        v_t = hf_iv_add(v_t, vec2(1.0));
+        if (hf_failed || hf_gave_up) break;
+    }
+    v_paw = hf_blenduni_iv(v_paw, (d_toes ? v_toes : hf_iv_unassigned()), vec2(0.15), vec2(0.2), vec2(0.2));
+    v_limb = hf_blenduni_iv(v_upper, v_joints, vec2(0.3), vec2(0.4), vec2(0.4));
+    v_limb = hf_blenduni_iv(v_limb, v_shank, vec2(0.3), vec2(0.4), vec2(0.4));
+    return hf_blenduni_iv(v_limb, v_paw, vec2(0.3), vec2(0.4), vec2(0.4));
+}
+
+vec2 hf_oi_tigerhead(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[3]) {
+    vec2 v_dummy = vec2(0.0);
+    vec2 v_skull = vec2(0.0);
+    vec2 v_muzzle = vec2(0.0);
+    vec2 v_head = vec2(0.0);
+    vec2 v_ruff = vec2(0.0);
+    vec2 v_ears = vec2(0.0);
+    vec2 v_sockets = vec2(0.0);
+    vec2 v_eyes = vec2(0.0);
+    vec2 v_i = vec2(0.0);
+    vec2 v_side = vec2(0.0);
+    vec2 v_k = vec2(0.0);
+    vec2 v_j = vec2(0.0);
+    vec2 v_whiskers = vec2(0.0);
+    vec2 v_p[3];
+    for (int k = 0; k < 3; ++k) { v_p[k] = vec2(0.0); }
+    vec2 v_q[3];
+    for (int k = 0; k < 3; ++k) { v_q[k] = vec2(0.0); }
+    vec2 v_c[3];
+    for (int k = 0; k < 3; ++k) { v_c[k] = vec2(0.0); }
+    vec2 v_wb[18];
+    bool d_wb[18];
+    for (int k = 0; k < 18; ++k) { v_wb[k] = vec2(0.0); d_wb[k] = false; }
+    vec2 v_we[18];
+    bool d_we[18];
+    for (int k = 0; k < 18; ++k) { v_we[k] = vec2(0.0); d_we[k] = false; }
+    vec2 v_ws[6];
+    bool d_ws[6];
+    for (int k = 0; k < 6; ++k) { v_ws[k] = vec2(0.0); d_ws[k] = false; }
+    v_p[0] = hf_x[0];
+    v_p[1] = hf_x[1];
+    v_p[2] = hf_x[2];
+    vec2 t1 = hf_s[0];
+    vec2 t2 = hf_s[0];
+    vec2 t3 = hf_s[0];
+    vec2 t4 = hf_scale3d_iv_3(v_p, t3, t2, t1);
+    v_dummy = t4;
+    v_c[0] = vec2(0.0);
+    v_c[1] = vec2(0.0);
+    v_c[2] = vec2(0.0);
+    v_skull = hf_ellipsoid_iv_3_3(v_p, v_c, vec2(1.15), vec2(1.0), vec2(1.05));
+    v_c[0] = vec2(1.05);
+    v_c[1] = vec2(-0.35);
+    v_c[2] = vec2(0.0);
+    v_muzzle = hf_ellipsoid_iv_3_3(v_p, v_c, vec2(0.78), vec2(0.56), vec2(0.7));
+    v_c[0] = vec2(1.15);
+    v_c[1] = vec2(0.05);
+    v_c[2] = vec2(0.0);
+    v_muzzle = hf_iv_set_union(v_muzzle, hf_ellipsoid_iv_3_3(v_p, v_c, vec2(0.7), vec2(0.35), vec2(0.42)));
+    v_c[0] = vec2(1.74);
+    v_c[1] = vec2(-0.08);
+    v_c[2] = vec2(0.0);
+    v_muzzle = hf_iv_set_union(v_muzzle, hf_ellipsoid_iv_3_3(v_p, v_c, vec2(0.2), vec2(0.18), vec2(0.28)));
+    v_c[0] = vec2(0.75);
+    v_c[1] = vec2(-0.88);
+    v_c[2] = vec2(0.0);
+    v_muzzle = hf_iv_set_union(v_muzzle, hf_ellipsoid_iv_3_3(v_p, v_c, vec2(0.75), vec2(0.3), vec2(0.5)));
+    v_head = hf_blenduni_iv(v_skull, v_muzzle, vec2(0.3), vec2(0.4), vec2(0.4));
+    v_c[0] = vec2(-0.1);
+    v_c[1] = vec2(-0.45);
+    v_c[2] = vec2(0.8);
+    v_ruff = hf_ellipsoid_iv_3_3(v_p, v_c, vec2(0.75), vec2(0.7), vec2(0.5));
+    v_c[0] = vec2(-0.1);
+    v_c[1] = vec2(-0.45);
+    v_c[2] = vec2(-0.8);
+    v_ruff = hf_iv_set_union(v_ruff, hf_ellipsoid_iv_3_3(v_p, v_c, vec2(0.75), vec2(0.7), vec2(0.5)));
+    v_head = hf_blenduni_iv(v_head, v_ruff, vec2(0.2), vec2(0.4), vec2(0.4));
+    v_q[0] = v_p[0];
+    v_q[1] = v_p[1];
+    v_q[2] = v_p[2];
+    vec2 t5 = hf_iv_neg(vec2(0.35));
+    vec2 t6 = hf_shift3d_iv_3(v_q, t5, vec2(0.9), vec2(0.68));
+    v_dummy = t6;
+    vec2 t7 = hf_s[1];
+    vec2 t8 = hf_rotate3dx_iv_3(v_q, t7);
+    v_dummy = t8;
+    v_c[0] = vec2(0.0);
+    v_c[1] = vec2(0.0);
+    v_c[2] = vec2(0.0);
+    v_ears = hf_ellipsoid_iv_3_3(v_q, v_c, vec2(0.3), vec2(0.42), vec2(0.13));
+    v_q[0] = v_p[0];
+    v_q[1] = v_p[1];
+    v_q[2] = v_p[2];
+    vec2 t9 = hf_iv_neg(vec2(0.68));
+    vec2 t10 = hf_iv_neg(vec2(0.35));
+    vec2 t11 = hf_shift3d_iv_3(v_q, t10, vec2(0.9), t9);
+    v_dummy = t11;
+    vec2 t12 = hf_s[1];
+    vec2 t13 = hf_iv_neg(t12);
+    vec2 t14 = hf_rotate3dx_iv_3(v_q, t13);
+    v_dummy = t14;
+    v_ears = hf_iv_set_union(v_ears, hf_ellipsoid_iv_3_3(v_q, v_c, vec2(0.3), vec2(0.42), vec2(0.13)));
+    v_head = hf_blenduni_iv(v_head, v_ears, vec2(0.15), vec2(0.3), vec2(0.3));
+    v_c[0] = vec2(0.72);
+    v_c[1] = vec2(0.5);
+    v_c[2] = vec2(0.45);
+    v_head = hf_iv_set_union(v_head, hf_ellipsoid_iv_3_3(v_p, v_c, vec2(0.38), vec2(0.13), vec2(0.26)));
+    v_c[0] = vec2(0.72);
+    v_c[1] = vec2(0.5);
+    v_c[2] = vec2(-0.45);
+    v_head = hf_iv_set_union(v_head, hf_ellipsoid_iv_3_3(v_p, v_c, vec2(0.38), vec2(0.13), vec2(0.26)));
+    v_c[0] = vec2(0.88);
+    v_c[1] = vec2(0.25);
+    v_c[2] = vec2(0.56);
+    v_sockets = hf_sphere_iv_3_3(v_p, v_c, vec2(0.25));
+    v_c[0] = vec2(0.88);
+    v_c[1] = vec2(0.25);
+    v_c[2] = vec2(-0.56);
+    v_sockets = hf_iv_set_union(v_sockets, hf_sphere_iv_3_3(v_p, v_c, vec2(0.25)));
+    v_head = hf_iv_set_subtraction(v_head, v_sockets);
+    v_c[0] = vec2(0.8);
+    v_c[1] = vec2(0.25);
+    v_c[2] = vec2(0.52);
+    v_eyes = hf_sphere_iv_3_3(v_p, v_c, vec2(0.19));
+    v_c[0] = vec2(0.8);
+    v_c[1] = vec2(0.25);
+    v_c[2] = vec2(-0.52);
+    v_eyes = hf_iv_set_union(v_eyes, hf_sphere_iv_3_3(v_p, v_c, vec2(0.19)));
+    v_head = hf_iv_set_union(v_head, v_eyes);
+    v_i = vec2(1.0);
+    for (;;) {
+        if (!hf_iv_truthy(hf_iv_less_equal(v_i, vec2(6.0))) || hf_failed || hf_gave_up) break;
+        if (hf_loop_budget <= 0) { hf_fail(); break; }
+        --hf_loop_budget;
+        v_side = vec2(1.0);
+        if (hf_iv_truthy(hf_iv_less(vec2(3.0), v_i))) {
+            v_side = hf_iv_neg(vec2(1.0));
+        }
+        v_k = hf_iv_sub(v_i, hf_iv_divide(hf_iv_mul(vec2(3.0), hf_iv_sub(vec2(1.0), v_side)), vec2(2.0)));
+        v_j = hf_iv_mul(vec2(3.0), hf_iv_sub(v_i, vec2(1.0)));
+        int i15 = hf_iv_index(hf_iv_add(v_j, vec2(1.0)), 18);
+        v_wb[i15] = vec2(1.5);
+        d_wb[i15] = true;
+        int i16 = hf_iv_index(hf_iv_add(v_j, vec2(2.0)), 18);
+        v_wb[i16] = hf_iv_sub(hf_iv_neg(vec2(0.3)), hf_iv_mul(vec2(0.1), v_k));
+        d_wb[i16] = true;
+        int i17 = hf_iv_index(hf_iv_add(v_j, vec2(3.0)), 18);
+        v_wb[i17] = hf_iv_mul(v_side, vec2(0.55));
+        d_wb[i17] = true;
+        int i18 = hf_iv_index(hf_iv_add(v_j, vec2(1.0)), 18);
+        v_we[i18] = hf_iv_add(vec2(1.5), hf_iv_mul(vec2(0.5), hf_s[2]));
+        d_we[i18] = true;
+        int i19 = hf_iv_index(hf_iv_add(v_j, vec2(2.0)), 18);
+        v_we[i19] = hf_iv_sub(hf_iv_neg(vec2(0.05)), hf_iv_mul(vec2(0.25), v_k));
+        d_we[i19] = true;
+        int i20 = hf_iv_index(hf_iv_add(v_j, vec2(3.0)), 18);
+        v_we[i20] = hf_iv_mul(v_side, hf_iv_add(vec2(0.55), hf_s[2]));
+        d_we[i20] = true;
+        int i21 = hf_iv_index(v_i, 6);
+        v_ws[i21] = vec2(16.0);
+        d_ws[i21] = true;
+        v_i = hf_iv_add(v_i, vec2(1.0));
+        if (hf_failed || hf_gave_up) break;
+    }
+    for (int k = 0; k < 6; ++k) { if (!d_ws[k]) hf_fail(); }
+    for (int k = 0; k < 18; ++k) { if (!d_we[k]) hf_fail(); }
+    for (int k = 0; k < 18; ++k) { if (!d_wb[k]) hf_fail(); }
+    vec2 t22 = hf_convline_iv_3_18_18_6(v_p, v_wb, v_we, v_ws, vec2(0.05));
+    vec2 t23 = hf_iv_mul(vec2(8.0), t22);
+    v_whiskers = t23;
+    v_c[0] = hf_iv_add(vec2(1.5), hf_iv_mul(vec2(0.4), hf_s[2]));
+    v_c[1] = hf_iv_neg(vec2(0.6));
+    v_c[2] = vec2(0.0);
+    v_whiskers = hf_iv_set_intersection(v_whiskers, hf_ellipsoid_iv_3_3(v_p, v_c, hf_iv_add(vec2(0.45), hf_iv_mul(vec2(0.5), hf_s[2])), vec2(0.9), hf_iv_add(vec2(0.9), hf_s[2])));
+    return hf_iv_set_union(v_head, v_whiskers);
+}
+
+vec2 hf_oi_tigertail(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
+    vec2 v_i = vec2(0.0);
+    vec2 v_t = vec2(0.0);
+    vec2 v_tail = vec2(0.0);
+    vec2 v_tip = vec2(0.0);
+    vec2 v_pts[36];
+    bool d_pts[36];
+    for (int k = 0; k < 36; ++k) { v_pts[k] = vec2(0.0); d_pts[k] = false; }
+    vec2 v_sz[11];
+    bool d_sz[11];
+    for (int k = 0; k < 11; ++k) { v_sz[k] = vec2(0.0); d_sz[k] = false; }
+    vec2 v_c[3];
+    for (int k = 0; k < 3; ++k) { v_c[k] = vec2(0.0); }
+    v_i = vec2(0.0);
+    for (;;) {
+        if (!hf_iv_truthy(hf_iv_less(v_i, vec2(12.0))) || hf_failed || hf_gave_up) break;
+        if (hf_loop_budget <= 0) { hf_fail(); break; }
+        --hf_loop_budget;
+        v_t = hf_iv_divide(v_i, vec2(11.0));
+        int i1 = hf_iv_index(hf_iv_add(hf_iv_mul(vec2(3.0), v_i), vec2(1.0)), 36);
+        v_pts[i1] = hf_iv_sub(hf_iv_neg(vec2(4.0)), hf_iv_mul(vec2(4.4), v_t));
+        d_pts[i1] = true;
+        int i2 = hf_iv_index(hf_iv_add(hf_iv_mul(vec2(3.0), v_i), vec2(2.0)), 36);
+        v_pts[i2] = hf_iv_add(hf_iv_sub(vec2(0.95), hf_iv_mul(vec2(2.8), hf_sin_iv(hf_iv_mul(vec2(2.2), v_t)))), hf_iv_mul(vec2(2.0), hf_iv_power(v_t, vec2(4.0))));
+        d_pts[i2] = true;
+        int i3 = hf_iv_index(hf_iv_add(hf_iv_mul(vec2(3.0), v_i), vec2(3.0)), 36);
+        v_pts[i3] = hf_iv_mul(hf_iv_neg(vec2(0.4)), v_t);
+        d_pts[i3] = true;
+        if (hf_iv_truthy(hf_iv_less(v_i, vec2(11.0)))) {
+            int i4 = hf_iv_index(hf_iv_add(v_i, vec2(1.0)), 11);
+            v_sz[i4] = hf_iv_add(vec2(3.0), hf_iv_mul(vec2(1.6), v_t));
+            d_sz[i4] = true;
+        }
+        v_i = hf_iv_add(v_i, vec2(1.0));
+        if (hf_failed || hf_gave_up) break;
+    }
+    for (int k = 0; k < 11; ++k) { if (!d_sz[k]) hf_fail(); }
+    for (int k = 0; k < 36; ++k) { if (!d_pts[k]) hf_fail(); }
+    vec2 t5 = hf_convcurve_iv_3_36_11(hf_x, v_pts, v_sz, vec2(0.1));
+    vec2 t6 = hf_iv_mul(vec2(8.0), t5);
+    v_tail = t6;
+    v_c[0] = vec2(-6.2);
+    v_c[1] = vec2(-0.2);
+    v_c[2] = vec2(-0.2);
+    v_tail = hf_iv_set_intersection(v_tail, hf_ellipsoid_iv_3_3(hf_x, v_c, vec2(3.2), vec2(2.4), vec2(1.3)));
+    v_c[0] = (d_pts[33] ? v_pts[33] : hf_iv_unassigned());
+    v_c[1] = (d_pts[34] ? v_pts[34] : hf_iv_unassigned());
+    v_c[2] = (d_pts[35] ? v_pts[35] : hf_iv_unassigned());
+    v_tip = hf_ellipsoid_iv_3_3(hf_x, v_c, vec2(0.45), vec2(0.3), vec2(0.3));
+    return hf_blenduni_iv(v_tail, v_tip, vec2(0.2), vec2(0.3), vec2(0.3));
+}
+
+vec2 hf_oi_tigerbody(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
+    vec2 v_dummy = vec2(0.0);
+    vec2 v_torso = vec2(0.0);
+    vec2 v_mass = vec2(0.0);
+    vec2 v_neck = vec2(0.0);
+    vec2 v_shell = vec2(0.0);
+    vec2 v_i = vec2(0.0);
+    vec2 v_xs = vec2(0.0);
+    vec2 v_tilt = vec2(0.0);
+    vec2 v_w = vec2(0.0);
+    vec2 v_disc = vec2(0.0);
+    vec2 v_stripes = vec2(0.0);
+    bool d_stripes = false;
+    vec2 v_p[3];
+    for (int k = 0; k < 3; ++k) { v_p[k] = vec2(0.0); }
+    vec2 v_q[3];
+    for (int k = 0; k < 3; ++k) { v_q[k] = vec2(0.0); }
+    vec2 v_c[3];
+    for (int k = 0; k < 3; ++k) { v_c[k] = vec2(0.0); }
+    vec2 v_bx[12];
+    for (int k = 0; k < 12; ++k) { v_bx[k] = vec2(0.0); }
+    vec2 v_by[12];
+    for (int k = 0; k < 12; ++k) { v_by[k] = vec2(0.0); }
+    vec2 v_bz[12];
+    for (int k = 0; k < 12; ++k) { v_bz[k] = vec2(0.0); }
+    vec2 v_ba[12];
+    for (int k = 0; k < 12; ++k) { v_ba[k] = vec2(0.0); }
+    vec2 v_bb[12];
+    for (int k = 0; k < 12; ++k) { v_bb[k] = vec2(0.0); }
+    v_p[0] = hf_x[0];
+    v_p[1] = hf_x[1];
+    v_p[2] = hf_x[2];
+    vec2 t1 = hf_scale3d_iv_3(v_p, vec2(1.0), vec2(1.0), vec2(0.78));
+    v_dummy = t1;
+    v_bx[0] = vec2(3.5);
+    v_bx[1] = vec2(2.8);
+    v_bx[2] = vec2(2.0);
+    v_bx[3] = vec2(1.2);
+    v_bx[4] = vec2(0.4);
+    v_bx[5] = vec2(-0.4);
+    v_bx[6] = vec2(-1.2);
+    v_bx[7] = vec2(-2.0);
+    v_bx[8] = vec2(-2.8);
+    v_bx[9] = vec2(-3.5);
+    v_bx[10] = vec2(3.0);
+    v_bx[11] = vec2(2.0);
+    v_by[0] = vec2(0.65);
+    v_by[1] = vec2(0.6);
+    v_by[2] = vec2(0.5);
+    v_by[3] = vec2(0.42);
+    v_by[4] = vec2(0.38);
+    v_by[5] = vec2(0.38);
+    v_by[6] = vec2(0.42);
+    v_by[7] = vec2(0.48);
+    v_by[8] = vec2(0.55);
+    v_by[9] = vec2(0.55);
+    v_by[10] = vec2(-0.35);
+    v_by[11] = vec2(-0.45);
+    v_bz[0] = vec2(0.0);
+    v_bz[1] = vec2(0.0);
+    v_bz[2] = vec2(0.0);
+    v_bz[3] = vec2(0.0);
+    v_bz[4] = vec2(0.0);
+    v_bz[5] = vec2(0.0);
+    v_bz[6] = vec2(0.0);
+    v_bz[7] = vec2(0.0);
+    v_bz[8] = vec2(0.0);
+    v_bz[9] = vec2(0.0);
+    v_bz[10] = vec2(0.0);
+    v_bz[11] = vec2(0.0);
+    v_ba[0] = vec2(0.6);
+    v_ba[1] = vec2(0.6);
+    v_ba[2] = vec2(0.6);
+    v_ba[3] = vec2(0.65);
+    v_ba[4] = vec2(0.65);
+    v_ba[5] = vec2(0.65);
+    v_ba[6] = vec2(0.65);
+    v_ba[7] = vec2(0.6);
+    v_ba[8] = vec2(0.6);
+    v_ba[9] = vec2(0.6);
+    v_ba[10] = vec2(0.8);
+    v_ba[11] = vec2(0.8);
+    v_bb[0] = vec2(1.0);
+    v_bb[1] = vec2(1.0);
+    v_bb[2] = vec2(1.0);
+    v_bb[3] = vec2(0.92);
+    v_bb[4] = vec2(0.88);
+    v_bb[5] = vec2(0.88);
+    v_bb[6] = vec2(0.92);
+    v_bb[7] = vec2(1.0);
+    v_bb[8] = vec2(1.0);
+    v_bb[9] = vec2(1.0);
+    v_bb[10] = vec2(0.7);
+    v_bb[11] = vec2(0.5);
+    v_torso = hf_blobby_iv_3_12_12_12_12_12(v_p, v_bx, v_by, v_bz, v_ba, v_bb, vec2(1.05));
+    v_c[0] = vec2(0.0);
+    v_c[1] = vec2(0.2);
+    v_c[2] = vec2(0.0);
+    v_torso = hf_iv_set_intersection(v_torso, hf_ellipsoid_iv_3_3(v_p, v_c, vec2(6.3), vec2(3.0), vec2(2.3)));
+    v_c[0] = vec2(3.0);
+    v_c[1] = vec2(1.15);
+    v_c[2] = vec2(0.55);
+    v_mass = hf_ellipsoid_iv_3_3(hf_x, v_c, vec2(0.95), vec2(0.6), vec2(0.35));
+    v_c[0] = vec2(3.0);
+    v_c[1] = vec2(1.15);
+    v_c[2] = vec2(-0.55);
+    v_mass = hf_iv_set_union(v_mass, hf_ellipsoid_iv_3_3(hf_x, v_c, vec2(0.95), vec2(0.6), vec2(0.35)));
+    v_c[0] = vec2(-2.8);
+    v_c[1] = vec2(0.85);
+    v_c[2] = vec2(0.6);
+    v_mass = hf_iv_set_union(v_mass, hf_ellipsoid_iv_3_3(hf_x, v_c, vec2(1.25), vec2(1.0), vec2(0.5)));
+    v_c[0] = vec2(-2.8);
+    v_c[1] = vec2(0.85);
+    v_c[2] = vec2(-0.6);
+    v_mass = hf_iv_set_union(v_mass, hf_ellipsoid_iv_3_3(hf_x, v_c, vec2(1.25), vec2(1.0), vec2(0.5)));
+    v_torso = hf_blenduni_iv(v_torso, v_mass, vec2(0.3), vec2(0.5), vec2(0.5));
+    v_c[0] = vec2(4.4);
+    v_c[1] = vec2(1.15);
+    v_c[2] = vec2(0.0);
+    v_neck = hf_ellipsoid_iv_3_3(hf_x, v_c, vec2(1.1), vec2(0.85), vec2(0.72));
+    v_c[0] = vec2(3.9);
+    v_c[1] = vec2(0.25);
+    v_c[2] = vec2(0.0);
+    v_neck = hf_iv_set_union(v_neck, hf_ellipsoid_iv_3_3(hf_x, v_c, vec2(0.9), vec2(1.05), vec2(0.8)));
+    v_torso = hf_blenduni_iv(v_torso, v_neck, vec2(0.4), vec2(0.5), vec2(0.5));
+    v_shell = hf_iv_add(v_torso, vec2(0.18));
+    v_i = vec2(1.0);
+    for (;;) {
+        if (!hf_iv_truthy(hf_iv_less_equal(v_i, vec2(16.0))) || hf_failed || hf_gave_up) break;
+        if (hf_loop_budget <= 0) { hf_fail(); break; }
+        --hf_loop_budget;
+        v_q[0] = hf_x[0];
+        v_q[1] = hf_x[1];
+        v_q[2] = hf_x[2];
+        v_xs = hf_iv_add(hf_iv_neg(vec2(3.7)), hf_iv_mul(vec2(0.48), hf_iv_sub(v_i, vec2(1.0))));
+        vec2 t2 = hf_shift3d_iv_3(v_q, v_xs, vec2(0.3), vec2(0.0));
+        v_dummy = t2;
+        if (hf_iv_truthy(hf_iv_equal(hf_mod_iv(v_i, vec2(2.0)), vec2(0.0)))) {
+            v_tilt = vec2(0.22);
+            v_w = vec2(0.08);
+        } else {
+            v_tilt = vec2(0.1);
+            v_w = vec2(0.12);
+        }
+        vec2 t3 = hf_rotate3dz_iv_3(v_q, v_tilt);
+        v_dummy = t3;
+        v_c[0] = vec2(0.0);
+        v_c[1] = vec2(0.0);
+        v_c[2] = vec2(0.0);
+        v_disc = hf_ellipsoid_iv_3_3(v_q, v_c, v_w, vec2(2.1), vec2(1.8));
+        if (hf_iv_truthy(hf_iv_equal(v_i, vec2(1.0)))) {
+            v_stripes = v_disc;
+            d_stripes = true;
+        } else {
+            v_stripes = hf_iv_set_union((d_stripes ? v_stripes : hf_iv_unassigned()), v_disc);
+            d_stripes = true;
+        }
+        v_i = hf_iv_add(v_i, vec2(1.0));
+        if (hf_failed || hf_gave_up) break;
+    }
+    return hf_iv_set_union(v_torso, hf_iv_set_intersection((d_stripes ? v_stripes : hf_iv_unassigned()), v_shell));
+}
+
+vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
+    vec2 v_dummy = vec2(0.0);
+    vec2 v_body = vec2(0.0);
+    vec2 v_n = vec2(0.0);
+    vec2 v_legs = vec2(0.0);
+    bool d_legs = false;
+    vec2 v_animal = vec2(0.0);
+    vec2 v_head = vec2(0.0);
+    vec2 v_xt[3];
+    for (int k = 0; k < 3; ++k) { v_xt[k] = vec2(0.0); }
+    vec2 v_hx[3];
+    for (int k = 0; k < 3; ++k) { v_hx[k] = vec2(0.0); }
+    vec2 v_lp[4];
+    for (int k = 0; k < 4; ++k) { v_lp[k] = vec2(0.0); }
+    vec2 v_legx[4];
+    for (int k = 0; k < 4; ++k) { v_legx[k] = vec2(0.0); }
+    vec2 v_legz[4];
+    for (int k = 0; k < 4; ++k) { v_legz[k] = vec2(0.0); }
+    vec2 v_legswing[4];
+    for (int k = 0; k < 4; ++k) { v_legswing[k] = vec2(0.0); }
+    vec2 v_legkind[4];
+    for (int k = 0; k < 4; ++k) { v_legkind[k] = vec2(0.0); }
+    vec2 v_hs[3];
+    for (int k = 0; k < 3; ++k) { v_hs[k] = vec2(0.0); }
+    v_xt[0] = hf_x[0];
+    v_xt[1] = hf_x[1];
+    v_xt[2] = hf_x[2];
+    vec2 t1 = hf_rotate3dx_iv_3(v_xt, vec2(0.18));
+    v_dummy = t1;
+    vec2 t2 = hf_iv_neg(vec2(0.3));
+    vec2 t3 = hf_rotate3dy_iv_3(v_xt, t2);
+    v_dummy = t3;
+    vec2 t4 = hf_shift3d_iv_3(v_xt, vec2(0.1), vec2(1.0), vec2(0.0));
+    v_dummy = t4;
+    v_body = hf_oi_tigerbody(v_xt, hf_a, vec2[1](vec2(0.0)));
+    v_legx[0] = vec2(3.0);
+    v_legx[1] = vec2(3.0);
+    v_legx[2] = vec2(-2.7);
+    v_legx[3] = vec2(-2.7);
+    v_legz[0] = vec2(0.75);
+    v_legz[1] = vec2(-0.75);
+    v_legz[2] = vec2(0.75);
+    v_legz[3] = vec2(-0.75);
+    v_legswing[0] = vec2(0.22);
+    v_legswing[1] = vec2(-0.12);
+    v_legswing[2] = vec2(-0.2);
+    v_legswing[3] = vec2(0.15);
+    v_legkind[0] = vec2(1.0);
+    v_legkind[1] = vec2(1.0);
+    v_legkind[2] = vec2(-1.0);
+    v_legkind[3] = vec2(-1.0);
+    v_n = vec2(1.0);
+    for (;;) {
+        if (!hf_iv_truthy(hf_iv_less_equal(v_n, vec2(4.0))) || hf_failed || hf_gave_up) break;
+        if (hf_loop_budget <= 0) { hf_fail(); break; }
+        --hf_loop_budget;
+        v_lp[0] = v_legx[hf_iv_index(v_n, 4)];
+        v_lp[1] = v_legz[hf_iv_index(v_n, 4)];
+        v_lp[2] = v_legswing[hf_iv_index(v_n, 4)];
+        v_lp[3] = v_legkind[hf_iv_index(v_n, 4)];
+        if (hf_iv_truthy(hf_iv_equal(v_n, vec2(1.0)))) {
+            v_legs = hf_oi_tigerleg(v_xt, v_lp, vec2[1](vec2(0.0)));
+            d_legs = true;
+        } else {
+            v_legs = hf_iv_set_union((d_legs ? v_legs : hf_iv_unassigned()), hf_oi_tigerleg(v_xt, v_lp, vec2[1](vec2(0.0))));
+            d_legs = true;
+        }
+        v_n = hf_iv_add(v_n, vec2(1.0));
+        if (hf_failed || hf_gave_up) break;
+    }
+    v_animal = hf_blenduni_iv(v_body, (d_legs ? v_legs : hf_iv_unassigned()), vec2(0.3), vec2(0.5), vec2(0.5));
+    v_hx[0] = v_xt[0];
+    v_hx[1] = v_xt[1];
+    v_hx[2] = v_xt[2];
+    vec2 t5 = hf_shift3d_iv_3(v_hx, vec2(5.75), vec2(1.6), vec2(0.0));
+    v_dummy = t5;
+    vec2 t6 = hf_iv_neg(vec2(0.15));
+    vec2 t7 = hf_rotate3dz_iv_3(v_hx, t6);
+    v_dummy = t7;
+    vec2 t8 = hf_iv_neg(vec2(0.3));
+    vec2 t9 = hf_rotate3dy_iv_3(v_hx, t8);
+    v_dummy = t9;
+    v_hs[0] = vec2(1.2);
+    v_hs[1] = vec2(0.35);
+    v_hs[2] = vec2(0.8);
+    v_head = hf_oi_tigerhead(v_hx, hf_a, v_hs);
+    v_animal = hf_blenduni_iv(v_animal, v_head, vec2(0.15), vec2(0.4), vec2(0.4));
+    return hf_blenduni_iv(v_animal, hf_oi_tigertail(v_xt, hf_a, vec2[1](vec2(0.0))), vec2(0.2), vec2(0.4), vec2(0.4));
+}
+
 uniform float u_a[1];
 
 float hf_model(vec3 p) {
@@ -1134,5 +2864,25 @@ float hf_model(vec3 p) {
 }
 
 vec2 hf_model_interval(vec3 box_min, vec3 box_max) {
-    return hf_interval_unknown();
+    hf_failed = false;
+    hf_gave_up = false;
+    hf_loop_budget = HF_LOOP_CAP;
+    vec2 x[3];
+    x[0] = vec2(hf_iv_lo(box_min.x, abs(box_min.x)), hf_iv_hi(box_max.x, abs(box_max.x)));
+    x[1] = vec2(hf_iv_lo(box_min.y, abs(box_min.y)), hf_iv_hi(box_max.y, abs(box_max.y)));
+    x[2] = vec2(hf_iv_lo(box_min.z, abs(box_min.z)), hf_iv_hi(box_max.z, abs(box_max.z)));
+    vec2 a[1];
+    for (int k = 0; k < 1; ++k) { a[k] = vec2(u_a[k]); }
+    vec2 s[1];
+    for (int k = 0; k < 1; ++k) { s[k] = vec2(0.0); }
+    vec2 f = hf_oi_my_model(x, a, s);
+    if (hf_gave_up) {
+        return vec2(-hf_inf(), hf_inf());
+    }
+    if (hf_failed) {
+        return vec2(-hf_inf());
+    }
+    // The operations keep bounds finite (an infinite constant is the largest float):
+    // beyond HF_IV_HUGE a bound stands for infinity.
+    return vec2(f.x <= -HF_IV_HUGE ? -hf_inf() : f.x, f.y >= HF_IV_HUGE ? hf_inf() : f.y);
 }

@@ -33,8 +33,14 @@ float hf_divide(float a, float b) {
     return a / b;
 }
 
-// base^n for a whole number n >= 0, by squaring; a float n has at most 128 halvings.
+// base^n for a whole number n >= 0, by squaring; a float n has at most 128 halvings. Up to n = 4
+// the same products without the loop: inlined at every `^` with a constant exponent, the loop
+// made llvmpipe's compile time grow steeply with the number of powers (14 took seconds).
 float hf_whole_power(float base, float n) {
+    if (n <= 4.0) {
+        return n == 0.0 ? 1.0 : n == 1.0 ? base : n == 2.0 ? base * base
+             : n == 3.0 ? base * (base * base) : (base * base) * (base * base);
+    }
     float result = 1.0;
     for (int i = 0; i < 128 && n > 0.0; ++i) {
         float half_n = floor(n * 0.5);
@@ -118,16 +124,420 @@ float hf_unassigned() {
     return 0.0;
 }
 
-// Prelude of hf_model_interval: interval values are vec2(lo, hi) (docs/interval.md). Emitted
-// after core.glsl in every generated shader.
+// Prelude of hf_model_interval (docs/interval.md): intervals are vec2(lo, hi). Emitted after
+// core.glsl in every generated shader. Twin: hf2glsl/interval.cpp (the CPU forms, in double).
+//
+// Widening: hf_model_interval widens the box itself by one step, so a single number (lo == hi)
+// is always a constant (numbers, u_a, loop counters, what is computed from them alone); an
+// operation on two constants gives the number the same float operation gives, unwidened. Any
+// other bound is moved outward by HF_IV_REL times the magnitude of its operands (8 float ulps)
+// plus HF_IV_TINY, which covers the rounding of the operation, flushed denormals, GLSL's
+// built-ins that are not exactly monotone and the multiply-adds the driver fuses differently in
+// hf_model and here (a constant that hf_model computes one rounding apart is covered by the
+// widening of the first operation that combines it with the box). Functions with looser precision
+// (exp, log, sin, cos, ...) widen by more (iv_math.glsl). Bounds stay finite (hf_iv_out).
+
+const float HF_IV_REL = 9.5367431640625e-7; // 2^-20
+const float HF_IV_TINY = 1e-36;
+const float HF_FLT_MAX = 3.40282347e38;
+// hf_model_interval reports a bound beyond this as infinite: an infinite constant (exp(1000))
+// is HF_FLT_MAX here, so its multiples are huge but finite, where hf_model's are infinite.
+const float HF_IV_HUGE = 1e30;
+
+// Set when the interval evaluation knows nothing (a condition or index that differs within the
+// box, a function without interval form); hf_model_interval then returns hf_interval_unknown().
+// hf_failed set by an interval form means that every point of the box fails.
+bool hf_gave_up;
+
+void hf_give_up() {
+    hf_gave_up = true;
+}
 
 float hf_inf() {
     return uintBitsToFloat(0x7f800000u);
 }
 
-// The interval that says nothing: true infinities (-inf, +inf).
+// NaN test on the bits, which no float optimisation can remove.
+bool hf_is_nan(float v) {
+    return (floatBitsToUint(v) & 0x7fffffffu) > 0x7f800000u;
+}
+
+// The interval that says nothing, as the operations represent it (finite bounds); the value of
+// hf_model_interval is then (-inf, +inf).
 vec2 hf_interval_unknown() {
-    return vec2(-hf_inf(), hf_inf());
+    return vec2(-HF_FLT_MAX, HF_FLT_MAX);
+}
+
+// A function without interval form: the evaluation gives up.
+vec2 hf_iv_no_form() {
+    hf_give_up();
+    return hf_interval_unknown();
+}
+
+// The bounds of r moved outward by m * HF_IV_REL + HF_IV_TINY (m per bound; not for an exact
+// result) and kept within [-HF_FLT_MAX, HF_FLT_MAX]. Every interval operation ends here, so
+// bounds are always finite: -inf and +inf are represented by -HF_FLT_MAX and HF_FLT_MAX, and no
+// operation on finite bounds gives NaN (finite + finite, finite * finite and finite / finite
+// with |divisor| >= EPS never do). Branch-free and short: the shader's size (llvmpipe's compile
+// time) grows with this function's.
+vec2 hf_iv_out(vec2 r, vec2 m, bool exact) {
+    // A finite step: r -+ step is then never NaN (r is finite or an overflow to +-inf).
+    vec2 step = exact ? vec2(0.0) : min(m, vec2(HF_FLT_MAX)) * HF_IV_REL + HF_IV_TINY;
+    return clamp(vec2(r.x - step.x, r.y + step.y), vec2(-HF_FLT_MAX), vec2(HF_FLT_MAX));
+}
+
+// Lower bound `v` moved down by m HF_IV_REL + HF_IV_TINY.
+float hf_iv_lo(float v, float m) {
+    return hf_iv_out(vec2(v, 0.0), vec2(m, 0.0), false).x;
+}
+
+// Upper bound `v` moved up by m HF_IV_REL + HF_IV_TINY.
+float hf_iv_hi(float v, float m) {
+    return hf_iv_out(vec2(0.0, v), vec2(0.0, m), false).y;
+}
+
+// Both bounds widened by `m`.
+vec2 hf_iv_widen_by(vec2 a, float m) {
+    return hf_iv_out(a, vec2(m), false);
+}
+
+// Each bound widened by its own magnitude.
+vec2 hf_iv_widen(vec2 a) {
+    return hf_iv_out(a, abs(a), false);
+}
+
+bool hf_iv_is_point(vec2 a) {
+    return a.x == a.y;
+}
+
+// The result of an operation on single numbers (unknown for NaN).
+vec2 hf_iv_exact(float v) {
+    return hf_iv_out(vec2(v), vec2(0.0), true);
+}
+
+vec2 hf_iv_hull(vec2 a, vec2 b) {
+    return vec2(min(a.x, b.x), max(a.y, b.y));
+}
+
+// Smallest and largest of four bounds, widened by their magnitude unless `exact`.
+vec2 hf_iv_corners4(vec4 c, bool exact) {
+    vec2 r = vec2(min(min(c.x, c.y), min(c.z, c.w)), max(max(c.x, c.y), max(c.z, c.w)));
+    return hf_iv_out(r, abs(r), exact);
+}
+
+// Smallest and largest of four bounds, unwidened.
+vec2 hf_iv_corners(float p, float q, float r, float s) {
+    return vec2(min(min(p, q), min(r, s)), max(max(p, q), max(r, s)));
+}
+
+vec2 hf_iv_neg(vec2 a) {
+    return vec2(-a.y, -a.x);
+}
+
+// An operation on two single numbers is exact (the same float operation as hf_model's).
+bool hf_iv_both_points(vec2 a, vec2 b) {
+    return a.x == a.y && b.x == b.y;
+}
+
+vec2 hf_iv_add(vec2 a, vec2 b) {
+    return hf_iv_out(a + b, abs(a) + abs(b), hf_iv_both_points(a, b));
+}
+
+vec2 hf_iv_sub(vec2 a, vec2 b) {
+    return hf_iv_out(a - b.yx, abs(a) + abs(b.yx), hf_iv_both_points(a, b));
+}
+
+vec2 hf_iv_mul(vec2 a, vec2 b) {
+    return hf_iv_corners4(a.xxyy * b.xyxy, hf_iv_both_points(a, b));
+}
+
+// a * a: [0, max^2] across 0; never below 0.
+vec2 hf_iv_square(vec2 a) {
+    vec2 q = a * a;
+    vec2 r = a.x >= 0.0 ? q : (a.y <= 0.0 ? q.yx : vec2(0.0, max(q.x, q.y)));
+    r = hf_iv_out(r, r, hf_iv_is_point(a));
+    return vec2(max(r.x, 0.0), r.y);
+}
+
+// a / b for b of one sign, |b| >= EPS.
+vec2 hf_iv_divide_one_sign(vec2 a, vec2 b) {
+    return hf_iv_corners4(a.xxyy / b.xyxy, hf_iv_both_points(a, b));
+}
+
+// a / b over the points with |b| >= EPS (the others fail); fails when there are none.
+vec2 hf_iv_divide(vec2 a, vec2 b) {
+    bool negative = b.x <= -HF_EPS;
+    bool positive = b.y >= HF_EPS;
+    if (!negative && !positive) {
+        hf_fail();
+        return vec2(0.0);
+    }
+    if (negative && positive) {
+        return hf_iv_hull(hf_iv_divide_one_sign(a, vec2(b.x, -HF_EPS)),
+                          hf_iv_divide_one_sign(a, vec2(HF_EPS, b.y)));
+    }
+    return negative ? hf_iv_divide_one_sign(a, vec2(b.x, min(b.y, -HF_EPS)))
+                    : hf_iv_divide_one_sign(a, vec2(max(b.x, HF_EPS), b.y));
+}
+
+// hf_power(v, e) for |v| >= EPS without a loop (hf_whole_power's loop, inlined at every bound,
+// made shaders with a few powers take minutes to compile): small whole exponents by products, as
+// hf_whole_power multiplies, larger ones and real exponents through exp and log; `m` gets the
+// magnitude the bound must be widened by. A negative whole power that underflows is +-inf here
+// (hf_power fails there: such points do not count).
+float hf_iv_power_at(float v, float e, bool whole, out float m) {
+    if (!whole) {
+        float l = log(v);
+        float r = exp(e * l);
+        m = abs(r) * (8.0 + 2.0 * abs(e * l));
+        return r;
+    }
+    float n = hf_round_half_up(abs(e));
+    float a = abs(v);
+    float r = 1.0;
+    if (n <= 4.0) {
+        r = n == 0.0 ? 1.0 : n == 1.0 ? a : n == 2.0 ? a * a : n == 3.0 ? a * (a * a)
+                                                                      : (a * a) * (a * a);
+        m = abs(r) * 16.0;
+    } else {
+        float l = log2(a);
+        r = exp2(n * l);
+        m = abs(r) * (8.0 + 2.0 * abs(n * l));
+    }
+    if (e < 0.0) {
+        // The reciprocal keeps the relative error and adds its own.
+        float relative = m / max(abs(r), 1e-30);
+        r = 1.0 / r;
+        m = abs(r) * (relative + 4.0);
+    }
+    return (v < 0.0 && n - 2.0 * floor(0.5 * n) > 0.5) ? -r : r;
+}
+
+// hf_power over [lo, hi] (one sign, |v| >= EPS), where it is monotone, e a single number;
+// `exact` when it is hf_power's value (a single number, the same operations).
+vec2 hf_iv_power_one_sign(float lo, float hi, float e, bool whole, bool exact) {
+    float m_lo;
+    float m_hi;
+    float at_lo = hf_iv_power_at(lo, e, whole, m_lo);
+    float at_hi = hf_iv_power_at(hi, e, whole, m_hi);
+    vec2 r = hf_iv_corners(at_lo, at_hi, at_lo, at_hi);
+    return hf_iv_out(r, vec2(max(m_lo, m_hi)), exact);
+}
+
+// a ^ b; gives up unless b is a single number. A constant a gives hf_power's value for a real
+// exponent or a whole one up to 4 (the same operations as hf_whole_power), else a value widened
+// by its rounding.
+vec2 hf_iv_power(vec2 a, vec2 b) {
+    if (!hf_iv_is_point(b)) {
+        return hf_iv_no_form();
+    }
+    float e = b.x;
+    bool whole = e - floor(e) < HF_EPS;
+    bool exact = hf_iv_is_point(a) && (!whole || hf_round_half_up(abs(e)) <= 4.0);
+    // Branch-free (llvmpipe took minutes to compile a few dozen powers with branches): each
+    // part is computed and kept when it exists.
+    bool zero = a.x < HF_EPS && a.y > -HF_EPS && e > HF_EPS;
+    bool positive = a.y >= HF_EPS;
+    bool negative = a.x <= -HF_EPS && whole;
+    vec2 on_positive = hf_iv_power_one_sign(max(a.x, HF_EPS), max(a.y, HF_EPS), e, whole, exact);
+    vec2 on_negative = hf_iv_power_one_sign(min(a.x, -HF_EPS), min(a.y, -HF_EPS), e, whole, exact);
+    vec2 r = zero ? vec2(0.0) : vec2(HF_FLT_MAX, -HF_FLT_MAX);
+    r = positive ? hf_iv_hull(r, on_positive) : r;
+    r = negative ? hf_iv_hull(r, on_negative) : r;
+    if (!zero && !positive && !negative) {
+        hf_fail();
+    }
+    return r;
+}
+
+// The R-functions are monotone non-decreasing in both arguments.
+vec2 hf_iv_set_union(vec2 f1, vec2 f2) {
+    if (hf_iv_is_point(f1) && hf_iv_is_point(f2)) {
+        return hf_iv_exact(hf_set_union(f1.x, f2.x));
+    }
+    return hf_iv_widen_by(vec2(hf_set_union(f1.x, f2.x), hf_set_union(f1.y, f2.y)),
+                          4.0 * max(max(abs(f1.x), abs(f1.y)), max(abs(f2.x), abs(f2.y))));
+}
+
+vec2 hf_iv_set_intersection(vec2 f1, vec2 f2) {
+    if (hf_iv_is_point(f1) && hf_iv_is_point(f2)) {
+        return hf_iv_exact(hf_set_intersection(f1.x, f2.x));
+    }
+    return hf_iv_widen_by(vec2(hf_set_intersection(f1.x, f2.x), hf_set_intersection(f1.y, f2.y)),
+                          4.0 * max(max(abs(f1.x), abs(f1.y)), max(abs(f2.x), abs(f2.y))));
+}
+
+vec2 hf_iv_set_subtraction(vec2 f1, vec2 f2) {
+    return hf_iv_set_intersection(f1, hf_iv_neg(f2));
+}
+
+vec2 hf_iv_max(vec2 a, vec2 b) {
+    return vec2(a.x > b.x ? a.x : b.x, a.y > b.y ? a.y : b.y);
+}
+
+vec2 hf_iv_min(vec2 a, vec2 b) {
+    return vec2(a.x < b.x ? a.x : b.x, a.y < b.y ? a.y : b.y);
+}
+
+vec2 hf_iv_abs(vec2 a) {
+    if (a.x >= 0.0) {
+        return a;
+    }
+    if (a.y <= 0.0) {
+        return hf_iv_neg(a);
+    }
+    return vec2(0.0, max(-a.x, a.y));
+}
+
+vec2 hf_iv_sqrt(vec2 a) {
+    if (a.y < 0.0) {
+        hf_fail();
+        return vec2(0.0);
+    }
+    if (hf_iv_is_point(a)) {
+        return hf_iv_exact(sqrt(a.x));
+    }
+    vec2 r = vec2(sqrt(max(a.x, 0.0)), sqrt(a.y));
+    return hf_iv_widen_by(r, 4.0 * r.y);
+}
+
+// exp: GLSL promises 3 + 2|x| ulps.
+vec2 hf_iv_exp(vec2 a) {
+    if (hf_iv_is_point(a)) {
+        return hf_iv_exact(exp(a.x));
+    }
+    vec2 r = vec2(exp(a.x), exp(a.y));
+    return vec2(hf_iv_lo(r.x, abs(r.x) * (1.0 + 0.25 * abs(a.x))),
+                hf_iv_hi(r.y, abs(r.y) * (1.0 + 0.25 * abs(a.y))));
+}
+
+// Whether some x0 + 2 k pi lies in [lo, hi] (generous near the ends).
+bool hf_iv_holds_phase(float lo, float hi, float x0) {
+    float two_pi = 6.28318530717958648;
+    float margin = 1e-5 * (abs(lo) + abs(hi) + 1.0);
+    float k = ceil((lo - margin - x0) / two_pi);
+    return x0 + k * two_pi <= hi + margin;
+}
+
+// sin (top = pi/2) or cos (top = 0) of the bounds `at` over [lo, hi], widened for the
+// built-ins' absolute error; 1 and -1 where a maximum or minimum lies inside.
+vec2 hf_iv_periodic(vec2 a, vec2 at, float top) {
+    if (!(a.y - a.x < 6.28318530717958648)) {
+        return vec2(-1.0 - 1e-5, 1.0 + 1e-5);
+    }
+    vec2 r = hf_iv_corners(at.x, at.y, at.x, at.y);
+    float m = 16.0 + abs(a.x) + abs(a.y);
+    r = vec2(hf_iv_lo(r.x, m), hf_iv_hi(r.y, m));
+    if (hf_iv_holds_phase(a.x, a.y, top)) {
+        r.y = max(r.y, 1.0 + 1e-5);
+    }
+    if (hf_iv_holds_phase(a.x, a.y, top + 3.14159265358979324)) {
+        r.x = min(r.x, -1.0 - 1e-5);
+    }
+    return r;
+}
+
+vec2 hf_iv_sin(vec2 a) {
+    if (hf_iv_is_point(a)) {
+        return hf_iv_exact(sin(a.x));
+    }
+    return hf_iv_periodic(a, vec2(sin(a.x), sin(a.y)), 1.57079632679489662);
+}
+
+vec2 hf_iv_cos(vec2 a) {
+    if (hf_iv_is_point(a)) {
+        return hf_iv_exact(cos(a.x));
+    }
+    return hf_iv_periodic(a, vec2(cos(a.x), cos(a.y)), 0.0);
+}
+
+vec2 hf_iv_round_half_up(vec2 a) {
+    return vec2(hf_round_half_up(a.x), hf_round_half_up(a.y));
+}
+
+// Truth of a condition value (|v| >= EPS): 1 for every point, 0 for none, -1 when it differs.
+int hf_iv_truth(vec2 v) {
+    if (v.x >= HF_EPS || v.y <= -HF_EPS) {
+        return 1;
+    }
+    if (v.x > -HF_EPS && v.y < HF_EPS) {
+        return 0;
+    }
+    return -1;
+}
+
+vec2 hf_iv_truth_value(int truth) {
+    return truth < 0 ? vec2(0.0, 1.0) : vec2(truth > 0 ? 1.0 : 0.0);
+}
+
+// The truth of an if/while condition; gives up (and says false) when it differs within the box.
+bool hf_iv_truthy(vec2 v) {
+    int truth = hf_iv_truth(v);
+    if (truth < 0) {
+        hf_give_up();
+    }
+    return truth > 0;
+}
+
+vec2 hf_iv_not(vec2 v) {
+    int truth = hf_iv_truth(v);
+    return hf_iv_truth_value(truth < 0 ? -1 : 1 - truth);
+}
+
+vec2 hf_iv_and(vec2 a, vec2 b) {
+    int l = hf_iv_truth(a);
+    int r = hf_iv_truth(b);
+    if (l == 0 || r == 0) {
+        return vec2(0.0);
+    }
+    return hf_iv_truth_value(l < 0 || r < 0 ? -1 : 1);
+}
+
+vec2 hf_iv_or(vec2 a, vec2 b) {
+    int l = hf_iv_truth(a);
+    int r = hf_iv_truth(b);
+    if (l == 1 || r == 1) {
+        return vec2(1.0);
+    }
+    return hf_iv_truth_value(l < 0 || r < 0 ? -1 : 0);
+}
+
+vec2 hf_iv_less(vec2 a, vec2 b) {
+    return hf_iv_truth_value(a.y < b.x ? 1 : (a.x >= b.y ? 0 : -1));
+}
+
+vec2 hf_iv_less_equal(vec2 a, vec2 b) {
+    return hf_iv_truth_value(a.y <= b.x ? 1 : (a.x > b.y ? 0 : -1));
+}
+
+vec2 hf_iv_equal(vec2 a, vec2 b) {
+    vec2 d = hf_iv_sub(a, b);
+    if (d.x > -HF_EPS && d.y < HF_EPS) {
+        return vec2(1.0);
+    }
+    return hf_iv_truth_value(d.x >= HF_EPS || d.y <= -HF_EPS ? 0 : -1);
+}
+
+vec2 hf_iv_not_equal(vec2 a, vec2 b) {
+    vec2 e = hf_iv_equal(a, b);
+    return vec2(1.0 - e.y, 1.0 - e.x);
+}
+
+// hf_index of an index interval: it must be one number for the whole box, else the evaluation
+// gives up.
+int hf_iv_index(vec2 e, int len) {
+    vec2 r = hf_iv_round_half_up(e);
+    if (r.x != r.y) {
+        hf_give_up();
+        return 0;
+    }
+    return hf_index(r.x, len);
+}
+
+// A read of a value that was never assigned: the same for every point of the box.
+vec2 hf_iv_unassigned() {
+    hf_fail();
+    return vec2(0.0);
 }
 
 // Elements 1..3 of a point, centre or vertex array as a vector. Twin: library::point
@@ -135,6 +545,186 @@ vec2 hf_interval_unknown() {
 
 vec3 hf_point(float a[3]) {
     return vec3(a[0], a[1], a[2]);
+}
+
+// Formulas shared by the axis-aligned primitive families (cylinders, elliptic cylinders, cones,
+// tori). `axial` is the coordinate along the axis, `u` and `v` the two others, all relative to
+// the centre. Twin: the helpers at the top of hf2glsl/library/primitives.cpp.
+
+float hf_cylinder_value(float u, float v, float r) {
+    return r * r - u * u - v * v;
+}
+
+float hf_ell_cyl_value(float u, float v, float a, float b) {
+    if (abs(a) < HF_EPS || abs(b) < HF_EPS) {
+        return HF_SENTINEL;
+    }
+    float su = u / a;
+    float sv = v / b;
+    return 1.0 - su * su - sv * sv;
+}
+
+float hf_ell_cone_value(float axial, float u, float v, float a, float b) {
+    float su = hf_divide(u, a);
+    float sv = hf_divide(v, b);
+    return axial * axial - su * su - sv * sv;
+}
+
+float hf_torus_value(float axial, float u, float v, float ring, float tube) {
+    return tube * tube - axial * axial - u * u - v * v - ring * ring +
+           2.0 * ring * sqrt(u * u + v * v);
+}
+
+// requires: axis_shapes.glsl
+// Pieces shared by the interval forms of the primitives (section 2, docs/interval.md). Twin: the
+// iv_* helpers of hf2glsl/library/primitives.cpp.
+
+// dot(d, d) as a sum of squares (each square is tight).
+vec2 hf_iv_sum_of_squares(vec2 dx, vec2 dy, vec2 dz) {
+    return hf_iv_add(hf_iv_add(hf_iv_square(dx), hf_iv_square(dy)), hf_iv_square(dz));
+}
+
+// Whether |v| < EPS: 1 for every value of a, 0 for none, -1 for some.
+int hf_iv_below_eps(vec2 a) {
+    if (a.x > -HF_EPS && a.y < HF_EPS) {
+        return 1;
+    }
+    return (a.x >= HF_EPS || a.y <= -HF_EPS) ? 0 : -1;
+}
+
+// Whether v < 0: 1 for every value, 0 for none, -1 for some.
+int hf_iv_negative(vec2 a) {
+    return a.y < 0.0 ? 1 : (a.x >= 0.0 ? 0 : -1);
+}
+
+// Two sentinel tests combined: 1 when one holds for every value, 0 when none holds, else -1.
+int hf_iv_any_sentinel(int a, int b) {
+    if (a == 1 || b == 1) {
+        return 1;
+    }
+    return (a < 0 || b < 0) ? -1 : 0;
+}
+
+// The sentinel (1), giving up (-1), or the formula's value (0) for a combined sentinel test.
+vec2 hf_iv_sentinel_or(int sentinel, vec2 formula) {
+    if (sentinel == 1) {
+        return vec2(HF_SENTINEL);
+    }
+    if (sentinel < 0) {
+        return hf_iv_no_form();
+    }
+    return formula;
+}
+
+vec2 hf_iv_cylinder_value(vec2 u, vec2 v, vec2 r) {
+    return hf_iv_sub(hf_iv_sub(hf_iv_square(r), hf_iv_square(u)), hf_iv_square(v));
+}
+
+vec2 hf_iv_ell_cyl_value(vec2 u, vec2 v, vec2 a, vec2 b) {
+    int sentinel = hf_iv_any_sentinel(hf_iv_below_eps(a), hf_iv_below_eps(b));
+    if (sentinel != 0) {
+        return hf_iv_sentinel_or(sentinel, vec2(0.0));
+    }
+    vec2 su = hf_iv_divide(u, a);
+    vec2 sv = hf_iv_divide(v, b);
+    return hf_iv_sub(hf_iv_sub(vec2(1.0), hf_iv_square(su)), hf_iv_square(sv));
+}
+
+vec2 hf_iv_ell_cone_value(vec2 axial, vec2 u, vec2 v, vec2 a, vec2 b) {
+    vec2 su = hf_iv_divide(u, a);
+    vec2 sv = hf_iv_divide(v, b);
+    return hf_iv_sub(hf_iv_sub(hf_iv_square(axial), hf_iv_square(su)), hf_iv_square(sv));
+}
+
+// tube^2 - axial^2 - (rho - ring)^2, rho = sqrt(u^2 + v^2): the point formula regrouped, widened
+// by the magnitude of the point formula's terms (it loses them to cancellation).
+vec2 hf_iv_torus_value(vec2 axial, vec2 u, vec2 v, vec2 ring, vec2 tube) {
+    if (hf_iv_is_point(axial) && hf_iv_is_point(u) && hf_iv_is_point(v) && hf_iv_is_point(ring) &&
+        hf_iv_is_point(tube)) {
+        return hf_iv_exact(hf_torus_value(axial.x, u.x, v.x, ring.x, tube.x));
+    }
+    vec2 rho2 = hf_iv_add(hf_iv_square(u), hf_iv_square(v));
+    vec2 rho = hf_iv_sqrt(rho2);
+    vec2 r = hf_iv_sub(hf_iv_sub(hf_iv_square(tube), hf_iv_square(axial)),
+                       hf_iv_square(hf_iv_sub(rho, ring)));
+    float ring_max = max(abs(ring.x), abs(ring.y));
+    float tube_max = max(abs(tube.x), abs(tube.y));
+    float magnitude = tube_max * tube_max + hf_iv_square(axial).y + rho2.y + ring_max * ring_max +
+                      2.0 * ring_max * rho.y;
+    return hf_iv_widen_by(r, 8.0 * magnitude);
+}
+
+// (p - lo) (hi - p) over p: a concave parabola with its top at (lo + hi) / 2, exact for single
+// numbers lo and hi, the product of intervals otherwise.
+vec2 hf_iv_slab(vec2 p, vec2 lo, vec2 hi) {
+    if (!hf_iv_is_point(lo) || !hf_iv_is_point(hi) || hf_iv_is_point(p)) {
+        return hf_iv_mul(hf_iv_sub(p, lo), hf_iv_sub(hi, p));
+    }
+    float l = lo.x;
+    float h = hi.x;
+    float at_lo = (p.x - l) * (h - p.x);
+    float at_hi = (p.y - l) * (h - p.y);
+    vec2 r = vec2(min(at_lo, at_hi), max(at_lo, at_hi));
+    float top = 0.5 * (l + h);
+    if (p.x < top && top < p.y) {
+        r.y = max(r.y, (top - l) * (h - top));
+    }
+    float magnitude = max(abs(p.x - l), abs(p.y - l)) * max(abs(h - p.x), abs(h - p.y));
+    return hf_iv_widen_by(r, 8.0 * magnitude);
+}
+
+// metaball_term of primitives.cpp: the metaball kernel at distance r of an element of radius
+// d > 0, times b.
+float hf_metaball_term(float r, float b, float d) {
+    float rd = r / d;
+    if (r <= d / 3.0) {
+        return b * (1.0 - 3.0 * rd * rd);
+    }
+    if (r < d) {
+        return 1.5 * b * (1.0 - rd) * (1.0 - rd);
+    }
+    return 0.0;
+}
+
+// soft_term of primitives.cpp: the soft-object kernel at squared distance r2, radius d > 0.
+float hf_soft_term(float r2, float d) {
+    if (!(sqrt(r2) <= d)) {
+        return 0.0;
+    }
+    float d2 = d * d;
+    float q = r2 / d2;
+    return 1.0 - 22.0 * q / 9.0 + 17.0 * q * q / 9.0 - 4.0 * q * q * q / 9.0;
+}
+
+// Whether d > 0: 1 for every value, 0 for none, -1 when it differs or d is not a single number.
+int hf_iv_positive_radius(vec2 d) {
+    if (d.y <= 0.0) {
+        return 0;
+    }
+    return hf_iv_is_point(d) ? 1 : -1;
+}
+
+// t^n for a whole n >= 0 by squares.
+vec2 hf_iv_whole_power(vec2 t, int n) {
+    if (n == 0) {
+        return vec2(1.0);
+    }
+    vec2 r = n % 2 == 0 ? hf_iv_square(t) : t;
+    for (int q = n % 2 == 0 ? 2 : 1; q < n; q += 2) {
+        r = hf_iv_mul(r, hf_iv_square(t));
+    }
+    return r;
+}
+
+// hf_bernstein(i, deg, t) over an interval t, widened for the point form's order of roundings.
+vec2 hf_iv_bernstein(int i, int deg, vec2 t) {
+    float coefficient = 1.0;
+    for (int q = 1; q <= i; ++q) {
+        coefficient *= float(deg - i + q) / float(q);
+    }
+    vec2 r = hf_iv_mul(hf_iv_mul(vec2(coefficient), hf_iv_whole_power(t, i)),
+                       hf_iv_whole_power(hf_iv_sub(vec2(1.0), t), deg - i));
+    return hf_iv_widen_by(r, 8.0 * float(deg + 1) * max(abs(r.x), abs(r.y)));
 }
 
 // hfSphere(x, center, R): R^2 - |p - c|^2.
@@ -157,6 +747,28 @@ float hf_block_3_3(float x[3], float vertex[3], float dx, float dy,
     return hf_set_intersection(hf_set_intersection(t.x, t.y), t.z);
 }
 
+// Interval form of hfSphere (docs/interval.md): R^2 - |p - c|^2 with a square per axis, exact
+// up to rounding. Twin: iv_sphere() in hf2glsl/library/primitives.cpp.
+vec2 hf_sphere_iv_3_3(vec2 x[3], vec2 center[3], vec2 r) {
+    return hf_iv_sub(hf_iv_square(r), hf_iv_sum_of_squares(hf_iv_sub(x[0], center[0]),
+                                                           hf_iv_sub(x[1], center[1]),
+                                                           hf_iv_sub(x[2], center[2])));
+}
+
+// Interval form of hfBlock (docs/interval.md): each axis's (p - v)(v + e - p) is a parabola
+// bounded exactly. Twin: iv_block() in hf2glsl/library/primitives.cpp.
+vec2 hf_block_iv_3_3(vec2 x[3], vec2 vertex[3], vec2 dx, vec2 dy, vec2 dz) {
+    int sentinel = hf_iv_any_sentinel(hf_iv_any_sentinel(hf_iv_negative(dx), hf_iv_negative(dy)),
+                                      hf_iv_negative(dz));
+    if (sentinel != 0) {
+        return hf_iv_sentinel_or(sentinel, vec2(0.0));
+    }
+    vec2 tx = hf_iv_slab(x[0], vertex[0], hf_iv_add(vertex[0], dx));
+    vec2 ty = hf_iv_slab(x[1], vertex[1], hf_iv_add(vertex[1], dy));
+    vec2 tz = hf_iv_slab(x[2], vertex[2], hf_iv_add(vertex[2], dz));
+    return hf_iv_set_intersection(hf_iv_set_intersection(tx, ty), tz);
+}
+
 float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     float v_sphere = 0.0;
     float v_cube = 0.0;
@@ -175,6 +787,24 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     return hf_set_subtraction(v_cube, v_sphere);
 }
 
+vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
+    vec2 v_sphere = vec2(0.0);
+    vec2 v_cube = vec2(0.0);
+    vec2 v_center[3];
+    for (int k = 0; k < 3; ++k) { v_center[k] = vec2(0.0); }
+    vec2 v_vertex[3];
+    for (int k = 0; k < 3; ++k) { v_vertex[k] = vec2(0.0); }
+    v_center[0] = vec2(0.0);
+    v_center[1] = vec2(0.0);
+    v_center[2] = vec2(0.0);
+    v_sphere = hf_sphere_iv_3_3(hf_x, v_center, vec2(7.0));
+    v_vertex[0] = vec2(-6.0);
+    v_vertex[1] = vec2(-6.0);
+    v_vertex[2] = vec2(-6.0);
+    v_cube = hf_block_iv_3_3(hf_x, v_vertex, vec2(12.0), vec2(12.0), vec2(12.0));
+    return hf_iv_set_subtraction(v_cube, v_sphere);
+}
+
 uniform float u_a[1];
 
 float hf_model(vec3 p) {
@@ -191,5 +821,25 @@ float hf_model(vec3 p) {
 }
 
 vec2 hf_model_interval(vec3 box_min, vec3 box_max) {
-    return hf_interval_unknown();
+    hf_failed = false;
+    hf_gave_up = false;
+    hf_loop_budget = HF_LOOP_CAP;
+    vec2 x[3];
+    x[0] = vec2(hf_iv_lo(box_min.x, abs(box_min.x)), hf_iv_hi(box_max.x, abs(box_max.x)));
+    x[1] = vec2(hf_iv_lo(box_min.y, abs(box_min.y)), hf_iv_hi(box_max.y, abs(box_max.y)));
+    x[2] = vec2(hf_iv_lo(box_min.z, abs(box_min.z)), hf_iv_hi(box_max.z, abs(box_max.z)));
+    vec2 a[1];
+    for (int k = 0; k < 1; ++k) { a[k] = vec2(u_a[k]); }
+    vec2 s[1];
+    for (int k = 0; k < 1; ++k) { s[k] = vec2(0.0); }
+    vec2 f = hf_oi_my_model(x, a, s);
+    if (hf_gave_up) {
+        return vec2(-hf_inf(), hf_inf());
+    }
+    if (hf_failed) {
+        return vec2(-hf_inf());
+    }
+    // The operations keep bounds finite (an infinite constant is the largest float):
+    // beyond HF_IV_HUGE a bound stands for infinity.
+    return vec2(f.x <= -HF_IV_HUGE ? -hf_inf() : f.x, f.y >= HF_IV_HUGE ? hf_inf() : f.y);
 }

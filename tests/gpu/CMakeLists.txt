@@ -25,3 +25,15 @@ target_compile_definitions(gpu_eval_test PRIVATE
     HFSKETCH_SPEC_VALID_DIR="${PROJECT_SOURCE_DIR}/tests/spec/valid")
 gtest_discover_tests(gpu_eval_test TEST_PREFIX "gpu_eval." DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES
                      PROPERTIES ${hfsketch_gpu_test_properties})
+
+# gpu_interval_test: every model's hf_model_interval on the GPU against its hf_model values and
+# against the CPU's Evaluator::interval (docs/interval.md).
+add_executable(gpu_interval_test gpu_interval_test.cpp model_cases.cpp backends.cpp)
+target_link_libraries(gpu_interval_test
+    PRIVATE hf2glsl_core hfsketch_host hfsketch_test_boxes GTest::gtest_main hfsketch_warnings)
+target_compile_definitions(gpu_interval_test PRIVATE
+    HFSKETCH_MODELS_DIR="${HFSKETCH_MODELS_DIR}"
+    HFSKETCH_SHARED_MODELS_DIR="${HFSKETCH_SHARED_MODELS_DIR}"
+    HFSKETCH_SPEC_VALID_DIR="${PROJECT_SOURCE_DIR}/tests/spec/valid")
+gtest_discover_tests(gpu_interval_test TEST_PREFIX "gpu_interval." DISCOVERY_MODE PRE_TEST
+                     NO_PRETTY_VALUES PROPERTIES ${hfsketch_gpu_test_properties})

@@ -27,21 +27,11 @@ constexpr std::uint32_t k_seed = 20040401;
 
 /// Compiles `model`, evaluates it on `backend` and on the CPU, and expects agreement.
 void expect_gpu_matches_cpu(const ModelCase& model, Backend backend) {
+    const CompiledCase model_case = compile_case(model, true);
+    ASSERT_TRUE(model_case.error.empty()) << model_case.error;
+    const CompileResult& compiled = model_case.compiled;
+    const std::vector<float>& params = model_case.params;
     std::string error;
-    const std::optional<SourceFile> source = read_source_file(model.path.string(), error);
-    ASSERT_TRUE(source) << error;
-    CompileOptions options;
-    options.object = model.object;
-    const CompileResult compiled = compile(*source, options);
-    ASSERT_TRUE(compiled.ok) << format_diagnostics(*source, compiled.diagnostics);
-
-    // Parameters go to the GPU as floats; the CPU gets the same floats as doubles.
-    std::vector<float> params(static_cast<std::size_t>(compiled.info.param_count), 0.0f);
-    if (compiled.info.params) {
-        for (std::size_t i = 0; i < params.size() && i < compiled.info.params->size(); ++i) {
-            params[i] = static_cast<float>((*compiled.info.params)[i]);
-        }
-    }
     const std::vector<glm::vec3> points =
         sample_points(compiled.info.bbox.value_or(Bbox{}), k_points, k_seed);
 

@@ -40,6 +40,30 @@ std::vector<ModelCase> folder_cases(const std::string& tag, const std::filesyste
 
 } // namespace
 
+CompiledCase compile_case(const ModelCase& model, bool with_glsl) {
+    CompiledCase result;
+    result.source = read_source_file(model.path.string(), result.error);
+    if (!result.source) {
+        return result;
+    }
+    CompileOptions options;
+    options.object = model.object;
+    options.emit_glsl = with_glsl;
+    result.compiled = compile(*result.source, options);
+    if (!result.compiled.ok) {
+        result.error = format_diagnostics(*result.source, result.compiled.diagnostics);
+        return result;
+    }
+    result.params.assign(static_cast<std::size_t>(result.compiled.info.param_count), 0.0f);
+    if (result.compiled.info.params) {
+        const std::vector<double>& given = *result.compiled.info.params;
+        for (std::size_t i = 0; i < result.params.size() && i < given.size(); ++i) {
+            result.params[i] = static_cast<float>(given[i]);
+        }
+    }
+    return result;
+}
+
 std::vector<std::filesystem::path> model_folders() {
     return {HFSKETCH_MODELS_DIR, HFSKETCH_SHARED_MODELS_DIR, HFSKETCH_SPEC_VALID_DIR};
 }

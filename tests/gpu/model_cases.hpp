@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "hf2glsl/compile.hpp"
+
 namespace hf::test {
 
 /// One model file and the object of it to compile.
@@ -19,6 +21,19 @@ struct ModelCase {
 
 /// Prints the case as its path (gtest shows it for a failing test).
 inline void PrintTo(const ModelCase& model, std::ostream* out) { *out << model.path.string(); }
+
+/// A model case compiled, with its parameters as the GPU gets them (floats; the CPU gets the
+/// same floats as doubles).
+struct CompiledCase {
+    std::optional<SourceFile> source;
+    CompileResult compiled;
+    std::vector<float> params;
+    /// Empty, or why the file could not be read or compiled (with the diagnostics).
+    std::string error;
+};
+
+/// Reads and compiles `model` (with GLSL when `with_glsl`).
+CompiledCase compile_case(const ModelCase& model, bool with_glsl);
 
 /// The folders models are read from (set by CMake: HFSKETCH_MODELS_DIR and
 /// HFSKETCH_SHARED_MODELS_DIR).

@@ -74,15 +74,11 @@ class Containment : public testing::TestWithParam<ModelCase> {};
 
 TEST_P(Containment, point_values_lie_in_the_box_interval) {
     const ModelCase& model = GetParam();
-    std::string error;
-    const std::optional<SourceFile> source = read_source_file(model.path.string(), error);
-    ASSERT_TRUE(source) << error;
-    CompileOptions options;
-    options.object = model.object;
-    options.emit_glsl = false;
-    const CompileResult compiled = compile(*source, options);
-    ASSERT_TRUE(compiled.ok) << format_diagnostics(*source, compiled.diagnostics);
-    Evaluator evaluator(compiled.program, compiled.info.params.value_or(std::vector<double>{}));
+    const CompiledCase model_case = compile_case(model, false);
+    ASSERT_TRUE(model_case.error.empty()) << model_case.error;
+    const CompileResult& compiled = model_case.compiled;
+    Evaluator evaluator(compiled.program,
+                        std::vector<double>(model_case.params.begin(), model_case.params.end()));
     const bool covered = fully_covered(*compiled.program);
 
     const std::vector<Box> boxes =

@@ -22,6 +22,9 @@ class BlendsTest : public ::testing::TestWithParam<LibraryCase> {};
 
 TEST_P(BlendsTest, Value) { check_case(GetParam()); }
 
+/// The interval form contains the point values around the same arguments (docs/interval.md).
+TEST_P(BlendsTest, IntervalFormContainsPointValues) { check_interval_forms(GetParam()); }
+
 INSTANTIATE_TEST_SUITE_P(Table, BlendsTest, ::testing::ValuesIn(k_cases), case_name);
 
 } // namespace

@@ -253,6 +253,9 @@ class ConvolutionTest : public ::testing::TestWithParam<LibraryCase> {};
 
 TEST_P(ConvolutionTest, Value) { check_case(GetParam()); }
 
+/// The interval form contains the point values around the same arguments (docs/interval.md).
+TEST_P(ConvolutionTest, IntervalFormContainsPointValues) { check_interval_forms(GetParam()); }
+
 INSTANTIATE_TEST_SUITE_P(Table, ConvolutionTest, ::testing::ValuesIn(k_cases), case_name);
 
 /// Calls hfConvArc with two arcs through the table; theta and angle are written back.

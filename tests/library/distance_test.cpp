@@ -196,6 +196,9 @@ class DistanceTest : public ::testing::TestWithParam<LibraryCase> {};
 
 TEST_P(DistanceTest, Value) { check_case(GetParam()); }
 
+/// The interval form contains the point values around the same arguments (docs/interval.md).
+TEST_P(DistanceTest, IntervalFormContainsPointValues) { check_interval_forms(GetParam()); }
+
 INSTANTIATE_TEST_SUITE_P(Table, DistanceTest, ::testing::ValuesIn(k_cases), case_name);
 
 double call_real(const char* function, std::initializer_list<double> values) {

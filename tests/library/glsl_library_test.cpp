@@ -84,35 +84,57 @@ void add_helper(const std::string& file, std::set<std::string>& added, std::stri
     shader += text;
 }
 
-/// A fragment shader that calls the instance of `builtin` with zero-filled arrays.
-std::string test_shader(const Builtin& builtin) {
+/// A fragment shader that calls the instance of `builtin` with zero-filled arrays; with
+/// `interval`, its interval form (docs/interval.md) with vec2 arguments, after the point form
+/// (an interval form may call it).
+std::string test_shader(const Builtin& builtin, bool interval = false) {
     const std::vector<int> lengths = plausible_lengths(builtin);
     std::string shader = "#version 450\n";
     std::set<std::string> added;
     add_helper("core.glsl", added, shader);
+    if (interval) {
+        add_helper("interval_core.glsl", added, shader);
+    }
     for (const std::string& helper : split_list(builtin.glsl_requires)) {
         add_helper(helper, added, shader);
     }
-    const std::string instance = glsl_instance_text(builtin, lengths);
-    add_declared_requirements(instance, added, shader);
-    shader += instance;
+    // A file without placeholders (math.glsl) is a helper: included once.
+    auto add_instance = [&](std::string_view file, const std::string& text) {
+        if (text.find("HF_SUFFIX") == std::string::npos &&
+            glsl_library_file(file).find("HF_SUFFIX") == std::string::npos) {
+            add_helper(std::string(file), added, shader);
+            return;
+        }
+        add_declared_requirements(text, added, shader);
+        shader += text;
+    };
+    add_instance(builtin.glsl_file, glsl_instance_text(builtin, lengths));
+    if (interval) {
+        for (const std::string& helper : split_list(builtin.glsl_interval_requires)) {
+            add_helper(helper, added, shader);
+        }
+        add_instance(builtin.glsl_interval_file, glsl_interval_instance_text(builtin, lengths));
+    }
+    const std::string type = interval ? "vec2" : "float";
     shader += "\nlayout(location = 0) out vec4 o_color;\nvoid main() {\n";
-    std::string call = glsl_instance_name(builtin, lengths) + "(";
+    std::string call = (interval ? glsl_interval_instance_name(builtin, lengths)
+                                 : glsl_instance_name(builtin, lengths)) +
+                       "(";
     std::size_t next_array = 0;
     for (std::size_t k = 0; k < builtin.params.size(); ++k) {
         call += k > 0 ? ", " : "";
         if (builtin.params[k].kind == ArgKind::Array) {
             const std::string name = "a" + std::to_string(k);
             const std::string length = std::to_string(lengths[next_array++]);
-            shader += "    float " + name + "[" + length + "];\n";
-            shader += "    for (int i = 0; i < " + length + "; ++i) {\n        " + name +
-                      "[i] = 0.0;\n    }\n";
+            shader += "    " + type + " " + name + "[" + length + "];\n";
+            shader += "    for (int i = 0; i < " + length + "; ++i) {\n        " + name + "[i] = " +
+                      type + "(0.0);\n    }\n";
             call += name;
         } else {
-            call += "0.5";
+            call += type + "(0.5)";
         }
     }
-    shader += "    o_color = vec4(" + call + "));\n}\n";
+    shader += "    o_color = vec4(" + call + ")" + (interval ? ", 0.0, 0.0" : "") + ");\n}\n";
     return shader;
 }
 
@@ -125,6 +147,33 @@ TEST(GlslLibrary, EveryBuiltinCompiles) {
         const GlslCheck check = validate_glsl_fragment(shader);
         EXPECT_TRUE(check.ok) << check.log << "\n--- shader ---\n" << shader;
     }
+}
+
+// Every interval form (docs/interval.md) compiles, and a row has a GLSL interval form exactly when
+// it has a CPU one.
+TEST(GlslLibrary, EveryIntervalFormCompiles) {
+    for (const Builtin& builtin : builtins()) {
+        SCOPED_TRACE(std::string(builtin.display_name));
+        EXPECT_EQ(builtin.interval != nullptr, !builtin.glsl_interval_file.empty());
+        if (builtin.glsl_interval_file.empty()) {
+            continue;
+        }
+        std::string shader;
+        ASSERT_NO_THROW(shader = test_shader(builtin, true));
+        const GlslCheck check = validate_glsl_fragment(shader);
+        EXPECT_TRUE(check.ok) << check.log << "\n--- shader ---\n" << shader;
+    }
+}
+
+TEST(GlslLibrary, IntervalNameHasTheSameSuffix) {
+    const Builtin* sphere = find_builtin("hfsphere");
+    ASSERT_NE(sphere, nullptr);
+    const std::vector<int> lengths = {3, 3};
+    EXPECT_EQ(glsl_interval_instance_name(*sphere, lengths), "hf_sphere_iv_3_3");
+    const std::string text = glsl_interval_instance_text(*sphere, lengths);
+    EXPECT_NE(text.find("vec2 hf_sphere_iv_3_3(vec2 x[3], vec2 center[3], vec2 r)"),
+              std::string::npos)
+        << text;
 }
 
 TEST(GlslLibrary, InstanceNameHasOneSuffixPerArray) {

@@ -178,6 +178,9 @@ class MathTest : public ::testing::TestWithParam<LibraryCase> {};
 
 TEST_P(MathTest, Value) { check_case(GetParam()); }
 
+/// The interval form contains the point values around the same arguments (docs/interval.md).
+TEST_P(MathTest, IntervalFormContainsPointValues) { check_interval_forms(GetParam()); }
+
 INSTANTIATE_TEST_SUITE_P(Table, MathTest, ::testing::ValuesIn(k_cases), case_name);
 
 } // namespace

@@ -135,6 +135,9 @@ class PrimitivesTest : public ::testing::TestWithParam<LibraryCase> {};
 
 TEST_P(PrimitivesTest, Value) { check_case(GetParam()); }
 
+/// The interval form contains the point values around the same arguments (docs/interval.md).
+TEST_P(PrimitivesTest, IntervalFormContainsPointValues) { check_interval_forms(GetParam()); }
+
 INSTANTIATE_TEST_SUITE_P(Table, PrimitivesTest, ::testing::ValuesIn(k_cases), case_name);
 
 } // namespace

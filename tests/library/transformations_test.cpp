@@ -77,6 +77,9 @@ class TransformationsTest : public ::testing::TestWithParam<LibraryCase> {};
 
 TEST_P(TransformationsTest, Mapping) { check_case(GetParam()); }
 
+/// The interval form contains the point values around the same arguments (docs/interval.md).
+TEST_P(TransformationsTest, IntervalFormContainsPointValues) { check_interval_forms(GetParam()); }
+
 INSTANTIATE_TEST_SUITE_P(Table, TransformationsTest, ::testing::ValuesIn(k_cases), case_name);
 
 } // namespace

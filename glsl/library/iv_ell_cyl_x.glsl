@@ -1,0 +1,5 @@
+// Interval form of hfEllCylX (docs/interval.md). Twin: iv_ell_cyl_x() in
+// hf2glsl/library/primitives.cpp.
+vec2 hf_ellcylx_ivHF_SUFFIX(vec2 x[HF_LEN_0], vec2 center[HF_LEN_1], vec2 a, vec2 b) {
+    return hf_iv_ell_cyl_value(hf_iv_sub(x[1], center[1]), hf_iv_sub(x[2], center[2]), a, b);
+}
