@@ -6,6 +6,7 @@
 // values up to float rounding), and the GPU may give up where the CPU does not on at most a few
 // boxes (conditions decided differently at float precision).
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -91,17 +92,26 @@ TEST_P(EglInterval, gpu_interval_contains_gpu_values) {
     ASSERT_NE(context, nullptr) << error;
     std::optional<std::vector<float>> values;
     std::optional<std::vector<glm::vec2>> intervals;
+    // Milliseconds to build each probe and run it once (llvmpipe compiles at the first draw):
+    // printed for information, not checked.
+    double point_ms = 0.0;
+    double interval_ms = 0.0;
     {
+        const auto start = std::chrono::steady_clock::now();
         std::optional<host::FieldProbe> point_probe =
             host::FieldProbe::create(context->gl(), compiled.glsl, error);
         ASSERT_TRUE(point_probe) << error;
         values = point_probe->evaluate(points, params, error);
         ASSERT_TRUE(values) << error;
+        const auto middle = std::chrono::steady_clock::now();
         std::optional<host::FieldProbe> interval_probe =
             host::FieldProbe::create_interval(context->gl(), compiled.glsl, error);
         ASSERT_TRUE(interval_probe) << error;
         intervals = interval_probe->evaluate_boxes(lo, hi, params, error);
         ASSERT_TRUE(intervals) << error;
+        const auto end = std::chrono::steady_clock::now();
+        point_ms = std::chrono::duration<double, std::milli>(middle - start).count();
+        interval_ms = std::chrono::duration<double, std::milli>(end - middle).count();
     }
 
     Evaluator evaluator(compiled.program, std::vector<double>(params.begin(), params.end()));
@@ -141,9 +151,10 @@ TEST_P(EglInterval, gpu_interval_contains_gpu_values) {
         }
     }
     std::printf("%s: %d GPU values in %d boxes, %d GPU intervals known, %d violations, %d boxes "
-                "given up on the GPU only, %d disjoint from the CPU\n",
+                "given up on the GPU only, %d disjoint from the CPU; point probe %.0f ms, "
+                "interval probe %.0f ms (build and first run)\n",
                 model.name.c_str(), checked, k_boxes, gpu_known, violations, extra_give_ups,
-                disjoint);
+                disjoint, point_ms, interval_ms);
     EXPECT_EQ(violations, 0) << report.str();
     EXPECT_EQ(disjoint, 0) << report.str();
     EXPECT_LE(extra_give_ups, k_max_extra_give_up_fraction * k_boxes) << report.str();
