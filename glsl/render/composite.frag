@@ -5,7 +5,7 @@
 // draws the line pass's pixels black. Compiled after "#version 450" and hash, bayer,
 // shading, stroke_rules, megapixels and styles.glsl.
 
-// The pixel pass's target: (grey byte, class, steps, field evaluations).
+// The pixel pass's target (styles.glsl's encode_pixel).
 layout(binding = 0) uniform sampler2D u_pixels;
 // The stroke pass's target: darkest ink grey 0..1 per pixel, 1 where no stroke passed.
 layout(binding = 1) uniform sampler2D u_ink;
@@ -17,8 +17,8 @@ layout(location = 0) out float o_grey;
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     vec4 texel = texelFetch(u_pixels, pixel, 0);
-    float grey = texel.x;
-    if (u_style == k_style_strokes && int(texel.y) == k_class_interior) {
+    float grey = float(texel_grey(texel));
+    if (u_style == k_style_strokes && texel_class(texel) == k_class_interior) {
         grey = float(grey_byte(texelFetch(u_ink, pixel, 0).x));
     }
     if (u_lines == k_lines_contour && u_style != k_style_shaded &&

@@ -3,10 +3,11 @@
 // / megapixels.cpp. Needs shading.glsl and stroke_rules.glsl.
 //
 // The mega-pixel target holds one RGBA32F texel per block, block (bx, by) at texel (bx, by):
-// (E, direction.x, direction.y, field evaluations of the centre ray). A block without a centre
-// hit has direction (0, 0); every other direction is a unit vector. The target's second and
-// third attachments hold the particles (encode_particles; StrokeAnchor::Surface):
-// (particle 0, particle 1) and (particle 2, particle count, 0).
+// (E, direction.x, direction.y, counts), counts = the centre ray's field evaluations + 16384 *
+// its interval evaluations (at most 1023 counted, so that the sum stays exact in a float). A
+// block without a centre hit has direction (0, 0); every other direction is a unit vector. The
+// target's second and third attachments hold the particles (encode_particles;
+// StrokeAnchor::Surface): (particle 0, particle 1) and (particle 2, particle count, 0).
 
 // u_stroke_direction: the values of enum class StrokeDirection; u_stroke_anchor: StrokeAnchor.
 const int k_direction_paper = 0;
@@ -55,10 +56,11 @@ MegaPixel megapixel_from_centre(RaySample centre, vec3 right, vec3 up) {
     return block;
 }
 
-// The texel of the mega-pixel target for block and its centre ray's field evaluations.
-vec4 encode_megapixel(MegaPixel block, int evaluations) {
+// The texel of the mega-pixel target for block and its centre ray's field and interval
+// evaluations.
+vec4 encode_megapixel(MegaPixel block, int evaluations, int intervals) {
     vec2 direction = block.has_centre ? block.direction : vec2(0.0);
-    return vec4(block.e, direction, float(evaluations));
+    return vec4(block.e, direction, float(evaluations) + 16384.0 * float(min(intervals, 1023)));
 }
 
 // The block stored in a texel of the mega-pixel target.

@@ -22,6 +22,10 @@ struct RaySample {
     int steps;
     // Every field evaluation of the ray: steps plus the six of the gradient (for --stats).
     int evaluations;
+    // Ray parameter of the hit (t of o + t v); -1 for a miss.
+    float t;
+    // Interval evaluations of the marching.
+    int intervals;
 };
 
 // Outward unit normal -normalize(grad); -v when the gradient is zero or failed (grad_ok false).

@@ -10,7 +10,7 @@ const int k_style_dither4 = 3;
 const int k_style_random = 4;
 const int k_style_strokes = 5;
 
-// What a pixel shows (the pixel target's second channel, the composite's input).
+// What a pixel shows (in the pixel target's texels, the composite's input).
 const int k_class_background = 0;
 const int k_class_silhouette = 1;
 const int k_class_interior = 2;
@@ -81,4 +81,21 @@ int pixel_class(RaySample pixel) {
         return k_class_background;
     }
     return pixel.silhouette ? k_class_silhouette : k_class_interior;
+}
+
+// The pixel target's texel: (grey + 256 class, steps, field evaluations, interval
+// evaluations); all exact in a float.
+vec4 encode_pixel(int grey, int pixel_class, int steps, int evaluations, int intervals) {
+    return vec4(float(grey + 256 * pixel_class), float(steps), float(evaluations),
+                float(intervals));
+}
+
+// The grey byte of a pixel texel.
+int texel_grey(vec4 texel) {
+    return int(texel.x) % 256;
+}
+
+// The class of a pixel texel.
+int texel_class(vec4 texel) {
+    return (int(texel.x) / 256) % 4;
 }

@@ -1,42 +1,52 @@
-// Passes (a) and (b) of the GPU renderer (host/render/gpu_renderer.cpp): one ray per fragment.
-// Compiled after "#version 450", the model's GLSL (float hf_model(vec3 p), bool hf_failed) and
-// hash, bayer, camera, lighting, stroke_rules, marching, shading, megapixels, styles and
-// particles.glsl.
+// Passes (a) to (c) of the GPU renderer (host/render/gpu_renderer.cpp): one tile or one ray per
+// fragment. Compiled after "#version 450", the model's GLSL (float hf_model(vec3 p),
+// vec2 hf_model_interval(vec3 box_min, vec3 box_max), bool hf_failed) and hash, bayer, camera,
+// lighting, stroke_rules, marching, shading, megapixels, styles and particles.glsl.
 //
+// u_pass 2, the tile pass (interval marching only): fragment (tx, ty) of a ceil(W/8) x ceil(H/8)
+// target runs tile (tx, ty)'s descent and writes (depth, empty, interval evaluations, 0).
 // u_pass 0, the mega-pixel pass: fragment (bx, by) of a ceil(W/n) x ceil(H/n) target traces
 // block (bx, by)'s centre ray and writes its texel to output 0 and its particles to outputs 1 and 2
 // (megapixels.glsl).
 // u_pass 1, the pixel pass: fragment (i, j) of a W x H target traces pixel (i, j)'s ray and
-// writes (grey byte, class, steps, field evaluations) to output 0 and the surface texel
-// (unit outward normal, ray parameter t of the hit; t = -1 for a miss) to output 1, which the
-// line pass reads (edges.glsl); styles that dither read the block's texel from the mega-pixel
-// target. The mega-pixel target has a second attachment as well, so that both passes draw into
-// the same formats and llvmpipe compiles one shader variant.
+// writes encode_pixel(grey byte, class, steps, field and interval evaluations) to
+// output 0 and the surface texel (unit outward normal, ray parameter t of the hit; t = -1 for a
+// miss) to output 1, which the line pass reads (edges.glsl); styles that dither read the
+// block's texel from the mega-pixel target. The tile and mega-pixel targets have a second
+// attachment as well, so that the three passes draw into the same formats and llvmpipe
+// compiles one shader variant.
+// Rays of the interval marching start where their tile's bound lets them (u_tiles).
 // Targets are stored top row first: fragment row j is image row j (y down), so no flip is
 // needed anywhere and the read-back is already in PNG order.
 
 const int k_pass_megapixels = 0;
 const int k_pass_pixels = 1;
+const int k_pass_tiles = 2;
 
 uniform int u_pass;
 // Mega-pixel width n of the style (8; 4 for dither4).
 uniform int u_block;
 
 layout(binding = 0) uniform sampler2D u_megapixels;
+layout(binding = 1) uniform sampler2D u_tiles;
 
 layout(location = 0) out vec4 o_texel;
 layout(location = 1) out vec4 o_surface;
 layout(location = 2) out vec4 o_particles;
 
 // Phases of trace_ray's evaluation loop.
-const int k_phase_start = 0;    // f at the entry point o + t0 v
-const int k_phase_step = 1;     // stepping towards t1 (march_ray's loop)
-const int k_phase_bisect = 2;   // bisect_hit
-const int k_phase_gradient = 3; // field_gradient's six samples
-const int k_phase_done = 4;
+const int k_phase_tile = 0;     // tile_bound's descent (intervals only)
+const int k_phase_start = 1;    // Lipschitz: f at the entry point o + t0 v
+const int k_phase_step = 2;     // Lipschitz: stepping towards t1 (march_lipschitz's loop)
+const int k_phase_grid = 3;     // the grid: march_interval's descent, or march_dense
+const int k_phase_bisect = 4;   // bisect_hit
+const int k_phase_gradient = 5; // field_gradient's six samples
+const int k_phase_done = 6;
 
-// Upper bound of the evaluations of one ray: the stepping loop, the bisections, the gradient.
-const int k_max_evaluations = k_max_steps + k_bisections + 6;
+// Upper bound of the evaluations of one ray or tile: a descent makes at most two interval
+// evaluations per grid point and one point evaluation, the stepping at most k_max_steps; then
+// the bisections and the gradient.
+const int k_max_evaluations = 3 * 4097 + k_top_level + k_bisections + 6;
 
 // f at p; `failed` when the evaluation failed (hf_failed set, or NaN), which counts as outside.
 float field(vec3 p, out bool failed) {
@@ -45,32 +55,81 @@ float field(vec3 p, out bool failed) {
     return f;
 }
 
-// Casts, clips, marches and shades the ray of image point `point` (pixel units, y down).
+// What the tile pass proved for one tile (struct TileBound): no point of the bbox that a ray
+// of the tile reaches at forward depth below `depth` is inside; `empty`: none at any depth.
+struct TileBound {
+    bool empty;
+    float depth;
+    int intervals;
+};
+
+// The tile texel of image point `point` (written by the tile pass).
+TileBound tile_at(vec2 point) {
+    ivec2 tiles = textureSize(u_tiles, 0);
+    ivec2 tile = clamp(ivec2(floor(point / float(k_tile_size))), ivec2(0), tiles - 1);
+    vec4 texel = texelFetch(u_tiles, tile, 0);
+    return TileBound(texel.y != 0.0, texel.x, 0);
+}
+
+// Casts, clips, marches and shades the ray of image point `point` (pixel units, y down), or,
+// with `tile_pass`, runs the descent of the tile whose top-left pixel corner is `point` into
+// `tile` (the ray result is then unused).
 //
-// The C++ reference (trace_ray, march_ray, bisect_hit, field_gradient) calls the field from
-// nine places. GLSL compilers inline every call, and a large model inlined nine times takes
-// minutes to compile on llvmpipe (the tiger: 62 s, against 0.6 s for one call). So here one
-// loop makes every evaluation of the ray through the single call of field() below, and a phase
-// says what the value is for; the evaluations and their order are those of the reference.
-RaySample trace_ray(vec2 point) {
+// The C++ reference (trace_ray, march_*, bisect_hit, field_gradient, tile_bound) calls the
+// field from many places. GLSL compilers inline every call, and a large model inlined nine
+// times takes minutes to compile on llvmpipe (the tiger: 62 s, against 0.6 s for one call). So
+// here one loop makes every evaluation of the ray or the tile through the single call of
+// field() and the single call of hf_model_interval() below, and a phase says what the value is
+// for; the evaluations and their order are those of the reference.
+RaySample trace_ray(vec2 point, bool tile_pass, inout TileBound tile) {
     Ray ray = ray_at(point.x, point.y);
-    RaySample result =
-        RaySample(false, false, vec3(0.0), ray.direction, vec3(0.0, 0.0, 1.0), 0.0, false, 0, 0);
-    float t0;
-    float t1;
-    vec3 entry_normal;
-    if (!clip_to_box(ray, u_box_min, u_box_max, t0, t1, entry_normal)) {
-        return result;
+    RaySample result = RaySample(false, false, vec3(0.0), ray.direction, vec3(0.0, 0.0, 1.0),
+                                 0.0, false, 0, 0, -1.0, 0);
+    float t0 = 0.0;
+    float t1 = 0.0;
+    vec3 entry_normal = -ray.direction;
+    // The grid the descent runs over: depths [u_depth_lo, u_depth_hi] for a tile, [t0, t1] for
+    // a ray; K grid steps.
+    int phase;
+    int grid = 0;
+    int k = 0;
+    int level = k_top_level;
+    vec2 tile_from = point;
+    vec2 tile_to = min(point + float(k_tile_size), vec2(float(u_width), float(u_height)));
+    if (tile_pass) {
+        t0 = u_depth_lo;
+        t1 = u_depth_hi;
+        grid = max(grid_steps(t0, t1), 1);
+        phase = k_phase_tile;
+    } else {
+        if (!clip_to_box(ray, u_box_min, u_box_max, t0, t1, entry_normal)) {
+            return result;
+        }
+        grid = grid_steps(t0, t1);
+        if (u_marching == k_marching_lipschitz) {
+            phase = k_phase_start;
+        } else {
+            phase = k_phase_grid;
+            if (u_marching == k_marching_interval) {
+                TileBound bound = tile_at(point);
+                k = tile_start_index(ray, t0, t1, bound.depth, bound.empty);
+                level = segment_level(k);
+            } else {
+                level = 0; // dense: every grid point
+            }
+            if (k > grid) {
+                return result; // the tile is empty
+            }
+        }
     }
 
-    int phase = k_phase_start;
-    // Stepping: the last point outside (march_ray's t and ft), the slope estimate g.
+    // Lipschitz stepping: the last point outside (march_lipschitz's t and ft).
     float t = t0;
     float ft = 0.0;
     bool ft_ok = true;
-    float g = 0.0;
-    // The parameter of the next evaluation on the ray: t0, a step's t', a bisection midpoint.
-    float t_eval = t0;
+    // The parameter of the next point evaluation on the ray: t0, a step's t', a grid point, a
+    // bisection midpoint.
+    float t_eval = (phase == k_phase_grid) ? grid_point(t0, t1, k) : t0;
     float lo = 0.0;
     float hi = 0.0;
     int bisections = 0;
@@ -80,6 +139,56 @@ RaySample trace_ray(vec2 point) {
     bool grad_ok = true;
 
     for (int i = 0; i < k_max_evaluations && phase != k_phase_done; ++i) {
+        // An interval over a box (the tile descent, or the grid descent above level 0), or the
+        // field at a point.
+        bool box_request =
+            phase == k_phase_tile || (phase == k_phase_grid && level > k_point_level);
+        if (box_request) {
+            vec3 box_lo;
+            vec3 box_hi;
+            bool in_bbox = true;
+            if (phase == k_phase_tile) {
+                in_bbox = tile_box(tile_from, tile_to, grid_point(t0, t1, k),
+                                   grid_point(t0, t1, k + (1 << level)), box_lo, box_hi);
+            } else {
+                int last = min(k + (1 << level) - 1, grid);
+                segment_box(ray.origin + ray.direction * grid_point(t0, t1, k),
+                            ray.origin + ray.direction * grid_point(t0, t1, last), box_lo,
+                            box_hi);
+            }
+            vec2 bounds = vec2(-1.0);
+            if (in_bbox) {
+                bounds = hf_model_interval(box_lo, box_hi);
+                ++result.intervals;
+            }
+            if (bounds.y < 0.0) {
+                k += 1 << level;
+                level = segment_level(k);
+                if (k >= grid + (tile_pass ? 0 : 1)) {
+                    // Everything proved outside: an empty tile, or a miss.
+                    tile.empty = tile_pass;
+                    tile.depth = t1;
+                    phase = k_phase_done;
+                }
+            } else if (phase == k_phase_tile) {
+                if (level > u_tile_level && bounds.x < 0.0) {
+                    --level;
+                } else {
+                    tile.empty = false;
+                    tile.depth = grid_point(t0, t1, k);
+                    phase = k_phase_done;
+                }
+            } else if (bounds.x >= 0.0) {
+                level = 0; // every point that does not fail is inside: test the first
+            } else {
+                --level;
+            }
+            if (phase == k_phase_grid && level <= k_point_level) {
+                t_eval = grid_point(t0, t1, k);
+            }
+            continue;
+        }
+
         vec3 q = ray.origin + ray.direction * t_eval;
         if (phase == k_phase_gradient) {
             vec3 offset = vec3(0.0);
@@ -104,10 +213,37 @@ RaySample trace_ray(vec2 point) {
 
         ++result.steps;
         bool inside = !failed && f >= 0.0;
-        if (phase == k_phase_start) {
+        if (phase == k_phase_grid) {
+            if (inside) {
+                if (k == 0) {
+                    result.hit = true;
+                    result.cut = true;
+                    result.t = t0;
+                    result.p = ray.origin + ray.direction * t0;
+                    result.n = entry_normal;
+                    phase = k_phase_done;
+                    continue;
+                }
+                lo = grid_point(t0, t1, k - 1);
+                hi = t_eval;
+                phase = k_phase_bisect;
+            } else {
+                ++k;
+                if (k > grid) {
+                    phase = k_phase_done; // a miss
+                    continue;
+                }
+                if (u_marching == k_marching_interval) {
+                    level = segment_level(k);
+                }
+                t_eval = grid_point(t0, t1, k);
+                continue;
+            }
+        } else if (phase == k_phase_start) {
             if (inside) {
                 result.hit = true;
                 result.cut = true;
+                result.t = t0;
                 result.p = ray.origin + ray.direction * t0;
                 result.n = entry_normal;
                 phase = k_phase_done;
@@ -122,9 +258,6 @@ RaySample trace_ray(vec2 point) {
                 hi = t_eval;
                 phase = k_phase_bisect;
             } else {
-                if (!failed && ft_ok) {
-                    g = max(g, abs(f - ft) / (t_eval - t));
-                }
                 t = t_eval;
                 ft = f;
                 ft_ok = !failed;
@@ -138,6 +271,7 @@ RaySample trace_ray(vec2 point) {
             ++bisections;
             if (bisections == k_bisections) {
                 result.hit = true;
+                result.t = hi;
                 result.p = ray.origin + ray.direction * hi;
                 phase = k_phase_gradient;
                 continue;
@@ -149,13 +283,12 @@ RaySample trace_ray(vec2 point) {
                 phase = k_phase_done; // a miss
                 continue;
             }
-            float h = (u_marching == k_marching_lipschitz) ? lipschitz_step(ft, ft_ok)
-                                                            : adaptive_step(ft, ft_ok, g);
-            t_eval = min(t + h, t1);
+            t_eval = min(t + lipschitz_step(ft, ft_ok), t1);
         } else {
             t_eval = 0.5 * (lo + hi);
         }
     }
+    tile.intervals = result.intervals;
     if (result.hit) {
         result.silhouette = is_silhouette(result.n, result.v, u_threshold);
         result.e = light_intensity(result.n, result.p);
@@ -164,27 +297,34 @@ RaySample trace_ray(vec2 point) {
 }
 
 void main() {
-    // Block (bx, by) in the mega-pixel pass, pixel (i, j) in the pixel pass.
+    // Tile (tx, ty) in the tile pass, block (bx, by) in the mega-pixel pass, pixel (i, j) in the
+    // pixel pass. trace_ray is called once (each call would inline the model again).
     ivec2 cell = ivec2(gl_FragCoord.xy);
-    vec2 point = (u_pass == k_pass_megapixels) ? megapixel_centre(u_block, cell.x, cell.y)
-                                               : vec2(cell) + 0.5;
-    RaySample result = trace_ray(point);
+    bool tile_pass = u_pass == k_pass_tiles;
+    vec2 point = tile_pass ? vec2(cell * k_tile_size)
+                 : (u_pass == k_pass_megapixels) ? megapixel_centre(u_block, cell.x, cell.y)
+                                                 : vec2(cell) + 0.5;
+    TileBound tile = TileBound(false, 0.0, 0);
+    RaySample result = trace_ray(point, tile_pass, tile);
     o_surface = vec4(0.0, 0.0, 0.0, -1.0);
     o_particles = vec4(0.0);
+    if (tile_pass) {
+        o_texel = vec4(tile.depth, tile.empty ? 1.0 : 0.0, float(tile.intervals), 0.0);
+        return;
+    }
     if (u_pass == k_pass_megapixels) {
         MegaPixel centre_block = megapixel_from_centre(result, u_right, u_up);
         if (centre_block.has_centre && u_stroke_anchor == k_anchor_surface &&
             u_style == k_style_strokes) {
             select_particles(result.p, result.n, result.v, cell.x, cell.y, centre_block);
         }
-        o_texel = encode_megapixel(centre_block, result.evaluations);
+        o_texel = encode_megapixel(centre_block, result.evaluations, result.intervals);
         o_surface = encode_particles_01(centre_block);
         o_particles = encode_particles_2(centre_block);
         return;
     }
     if (result.hit) {
-        Ray ray = ray_at(point.x, point.y);
-        o_surface = vec4(result.n, dot(result.p - ray.origin, ray.direction));
+        o_surface = vec4(result.n, result.t);
     }
     if (u_lines == k_lines_contour) {
         result.silhouette = false;
@@ -193,6 +333,6 @@ void main() {
     if (u_style == k_style_dither8 || u_style == k_style_dither4 || u_style == k_style_random) {
         block = decode_megapixel(texelFetch(u_megapixels, cell / u_block, 0));
     }
-    o_texel = vec4(float(pixel_grey(result, block, cell.x, cell.y)), float(pixel_class(result)),
-                   float(result.steps), float(result.evaluations));
+    o_texel = encode_pixel(pixel_grey(result, block, cell.x, cell.y), pixel_class(result),
+                           result.steps, result.evaluations, result.intervals);
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 #include <vector>
 
@@ -52,9 +53,53 @@ struct StepTally {
     }
 };
 
+/// The tile bounds of the interval marching, tiles_x x tiles_y of them, row-major; empty for
+/// the other methods (rays then start at t0).
+struct TileGrid {
+    int tiles_x = 0;
+    int tiles_y = 0;
+    std::vector<TileBound> tiles;
+
+    /// The bound of the tile holding image point (px, py); nullptr without tiles.
+    const TileBound* at(double px, double py) const {
+        if (tiles.empty()) {
+            return nullptr;
+        }
+        const int tx = std::clamp(static_cast<int>(std::floor(px / k_tile_size)), 0, tiles_x - 1);
+        const int ty = std::clamp(static_cast<int>(std::floor(py / k_tile_size)), 0, tiles_y - 1);
+        return &tiles[index_of(tx, ty, tiles_x)];
+    }
+};
+
+void add_counts(RenderStats& stats, const EvaluationCounts& counts) {
+    stats.field_evaluations += counts.points;
+    stats.interval_evaluations += counts.intervals;
+}
+
+/// Pass "tiles" (interval marching only): the bound of every k_tile_size x k_tile_size tile.
+TileGrid tile_pass(const RenderSetup& setup, const hf::Evaluator& prototype, int threads,
+                   RenderStats& stats) {
+    TileGrid grid;
+    if (setup.march_.marching != Marching::Interval) {
+        return grid;
+    }
+    Clock::time_point start = Clock::now();
+    grid.tiles_x = megapixel_count(setup.options_.width, k_tile_size);
+    grid.tiles_y = megapixel_count(setup.options_.height, k_tile_size);
+    grid.tiles.resize(index_of(0, grid.tiles_y, grid.tiles_x));
+    add_counts(stats, parallel_rows(grid.tiles_y, threads, prototype, [&](hf::Evaluator& f, int ty) {
+        for (int tx = 0; tx < grid.tiles_x; ++tx) {
+            grid.tiles[index_of(tx, ty, grid.tiles_x)] =
+                tile_bound(f, setup.camera_, setup.march_, tx, ty);
+        }
+    }));
+    stats.pass_ms.emplace_back("tiles", milliseconds_since(start));
+    return grid;
+}
+
 /// Pass "megapixels": the centre ray of every block (styles that use blocks only).
 BlockGrid megapixel_pass(const RenderSetup& setup, const hf::Evaluator& prototype, int threads,
-                         RenderStats& stats, StepTally& tally) {
+                         const TileGrid& tiles, RenderStats& stats, StepTally& tally) {
     const RenderOptions& options = setup.options_;
     BlockGrid grid;
     grid.n = megapixel_size(options.style);
@@ -65,13 +110,15 @@ BlockGrid megapixel_pass(const RenderSetup& setup, const hf::Evaluator& prototyp
     }
     Clock::time_point start = Clock::now();
     grid.blocks.resize(index_of(0, grid.blocks_y, grid.blocks_x));
-    stats.field_evaluations +=
-        parallel_rows(grid.blocks_y, threads, prototype, [&](hf::Evaluator& f, int by) {
-            for (int bx = 0; bx < grid.blocks_x; ++bx) {
-                grid.blocks[index_of(bx, by, grid.blocks_x)] =
-                    shade_megapixel(f, setup, grid.n, bx, by);
-            }
-        });
+    const double half = 0.5 * static_cast<double>(grid.n);
+    add_counts(stats, parallel_rows(grid.blocks_y, threads, prototype, [&](hf::Evaluator& f, int by) {
+        for (int bx = 0; bx < grid.blocks_x; ++bx) {
+            grid.blocks[index_of(bx, by, grid.blocks_x)] = shade_megapixel(
+                f, setup, grid.n, bx, by,
+                tiles.at(static_cast<double>(grid.n * bx) + half,
+                         static_cast<double>(grid.n * by) + half));
+        }
+    }));
     for (const MegaPixel& block : grid.blocks) {
         tally.add(block.steps);
     }
@@ -80,10 +127,10 @@ BlockGrid megapixel_pass(const RenderSetup& setup, const hf::Evaluator& prototyp
 }
 
 /// Pass "pixels": every pixel's own ray and its grey in the style, and its surfel (what the
-/// GPU's surface target holds). Returns the hit mask.
-std::vector<std::uint8_t> pixel_pass(const RenderSetup& setup, const hf::Evaluator& prototype,
-                                     int threads, const BlockGrid& grid, RenderResult& result,
-                                     StepTally& tally, std::vector<Surfel>& surfels) {
+/// GPU's surface target holds). Fills the hit mask.
+void pixel_pass(const RenderSetup& setup, const hf::Evaluator& prototype, int threads,
+                const TileGrid& tiles, const BlockGrid& grid, RenderResult& result,
+                StepTally& tally, std::vector<Surfel>& surfels) {
     Clock::time_point start = Clock::now();
     const int width = setup.options_.width;
     const int height = setup.options_.height;
@@ -91,42 +138,39 @@ std::vector<std::uint8_t> pixel_pass(const RenderSetup& setup, const hf::Evaluat
     image.width = width;
     image.height = height;
     image.pixels.assign(index_of(0, height, width), k_white);
-    std::vector<std::uint8_t> hit(image.pixels.size(), 0);
+    std::vector<std::uint8_t>& hit = result.hit_mask;
+    hit.assign(image.pixels.size(), 0);
     std::vector<int> steps(image.pixels.size(), 0);
     surfels.assign(image.pixels.size(), Surfel{});
     const bool contour = setup.options_.lines == Lines::Contour;
     const MegaPixel no_block;
-    result.stats.field_evaluations +=
-        parallel_rows(height, threads, prototype, [&](hf::Evaluator& f, int j) {
-            for (int i = 0; i < width; ++i) {
-                const double px = static_cast<double>(i) + 0.5;
-                const double py = static_cast<double>(j) + 0.5;
-                RaySample pixel = trace_ray(f, setup, px, py);
-                if (pixel.hit) {
-                    const Ray ray = setup.camera_.ray_at(px, py);
-                    surfels[index_of(i, j, width)] =
-                        make_surfel(setup.camera_, i, j, pixel.n,
-                                    glm::dot(pixel.p - ray.origin, ray.direction));
-                }
-                if (contour) {
-                    pixel.silhouette = false;
-                }
-                const MegaPixel& block =
-                    grid.blocks.empty()
-                        ? no_block
-                        : grid.blocks[index_of(i / grid.n, j / grid.n, grid.blocks_x)];
-                image.pixels[index_of(i, j, width)] = pixel_grey(setup, pixel, block, i, j);
-                hit[index_of(i, j, width)] = pixel.hit ? 1 : 0;
-                steps[index_of(i, j, width)] = pixel.steps;
+    add_counts(result.stats, parallel_rows(height, threads, prototype, [&](hf::Evaluator& f, int j) {
+        for (int i = 0; i < width; ++i) {
+            const double px = static_cast<double>(i) + 0.5;
+            const double py = static_cast<double>(j) + 0.5;
+            RaySample pixel = trace_ray(f, setup, px, py, tiles.at(px, py));
+            const std::size_t k = index_of(i, j, width);
+            if (pixel.hit) {
+                surfels[k] = make_surfel(setup.camera_, i, j, pixel.n, pixel.t);
             }
-        });
+            if (contour) {
+                pixel.silhouette = false;
+            }
+            const MegaPixel& block =
+                grid.blocks.empty()
+                    ? no_block
+                    : grid.blocks[index_of(i / grid.n, j / grid.n, grid.blocks_x)];
+            image.pixels[k] = pixel_grey(setup, pixel, block, i, j);
+            hit[k] = pixel.hit ? 1 : 0;
+            steps[k] = pixel.steps;
+        }
+    }));
     for (int s : steps) {
         tally.add(s);
     }
     result.stats.pixels = static_cast<long long>(hit.size());
     result.stats.hits = std::count(hit.begin(), hit.end(), std::uint8_t{1});
     result.stats.pass_ms.emplace_back("pixels", milliseconds_since(start));
-    return hit;
 }
 
 /// Pass "strokes": each block's segments (kept in result.strokes in block order), then their
@@ -190,10 +234,10 @@ RenderResult render_cpu(const CompileResult& model, const RenderOptions& options
     RenderResult result;
     StepTally tally;
 
-    const BlockGrid grid = megapixel_pass(setup, prototype, threads, result.stats, tally);
+    const TileGrid tiles = tile_pass(setup, prototype, threads, result.stats);
+    const BlockGrid grid = megapixel_pass(setup, prototype, threads, tiles, result.stats, tally);
     std::vector<Surfel> surfels;
-    const std::vector<std::uint8_t> hit =
-        pixel_pass(setup, prototype, threads, grid, result, tally, surfels);
+    pixel_pass(setup, prototype, threads, tiles, grid, result, tally, surfels);
     if (options.lines == Lines::Contour) {
         line_pass(setup, surfels, result);
     }
@@ -202,12 +246,12 @@ RenderResult render_cpu(const CompileResult& model, const RenderOptions& options
         result.hit_t[k] = static_cast<float>(surfels[k].t);
     }
     if (options.style == Style::Strokes) {
-        stroke_pass(setup, prototype, threads, grid, hit, result);
+        stroke_pass(setup, prototype, threads, grid, result.hit_mask, result);
     }
 
     // Pass "outlines": the boundary of the hit mask, for --svg.
     Clock::time_point start = Clock::now();
-    result.outlines = trace_outlines(hit, options.width, options.height);
+    result.outlines = trace_outlines(result.hit_mask, options.width, options.height);
     result.stats.pass_ms.emplace_back("outlines", milliseconds_since(start));
 
     result.stats.max_steps = tally.max;

@@ -86,12 +86,14 @@ void select_particles(const RenderSetup& setup, const glm::dvec3& p, const glm::
     block.particle_count = std::min(owned, 3);
 }
 
-MegaPixel shade_megapixel(hf::Evaluator& f, const RenderSetup& setup, int n, int bx, int by) {
+MegaPixel shade_megapixel(hf::Evaluator& f, const RenderSetup& setup, int n, int bx, int by,
+                          const TileBound* tile) {
     double half = 0.5 * static_cast<double>(n);
     const glm::dvec2 point(static_cast<double>(n * bx) + half, static_cast<double>(n * by) + half);
-    RaySample centre = trace_ray(f, setup, point.x, point.y);
+    RaySample centre = trace_ray(f, setup, point.x, point.y, tile);
     MegaPixel block;
     block.steps = centre.steps;
+    block.intervals = centre.intervals;
     if (!centre.hit || centre.cut) {
         return block;
     }

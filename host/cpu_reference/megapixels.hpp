@@ -25,6 +25,7 @@ struct MegaPixel {
     std::array<glm::dvec2, 3> particles{};
     int particle_count = 0;
     int steps = 0;
+    int intervals = 0;
 };
 
 /// Block width n of a style: 4 for dither4, else 8.
@@ -44,7 +45,9 @@ int megapixel_count(int pixels, int n);
 void select_particles(const RenderSetup& setup, const glm::dvec3& p, const glm::dvec3& n,
                       const glm::dvec3& v, int bx, int by, MegaPixel& block);
 
-/// Casts the centre ray of block (bx, by) of size n, image point (n bx + n/2, n by + n/2).
-MegaPixel shade_megapixel(hf::Evaluator& f, const RenderSetup& setup, int n, int bx, int by);
+/// Casts the centre ray of block (bx, by) of size n, image point (n bx + n/2, n by + n/2);
+/// `tile` is the tile bound of that point (trace_ray).
+MegaPixel shade_megapixel(hf::Evaluator& f, const RenderSetup& setup, int n, int bx, int by,
+                          const TileBound* tile = nullptr);
 
 } // namespace hf::render

@@ -15,14 +15,15 @@ int resolve_thread_count(int threads) {
     return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
-long long parallel_rows(int rows, int threads, const hf::Evaluator& prototype,
+EvaluationCounts parallel_rows(int rows, int threads, const hf::Evaluator& prototype,
                         const std::function<void(hf::Evaluator&, int)>& job) {
     int count = std::max(1, std::min(resolve_thread_count(threads), rows));
     std::vector<std::unique_ptr<hf::Evaluator>> evaluators;
-    std::vector<long long> counts_before;
+    EvaluationCounts before;
     for (int k = 0; k < count; ++k) {
         evaluators.push_back(std::make_unique<hf::Evaluator>(prototype));
-        counts_before.push_back(evaluators.back()->evaluation_count());
+        before.points += evaluators.back()->evaluation_count();
+        before.intervals += evaluators.back()->interval_count();
     }
     std::atomic<int> next_row{0};
     auto worker = [&](hf::Evaluator& evaluator) {
@@ -41,11 +42,14 @@ long long parallel_rows(int rows, int threads, const hf::Evaluator& prototype,
             thread.join();
         }
     }
-    long long evaluations = 0;
-    for (std::size_t k = 0; k < evaluators.size(); ++k) {
-        evaluations += evaluators[k]->evaluation_count() - counts_before[k];
+    EvaluationCounts counts;
+    for (const std::unique_ptr<hf::Evaluator>& evaluator : evaluators) {
+        counts.points += evaluator->evaluation_count();
+        counts.intervals += evaluator->interval_count();
     }
-    return evaluations;
+    counts.points -= before.points;
+    counts.intervals -= before.intervals;
+    return counts;
 }
 
 } // namespace hf::render

@@ -11,7 +11,7 @@ namespace hf::render {
 
 RenderSetup::RenderSetup(const RenderOptions& options)
     : options_(options), camera_(options), lights_(make_lights(camera_, options)),
-      march_(make_march_settings(options, camera_.diagonal_)),
+      march_(make_march_settings(options, camera_)),
       gradient_step_(camera_.diagonal_ * std::ldexp(1.0, -13)),
       particle_size_(k_particle_pixels * camera_.diagonal_ /
                  (std::sqrt(3.0) * static_cast<double>(std::max(options.width, options.height)) *
@@ -38,7 +38,24 @@ bool is_silhouette(const glm::dvec3& n, const glm::dvec3& v, double threshold) {
     return std::abs(glm::dot(n, v)) < threshold;
 }
 
-RaySample trace_ray(hf::Evaluator& f, const RenderSetup& setup, double px, double py) {
+MarchResult march(hf::Evaluator& f, const RenderSetup& setup, const Ray& ray, double t0, double t1,
+                  const TileBound* tile) {
+    const MarchSettings& settings = setup.march_;
+    switch (settings.marching) {
+    case Marching::Interval:
+        return march_interval(
+            f, ray, t0, t1,
+            tile ? tile_start_index(setup.camera_, ray, t0, t1, *tile, settings.h) : 0, settings);
+    case Marching::Dense:
+        return march_dense(f, ray, t0, t1, settings);
+    case Marching::Lipschitz:
+        break;
+    }
+    return march_lipschitz(f, ray, t0, t1, settings);
+}
+
+RaySample trace_ray(hf::Evaluator& f, const RenderSetup& setup, double px, double py,
+                    const TileBound* tile) {
     RaySample sample;
     Ray ray = setup.camera_.ray_at(px, py);
     sample.v = ray.direction;
@@ -48,13 +65,15 @@ RaySample trace_ray(hf::Evaluator& f, const RenderSetup& setup, double px, doubl
     if (!clip_to_box(ray, setup.camera_.box_min_, setup.camera_.box_max_, t0, t1, entry_normal)) {
         return sample;
     }
-    MarchResult march = march_ray(f, ray, t0, t1, setup.march_);
+    const MarchResult march = hf::render::march(f, setup, ray, t0, t1, tile);
     sample.steps = march.steps;
+    sample.intervals = march.intervals;
     if (!march.hit) {
         return sample;
     }
     sample.hit = true;
     sample.cut = march.cut;
+    sample.t = march.t;
     sample.p = ray.origin + ray.direction * march.t;
     sample.n = march.cut
                    ? entry_normal

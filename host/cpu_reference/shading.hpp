@@ -37,8 +37,12 @@ struct RaySample {
     /// Light E in [0, 1] at the hit.
     double e = 0;
     bool silhouette = false;
+    /// Ray parameter of the hit (t of o + t v).
+    double t = 0;
     /// Field evaluations of the marching (docs: "steps").
     int steps = 0;
+    /// Interval evaluations of the marching.
+    int intervals = 0;
 };
 
 /// grad f at `p` by central differences with step `e` (six evaluations); NaN components when
@@ -51,7 +55,14 @@ glm::dvec3 surface_normal(const glm::dvec3& grad, const glm::dvec3& v);
 /// |dot(n, v)| < threshold.
 bool is_silhouette(const glm::dvec3& n, const glm::dvec3& v, double threshold);
 
-/// Casts, clips, marches and shades the ray of image point (px, py).
-RaySample trace_ray(hf::Evaluator& f, const RenderSetup& setup, double px, double py);
+/// Marches `ray` over [t0, t1] with setup's method (march_interval from the start index that
+/// `tile` leaves, march_dense or march_lipschitz).
+MarchResult march(hf::Evaluator& f, const RenderSetup& setup, const Ray& ray, double t0, double t1,
+                  const TileBound* tile);
+
+/// Casts, clips, marches and shades the ray of image point (px, py). `tile` is the tile
+/// pass's bound for the tile holding (px, py) (interval marching; nullptr: start at t0).
+RaySample trace_ray(hf::Evaluator& f, const RenderSetup& setup, double px, double py,
+                    const TileBound* tile = nullptr);
 
 } // namespace hf::render

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 #include <string_view>
 
@@ -9,6 +10,7 @@
 
 #include "hf2glsl/glsl_sources.hpp"
 #include "host/cpu_reference/edges.hpp"
+#include "host/cpu_reference/marching.hpp"
 #include "host/cpu_reference/megapixels.hpp"
 #include "host/cpu_reference/outline.hpp"
 #include "host/cpu_reference/shading.hpp"
@@ -47,13 +49,19 @@ constexpr std::string_view k_composite_files[] = {"render/hash.glsl",         "r
 // trace.frag's u_pass values.
 constexpr int k_pass_megapixels = 0;
 constexpr int k_pass_pixels = 1;
+constexpr int k_pass_tiles = 2;
 
-// Channels of the pixel target's texels (trace.frag): grey byte, class, steps, evaluations.
+// Channels of the pixel target's texels (styles.glsl's encode_pixel): grey + 256 class, steps,
+// field evaluations, interval evaluations.
 constexpr int k_pixel_channels = 4;
 // styles.glsl's k_class_background.
-constexpr float k_class_background = 0.0f;
-// Channels of the mega-pixel target's texels (megapixels.glsl): E, direction, evaluations.
+constexpr int k_class_background = 0;
+// Channels of the mega-pixel target's texels (megapixels.glsl): E, direction, counts (field
+// evaluations + k_megapixel_interval_unit * interval evaluations).
 constexpr int k_megapixel_channels = 4;
+constexpr float k_megapixel_interval_unit = 16384.0f;
+// Channels of the tile target's texels (trace.frag): depth, empty, interval evaluations, 0.
+constexpr int k_tile_channels = 4;
 // Field evaluations of the gradient, made by every ray with a hit that is not a cut.
 constexpr int k_gradient_evaluations = 6;
 
@@ -282,6 +290,7 @@ std::optional<GpuRenderer> GpuRenderer::create(const host::GlFunctions& gl,
 }
 
 void GpuRenderer::release_targets() {
+    tiles_.reset();
     megapixels_.reset();
     pixels_.reset();
     ink_.reset();
@@ -295,11 +304,17 @@ bool GpuRenderer::ensure_targets(int width, int height, int block, std::string& 
     }
     width_ = 0;
     release_targets();
-    // Both trace passes draw into three attachments (trace.frag's o_texel, o_surface and
-    // o_particles).
-    megapixels_ = host::FloatTarget::create(*gl_, megapixel_count(width, block),
-                                            megapixel_count(height, block), k_megapixel_channels,
-                                            error, 3);
+    // The three trace passes draw into three attachments each (trace.frag's o_texel, o_surface
+    // and o_particles) of one format: llvmpipe compiles a shader variant per combination of
+    // target formats.
+    tiles_ = host::FloatTarget::create(*gl_, megapixel_count(width, k_tile_size),
+                                       megapixel_count(height, k_tile_size), k_tile_channels,
+                                       error, 3);
+    if (tiles_) {
+        megapixels_ = host::FloatTarget::create(*gl_, megapixel_count(width, block),
+                                                megapixel_count(height, block),
+                                                k_megapixel_channels, error, 3);
+    }
     if (megapixels_) {
         pixels_ = host::FloatTarget::create(*gl_, width, height, k_pixel_channels, error, 3);
     }
@@ -342,8 +357,14 @@ void GpuRenderer::set_uniforms(const RenderOptions& options) const {
     // marching.glsl: the fields of MarchSettings (k_marching_* follow enum class Marching).
     trace.set("u_marching", static_cast<int>(setup.march_.marching));
     trace.set("u_lipschitz", setup.march_.lipschitz);
-    trace.set("u_h_min", setup.march_.h_min);
-    trace.set("u_h_max", setup.march_.h_max);
+    trace.set("u_h", setup.march_.h);
+    trace.set("u_pad", setup.march_.pad);
+    trace.set("u_tile_level", setup.march_.tile_level);
+    double depth_lo = 0.0;
+    double depth_hi = 0.0;
+    box_depth_range(camera, depth_lo, depth_hi);
+    trace.set("u_depth_lo", depth_lo);
+    trace.set("u_depth_hi", depth_hi);
     // shading.glsl.
     trace.set("u_threshold", options.threshold);
     trace.set("u_gradient_step", setup.gradient_step_);
@@ -406,22 +427,32 @@ bool GpuRenderer::draw(const RenderOptions& options, std::string& error) {
         start = Clock::now();
     };
 
-    // (a) Mega-pixels. The pass does not read u_megapixels, but a texture of the same format
-    // stays bound to it (the pixel target, not drawn to here): llvmpipe compiles a shader
+    // Every pass of the trace program has RGBA32F textures bound to both of its units, also
+    // those it does not read (targets not drawn to in that pass): llvmpipe compiles a shader
     // variant for every combination of bound texture formats, and a large model takes seconds
-    // to compile, so both passes share one variant.
+    // to compile, so the passes share one variant.
+    // (a) Tiles.
+    if (options.marching == Marching::Interval) {
+        trace_uniforms.set("u_pass", k_pass_tiles);
+        gl_->glBindTextureUnit(0, pixels_->texture());
+        gl_->glBindTextureUnit(1, megapixels_->texture());
+        draw_fullscreen(trace, *tiles_);
+        end_pass("tiles");
+    }
+    // (b) Mega-pixels, starting from the tiles' bounds.
+    gl_->glBindTextureUnit(1, tiles_->texture());
     if (uses_megapixels(options.style)) {
         trace_uniforms.set("u_pass", k_pass_megapixels);
         gl_->glBindTextureUnit(0, pixels_->texture());
         draw_fullscreen(trace, *megapixels_);
         end_pass("megapixels");
     }
-    // (b) Pixels, reading the mega-pixels of the dithering styles.
+    // (c) Pixels, reading the mega-pixels of the dithering styles.
     trace_uniforms.set("u_pass", k_pass_pixels);
     gl_->glBindTextureUnit(0, megapixels_->texture());
     draw_fullscreen(trace, *pixels_);
     end_pass("pixels");
-    // (c) Strokes: up to k_max_block_strokes quads per block, the darkest ink wins.
+    // (d) Strokes: up to k_max_block_strokes quads per block, the darkest ink wins.
     const float white = 1.0f;
     gl_->glClearNamedFramebufferfv(ink_->framebuffer(), GL_COLOR, 0, &white);
     if (options.style == Style::Strokes) {
@@ -438,13 +469,13 @@ bool GpuRenderer::draw(const RenderOptions& options, std::string& error) {
         gl_->glDisable(GL_BLEND);
         end_pass("strokes");
     }
-    // (d) Lines (--lines contour), from the pixel pass's surface texels.
+    // (e) Lines (--lines contour), from the pixel pass's surface texels.
     if (options.lines == Lines::Contour) {
         gl_->glBindTextureUnit(0, pixels_->texture(1));
         draw_fullscreen(lines_.id(), *line_mask_);
         end_pass("lines");
     }
-    // (e) Composite.
+    // (f) Composite.
     gl_->glBindTextureUnit(0, pixels_->texture());
     gl_->glBindTextureUnit(1, ink_->texture());
     gl_->glBindTextureUnit(2, line_mask_->texture());
@@ -482,18 +513,32 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options, st
     if (!surface) {
         return std::nullopt;
     }
+    std::optional<std::vector<float>> tiles;
+    if (options.marching == Marching::Interval) {
+        tiles = tiles_->read_back(error);
+        if (!tiles) {
+            return std::nullopt;
+        }
+    }
 
     RenderResult result;
     RenderStats& stats = result.stats;
     stats.pass_ms = pass_ms_;
     long long rays = 0;
     long long total_steps = 0;
-    auto add_ray = [&](long long steps, long long evaluations) {
+    auto add_ray = [&](long long steps, long long evaluations, long long intervals) {
         ++rays;
         total_steps += steps;
         stats.max_steps = std::max(stats.max_steps, steps);
         stats.field_evaluations += evaluations;
+        stats.interval_evaluations += intervals;
     };
+
+    if (tiles) {
+        for (std::size_t k = 0; k < tiles->size(); k += k_tile_channels) {
+            stats.interval_evaluations += static_cast<long long>((*tiles)[k + 2]);
+        }
+    }
 
     // The mega-pixels, in the CPU reference's form: the strokes and their counters.
     if (blocks) {
@@ -515,8 +560,13 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options, st
                 block.particles = {glm::dvec2(p01[0], p01[1]), glm::dvec2(p01[2], p01[3]),
                                    glm::dvec2(p2[0], p2[1])};
                 block.particle_count = static_cast<int>(p2[2]);
-                const auto evaluations = static_cast<long long>(texel[3]);
-                add_ray(evaluations - (block.has_centre ? k_gradient_evaluations : 0), evaluations);
+                const auto intervals =
+                    static_cast<long long>(std::floor(texel[3] / k_megapixel_interval_unit));
+                const auto evaluations =
+                    static_cast<long long>(texel[3]) -
+                    intervals * static_cast<long long>(k_megapixel_interval_unit);
+                add_ray(evaluations - (block.has_centre ? k_gradient_evaluations : 0), evaluations,
+                        intervals);
                 if (options.style == Style::Strokes) {
                     const BlockStrokes strokes = block_strokes(block, bx, by, options);
                     result.strokes.insert(result.strokes.end(), strokes.segments.begin(),
@@ -526,28 +576,29 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options, st
         }
     }
 
-    // The picture, the hit mask and the per-pixel counters.
+    // The picture, the hit mask, the hits' t and the per-pixel counters.
     const std::size_t count = texel_count(options.width, options.height);
     result.image.width = options.width;
     result.image.height = options.height;
     result.image.pixels.resize(count);
-    std::vector<std::uint8_t> hit(count, 0);
+    result.hit_mask.assign(count, 0);
     result.hit_t.resize(count);
     for (std::size_t k = 0; k < count; ++k) {
         result.hit_t[k] = (*surface)[k_pixel_channels * k + 3];
         result.image.pixels[k] = static_cast<std::uint8_t>((*image)[k]);
         const float* texel = pixels->data() + k_pixel_channels * k;
-        hit[k] = texel[1] != k_class_background ? 1 : 0;
-        add_ray(static_cast<long long>(texel[2]), static_cast<long long>(texel[3]));
+        result.hit_mask[k] = (static_cast<int>(texel[0]) / 256) % 4 != k_class_background ? 1 : 0;
+        add_ray(static_cast<long long>(texel[1]), static_cast<long long>(texel[2]),
+                static_cast<long long>(texel[3]));
     }
     stats.pixels = static_cast<long long>(count);
-    stats.hits = std::count(hit.begin(), hit.end(), std::uint8_t{1});
+    stats.hits = std::count(result.hit_mask.begin(), result.hit_mask.end(), std::uint8_t{1});
     stats.mean_steps =
         rays > 0 ? static_cast<double>(total_steps) / static_cast<double>(rays) : 0.0;
     stats.pass_ms.emplace_back("readback", milliseconds_since(readback_start));
 
     const Clock::time_point outline_start = Clock::now();
-    result.outlines = trace_outlines(hit, options.width, options.height);
+    result.outlines = trace_outlines(result.hit_mask, options.width, options.height);
     stats.pass_ms.emplace_back("outlines", milliseconds_since(outline_start));
     return result;
 }

@@ -18,15 +18,18 @@ namespace hf::render {
 /// One model's shaders and the render targets, kept between frames. Belongs to the context
 /// that was current at create(), which must be current whenever it is used or destroyed.
 ///
-/// A frame is five passes: (a) mega-pixels: one ray per n x n block centre into a
-/// ceil(W/n) x ceil(H/n) RGBA32F target (styles dither8, dither4, random, strokes); (b) pixels:
-/// one ray per pixel into a W x H RGBA32F target of two attachments (grey, class, steps,
-/// evaluations; the surface texel: normal and t); (c) strokes: instanced quads, up to 3 per
-/// block, inked with GL_MIN blending into an R32F target (style strokes); (d) lines (--lines
-/// contour): the line mask from the surface texels into an R32F target; (e) composite: the
-/// final grey into an R32F target. Every target stores the image's
-/// top row first. Passes (a) and (b) are one program (glsl/render/trace.frag), in which every
-/// field evaluation goes through a single hf_model call, so a model is compiled once.
+/// A frame is six passes: (a) tiles (interval marching): the bound of every 8 x 8 pixel tile
+/// into a ceil(W/8) x ceil(H/8) RGBA32F target (depth, empty, interval evaluations); (b)
+/// mega-pixels: one ray per n x n block centre into a ceil(W/n) x ceil(H/n) RGBA32F target
+/// (styles dither8, dither4, random, strokes); (c) pixels: one ray per pixel into a W x H
+/// RGBA32F target of two attachments (grey and class, steps, field and interval evaluations;
+/// the surface texel: normal and t); (d) strokes: instanced quads, up to 3 per block, inked
+/// with GL_MIN blending into an R32F target (style strokes); (e) lines (--lines contour): the
+/// line mask from the surface texels into an R32F target; (f) composite: the final grey into
+/// an R32F target. Every target stores the image's top row first; the targets of (a), (b) and
+/// (c) have two RGBA32F attachments each. Passes (a), (b) and (c) are one program
+/// (glsl/render/trace.frag), in which every field evaluation goes through a single hf_model
+/// call and a single hf_model_interval call, so a model is compiled once.
 class GpuRenderer {
   public:
     /// Compiles the programs for `model` (a successful compile) with the functions of the
@@ -84,6 +87,7 @@ class GpuRenderer {
     int width_ = 0;
     int height_ = 0;
     int block_ = 0;
+    std::optional<host::FloatTarget> tiles_;
     std::optional<host::FloatTarget> megapixels_;
     std::optional<host::FloatTarget> pixels_;
     std::optional<host::FloatTarget> ink_;

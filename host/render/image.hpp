@@ -37,8 +37,12 @@ struct RenderStats {
     long long hits = 0;
     double mean_steps = 0;
     long long max_steps = 0;
+    /// Evaluations of f at points (marching, bisections, gradients) and over boxes (the
+    /// interval marching and its tile pass).
     long long field_evaluations = 0;
-    /// Milliseconds per pass, in pass order ("megapixels", "pixels", "strokes", "readback").
+    long long interval_evaluations = 0;
+    /// Milliseconds per pass, in pass order ("tiles", "megapixels", "pixels", "strokes",
+    /// "readback", ...).
     std::vector<std::pair<std::string, double>> pass_ms;
 };
 
@@ -51,6 +55,8 @@ struct RenderResult {
     /// Ray parameter t of each pixel's hit (row-major, as the image), -1 for a miss: with the
     /// camera, the point every pixel shows.
     std::vector<float> hit_t;
+    /// 1 where the pixel's ray hit the solid (row-major, as the image).
+    std::vector<std::uint8_t> hit_mask;
     RenderStats stats;
 };
 

@@ -15,10 +15,11 @@ namespace hf::render {
 /// The paper's styles plus plain shading for looking at a model.
 enum class Style { Shaded, Silhouette, Dither8, Dither4, Random, Strokes };
 
-/// How rays look for the surface.
+/// How rays look for the surface (docs/rendering.md, "Marching").
 enum class Marching {
-    Adaptive,  ///< default: steps from the local slope, sign change, bisection (no L needed)
-    Lipschitz, ///< the paper's: step |f| / L
+    Interval,  ///< default: interval descent over the dense grid, started by the tile pass
+    Lipschitz, ///< the paper's: step max(|f| / L, D / 4096)
+    Dense,     ///< the reference: f at every grid point (D / 4096 apart), slow
 };
 
 /// How outlines are found (docs/rendering.md, "Lines").
@@ -63,7 +64,7 @@ struct RenderOptions {
     /// Random dithering range R.
     double variation = 10;
     std::uint32_t seed = 1;
-    Marching marching = Marching::Adaptive;
+    Marching marching = Marching::Interval;
     double lipschitz = 1;
     /// Camera orbit around the bbox centre, degrees; 0,0 looks along -z.
     double azimuth = 0;

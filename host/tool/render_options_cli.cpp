@@ -15,15 +15,35 @@ namespace {
 
 using render::Style;
 
-struct StyleName {
+/// One value of an option that takes names, and its name.
+template <class T> struct Named {
     const char* name;
-    Style style;
+    T value;
 };
 
-constexpr StyleName k_styles[] = {
+constexpr Named<Style> k_styles[] = {
     {"shaded", Style::Shaded},   {"silhouette", Style::Silhouette}, {"dither8", Style::Dither8},
     {"dither4", Style::Dither4}, {"random", Style::Random},         {"strokes", Style::Strokes},
 };
+
+constexpr Named<render::Marching> k_marchings[] = {
+    {"interval", render::Marching::Interval},
+    {"lipschitz", render::Marching::Lipschitz},
+    {"dense", render::Marching::Dense},
+};
+
+/// The value named `text` in `table`; throws a UsageError naming every choice otherwise.
+template <class T, std::size_t N>
+T parse_named(const Named<T> (&table)[N], const char* option, const std::string& text) {
+    std::string names;
+    for (const Named<T>& entry : table) {
+        if (text == entry.name) {
+            return entry.value;
+        }
+        names += names.empty() ? entry.name : std::string(", ") + entry.name;
+    }
+    throw UsageError{std::string("unknown ") + option + " '" + text + "' (one of " + names + ")"};
+}
 
 /// A finite number, the whole of `text`; nullopt otherwise.
 std::optional<double> parse_number(const std::string& text) {
@@ -54,15 +74,10 @@ std::array<double, 3> parse_point(const std::string& option, const std::string& 
     return {numbers[0], numbers[1], numbers[2]};
 }
 
-Style parse_style(const std::string& text) {
-    std::string names;
-    for (const StyleName& style : k_styles) {
-        if (text == style.name) {
-            return style.style;
-        }
-        names += names.empty() ? style.name : std::string(", ") + style.name;
-    }
-    throw UsageError{"unknown --style '" + text + "' (one of " + names + ")"};
+Style parse_style(const std::string& text) { return parse_named(k_styles, "--style", text); }
+
+render::Marching parse_marching(const std::string& text) {
+    return parse_named(k_marchings, "--marching", text);
 }
 
 render::Lines parse_lines(const std::string& text) {
@@ -159,9 +174,14 @@ void add_render_options(CLI::App& command, RenderOptionArguments& arguments) {
         .add_option("--seed", arguments.seed,
                     "Seed of the random dithering and of the extra strokes' offsets")
         ->capture_default_str();
+    command.add_option("--marching", arguments.marching,
+                       "How rays find the surface: interval (default: interval arithmetic over "
+                       "the grid of D/4096 steps, no Lipschitz value needed), lipschitz (the "
+                       "paper's step |f|/L; --lipschitz gives L) or dense (f at every grid "
+                       "point: the slow reference)");
     command.add_option("--lipschitz", arguments.lipschitz,
                        "March with the paper's step |f| / L (a larger L: smaller, safer steps); "
-                       "default: adaptive steps from the local slope");
+                       "implies --marching lipschitz");
     command.add_option("-a,--params", arguments.params,
                        "Parameters a[1],a[2],... as 'p1,p2,...'; default: the model's "
                        "'-- params:' comment, else all 0");
@@ -231,10 +251,18 @@ render::RenderOptions make_render_options(const RenderOptionArguments& arguments
     }
     options.variation = arguments.variation;
     options.seed = arguments.seed;
+    if (!arguments.marching.empty()) {
+        options.marching = parse_marching(arguments.marching);
+    }
     if (const std::optional<double> lipschitz =
             parse_positive("--lipschitz", arguments.lipschitz)) {
+        if (!arguments.marching.empty() && options.marching != render::Marching::Lipschitz) {
+            throw UsageError{"--lipschitz needs --marching lipschitz (or no --marching)"};
+        }
         options.marching = render::Marching::Lipschitz;
         options.lipschitz = *lipschitz;
+    } else if (options.marching == render::Marching::Lipschitz) {
+        throw UsageError{"--marching lipschitz needs --lipschitz L"};
     }
     const std::vector<double> view = parse_numbers("--view", arguments.view, 2, "AZ,EL");
     options.azimuth = view[0];

@@ -26,7 +26,8 @@ struct RenderOptionArguments {
     std::string sub_light = "60,-60,50";
     double variation = 10;
     std::uint32_t seed = 1;
-    std::string lipschitz; ///< empty: not given (adaptive marching)
+    std::string marching;  ///< empty: not given (interval marching, or lipschitz with --lipschitz)
+    std::string lipschitz; ///< empty: not given
     std::string params;
     std::string object;
     std::string view = "0,0";
@@ -43,10 +44,9 @@ struct UsageError {
 };
 
 /// Adds the shared options (--style, --size, --bbox, --threshold, --lines, --line-width,
-/// --crease-angle, --light, --sub-light,
-/// --variation, --seed, --lipschitz, -a, --object, --view, --perspective, --stroke-length,
-/// --stroke-direction, --stroke-anchor, --crosshatch) to
-/// `command`, filling `arguments` when it is parsed.
+/// --crease-angle, --light, --sub-light, --variation, --seed, --marching, --lipschitz, -a,
+/// --object, --view, --perspective, --stroke-length, --stroke-direction, --stroke-anchor,
+/// --crosshatch) to `command`, filling `arguments` when it is parsed.
 void add_render_options(CLI::App& command, RenderOptionArguments& arguments);
 
 /// The render options of the command line for a model with metadata `info` (its bbox and

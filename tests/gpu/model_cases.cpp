@@ -68,11 +68,16 @@ std::vector<std::filesystem::path> model_folders() {
     return {HFSKETCH_MODELS_DIR, HFSKETCH_SHARED_MODELS_DIR, HFSKETCH_SPEC_VALID_DIR};
 }
 
-std::vector<ModelCase> all_model_cases() {
+std::vector<ModelCase> render_model_cases() {
     std::vector<ModelCase> cases = folder_cases("models", HFSKETCH_MODELS_DIR);
     for (ModelCase& shared : folder_cases("shared", HFSKETCH_SHARED_MODELS_DIR)) {
         cases.push_back(std::move(shared));
     }
+    return cases;
+}
+
+std::vector<ModelCase> all_model_cases() {
+    std::vector<ModelCase> cases = render_model_cases();
     // The spec programs that must work: GLSL-colliding names, evaluation order, loops.
     for (ModelCase& spec : folder_cases("spec", HFSKETCH_SPEC_VALID_DIR)) {
         cases.push_back(std::move(spec));

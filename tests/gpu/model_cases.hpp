@@ -43,6 +43,10 @@ std::vector<std::filesystem::path> model_folders();
 /// contributes nothing (ModelFolders.exist fails for it).
 std::vector<ModelCase> all_model_cases();
 
+/// The models a picture is made of: every *.hf file of HFSKETCH_MODELS_DIR and
+/// HFSKETCH_SHARED_MODELS_DIR (not the spec programs), sorted by name within each folder.
+std::vector<ModelCase> render_model_cases();
+
 /// The few shared models the OSMesa variant runs on; a missing file stays in the list, so its
 /// test fails.
 std::vector<ModelCase> osmesa_model_cases();

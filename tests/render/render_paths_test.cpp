@@ -29,15 +29,15 @@ TEST(RenderPaths, PerspectiveSphereDiskArea) {
     const CompileResult model = compile_model("sphere.hf");
     RenderOptions options = options_for(model, Style::Silhouette, 200);
     options.perspective_fov = 30;
-    const RenderResult adaptive = render_cpu(model, options, 2);
+    const RenderResult interval = render_cpu(model, options, 2);
     const double expected = perspective_disk_pixels(30, 200);
-    EXPECT_NEAR(static_cast<double>(adaptive.stats.hits), expected, 0.01 * expected);
+    EXPECT_NEAR(static_cast<double>(interval.stats.hits), expected, 0.01 * expected);
 
     options.marching = Marching::Lipschitz;
     options.lipschitz = 30;
     const RenderResult lipschitz = render_cpu(model, options, 2);
     EXPECT_NEAR(static_cast<double>(lipschitz.stats.hits), expected, 0.01 * expected);
-    EXPECT_TRUE(images_match(lipschitz.image, adaptive.image, ImageTolerance{0, 0.002},
+    EXPECT_TRUE(images_match(lipschitz.image, interval.image, ImageTolerance{0, 0.002},
                              diff_folder(diff_root())));
 }
 

@@ -31,7 +31,7 @@ check "the SVG has stroke lines" grep -q '<line x1=' "$work/render.svg"
 check "the SVG has the outline" grep -q '<polyline stroke="black" points=' "$work/render.svg"
 check "--stats prints one line" test "$(lines "$work/stats.err")" -eq 1
 check "--stats prints a JSON object with the counters" grep -Eq \
-    '^\{"backend":"gpu","pixels":4800,"hits":[0-9]+,"mean_steps":[0-9.]+,"max_steps":[0-9]+,"field_evaluations":[0-9]+,"ms":\{"context":[0-9.]+,"shaders":[0-9.]+,"megapixels":[0-9.]+,"pixels":[0-9.]+,"strokes":[0-9.]+,"lines":[0-9.]+,"composite":[0-9.]+,"readback":[0-9.]+,"outlines":[0-9.]+\}\}$' \
+    '^\{"backend":"gpu","pixels":4800,"hits":[0-9]+,"mean_steps":[0-9.]+,"max_steps":[0-9]+,"field_evaluations":[0-9]+,"interval_evaluations":[0-9]+,"ms":\{"context":[0-9.]+,"shaders":[0-9.]+,"tiles":[0-9.]+,"megapixels":[0-9.]+,"pixels":[0-9.]+,"strokes":[0-9.]+,"lines":[0-9.]+,"composite":[0-9.]+,"readback":[0-9.]+,"outlines":[0-9.]+\}\}$' \
     "$work/stats.err"
 for style in shaded silhouette dither8 dither4 random; do
     "$hfsketch" render "$sphere" -o "$work/$style.png" --style "$style" --size 40x40 2> "$work/$style.err"
@@ -57,12 +57,16 @@ check "--turntable writes no unnumbered picture" test ! -e "$work/turn.png"
 check "--size 16384x1 writes a PNG" test "$(png_size "$work/widest.png")" = "16384 1"
 "$hfsketch" render --help > "$work/help.txt"
 for option in --style --size --bbox --threshold --light --sub-light --variation --seed \
-    --lipschitz -a --object --view --perspective --backend --gl --stroke-length --svg --stats \
-    --lines --line-width --crease-angle --stroke-direction --stroke-anchor --crosshatch \
+    --marching --lipschitz -a --object --view --perspective --backend --gl --stroke-length --svg \
+    --stats --lines --line-width --crease-angle --stroke-direction --stroke-anchor --crosshatch \
     --turntable; do
     check "--help describes $option" grep -q -- "$option" "$work/help.txt"
 done
 check "--help names the styles" grep -q "dither4" "$work/help.txt"
+check "--help names the marching methods" grep -q "dense" "$work/help.txt"
+"$hfsketch" render "$sphere" -o "$work/dense.png" --backend cpu --size 24x24 --marching dense \
+    2> "$work/dense.err"
+check "--marching dense writes a PNG" test "$(png_size "$work/dense.png")" = "24 24"
 
 # Bad input: status, one line naming the problem, and the existing output left as it was.
 printf 'old picture' > "$work/keep.png"
@@ -82,6 +86,15 @@ expect_failure() { # description, status, message (grep -E), then the arguments 
 expect_failure "an unknown style" 2 \
     "^hfsketch render: unknown --style 'crayon' \(one of shaded, silhouette, dither8, dither4, random, strokes\)$" \
     "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --style crayon
+expect_failure "an unknown marching" 2 \
+    "^hfsketch render: unknown --marching 'sphere' \(one of interval, lipschitz, dense\)$" \
+    "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --marching sphere
+expect_failure "--marching lipschitz without L" 2 \
+    "^hfsketch render: --marching lipschitz needs --lipschitz L$" \
+    "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --marching lipschitz
+expect_failure "--lipschitz with another marching" 2 \
+    "^hfsketch render: --lipschitz needs --marching lipschitz \(or no --marching\)$" \
+    "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --marching dense --lipschitz 3
 expect_failure "size 0" 2 \
     "^hfsketch render: bad --size '0x600': the image size 0x600 is too small: width and height must be at least 1$" \
     "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --size 0x600

@@ -233,8 +233,8 @@ expect_failure "no display" 1 "^hfsketch view: cannot open a window: " "$sphere"
 run_with=()
 "$hfsketch" view --help > "$work/help.txt"
 for option in --style --size --bbox --threshold --light --sub-light --variation --seed \
-    --lipschitz -a --object --view --perspective --stroke-length --screenshot --frames \
-    --screenshot-every; do
+    --marching --lipschitz -a --object --view --perspective --stroke-length --screenshot \
+    --frames --screenshot-every; do
     check "--help describes $option" grep -q -- "$option" "$work/help.txt"
 done
 

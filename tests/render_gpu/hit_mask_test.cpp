@@ -1,0 +1,75 @@
+// The default (interval) marching of the shaders against the dense reference of the shaders
+// (--marching dense), every pixel of a 300x300 picture of every model of models/ and
+// ../shared/hyperfun/models/ (issue 5): hit/miss agrees on at least 99.9% of the pixels, and
+// where both hit, the depths are within 1e-3 of the bbox diagonal. Also one perspective,
+// orbited view of the chair, whose tile boxes are frustum slices.
+//
+// Both methods run in the same program on the same float grid, so conservative intervals make
+// them agree exactly; a difference points at an interval that is not conservative (or at the
+// descent). tests/render/marching_test.cpp does the same with the CPU reference on a lattice
+// of rays.
+
+#include <iostream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "host/render/camera.hpp"
+#include "host/render/renderer.hpp"
+#include "tests/render/hit_mask_util.hpp"
+
+namespace hf::render::test {
+namespace {
+
+constexpr int k_size = 300;
+
+void expect_gpu_interval_matches_dense(const hf::test::ModelCase& model_case,
+                                       void (*adjust)(RenderOptions&)) {
+    const CompileResult model = compile_case(model_case, true);
+    RenderOptions options = case_options(model, Style::Silhouette, k_size);
+    adjust(options);
+    std::string error;
+    const std::optional<RenderResult> interval =
+        render_model(model, options, Backend::Gpu, GlApi::Egl, error);
+    ASSERT_TRUE(interval) << error;
+    options.marching = Marching::Dense;
+    const std::optional<RenderResult> dense =
+        render_model(model, options, Backend::Gpu, GlApi::Egl, error);
+    ASSERT_TRUE(dense) << error;
+    const HitComparison comparison =
+        compare_hits(interval->hit_mask, interval->hit_t, dense->hit_mask, dense->hit_t,
+                     Camera(options).diagonal_);
+    ASSERT_EQ(comparison.rays, static_cast<long long>(k_size) * k_size);
+    std::cout << model_case.name << ": " << comparison << "; evaluations per pixel: dense "
+              << static_cast<double>(dense->stats.field_evaluations) / comparison.rays
+              << ", interval " << static_cast<double>(interval->stats.field_evaluations) / comparison.rays
+              << " + " << static_cast<double>(interval->stats.interval_evaluations) / comparison.rays
+              << " intervals\n";
+    EXPECT_GE(comparison.agreement(), k_min_mask_agreement) << comparison;
+    EXPECT_LE(comparison.max_depth_error, k_max_depth_error) << comparison;
+}
+
+class GpuIntervalMatchesDense : public testing::TestWithParam<hf::test::ModelCase> {};
+
+TEST_P(GpuIntervalMatchesDense, At300) {
+    expect_gpu_interval_matches_dense(GetParam(), [](RenderOptions&) {});
+}
+
+std::string case_name(const testing::TestParamInfo<hf::test::ModelCase>& info) {
+    return info.param.name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, GpuIntervalMatchesDense,
+                         testing::ValuesIn(hf::test::render_model_cases()), case_name);
+
+TEST(GpuIntervalMatchesDenseViews, ChairPerspectiveOrbit) {
+    const hf::test::ModelCase chair{"chair", std::string(HFSKETCH_MODELS_DIR) + "/chair.hf", ""};
+    expect_gpu_interval_matches_dense(chair, [](RenderOptions& options) {
+        options.perspective_fov = 35;
+        options.azimuth = 30;
+        options.elevation = 20;
+    });
+}
+
+} // namespace
+} // namespace hf::render::test
