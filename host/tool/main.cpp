@@ -1,8 +1,10 @@
 // hfsketch: renders HyperFun models in the artistic styles of Suzuki (2004). Subcommands:
-// `render` (headless, to a PNG) and `view` (the real-time viewer, in a window).
+// `render` (headless, to a PNG), `view` (the real-time viewer, in a window) and `bench` (the
+// speed benchmark).
 
 #include <CLI/CLI.hpp>
 
+#include "host/tool/bench_command.hpp"
 #include "host/tool/render_command.hpp"
 #include "host/tool/view_command.hpp"
 
@@ -15,6 +17,8 @@ int main(int argc, char** argv) {
     const CLI::App* render = hf::tool::add_render_command(app, render_arguments);
     hf::tool::ViewArguments view_arguments;
     const CLI::App* view = hf::tool::add_view_command(app, view_arguments);
+    hf::tool::BenchArguments bench_arguments;
+    const CLI::App* bench = hf::tool::add_bench_command(app, bench_arguments);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -30,6 +34,9 @@ int main(int argc, char** argv) {
     }
     if (view->parsed()) {
         return hf::tool::run_view(view_arguments);
+    }
+    if (bench->parsed()) {
+        return hf::tool::run_bench(bench_arguments);
     }
     return 2;
 }
