@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "host/cpu_reference/cpu_renderer.hpp"
+#include "host/cpu_reference/marching.hpp"
 #include "tests/render/image_diff.hpp"
 #include "tests/render/render_test_util.hpp"
 
@@ -49,7 +50,8 @@ TEST(RenderPaths, OrthographicSphereDiskArea) {
     EXPECT_NEAR(static_cast<double>(result.stats.hits), expected, 0.005 * expected);
     EXPECT_EQ(result.stats.pixels, 200 * 200);
     EXPECT_GT(result.stats.mean_steps, 1.0);
-    EXPECT_GE(result.stats.max_steps, 12);
+    // A hit evaluates at least its grid point and the bisections.
+    EXPECT_GE(result.stats.max_steps, k_bisections + 1);
     EXPECT_GT(result.stats.field_evaluations, result.stats.hits * 6);
 }
 
