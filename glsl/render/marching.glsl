@@ -54,6 +54,11 @@ int segment_level(int k) {
     return k == 0 ? k_top_level : min(findLSB(k), k_top_level);
 }
 
+// The interval that says nothing, (-inf, +inf).
+bool is_unknown(vec2 bounds) {
+    return isinf(bounds.x) && isinf(bounds.y) && bounds.x < 0.0 && bounds.y > 0.0;
+}
+
 // The box around the points a and b, widened by u_pad on every side.
 void segment_box(vec3 a, vec3 b, out vec3 lo, out vec3 hi) {
     lo = min(a, b) - u_pad;

@@ -171,15 +171,17 @@ RaySample trace_ray(vec2 point, bool tile_pass, inout TileBound tile) {
                     phase = k_phase_done;
                 }
             } else if (phase == k_phase_tile) {
-                if (level > u_tile_level && bounds.x < 0.0) {
+                if (level > u_tile_level && bounds.x < 0.0 && !is_unknown(bounds)) {
                     --level;
                 } else {
                     tile.empty = false;
                     tile.depth = grid_point(t0, t1, k);
                     phase = k_phase_done;
                 }
-            } else if (bounds.x >= 0.0) {
-                level = 0; // every point that does not fail is inside: test the first
+            } else if (bounds.x >= 0.0 || is_unknown(bounds)) {
+                // Every point that does not fail is inside: test the first. Or nothing is
+                // known: test the first point and climb again from there.
+                level = 0;
             } else {
                 --level;
             }

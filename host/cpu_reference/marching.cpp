@@ -16,6 +16,11 @@ glm::dvec3 point_at(const Ray& ray, double t) { return ray.origin + ray.directio
 
 bool is_number(double x) { return !std::isnan(x); }
 
+/// The interval that says nothing, (-inf, +inf).
+bool is_unknown(const hf::Interval& bounds) {
+    return std::isinf(bounds.lo) && std::isinf(bounds.hi) && bounds.lo < 0.0 && bounds.hi > 0.0;
+}
+
 /// Forward depth of `p` from the plane (orthographic) or point (perspective) the rays start
 /// at: the ray parameter times dot(v, forward).
 double forward_depth(const Camera& camera, const glm::dvec3& p) {
@@ -192,8 +197,10 @@ MarchResult march_interval(hf::Evaluator& f, const Ray& ray, double t0, double t
         if (bounds.hi < 0.0) {
             k += 1 << level;
             level = segment_level(k);
-        } else if (bounds.lo >= 0.0) {
-            level = 0; // every point that does not fail is inside: test the first
+        } else if (bounds.lo >= 0.0 || is_unknown(bounds)) {
+            // Every point that does not fail is inside: test the first. Or nothing is known:
+            // test the first point and climb again from there rather than halve down to it.
+            level = 0;
         } else {
             --level;
         }
@@ -258,7 +265,7 @@ TileBound tile_bound(hf::Evaluator& f, const Camera& camera, const MarchSettings
         if (bounds.hi < 0.0) {
             k += 1 << level;
             level = segment_level(k);
-        } else if (level > settings.tile_level && bounds.lo < 0.0) {
+        } else if (level > settings.tile_level && bounds.lo < 0.0 && !is_unknown(bounds)) {
             --level;
         } else {
             bound.depth = grid_point(s_lo, s_hi, h, k);
