@@ -83,10 +83,12 @@ int pixel_class(RaySample pixel) {
     return pixel.silhouette ? k_class_silhouette : k_class_interior;
 }
 
-// The pixel target's texel: (grey + 256 class, steps, field evaluations, interval
-// evaluations); all exact in a float.
-vec4 encode_pixel(int grey, int pixel_class, int steps, int evaluations, int intervals) {
-    return vec4(float(grey + 256 * pixel_class), float(steps), float(evaluations),
+// The pixel target's texel: (grey + 256 class + 1024 status, steps, field evaluations,
+// interval evaluations), status how the ray's search ended (trace.frag's k_status_*); all
+// exact in a float.
+vec4 encode_pixel(int grey, int pixel_class, int status, int steps, int evaluations,
+                  int intervals) {
+    return vec4(float(grey + 256 * pixel_class + 1024 * status), float(steps), float(evaluations),
                 float(intervals));
 }
 

@@ -9,7 +9,7 @@
 // block (bx, by)'s centre ray and writes its texel to output 0 and its particles to outputs 1 and 2
 // (megapixels.glsl).
 // u_pass 1, the pixel pass: fragment (i, j) of a W x H target traces pixel (i, j)'s ray and
-// writes encode_pixel(grey byte, class, steps, field and interval evaluations) to
+// writes encode_pixel(grey byte, class, status, steps, field and interval evaluations) to
 // output 0 and the surface texel (unit outward normal, ray parameter t of the hit; t = -1 for a
 // miss) to output 1, which the line pass reads (edges.glsl); styles that dither read the
 // block's texel from the mega-pixel target. The tile and mega-pixel targets have a second
@@ -33,6 +33,20 @@ layout(binding = 1) uniform sampler2D u_tiles;
 layout(location = 0) out vec4 o_texel;
 layout(location = 1) out vec4 o_surface;
 layout(location = 2) out vec4 o_particles;
+
+// How a ray's search ended (encode_pixel's status).
+const int k_status_done = 0;      // a hit or a miss
+const int k_status_cut_short = 1; // the loop ended early: llvmpipe ends every loop of a shader
+                                  // invocation after 65535 iterations of all its loops together
+                                  // (LP_MAX_TGSI_LOOP_ITERATIONS), which dense or Lipschitz
+                                  // marching of a model with loops can reach
+const int k_status_window = 2;    // dense window: u_dense_count grid points, none inside
+
+// Dense marching over the window of grid indices [u_dense_from, u_dense_from + u_dense_count)
+// only (u_dense_count 0: every grid point from u_dense_from on), so that a dense scan can be
+// split over several draws (GpuRenderer::dense_hits).
+uniform int u_dense_from;
+uniform int u_dense_count;
 
 // Phases of trace_ray's evaluation loop.
 const int k_phase_tile = 0;     // tile_bound's descent (intervals only)
@@ -81,7 +95,9 @@ TileBound tile_at(vec2 point) {
 // here one loop makes every evaluation of the ray or the tile through the single call of
 // field() and the single call of hf_model_interval() below, and a phase says what the value is
 // for; the evaluations and their order are those of the reference.
-RaySample trace_ray(vec2 point, bool tile_pass, inout TileBound tile) {
+// `status` says how the search ended (k_status_*).
+RaySample trace_ray(vec2 point, bool tile_pass, inout TileBound tile, out int status) {
+    status = k_status_done;
     Ray ray = ray_at(point.x, point.y);
     RaySample result = RaySample(false, false, vec3(0.0), ray.direction, vec3(0.0, 0.0, 1.0),
                                  0.0, false, 0, 0, -1.0, 0);
@@ -115,10 +131,11 @@ RaySample trace_ray(vec2 point, bool tile_pass, inout TileBound tile) {
                 k = tile_start_index(ray, t0, t1, bound.depth, bound.empty);
                 level = segment_level(k);
             } else {
+                k = u_dense_from;
                 level = 0; // dense: every grid point
             }
             if (k > grid) {
-                return result; // the tile is empty
+                return result; // the tile is empty, or the dense window is past the ray's end
             }
         }
     }
@@ -235,6 +252,12 @@ RaySample trace_ray(vec2 point, bool tile_pass, inout TileBound tile) {
                     phase = k_phase_done; // a miss
                     continue;
                 }
+                if (u_marching == k_marching_dense && u_dense_count > 0 &&
+                    k >= u_dense_from + u_dense_count) {
+                    status = k_status_window;
+                    phase = k_phase_done;
+                    continue;
+                }
                 if (u_marching == k_marching_interval) {
                     level = segment_level(k);
                 }
@@ -290,6 +313,9 @@ RaySample trace_ray(vec2 point, bool tile_pass, inout TileBound tile) {
             t_eval = 0.5 * (lo + hi);
         }
     }
+    if (phase != k_phase_done) {
+        status = k_status_cut_short;
+    }
     tile.intervals = result.intervals;
     if (result.hit) {
         result.silhouette = is_silhouette(result.n, result.v, u_threshold);
@@ -307,7 +333,8 @@ void main() {
                  : (u_pass == k_pass_megapixels) ? megapixel_centre(u_block, cell.x, cell.y)
                                                  : vec2(cell) + 0.5;
     TileBound tile = TileBound(false, 0.0, 0);
-    RaySample result = trace_ray(point, tile_pass, tile);
+    int status;
+    RaySample result = trace_ray(point, tile_pass, tile, status);
     o_surface = vec4(0.0, 0.0, 0.0, -1.0);
     o_particles = vec4(0.0);
     if (tile_pass) {
@@ -335,6 +362,6 @@ void main() {
     if (u_style == k_style_dither8 || u_style == k_style_dither4 || u_style == k_style_random) {
         block = decode_megapixel(texelFetch(u_megapixels, cell / u_block, 0));
     }
-    o_texel = encode_pixel(pixel_grey(result, block, cell.x, cell.y), pixel_class(result),
+    o_texel = encode_pixel(pixel_grey(result, block, cell.x, cell.y), pixel_class(result), status,
                            result.steps, result.evaluations, result.intervals);
 }

@@ -56,6 +56,17 @@ constexpr int k_pass_tiles = 2;
 constexpr int k_pixel_channels = 4;
 // styles.glsl's k_class_background.
 constexpr int k_class_background = 0;
+// trace.frag's k_status_*: how a pixel's search ended.
+constexpr int k_status_done = 0;
+constexpr int k_status_cut_short = 1;
+
+/// The status of a pixel texel (styles.glsl's encode_pixel).
+int texel_status(const float* texel) { return static_cast<int>(texel[0]) / 1024; }
+
+/// Whether a pixel texel is not background.
+bool texel_hit(const float* texel) {
+    return (static_cast<int>(texel[0]) / 256) % 4 != k_class_background;
+}
 // Channels of the mega-pixel target's texels (megapixels.glsl): E, direction, counts (field
 // evaluations + k_megapixel_interval_unit * interval evaluations).
 constexpr int k_megapixel_channels = 4;
@@ -365,6 +376,8 @@ void GpuRenderer::set_uniforms(const RenderOptions& options) const {
     box_depth_range(camera, depth_lo, depth_hi);
     trace.set("u_depth_lo", depth_lo);
     trace.set("u_depth_hi", depth_hi);
+    trace.set("u_dense_from", dense_from_);
+    trace.set("u_dense_count", dense_count_);
     // shading.glsl.
     trace.set("u_threshold", options.threshold);
     trace.set("u_gradient_step", setup.gradient_step_);
@@ -587,7 +600,8 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options, st
         result.hit_t[k] = (*surface)[k_pixel_channels * k + 3];
         result.image.pixels[k] = static_cast<std::uint8_t>((*image)[k]);
         const float* texel = pixels->data() + k_pixel_channels * k;
-        result.hit_mask[k] = (static_cast<int>(texel[0]) / 256) % 4 != k_class_background ? 1 : 0;
+        result.hit_mask[k] = texel_hit(texel) ? 1 : 0;
+        stats.cut_short += texel_status(texel) == k_status_cut_short ? 1 : 0;
         add_ray(static_cast<long long>(texel[1]), static_cast<long long>(texel[2]),
                 static_cast<long long>(texel[3]));
     }
@@ -600,7 +614,63 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options, st
     const Clock::time_point outline_start = Clock::now();
     result.outlines = trace_outlines(result.hit_mask, options.width, options.height);
     stats.pass_ms.emplace_back("outlines", milliseconds_since(outline_start));
+    pixel_texels_ = std::move(*pixels);
     return result;
+}
+
+std::optional<RenderResult> GpuRenderer::dense_hits(const RenderOptions& options, int window,
+                                                    std::string& error) {
+    RenderOptions dense = options;
+    dense.marching = Marching::Dense;
+    dense.style = Style::Silhouette;
+    dense.lines = Lines::Paper;
+    const std::size_t count = texel_count(options.width, options.height);
+    std::vector<std::uint8_t> decided(count, 0);
+    std::optional<RenderResult> merged;
+    std::vector<std::uint8_t> hit_mask(count, 0);
+    std::vector<float> hit_t(count, -1.0f);
+    std::size_t left = count;
+    window = std::max(window, 1);
+    // A ray has at most 4097 grid points (ceil(D / h) + 1).
+    for (int from = 0; left > 0 && from <= (1 << k_grid_log2) + 1;) {
+        dense_from_ = from;
+        dense_count_ = window;
+        std::optional<RenderResult> part = render(dense, error);
+        dense_from_ = 0;
+        dense_count_ = 0;
+        if (!part) {
+            return std::nullopt;
+        }
+        if (part->stats.cut_short > 0) {
+            if (window == 1) {
+                error = "a dense ray is cut short even one grid point at a time";
+                return std::nullopt;
+            }
+            window /= 2; // the same window again, smaller
+            continue;
+        }
+        for (std::size_t k = 0; k < count; ++k) {
+            const float* texel = pixel_texels_.data() + k_pixel_channels * k;
+            if (decided[k] == 0 && texel_status(texel) == k_status_done) {
+                decided[k] = 1;
+                --left;
+                hit_mask[k] = texel_hit(texel) ? 1 : 0;
+                hit_t[k] = part->hit_t[k];
+            }
+        }
+        if (!merged) {
+            merged = std::move(part);
+        } else {
+            merged->stats.field_evaluations += part->stats.field_evaluations;
+            merged->image = std::move(part->image);
+        }
+        from += window;
+    }
+    merged->hit_mask = std::move(hit_mask);
+    merged->hit_t = std::move(hit_t);
+    merged->stats.hits = std::count(merged->hit_mask.begin(), merged->hit_mask.end(),
+                                    std::uint8_t{1});
+    return merged;
 }
 
 } // namespace hf::render

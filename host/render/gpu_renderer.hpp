@@ -49,6 +49,15 @@ class GpuRenderer {
     /// them), the silhouette outline and the counters, with the time of every pass.
     std::optional<RenderResult> render(const RenderOptions& options, std::string& error);
 
+    /// The dense reference's hits for every pixel of `options` (its marching and style are
+    /// ignored): the dense scan split over draws of `window` grid points each (halved where a
+    /// ray is still cut short, see RenderStats::cut_short), so that no draw reaches llvmpipe's
+    /// loop limit. Returns a RenderResult whose hit_mask and hit_t are exact (its image is the
+    /// last draw's) and whose counters add up every draw; nullopt with `error` when a draw fails
+    /// or a ray is cut short even in a window of one grid point.
+    std::optional<RenderResult> dense_hits(const RenderOptions& options, int window,
+                                           std::string& error);
+
     /// The picture of the last draw(): an R32F W x H texture of grey bytes 0..255, row 0 at the
     /// top; 0 before the first draw.
     GLuint image_texture() const { return image_ ? image_->texture() : 0; }
@@ -83,6 +92,9 @@ class GpuRenderer {
     /// Length of the model's u_a array.
     int param_count_;
     int max_image_size_ = 0;
+    /// The dense window of the next draws (trace.frag's u_dense_from, u_dense_count).
+    int dense_from_ = 0;
+    int dense_count_ = 0;
 
     int width_ = 0;
     int height_ = 0;
@@ -93,6 +105,8 @@ class GpuRenderer {
     std::optional<host::FloatTarget> ink_;
     std::optional<host::FloatTarget> line_mask_;
     std::optional<host::FloatTarget> image_;
+    /// The pixel target's first attachment as render() last read it back.
+    std::vector<float> pixel_texels_;
     /// Timings of the last draw(), in pass order.
     std::vector<std::pair<std::string, double>> pass_ms_;
 };

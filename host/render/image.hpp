@@ -41,6 +41,10 @@ struct RenderStats {
     /// interval marching and its tile pass).
     long long field_evaluations = 0;
     long long interval_evaluations = 0;
+    /// Pixel rays whose search the GPU driver ended early (llvmpipe ends the loops of a shader
+    /// invocation after 65535 iterations of all of them together): their hit is not known.
+    /// Always 0 on the CPU.
+    long long cut_short = 0;
     /// Milliseconds per pass, in pass order ("tiles", "megapixels", "pixels", "strokes",
     /// "readback", ...).
     std::vector<std::pair<std::string, double>> pass_ms;

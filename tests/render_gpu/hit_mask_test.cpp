@@ -6,22 +6,27 @@
 //
 // Both methods run in the same program on the same float grid, so conservative intervals make
 // them agree exactly; a difference points at an interval that is not conservative (or at the
-// descent). tests/render/marching_test.cpp does the same with the CPU reference on a lattice
-// of rays.
+// descent). The dense scan is split over draws of a few grid points (GpuRenderer::dense_hits):
+// in one draw, llvmpipe would end the rays of models with loops early (its 65535 loop
+// iterations per shader invocation). The default marching must not be cut short at all.
+// tests/render/marching_test.cpp does the same with the CPU reference on a lattice of rays.
 
 #include <iostream>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "host/context/egl_context.hpp"
 #include "host/render/camera.hpp"
-#include "host/render/renderer.hpp"
+#include "host/render/gpu_renderer.hpp"
 #include "tests/render/hit_mask_util.hpp"
 
 namespace hf::render::test {
 namespace {
 
 constexpr int k_size = 300;
+/// Grid points per draw of the dense scan (halved by dense_hits where needed).
+constexpr int k_dense_window = 512;
 
 void expect_gpu_interval_matches_dense(const hf::test::ModelCase& model_case,
                                        void (*adjust)(RenderOptions&)) {
@@ -29,12 +34,14 @@ void expect_gpu_interval_matches_dense(const hf::test::ModelCase& model_case,
     RenderOptions options = case_options(model, Style::Silhouette, k_size);
     adjust(options);
     std::string error;
-    const std::optional<RenderResult> interval =
-        render_model(model, options, Backend::Gpu, GlApi::Egl, error);
+    const std::unique_ptr<host::GlContext> context = host::create_egl_surfaceless_context(error);
+    ASSERT_TRUE(context) << error;
+    std::optional<GpuRenderer> renderer = GpuRenderer::create(context->gl(), model, error);
+    ASSERT_TRUE(renderer) << error;
+    const std::optional<RenderResult> interval = renderer->render(options, error);
     ASSERT_TRUE(interval) << error;
-    options.marching = Marching::Dense;
-    const std::optional<RenderResult> dense =
-        render_model(model, options, Backend::Gpu, GlApi::Egl, error);
+    EXPECT_EQ(interval->stats.cut_short, 0) << "rays of the default marching were cut short";
+    const std::optional<RenderResult> dense = renderer->dense_hits(options, k_dense_window, error);
     ASSERT_TRUE(dense) << error;
     const HitComparison comparison =
         compare_hits(interval->hit_mask, interval->hit_t, dense->hit_mask, dense->hit_t,
