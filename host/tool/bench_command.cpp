@@ -46,6 +46,9 @@ constexpr double k_target_tiger_command_ms = 1500;
 constexpr double k_target_sphere_frame_ms = 15;
 constexpr double k_target_evaluation_ratio = 10;
 
+/// Grid points per draw of the dense reference (GpuRenderer::dense_hits halves it as needed).
+constexpr int k_dense_window = 512;
+
 struct BenchFailure {
     std::string message;
 };
@@ -276,6 +279,8 @@ struct StyleRow {
     bool paper_measured = false;
     double paper_frame_ms = NAN;
     Counts paper_counts;
+    /// Pixel rays of that frame llvmpipe cut short (the time is then a lower bound).
+    long long paper_cut_short = 0;
 };
 
 struct LipschitzTry {
@@ -283,6 +288,9 @@ struct LipschitzTry {
     double agreement = 0;
     double ms = 0;
     Counts counts;
+    /// Pixel rays llvmpipe cut short; the try then ran on the CPU reference.
+    long long gpu_cut_short = 0;
+    bool on_cpu = false;
 };
 
 struct ModelRow {
@@ -293,6 +301,8 @@ struct ModelRow {
     double compile_ms = 0;
     double dense_ms = 0;
     Counts dense_counts;
+    /// The default marching at the search size.
+    Counts search_counts;
     std::vector<LipschitzTry> tries;
     std::optional<double> paper_lipschitz;
     bool search_capped = false;
@@ -331,28 +341,43 @@ void Bench::search_lipschitz(render::GpuRenderer& renderer, const CompileResult&
     const std::string search_size =
         std::to_string(arguments_.search_size) + "x" + std::to_string(arguments_.search_size);
     render::RenderOptions options = command_options(model, "shaded", search_size);
-    options.marching = render::Marching::Dense;
     Clock::time_point start = Clock::now();
-    const std::optional<render::RenderResult> dense = gpu_render(renderer, options);
+    std::string error;
+    const std::optional<render::RenderResult> dense =
+        renderer.dense_hits(options, k_dense_window, error);
+    if (!dense) {
+        throw BenchFailure{error};
+    }
     row.dense_ms = milliseconds_since(start);
     row.dense_counts = counts_of(*dense);
+    // The default marching at the same size, for evaluation counts like for like.
+    row.search_counts = counts_of(*gpu_render(renderer, options));
 
-    std::string error;
     const std::optional<std::vector<double>> values =
         parse_number_list(arguments_.lipschitz, error);
     for (double lipschitz : values.value_or(std::vector<double>{})) {
         options.marching = render::Marching::Lipschitz;
         options.lipschitz = lipschitz;
         start = Clock::now();
-        const std::optional<render::RenderResult> result = gpu_render(renderer, options);
+        std::optional<render::RenderResult> result = gpu_render(renderer, options);
         LipschitzTry attempt;
         attempt.lipschitz = lipschitz;
         attempt.ms = milliseconds_since(start);
+        if (result->stats.cut_short > 0) {
+            // llvmpipe's loop limit ended some rays: their hits are not known. The CPU
+            // reference runs the same marching to the end.
+            attempt.gpu_cut_short = result->stats.cut_short;
+            start = Clock::now();
+            result = render::render_cpu(model, options);
+            attempt.on_cpu = true;
+            attempt.ms = milliseconds_since(start);
+        }
         attempt.agreement = mask_agreement(result->hit_mask, dense->hit_mask);
         attempt.counts = counts_of(*result);
         row.tries.push_back(attempt);
         std::cerr << "  lipschitz " << lipschitz << ": agreement " << number(attempt.agreement, 5)
-                  << ", " << number(attempt.ms, 0) << " ms at " << search_size << "\n";
+                  << ", " << number(attempt.ms, 0) << " ms at " << search_size
+                  << (attempt.on_cpu ? " on the CPU (cut short on the GPU)" : "") << "\n";
         if (attempt.agreement >= arguments_.agreement) {
             row.paper_lipschitz = lipschitz;
             return;
@@ -396,6 +421,7 @@ StyleRow Bench::run_style(render::GpuRenderer& renderer, const CompileResult& mo
             result.paper_measured = true;
             result.paper_frame_ms = frame_ms(measured->stats);
             result.paper_counts = counts_of(*measured);
+            result.paper_cut_short = measured->stats.cut_short;
         } else {
             result.paper_frame_ms = estimate;
             result.paper_counts = found.counts;
@@ -483,51 +509,73 @@ std::string lipschitz_text(const ModelRow& row) {
     return row.search_capped ? "capped" : "none";
 }
 
+/// Evaluations per pixel at the search size: the paper's marching at L* and ours.
+double paper_search_evaluations(const ModelRow& row) {
+    return row.tries.back().counts.points_per_pixel;
+}
+double our_search_evaluations(const ModelRow& row) {
+    return row.search_counts.points_per_pixel + row.search_counts.intervals_per_pixel;
+}
+
 /// The table (GitHub markdown) of every model and style.
 std::string table(const std::vector<ModelRow>& rows, const BenchArguments& arguments) {
     std::ostringstream out;
     out << "| model | style | GPU frame ms | points/px | intervals/px | compile ms | command ms "
-           "cold / warm | CPU ref ms | paper L | paper frame ms | paper evals/px | evals ratio "
-           "| x paper | x CPU |\n";
+           "cold / warm | CPU ref ms | paper L | paper frame ms | evals/px paper / ours "
+           "| evals ratio | x paper | x CPU |\n";
     out << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const ModelRow& row : rows) {
         for (const StyleRow& style : row.styles) {
-            const double ours = style.counts.points_per_pixel + style.counts.intervals_per_pixel;
-            const double paper = style.paper_counts.points_per_pixel;
+            const bool paper = row.paper_lipschitz.has_value();
+            std::string paper_frame = "-";
+            if (paper) {
+                paper_frame = number(style.paper_frame_ms, 0);
+                paper_frame += !style.paper_measured   ? " (est.)"
+                               : style.paper_cut_short ? " (cut short)"
+                                                       : "";
+            }
             out << "| " << row.name << " | " << style.style << " | " << number(style.frame_ms, 1)
                 << " | " << number(style.counts.points_per_pixel, 1) << " | "
                 << number(style.counts.intervals_per_pixel, 1) << " | " << number(row.compile_ms, 0)
                 << " | " << number(style.command_ms, 0) << " / " << number(style.command_warm_ms, 0)
-                << " | " << number(style.cpu_ms_scaled, 0)
-                << " | " << lipschitz_text(row) << " | "
-                << (row.paper_lipschitz ? number(style.paper_frame_ms, 0) +
-                                              (style.paper_measured ? "" : " (est.)")
-                                        : "-")
-                << " | " << (row.paper_lipschitz ? number(paper, 1) : "-") << " | "
-                << (row.paper_lipschitz ? number(paper / ours, 1) : "-") << " | "
-                << (row.paper_lipschitz ? number(style.paper_frame_ms / style.frame_ms, 1) : "-")
+                << " | " << number(style.cpu_ms_scaled, 0) << " | " << lipschitz_text(row) << " | "
+                << paper_frame << " | "
+                << (paper ? number(paper_search_evaluations(row), 1) + " / " +
+                                number(our_search_evaluations(row), 1)
+                          : "-")
+                << " | "
+                << (paper ? number(paper_search_evaluations(row) / our_search_evaluations(row), 1)
+                          : "-")
+                << " | " << (paper ? number(style.paper_frame_ms / style.frame_ms, 1) : "-")
                 << " | " << number(style.cpu_ms_scaled / style.frame_ms, 1) << " |\n";
         }
     }
+    const std::string search =
+        std::to_string(arguments.search_size) + "x" + std::to_string(arguments.search_size);
     out << "\nGPU frame: median of " << arguments.runs << " frames after " << arguments.warmup
         << " warm-up, one context, programs compiled once (every drawing pass, no read-back). "
-           "points/px and intervals/px: field evaluations at points and over boxes, per image "
-           "pixel (tiles and block centres included). compile: linking the programs and the "
-           "first (8x8) draw, where llvmpipe compiles the shaders, with the driver's shader "
-           "cache off. command: the whole `hfsketch render MODEL -o OUT.png --style S` (median "
-           "of "
+           "points/px, intervals/px: field evaluations at points and over boxes per image pixel "
+           "(tiles and block centres included), at the full size. compile: linking the programs "
+           "and the first (8x8) draw, where llvmpipe compiles the shaders, with the driver's "
+           "shader cache off. command: the whole `hfsketch render MODEL -o OUT.png --style S` "
+           "(median of "
         << arguments.command_runs
-        << "), cold: the shader cache off, warm: on and filled by a run before. CPU ref: the CPU reference (interval marching) at " << arguments.cpu_size << "x"
-        << arguments.cpu_size << ", scaled by the pixel count. paper L: the smallest Lipschitz "
-           "value whose hit mask agrees with the dense reference (GPU, "
-        << arguments.search_size << "x" << arguments.search_size << ") on at least "
-        << number(100.0 * arguments.agreement, 1)
-        << "% of the pixels; its frame is measured at the full size when that should take "
-           "under "
+        << "), cold: the shader cache off, warm: on and filled by a run before. CPU ref: the "
+           "CPU reference (interval marching) at "
+        << arguments.cpu_size << "x" << arguments.cpu_size
+        << ", scaled by the pixel count. paper L: the smallest Lipschitz value of the list whose "
+           "hit mask agrees with the dense reference at "
+        << search << " on at least " << number(100.0 * arguments.agreement, 1)
+        << "% of the pixels (both on the GPU; a try whose rays llvmpipe's loop limit cuts short "
+           "runs on the CPU reference). paper frame: the paper's marching at L, measured at the "
+           "full size when that should take under "
         << number(arguments.time_cap, 0)
-        << " s, else scaled from the search size (est.), and its evals/px come from that "
-           "render. evals ratio: paper evals/px over ours (points + intervals). x paper, x CPU: "
-           "how many times faster our GPU frame is.\n";
+        << " s, else scaled from the search size (est.); (cut short): llvmpipe's loop limit ended "
+           "some of its rays, so the time is a lower bound. evals/px paper / ours and their "
+           "ratio: at "
+        << search
+        << ", the paper's marching at L against ours (points + intervals). x paper, x CPU: how "
+           "many times faster our GPU frame is.\n";
     return out.str();
 }
 
@@ -543,6 +591,15 @@ std::string targets(const std::vector<ModelRow>& rows) {
             << "\n";
     };
     for (const ModelRow& row : rows) {
+        if (row.paper_lipschitz) {
+            line(row.name + " evals ratio vs the paper", 
+                 paper_search_evaluations(row) / our_search_evaluations(row),
+                 k_target_evaluation_ratio, false);
+        } else {
+            out << "- " << row.name
+                << " evals ratio vs the paper: no Lipschitz value of the list matched ("
+                << lipschitz_text(row) << ")\n";
+        }
         for (const StyleRow& style : row.styles) {
             if (style.style != "strokes") {
                 continue;
@@ -557,16 +614,6 @@ std::string targets(const std::vector<ModelRow>& rows) {
             if (row.name == "sphere") {
                 line("sphere strokes frame ms", style.frame_ms, k_target_sphere_frame_ms, true);
             }
-            if (row.paper_lipschitz) {
-                line(row.name + " strokes evals ratio vs the paper",
-                     style.paper_counts.points_per_pixel /
-                         (style.counts.points_per_pixel + style.counts.intervals_per_pixel),
-                     k_target_evaluation_ratio, false);
-            } else {
-                out << "- " << row.name
-                    << " evals ratio vs the paper: no Lipschitz value of the list matched ("
-                    << lipschitz_text(row) << ")\n";
-            }
         }
     }
     return out.str();
@@ -580,6 +627,8 @@ std::string model_json(const ModelRow& row) {
                             .add_number("agreement", attempt.agreement, 6)
                             .add_number("ms", attempt.ms)
                             .add("counts", counts_json(attempt.counts))
+                            .add_number("gpu_cut_short", static_cast<double>(attempt.gpu_cut_short), 0)
+                            .add("on_cpu", attempt.on_cpu ? "true" : "false")
                             .str());
     }
     std::vector<std::string> styles;
@@ -620,12 +669,18 @@ std::string model_json(const ModelRow& row) {
                                           .add_number("frame_ms", style.paper_frame_ms)
                                           .add("frame_measured",
                                                style.paper_measured ? "true" : "false")
+                                          .add_number("frame_cut_short",
+                                                      static_cast<double>(style.paper_cut_short), 0)
                                           .add("counts", counts_json(style.paper_counts))
                                           .str()
                                     : "null")
                 .add("ratios",
                      JsonObject()
-                         .add_number("paper_evaluations_over_ours",
+                         .add_number("paper_evaluations_over_ours_at_search_size",
+                                     paper ? paper_search_evaluations(row) /
+                                                 our_search_evaluations(row)
+                                           : NAN)
+                         .add_number("paper_evaluations_over_ours_at_full_size",
                                      paper ? style.paper_counts.points_per_pixel / ours : NAN)
                          .add_number("paper_frame_over_ours",
                                      paper ? style.paper_frame_ms / style.frame_ms : NAN)
@@ -639,8 +694,11 @@ std::string model_json(const ModelRow& row) {
         .add_string("path", row.path)
         .add_number("link_ms", row.link_ms)
         .add_number("compile_ms", row.compile_ms)
-        .add("dense_reference",
-             JsonObject().add_number("ms", row.dense_ms).add("counts", counts_json(row.dense_counts)).str())
+        .add("dense_reference", JsonObject()
+                                    .add_number("ms", row.dense_ms)
+                                    .add("counts", counts_json(row.dense_counts))
+                                    .str())
+        .add("default_marching_at_search_size", counts_json(row.search_counts))
         .add("lipschitz_search", json_array(tries))
         .add("paper_lipschitz", row.paper_lipschitz ? number(*row.paper_lipschitz) : "null")
         .add("search_capped", row.search_capped ? "true" : "false")
