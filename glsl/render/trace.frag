@@ -92,9 +92,9 @@ TileBound tile_at(vec2 point) {
 // The C++ reference (trace_ray, march_*, bisect_hit, field_gradient, tile_bound) calls the
 // field from many places. GLSL compilers inline every call, and a large model inlined nine
 // times takes minutes to compile on llvmpipe (the tiger: 62 s, against 0.6 s for one call). So
-// here one loop makes every evaluation of the ray or the tile through the single call of
-// field() and the single call of hf_model_interval() below, and a phase says what the value is
-// for; the evaluations and their order are those of the reference.
+// here the loops below make every evaluation of the ray or the tile through the single call of
+// field() and the single call of hf_model_interval(), and a phase says what the value is for;
+// the evaluations and their order are those of the reference.
 // `status` says how the search ended (k_status_*).
 RaySample trace_ray(vec2 point, bool tile_pass, inout TileBound tile, out int status) {
     status = k_status_done;
@@ -155,12 +155,15 @@ RaySample trace_ray(vec2 point, bool tile_pass, inout TileBound tile, out int st
     vec3 grad = vec3(0.0);
     bool grad_ok = true;
 
-    for (int i = 0; i < k_max_evaluations && phase != k_phase_done; ++i) {
-        // An interval over a box (the tile descent, or the grid descent above level 0), or the
-        // field at a point.
-        bool box_request =
-            phase == k_phase_tile || (phase == k_phase_grid && level > k_point_level);
-        if (box_request) {
+    // Rounds of the interval evaluations a lane wants (the tile descent, the grid descent above
+    // the point level), then of its point evaluations (grid points, Lipschitz steps, bisection,
+    // gradient). llvmpipe executes both sides of a branch its lanes take differently, so a
+    // single loop doing either per iteration would pay for both evaluations every time.
+    int evaluations_left = k_max_evaluations;
+    for (int round = 0; round < k_max_evaluations && phase != k_phase_done; ++round) {
+        for (; evaluations_left > 0 &&
+               (phase == k_phase_tile || (phase == k_phase_grid && level > k_point_level));
+             --evaluations_left) {
             vec3 box_lo;
             vec3 box_hi;
             bool in_bbox = true;
@@ -205,36 +208,68 @@ RaySample trace_ray(vec2 point, bool tile_pass, inout TileBound tile, out int st
             if (phase == k_phase_grid && level <= k_point_level) {
                 t_eval = grid_point(t0, t1, k);
             }
-            continue;
         }
-
-        vec3 q = ray.origin + ray.direction * t_eval;
-        if (phase == k_phase_gradient) {
-            vec3 offset = vec3(0.0);
-            offset[gradient_samples / 2] =
-                (gradient_samples % 2 == 0) ? u_gradient_step : -u_gradient_step;
-            q = result.p + offset;
-        }
-        bool failed;
-        float f = field(q, failed);
-        ++result.evaluations;
-
-        if (phase == k_phase_gradient) {
-            grad_ok = grad_ok && !failed;
-            grad[gradient_samples / 2] += (gradient_samples % 2 == 0) ? f : -f;
-            ++gradient_samples;
-            if (gradient_samples == 6) {
-                result.n = surface_normal(grad / (2.0 * u_gradient_step), grad_ok, result.v);
-                phase = k_phase_done;
+        for (; evaluations_left > 0 && phase != k_phase_done &&
+               !(phase == k_phase_tile || (phase == k_phase_grid && level > k_point_level));
+             --evaluations_left) {
+            vec3 q = ray.origin + ray.direction * t_eval;
+            if (phase == k_phase_gradient) {
+                vec3 offset = vec3(0.0);
+                offset[gradient_samples / 2] =
+                    (gradient_samples % 2 == 0) ? u_gradient_step : -u_gradient_step;
+                q = result.p + offset;
             }
-            continue;
-        }
+            bool failed;
+            float f = field(q, failed);
+            ++result.evaluations;
 
-        ++result.steps;
-        bool inside = !failed && f >= 0.0;
-        if (phase == k_phase_grid) {
-            if (inside) {
-                if (k == 0) {
+            if (phase == k_phase_gradient) {
+                grad_ok = grad_ok && !failed;
+                grad[gradient_samples / 2] += (gradient_samples % 2 == 0) ? f : -f;
+                ++gradient_samples;
+                if (gradient_samples == 6) {
+                    result.n = surface_normal(grad / (2.0 * u_gradient_step), grad_ok, result.v);
+                    phase = k_phase_done;
+                }
+                continue;
+            }
+
+            ++result.steps;
+            bool inside = !failed && f >= 0.0;
+            if (phase == k_phase_grid) {
+                if (inside) {
+                    if (k == 0) {
+                        result.hit = true;
+                        result.cut = true;
+                        result.t = t0;
+                        result.p = ray.origin + ray.direction * t0;
+                        result.n = entry_normal;
+                        phase = k_phase_done;
+                        continue;
+                    }
+                    lo = grid_point(t0, t1, k - 1);
+                    hi = t_eval;
+                    phase = k_phase_bisect;
+                } else {
+                    ++k;
+                    if (k > grid) {
+                        phase = k_phase_done; // a miss
+                        continue;
+                    }
+                    if (u_marching == k_marching_dense && u_dense_count > 0 &&
+                        k >= u_dense_from + u_dense_count) {
+                        status = k_status_window;
+                        phase = k_phase_done;
+                        continue;
+                    }
+                    if (u_marching == k_marching_interval) {
+                        level = segment_level(k);
+                    }
+                    t_eval = grid_point(t0, t1, k);
+                    continue;
+                }
+            } else if (phase == k_phase_start) {
+                if (inside) {
                     result.hit = true;
                     result.cut = true;
                     result.t = t0;
@@ -243,74 +278,44 @@ RaySample trace_ray(vec2 point, bool tile_pass, inout TileBound tile, out int st
                     phase = k_phase_done;
                     continue;
                 }
-                lo = grid_point(t0, t1, k - 1);
-                hi = t_eval;
-                phase = k_phase_bisect;
+                ft = f;
+                ft_ok = !failed;
+                phase = k_phase_step;
+            } else if (phase == k_phase_step) {
+                if (inside) {
+                    lo = t;
+                    hi = t_eval;
+                    phase = k_phase_bisect;
+                } else {
+                    t = t_eval;
+                    ft = f;
+                    ft_ok = !failed;
+                }
             } else {
-                ++k;
-                if (k > grid) {
+                if (inside) {
+                    hi = t_eval;
+                } else {
+                    lo = t_eval;
+                }
+                ++bisections;
+                if (bisections == k_bisections) {
+                    result.hit = true;
+                    result.t = hi;
+                    result.p = ray.origin + ray.direction * hi;
+                    phase = k_phase_gradient;
+                    continue;
+                }
+            }
+
+            if (phase == k_phase_step) {
+                if (!(t < t1 && result.steps < k_max_steps)) {
                     phase = k_phase_done; // a miss
                     continue;
                 }
-                if (u_marching == k_marching_dense && u_dense_count > 0 &&
-                    k >= u_dense_from + u_dense_count) {
-                    status = k_status_window;
-                    phase = k_phase_done;
-                    continue;
-                }
-                if (u_marching == k_marching_interval) {
-                    level = segment_level(k);
-                }
-                t_eval = grid_point(t0, t1, k);
-                continue;
-            }
-        } else if (phase == k_phase_start) {
-            if (inside) {
-                result.hit = true;
-                result.cut = true;
-                result.t = t0;
-                result.p = ray.origin + ray.direction * t0;
-                result.n = entry_normal;
-                phase = k_phase_done;
-                continue;
-            }
-            ft = f;
-            ft_ok = !failed;
-            phase = k_phase_step;
-        } else if (phase == k_phase_step) {
-            if (inside) {
-                lo = t;
-                hi = t_eval;
-                phase = k_phase_bisect;
+                t_eval = min(t + lipschitz_step(ft, ft_ok), t1);
             } else {
-                t = t_eval;
-                ft = f;
-                ft_ok = !failed;
+                t_eval = 0.5 * (lo + hi);
             }
-        } else {
-            if (inside) {
-                hi = t_eval;
-            } else {
-                lo = t_eval;
-            }
-            ++bisections;
-            if (bisections == k_bisections) {
-                result.hit = true;
-                result.t = hi;
-                result.p = ray.origin + ray.direction * hi;
-                phase = k_phase_gradient;
-                continue;
-            }
-        }
-
-        if (phase == k_phase_step) {
-            if (!(t < t1 && result.steps < k_max_steps)) {
-                phase = k_phase_done; // a miss
-                continue;
-            }
-            t_eval = min(t + lipschitz_step(ft, ft_ok), t1);
-        } else {
-            t_eval = 0.5 * (lo + hi);
         }
     }
     if (phase != k_phase_done) {
