@@ -264,6 +264,8 @@ struct StyleRow {
     double frame_ms = 0;
     double frame_ms_min = 0;
     std::vector<double> frames;
+    /// Median milliseconds of each pass of the frame, in pass order.
+    std::vector<std::pair<std::string, double>> pass_ms;
     Counts counts;
     /// The whole command with the shader caches off (cold) and on, after one run that fills
     /// them (warm).
@@ -296,8 +298,10 @@ struct LipschitzTry {
 struct ModelRow {
     std::string name;
     std::string path;
-    /// Linking the programs alone, and with the first draw.
+    /// Linking the programs, the first frame and the compile (link + first frame - median
+    /// frame of the first style).
     double link_ms = 0;
+    double first_frame_ms = 0;
     double compile_ms = 0;
     double dense_ms = 0;
     Counts dense_counts;
@@ -398,9 +402,22 @@ StyleRow Bench::run_style(render::GpuRenderer& renderer, const CompileResult& mo
         gpu_render(renderer, options);
     }
     std::optional<render::RenderResult> last;
+    std::vector<std::pair<std::string, std::vector<double>>> passes;
     for (int k = 0; k < arguments_.runs; ++k) {
         last = gpu_render(renderer, options);
         result.frames.push_back(frame_ms(last->stats));
+        for (const auto& [name, ms] : last->stats.pass_ms) {
+            auto at = std::find_if(passes.begin(), passes.end(),
+                                   [&](const auto& pass) { return pass.first == name; });
+            if (at == passes.end()) {
+                passes.emplace_back(name, std::vector<double>{});
+                at = passes.end() - 1;
+            }
+            at->second.push_back(ms);
+        }
+    }
+    for (const auto& [name, values] : passes) {
+        result.pass_ms.emplace_back(name, median(values));
     }
     result.frame_ms = median(result.frames);
     result.frame_ms_min = *std::min_element(result.frames.begin(), result.frames.end());
@@ -477,28 +494,28 @@ ModelRow Bench::run_model(const std::string& path) {
     }
     std::cerr << "hfsketch bench: " << row.name << "\n";
 
-    // Compile: link the programs and draw one tiny frame (llvmpipe compiles the shader variant
-    // at the first draw).
+    // Compile: link the programs, then the first frame at the full size, where llvmpipe compiles
+    // the shader variant for the targets' formats and sizes (a power-of-two texture gets
+    // another variant than the rest); compile = link + first frame - median later frame.
     Clock::time_point start = Clock::now();
     std::optional<render::GpuRenderer> renderer = render::GpuRenderer::create(gl_, model, error);
     if (!renderer) {
         throw BenchFailure{error};
     }
     row.link_ms = milliseconds_since(start);
-    render::RenderOptions tiny = command_options(model, "strokes", "8x8");
-    if (!renderer->draw(tiny, error)) {
-        throw BenchFailure{error};
-    }
-    row.compile_ms = milliseconds_since(start);
+    std::stringstream list(arguments_.styles);
+    std::string first_style;
+    std::getline(list, first_style, ',');
+    row.first_frame_ms =
+        frame_ms(gpu_render(*renderer, command_options(model, first_style, arguments_.size))->stats);
 
     search_lipschitz(*renderer, model, row);
-    std::string styles = arguments_.styles;
-    std::stringstream list(styles);
-    std::string style;
-    while (std::getline(list, style, ',')) {
+    std::string style = first_style;
+    do {
         std::cerr << "  " << style << "\n";
         row.styles.push_back(run_style(*renderer, model, style, row));
-    }
+    } while (std::getline(list, style, ','));
+    row.compile_ms = row.link_ms + row.first_frame_ms - row.styles.front().frame_ms;
     return row;
 }
 
@@ -507,6 +524,17 @@ std::string lipschitz_text(const ModelRow& row) {
         return number(*row.paper_lipschitz, 0);
     }
     return row.search_capped ? "capped" : "none";
+}
+
+/// Median milliseconds of the passes that march rays (tiles, mega-pixels, pixels).
+double marching_ms(const StyleRow& style) {
+    double sum = 0;
+    for (const auto& [name, ms] : style.pass_ms) {
+        if (name == "tiles" || name == "megapixels" || name == "pixels") {
+            sum += ms;
+        }
+    }
+    return sum;
 }
 
 /// Evaluations per pixel at the search size: the paper's marching at L* and ours.
@@ -520,10 +548,10 @@ double our_search_evaluations(const ModelRow& row) {
 /// The table (GitHub markdown) of every model and style.
 std::string table(const std::vector<ModelRow>& rows, const BenchArguments& arguments) {
     std::ostringstream out;
-    out << "| model | style | GPU frame ms | points/px | intervals/px | compile ms | command ms "
-           "cold / warm | CPU ref ms | paper L | paper frame ms | evals/px paper / ours "
-           "| evals ratio | x paper | x CPU |\n";
-    out << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    out << "| model | style | GPU frame ms | of it marching | points/px | intervals/px | compile ms "
+           "| command ms cold / warm | CPU ref ms | paper L | paper frame ms | evals/px paper / "
+           "ours | evals ratio | x paper | x CPU |\n";
+    out << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const ModelRow& row : rows) {
         for (const StyleRow& style : row.styles) {
             const bool paper = row.paper_lipschitz.has_value();
@@ -535,7 +563,8 @@ std::string table(const std::vector<ModelRow>& rows, const BenchArguments& argum
                                                        : "";
             }
             out << "| " << row.name << " | " << style.style << " | " << number(style.frame_ms, 1)
-                << " | " << number(style.counts.points_per_pixel, 1) << " | "
+                << " | " << number(marching_ms(style), 1) << " | "
+                << number(style.counts.points_per_pixel, 1) << " | "
                 << number(style.counts.intervals_per_pixel, 1) << " | " << number(row.compile_ms, 0)
                 << " | " << number(style.command_ms, 0) << " / " << number(style.command_warm_ms, 0)
                 << " | " << number(style.cpu_ms_scaled, 0) << " | " << lipschitz_text(row) << " | "
@@ -553,11 +582,12 @@ std::string table(const std::vector<ModelRow>& rows, const BenchArguments& argum
     const std::string search =
         std::to_string(arguments.search_size) + "x" + std::to_string(arguments.search_size);
     out << "\nGPU frame: median of " << arguments.runs << " frames after " << arguments.warmup
-        << " warm-up, one context, programs compiled once (every drawing pass, no read-back). "
-           "points/px, intervals/px: field evaluations at points and over boxes per image pixel "
+        << " warm-up, one context, programs compiled once (every drawing pass, no read-back); "
+           "of it marching: the passes that march rays (tiles, mega-pixels, pixels), the rest is "
+           "strokes, lines and composite. points/px, intervals/px: field evaluations at points and over boxes per image pixel "
            "(tiles and block centres included), at the full size. compile: linking the programs "
-           "and the first (8x8) draw, where llvmpipe compiles the shaders, with the driver's "
-           "shader cache off. command: the whole `hfsketch render MODEL -o OUT.png --style S` "
+           "plus the first full-size frame minus a later one (llvmpipe compiles the shaders at "
+           "the first draw), with the driver's shader cache off. command: the whole `hfsketch render MODEL -o OUT.png --style S` "
            "(median of "
         << arguments.command_runs
         << "), cold: the shader cache off, warm: on and filled by a run before. CPU ref: the "
@@ -653,6 +683,13 @@ std::string model_json(const ModelRow& row) {
                 .add_number("frame_ms_median", style.frame_ms)
                 .add_number("frame_ms_min", style.frame_ms_min)
                 .add("frame_ms", json_array(frames))
+                .add("pass_ms_median", [&] {
+                    JsonObject passes;
+                    for (const auto& [name, ms] : style.pass_ms) {
+                        passes.add_number(name, ms);
+                    }
+                    return passes.str();
+                }())
                 .add("counts", counts_json(style.counts))
                 .add_number("command_cold_ms_median", style.command_ms)
                 .add("command_cold_ms", json_array(commands))
@@ -693,6 +730,7 @@ std::string model_json(const ModelRow& row) {
         .add_string("model", row.name)
         .add_string("path", row.path)
         .add_number("link_ms", row.link_ms)
+        .add_number("first_frame_ms", row.first_frame_ms)
         .add_number("compile_ms", row.compile_ms)
         .add("dense_reference", JsonObject()
                                     .add_number("ms", row.dense_ms)
