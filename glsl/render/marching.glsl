@@ -12,7 +12,7 @@ const int k_bisections = 6;
 // Coarsest level of the descent: a segment of 2^k_top_level grid steps covers a whole ray.
 const int k_top_level = 12;
 // Segments of at most 2^k_point_level grid points are evaluated point by point.
-const int k_point_level = 0;
+const int k_point_level = 1;
 // Tiles of the tile pass are k_tile_size x k_tile_size pixels.
 const int k_tile_size = 8;
 

@@ -24,7 +24,7 @@ inline constexpr int k_grid_log2 = 12;
 inline constexpr int k_top_level = k_grid_log2;
 /// Segments of at most 2^k_point_level grid points are evaluated point by point rather than
 /// halved further (a point costs less than an interval).
-inline constexpr int k_point_level = 0;
+inline constexpr int k_point_level = 1;
 /// Tiles of the tile pass are k_tile_size x k_tile_size pixels.
 inline constexpr int k_tile_size = 8;
 /// Boxes given to the interval evaluator are widened by D / 2^k_box_pad_log2 on every side, so
