@@ -87,7 +87,9 @@ int tile_level_for(const Camera& camera, double h) {
     if (!(width > 0.0) || !(h > 0.0)) {
         return 0;
     }
-    const double level = std::round(std::log2(width / h));
+    // A quarter of the tile's width: finer depth slabs keep shrinking the boxes a little, and
+    // the tile's rays then start closer to the surface.
+    const double level = std::round(std::log2(width / h)) - 2.0;
     return static_cast<int>(std::clamp(level, 0.0, static_cast<double>(k_top_level - 1)));
 }
 

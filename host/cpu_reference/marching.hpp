@@ -38,15 +38,16 @@ struct MarchSettings {
     double h = 0;   ///< grid step D / 4096 (the Lipschitz stepping's h_min)
     double pad = 0; ///< box widening D / 2^20
     /// Level at which the tile descent stops: segments of 2^tile_level grid steps, about a
-    /// tile's width (tile_level_for).
+    /// quarter of a tile's width (tile_level_for).
     int tile_level = 0;
 };
 
 /// The settings for the options' marching and camera.
 MarchSettings make_march_settings(const RenderOptions& options, const Camera& camera);
 
-/// Level of the tile descent for `camera`: round(log2(w / h)) clamped to [0, k_top_level - 1],
-/// w the width of a tile (orthographic: k_tile_size pixels; perspective: at the bbox centre).
+/// Level of the tile descent for `camera`: round(log2(w / h)) - 2 clamped to
+/// [0, k_top_level - 1], w the width of a tile (orthographic: k_tile_size pixels; perspective:
+/// at the bbox centre).
 int tile_level_for(const Camera& camera, double h);
 
 /// Where a ray found the solid.
