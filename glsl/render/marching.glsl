@@ -14,7 +14,7 @@ const int k_top_level = 12;
 // Segments of at most 2^k_point_level grid points are evaluated point by point.
 const int k_point_level = 1;
 // Tiles of the tile pass are k_tile_size x k_tile_size pixels.
-const int k_tile_size = 8;
+const int k_tile_size = 4;
 
 // u_marching: the values of enum class Marching.
 const int k_marching_interval = 0;

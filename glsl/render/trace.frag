@@ -3,7 +3,7 @@
 // vec2 hf_model_interval(vec3 box_min, vec3 box_max), bool hf_failed) and hash, bayer, camera,
 // lighting, stroke_rules, marching, shading, megapixels, styles and particles.glsl.
 //
-// u_pass 2, the tile pass (interval marching only): fragment (tx, ty) of a ceil(W/8) x ceil(H/8)
+// u_pass 2, the tile pass (interval marching only): fragment (tx, ty) of a ceil(W/4) x ceil(H/4)
 // target runs tile (tx, ty)'s descent and writes (depth, empty, interval evaluations, 0).
 // u_pass 0, the mega-pixel pass: fragment (bx, by) of a ceil(W/n) x ceil(H/n) target traces
 // block (bx, by)'s centre ray and writes its texel to output 0 and its particles to outputs 1 and 2

@@ -26,7 +26,7 @@ inline constexpr int k_top_level = k_grid_log2;
 /// halved further (a point costs less than an interval).
 inline constexpr int k_point_level = 1;
 /// Tiles of the tile pass are k_tile_size x k_tile_size pixels.
-inline constexpr int k_tile_size = 8;
+inline constexpr int k_tile_size = 4;
 /// Boxes given to the interval evaluator are widened by D / 2^k_box_pad_log2 on every side, so
 /// that rounding of the points a box stands for never puts one outside it.
 inline constexpr int k_box_pad_log2 = 20;
@@ -122,7 +122,7 @@ MarchResult march_interval(hf::Evaluator& f, const Ray& ray, double t0, double t
 MarchResult march_lipschitz(hf::Evaluator& f, const Ray& ray, double t0, double t1,
                             const MarchSettings& settings);
 
-/// The tile pass for tile (tx, ty) (pixels [8 tx, 8 tx + 8) x [8 ty, 8 ty + 8) within the
+/// The tile pass for tile (tx, ty) (pixels [4 tx, 4 tx + 4) x [4 ty, 4 ty + 4) within the
 /// image): a descent over forward depth with boxes that hold every ray of the tile at that
 /// depth range, down to settings.tile_level.
 TileBound tile_bound(hf::Evaluator& f, const Camera& camera, const MarchSettings& settings,

@@ -18,8 +18,8 @@ namespace hf::render {
 /// One model's shaders and the render targets, kept between frames. Belongs to the context
 /// that was current at create(), which must be current whenever it is used or destroyed.
 ///
-/// A frame is six passes: (a) tiles (interval marching): the bound of every 8 x 8 pixel tile
-/// into a ceil(W/8) x ceil(H/8) RGBA32F target (depth, empty, interval evaluations); (b)
+/// A frame is six passes: (a) tiles (interval marching): the bound of every 4 x 4 pixel tile
+/// into a ceil(W/4) x ceil(H/4) RGBA32F target (depth, empty, interval evaluations); (b)
 /// mega-pixels: one ray per n x n block centre into a ceil(W/n) x ceil(H/n) RGBA32F target
 /// (styles dither8, dither4, random, strokes); (c) pixels: one ray per pixel into a W x H
 /// RGBA32F target of two attachments (grey and class, steps, field and interval evaluations;

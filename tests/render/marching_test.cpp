@@ -50,15 +50,15 @@ TEST(MarchingGrid, TileLevelFollowsTheTileWidth) {
     RenderOptions options;
     options.width = 600;
     options.height = 600;
-    // [-10, 10]^3: D = 34.64, h = D / 4096, a tile is 8 * 20 / 600 wide: 31.5 h, 2^5 h -> a
-    // quarter of it, level 3.
+    // [-10, 10]^3: D = 34.64, h = D / 4096, a tile is 4 * 20 / 600 wide: 15.8 h, 2^4 h -> a
+    // quarter of it, level 2.
     const Camera camera(options);
-    EXPECT_EQ(tile_level_for(camera, camera.diagonal_ / 4096), 3);
-    options.width = 2400;
-    options.height = 2400;
+    EXPECT_EQ(tile_level_for(camera, camera.diagonal_ / 4096), 2);
+    options.width = 1200;
+    options.height = 1200;
     EXPECT_EQ(tile_level_for(Camera(options), camera.diagonal_ / 4096), 1);
-    options.width = 9600;
-    options.height = 9600;
+    options.width = 4800;
+    options.height = 4800;
     EXPECT_EQ(tile_level_for(Camera(options), camera.diagonal_ / 4096), 0);
 }
 
