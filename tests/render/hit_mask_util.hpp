@@ -25,21 +25,12 @@ inline constexpr double k_min_mask_agreement = 0.999;
 inline constexpr double k_max_depth_error = 1e-3;
 
 /// Compiles a model case (with its GLSL when `glsl`); throws std::runtime_error when it does not.
-inline CompileResult compile_case(const hf::test::ModelCase& model, bool glsl) {
-    std::string error;
-    std::optional<SourceFile> source = read_source_file(model.path.string(), error);
-    if (!source) {
-        throw std::runtime_error(error);
+inline CompileResult compile_render_case(const hf::test::ModelCase& model, bool glsl) {
+    hf::test::CompiledCase compiled = hf::test::compile_case(model, glsl);
+    if (!compiled.error.empty()) {
+        throw std::runtime_error(compiled.error);
     }
-    CompileOptions options;
-    options.object = model.object;
-    options.emit_glsl = glsl;
-    options.validate_glsl = false;
-    CompileResult result = compile(*source, options);
-    if (!result.ok) {
-        throw std::runtime_error(format_diagnostics(*source, result.diagnostics));
-    }
-    return result;
+    return std::move(compiled.compiled);
 }
 
 /// What `hfsketch render` uses for a model at size x size: its bbox and parameter comments.

@@ -86,7 +86,7 @@ void compare_ray(hf::Evaluator& f, const RenderSetup& setup, double px, double p
 
 void expect_interval_matches_dense(const hf::test::ModelCase& model_case,
                                    void (*adjust)(RenderOptions&)) {
-    const CompileResult model = compile_case(model_case, false);
+    const CompileResult model = compile_render_case(model_case, false);
     RenderOptions options = case_options(model, Style::Silhouette, 300);
     adjust(options);
     const RenderSetup setup(options);

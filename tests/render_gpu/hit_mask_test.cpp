@@ -30,7 +30,7 @@ constexpr int k_dense_window = 512;
 
 void expect_gpu_interval_matches_dense(const hf::test::ModelCase& model_case,
                                        void (*adjust)(RenderOptions&)) {
-    const CompileResult model = compile_case(model_case, true);
+    const CompileResult model = compile_render_case(model_case, true);
     RenderOptions options = case_options(model, Style::Silhouette, k_size);
     adjust(options);
     std::string error;
