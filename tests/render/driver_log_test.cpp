@@ -59,8 +59,10 @@ CompileResult compile_model(const std::string& text) {
 }
 
 /// The 1-based line of `glsl` that contains `needle` (0 when none).
-int glsl_line_of(const std::string& glsl, const std::string& needle) {
-    const std::size_t at = glsl.find(needle);
+// The first line holding `needle` at or after the first `after`.
+int glsl_line_of(const std::string& glsl, const std::string& needle,
+                 const std::string& after = "") {
+    const std::size_t at = glsl.find(needle, glsl.find(after));
     if (at == std::string::npos) {
         return 0;
     }
@@ -109,8 +111,10 @@ TEST(DriverLog, EveryGlslLineHasAnOffset) {
     ASSERT_EQ(model.glsl_line_offsets.size(),
               static_cast<std::size_t>(std::count(model.glsl.begin(), model.glsl.end(), '\n')));
     // A statement's lines map to it, the closing lines of if and while to the if and the while.
-    const auto offset_of_line = [&](const std::string& needle) {
-        const int line = glsl_line_of(model.glsl, needle);
+    // In the point form of m (the library's interval forms have lines like these too).
+    const auto offset_of_line = [&](const std::string& needle,
+                                    const std::string& after = "float hf_o_m(") {
+        const int line = glsl_line_of(model.glsl, needle, after);
         return line > 0 ? model.glsl_line_offsets[static_cast<std::size_t>(line - 1)]
                         : std::size_t{0};
     };
@@ -119,7 +123,7 @@ TEST(DriverLog, EveryGlslLineHasAnOffset) {
     EXPECT_EQ(offset_of_line("if (hf_loop_budget <= 0)"), text.find("while"));
     EXPECT_EQ(offset_of_line("return v_i;"), text.find("m = i"));
     EXPECT_EQ(offset_of_line("float hf_model(vec3 p)"), 0u);
-    EXPECT_EQ(offset_of_line("float hf_nan()"), k_no_source_offset);
+    EXPECT_EQ(offset_of_line("float hf_nan()", ""), k_no_source_offset);
 }
 
 } // namespace

@@ -151,8 +151,8 @@ TEST(GpuRenderer, counters_agree_with_the_cpu_reference) {
         passes.push_back(name);
         EXPECT_GE(ms, 0.0) << name;
     }
-    EXPECT_EQ(passes, (std::vector<std::string>{"megapixels", "pixels", "composite", "readback",
-                                                "outlines"}));
+    EXPECT_EQ(passes, (std::vector<std::string>{"tiles", "megapixels", "pixels", "composite",
+                                                "readback", "outlines"}));
 }
 
 TEST(GpuRenderer, refuses_sizes_out_of_range) {
