@@ -101,3 +101,8 @@ int texel_grey(vec4 texel) {
 int texel_class(vec4 texel) {
     return (int(texel.x) / 256) % 4;
 }
+
+// How the search of a pixel texel's ray ended (trace.frag's k_status_*).
+int texel_status(vec4 texel) {
+    return int(texel.x) / 1024;
+}

@@ -30,6 +30,19 @@ uniform int u_block;
 layout(binding = 0) uniform sampler2D u_megapixels;
 layout(binding = 1) uniform sampler2D u_tiles;
 
+// Resumed pixel draws (GpuRenderer::draw_pixels): with u_resume 1, the pixel pass continues the
+// rays the previous draw cut short, from copies of its texels and surface texels (a cut-short
+// ray's surface texel holds the grid index its search goes on from in x); every other fragment
+// discards, keeping its texels.
+uniform int u_resume;
+layout(binding = 2) uniform sampler2D u_resume_texels;
+layout(binding = 3) uniform sampler2D u_resume_surface;
+// What the pixel draw tells the host: rays still cut short, and (resumed) rays that got further.
+layout(std430, binding = 0) buffer RayProgress {
+    uint cut_short_rays;
+    uint advanced_rays;
+} u_progress;
+
 layout(location = 0) out vec4 o_texel;
 layout(location = 1) out vec4 o_surface;
 layout(location = 2) out vec4 o_particles;
@@ -61,6 +74,22 @@ const int k_phase_done = 6;
 // evaluations per grid point and one point evaluation, the stepping at most k_max_steps; then
 // the bisections and the gradient.
 const int k_max_evaluations = 3 * 4097 + k_top_level + k_bisections + 6;
+
+// 2 (GpuRenderer::set_uniforms): a loop count the compilers cannot see, for loops_intact().
+uniform int u_loop_probe_count;
+
+// Whether llvmpipe's loop limit (k_status_cut_short) is not yet reached. llvmpipe counts the
+// iterations of every loop of an invocation against one limit; once it is reached, each loop
+// ends after its first pass, so the model's own loops in the evaluation just made may have
+// ended early and its value is not to be trusted. A loop of u_loop_probe_count passes then
+// makes one.
+bool loops_intact() {
+    int passes = 0;
+    for (int i = 0; i < u_loop_probe_count; ++i) {
+        ++passes;
+    }
+    return passes == u_loop_probe_count;
+}
 
 // f at p; `failed` when the evaluation failed (hf_failed set, or NaN), which counts as outside.
 float field(vec3 p, out bool failed) {
@@ -95,9 +124,13 @@ TileBound tile_at(vec2 point) {
 // here the loops below make every evaluation of the ray or the tile through the single call of
 // field() and the single call of hf_model_interval(), and a phase says what the value is for;
 // the evaluations and their order are those of the reference.
-// `status` says how the search ended (k_status_*).
-RaySample trace_ray(vec2 point, bool tile_pass, inout TileBound tile, out int status) {
+// `status` says how the search ended (k_status_*). A ray of the interval marching starts at
+// grid index `resume_from` when that is not negative (else where its tile lets it); when it is
+// cut short, every grid point before `resume_at` is outside.
+RaySample trace_ray(vec2 point, bool tile_pass, inout TileBound tile, int resume_from,
+                    out int status, out int resume_at) {
     status = k_status_done;
+    resume_at = 0;
     Ray ray = ray_at(point.x, point.y);
     RaySample result = RaySample(false, false, vec3(0.0), ray.direction, vec3(0.0, 0.0, 1.0),
                                  0.0, false, 0, 0, -1.0, 0);
@@ -127,8 +160,12 @@ RaySample trace_ray(vec2 point, bool tile_pass, inout TileBound tile, out int st
         } else {
             phase = k_phase_grid;
             if (u_marching == k_marching_interval) {
-                TileBound bound = tile_at(point);
-                k = tile_start_index(ray, t0, t1, bound.depth, bound.empty);
+                if (resume_from >= 0) {
+                    k = resume_from;
+                } else {
+                    TileBound bound = tile_at(point);
+                    k = tile_start_index(ray, t0, t1, bound.depth, bound.empty);
+                }
                 level = segment_level(k);
             } else {
                 k = u_dense_from;
@@ -160,7 +197,9 @@ RaySample trace_ray(vec2 point, bool tile_pass, inout TileBound tile, out int st
     // gradient). llvmpipe executes both sides of a branch its lanes take differently, so a
     // single loop doing either per iteration would pay for both evaluations every time.
     int evaluations_left = k_max_evaluations;
-    for (int round = 0; round < k_max_evaluations && phase != k_phase_done; ++round) {
+    bool limit_reached = false;
+    for (int round = 0; round < k_max_evaluations && phase != k_phase_done && !limit_reached;
+         ++round) {
         for (; evaluations_left > 0 &&
                (phase == k_phase_tile || (phase == k_phase_grid && level > k_point_level));
              --evaluations_left) {
@@ -180,6 +219,10 @@ RaySample trace_ray(vec2 point, bool tile_pass, inout TileBound tile, out int st
             if (in_bbox) {
                 bounds = hf_model_interval(box_lo, box_hi);
                 ++result.intervals;
+            }
+            if (!loops_intact()) {
+                limit_reached = true; // the search goes on from k in a resumed draw
+                break;
             }
             if (bounds.y < 0.0) {
                 k += 1 << level;
@@ -222,6 +265,10 @@ RaySample trace_ray(vec2 point, bool tile_pass, inout TileBound tile, out int st
             bool failed;
             float f = field(q, failed);
             ++result.evaluations;
+            if (!loops_intact()) {
+                limit_reached = true;
+                break;
+            }
 
             if (phase == k_phase_gradient) {
                 grad_ok = grad_ok && !failed;
@@ -319,7 +366,11 @@ RaySample trace_ray(vec2 point, bool tile_pass, inout TileBound tile, out int st
         }
     }
     if (phase != k_phase_done) {
+        // Every grid point before k is outside (in the bisection or the gradient, k is the
+        // first inside, which a resumed search finds again at once): the evaluation that met
+        // the loop limit has not been used.
         status = k_status_cut_short;
+        resume_at = k;
     }
     tile.intervals = result.intervals;
     if (result.hit) {
@@ -338,8 +389,19 @@ void main() {
                  : (u_pass == k_pass_megapixels) ? megapixel_centre(u_block, cell.x, cell.y)
                                                  : vec2(cell) + 0.5;
     TileBound tile = TileBound(false, 0.0, 0);
+    // A resumed draw: the counters so far, and where the search goes on.
+    vec4 earlier = vec4(0.0);
+    int resume_from = -1;
+    if (u_pass == k_pass_pixels && u_resume != 0) {
+        earlier = texelFetch(u_resume_texels, cell, 0);
+        if (texel_status(earlier) != k_status_cut_short) {
+            discard;
+        }
+        resume_from = int(texelFetch(u_resume_surface, cell, 0).x);
+    }
     int status;
-    RaySample result = trace_ray(point, tile_pass, tile, status);
+    int resume_at;
+    RaySample result = trace_ray(point, tile_pass, tile, resume_from, status, resume_at);
     o_surface = vec4(0.0, 0.0, 0.0, -1.0);
     o_particles = vec4(0.0);
     if (tile_pass) {
@@ -347,6 +409,9 @@ void main() {
         return;
     }
     if (u_pass == k_pass_megapixels) {
+        if (status == k_status_cut_short) {
+            result.hit = false; // not resumed: the block has no centre (docs/rendering.md)
+        }
         MegaPixel centre_block = megapixel_from_centre(result, u_right, u_up);
         if (centre_block.has_centre && u_stroke_anchor == k_anchor_surface &&
             u_style == k_style_strokes) {
@@ -360,6 +425,13 @@ void main() {
     if (result.hit) {
         o_surface = vec4(result.n, result.t);
     }
+    if (status == k_status_cut_short) {
+        o_surface.x = float(resume_at);
+        atomicAdd(u_progress.cut_short_rays, 1u);
+    }
+    if (u_resume != 0 && (status != k_status_cut_short || resume_at > resume_from)) {
+        atomicAdd(u_progress.advanced_rays, 1u);
+    }
     if (u_lines == k_lines_contour) {
         result.silhouette = false;
     }
@@ -368,5 +440,6 @@ void main() {
         block = decode_megapixel(texelFetch(u_megapixels, cell / u_block, 0));
     }
     o_texel = encode_pixel(pixel_grey(result, block, cell.x, cell.y), pixel_class(result), status,
-                           result.steps, result.evaluations, result.intervals);
+                           result.steps + int(earlier.y), result.evaluations + int(earlier.z),
+                           result.intervals + int(earlier.w));
 }

@@ -65,7 +65,15 @@ using GlLoader = void* (*)(const char* name);
     X(PFNGLPROGRAMUNIFORM1UIPROC, glProgramUniform1ui)                                             \
     X(PFNGLPROGRAMUNIFORM1FPROC, glProgramUniform1f)                                               \
     X(PFNGLPROGRAMUNIFORM2FPROC, glProgramUniform2f)                                               \
-    X(PFNGLPROGRAMUNIFORM3FPROC, glProgramUniform3f)
+    X(PFNGLPROGRAMUNIFORM3FPROC, glProgramUniform3f)                                               \
+    X(PFNGLCOPYIMAGESUBDATAPROC, glCopyImageSubData)                                               \
+    X(PFNGLCREATEBUFFERSPROC, glCreateBuffers)                                                     \
+    X(PFNGLNAMEDBUFFERSTORAGEPROC, glNamedBufferStorage)                                           \
+    X(PFNGLNAMEDBUFFERSUBDATAPROC, glNamedBufferSubData)                                           \
+    X(PFNGLGETNAMEDBUFFERSUBDATAPROC, glGetNamedBufferSubData)                                     \
+    X(PFNGLBINDBUFFERBASEPROC, glBindBufferBase)                                                   \
+    X(PFNGLMEMORYBARRIERPROC, glMemoryBarrier)                                                     \
+    X(PFNGLDELETEBUFFERSPROC, glDeleteBuffers)
 
 /// The GL functions of one context. Members keep their GL names (`gl.glDrawArrays(...)`), so
 /// calls read like the GL documentation and can be searched for.

@@ -19,6 +19,9 @@ void delete_gl_object(const GlFunctions& gl, GlObjectKind kind, GLuint id) {
     case GlObjectKind::VertexArray:
         gl.glDeleteVertexArrays(1, &id);
         return;
+    case GlObjectKind::Buffer:
+        gl.glDeleteBuffers(1, &id);
+        return;
     }
 }
 

@@ -10,7 +10,7 @@
 namespace hf::host {
 
 /// The kinds of GL object the handles own.
-enum class GlObjectKind { Shader, Program, Texture, Framebuffer, VertexArray };
+enum class GlObjectKind { Shader, Program, Texture, Framebuffer, VertexArray, Buffer };
 
 /// Deletes object `id` of `kind` with the matching glDelete* function.
 void delete_gl_object(const GlFunctions& gl, GlObjectKind kind, GLuint id);
@@ -56,5 +56,6 @@ using GlProgram = GlObject<GlObjectKind::Program>;
 using GlTexture = GlObject<GlObjectKind::Texture>;
 using GlFramebuffer = GlObject<GlObjectKind::Framebuffer>;
 using GlVertexArray = GlObject<GlObjectKind::VertexArray>;
+using GlBuffer = GlObject<GlObjectKind::Buffer>;
 
 } // namespace hf::host

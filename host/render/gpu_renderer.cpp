@@ -60,6 +60,16 @@ constexpr int k_class_background = 0;
 constexpr int k_status_done = 0;
 constexpr int k_status_cut_short = 1;
 
+// trace.frag's RayProgress (binding 0).
+struct RayProgress {
+    GLuint cut_short_rays = 0;
+    GLuint advanced_rays = 0;
+};
+constexpr GLuint k_ray_progress_binding = 0;
+// Resumed pixel draws at most per frame. Each gives every ray still searching a fresh loop
+// count; a ray that gets no further in one (a single evaluation beyond the limit) ends them.
+constexpr int k_max_resumed_draws = 256;
+
 /// The status of a pixel texel (styles.glsl's encode_pixel).
 int texel_status(const float* texel) { return static_cast<int>(texel[0]) / 1024; }
 
@@ -238,6 +248,10 @@ GpuRenderer::GpuRenderer(const host::GlFunctions& gl, host::GlProgram trace,
       param_count_(param_count) {
     GLint texture_size = 0;
     GLint viewport[2] = {0, 0};
+    GLuint ray_progress = 0;
+    gl.glCreateBuffers(1, &ray_progress);
+    gl.glNamedBufferStorage(ray_progress, sizeof(RayProgress), nullptr, GL_DYNAMIC_STORAGE_BIT);
+    ray_progress_ = host::GlBuffer(gl, ray_progress);
     gl.glGetIntegerv(GL_MAX_TEXTURE_SIZE, &texture_size);
     gl.glGetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport);
     max_image_size_ = std::min({k_max_image_size, static_cast<int>(texture_size),
@@ -304,6 +318,7 @@ void GpuRenderer::release_targets() {
     tiles_.reset();
     megapixels_.reset();
     pixels_.reset();
+    resume_.reset();
     ink_.reset();
     line_mask_.reset();
     image_.reset();
@@ -330,6 +345,9 @@ bool GpuRenderer::ensure_targets(int width, int height, int block, std::string& 
         pixels_ = host::FloatTarget::create(*gl_, width, height, k_pixel_channels, error, 3);
     }
     if (pixels_) {
+        resume_ = host::FloatTarget::create(*gl_, width, height, k_pixel_channels, error, 2);
+    }
+    if (resume_) {
         ink_ = host::FloatTarget::create(*gl_, width, height, 1, error);
     }
     if (ink_) {
@@ -376,6 +394,7 @@ void GpuRenderer::set_uniforms(const RenderOptions& options) const {
     box_depth_range(camera, depth_lo, depth_hi);
     trace.set("u_depth_lo", depth_lo);
     trace.set("u_depth_hi", depth_hi);
+    trace.set("u_loop_probe_count", 2);
     trace.set("u_dense_from", dense_from_);
     trace.set("u_dense_count", dense_count_);
     // shading.glsl.
@@ -410,6 +429,37 @@ void GpuRenderer::draw_fullscreen(GLuint program, const host::FloatTarget& targe
     gl_->glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
+int GpuRenderer::draw_pixels(const RenderOptions& options) {
+    const Uniforms trace(*gl_, trace_.id());
+    const RayProgress none;
+    RayProgress progress;
+    int resumed = 0;
+    for (; resumed <= k_max_resumed_draws; ++resumed) {
+        if (resumed > 0) {
+            // The rays cut short go on from their texels (trace.frag reads the copies on units 2
+            // and 3; the others discard, keeping their texels).
+            for (int attachment = 0; attachment < 2; ++attachment) {
+                gl_->glCopyImageSubData(pixels_->texture(attachment), GL_TEXTURE_2D, 0, 0, 0, 0,
+                                        resume_->texture(attachment), GL_TEXTURE_2D, 0, 0, 0, 0,
+                                        width_, height_, 1);
+            }
+        }
+        trace.set("u_resume", resumed > 0 ? 1 : 0);
+        gl_->glNamedBufferSubData(ray_progress_.id(), 0, sizeof(none), &none);
+        draw_fullscreen(trace_.id(), *pixels_);
+        if (options.marching != Marching::Interval) {
+            break; // the dense scan is split by dense_hits, the Lipschitz stepping not resumed
+        }
+        gl_->glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+        gl_->glGetNamedBufferSubData(ray_progress_.id(), 0, sizeof(progress), &progress);
+        if (progress.cut_short_rays == 0 || (resumed > 0 && progress.advanced_rays == 0)) {
+            break;
+        }
+    }
+    trace.set("u_resume", 0);
+    return std::min(resumed, k_max_resumed_draws) + 1;
+}
+
 bool GpuRenderer::draw(const RenderOptions& options, std::string& error) {
     if (!check_image_size(options, error)) {
         return false;
@@ -431,6 +481,10 @@ bool GpuRenderer::draw(const RenderOptions& options, std::string& error) {
     const Uniforms trace_uniforms(*gl_, trace);
     gl_->glDisable(GL_BLEND);
     gl_->glBindVertexArray(vertex_array_.id());
+    gl_->glBindBufferBase(GL_SHADER_STORAGE_BUFFER, k_ray_progress_binding, ray_progress_.id());
+    // Units 2 and 3 hold the resumed pixel draw's input in every trace pass (the variant).
+    gl_->glBindTextureUnit(2, resume_->texture(0));
+    gl_->glBindTextureUnit(3, resume_->texture(1));
     // Every pass waits for the GPU before its time is taken (glFinish), so each time is the
     // pass's own.
     Clock::time_point start = Clock::now();
@@ -463,7 +517,7 @@ bool GpuRenderer::draw(const RenderOptions& options, std::string& error) {
     // (c) Pixels, reading the mega-pixels of the dithering styles.
     trace_uniforms.set("u_pass", k_pass_pixels);
     gl_->glBindTextureUnit(0, megapixels_->texture());
-    draw_fullscreen(trace, *pixels_);
+    pixel_draws_ = draw_pixels(options);
     end_pass("pixels");
     // (d) Strokes: up to k_max_block_strokes quads per block, the darkest ink wins.
     const float white = 1.0f;
@@ -498,6 +552,8 @@ bool GpuRenderer::draw(const RenderOptions& options, std::string& error) {
     gl_->glBindTextureUnit(0, 0);
     gl_->glBindTextureUnit(1, 0);
     gl_->glBindTextureUnit(2, 0);
+    gl_->glBindTextureUnit(3, 0);
+    gl_->glBindBufferBase(GL_SHADER_STORAGE_BUFFER, k_ray_progress_binding, 0);
     gl_->glUseProgram(0);
     gl_->glBindVertexArray(0);
     gl_->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
@@ -537,6 +593,7 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options, st
     RenderResult result;
     RenderStats& stats = result.stats;
     stats.pass_ms = pass_ms_;
+    stats.pixel_draws = pixel_draws_;
     long long rays = 0;
     long long total_steps = 0;
     auto add_ray = [&](long long steps, long long evaluations, long long intervals) {

@@ -83,12 +83,20 @@ class GpuRenderer {
     /// Draws a fullscreen triangle with `program` into `target`.
     void draw_fullscreen(GLuint program, const host::FloatTarget& target) const;
 
+    /// Draws the pixel pass, then continues the rays llvmpipe's loop limit cut short in further
+    /// draws while they get further (interval marching).
+    /// Returns the number of draws.
+    int draw_pixels(const RenderOptions& options);
+
     const host::GlFunctions* gl_;
     host::GlProgram trace_;
     host::GlProgram strokes_;
     host::GlProgram lines_;
     host::GlProgram composite_;
     host::GlVertexArray vertex_array_;
+    /// trace.frag's RayProgress: rays of the last pixel draw still cut short, and rays it got
+    /// further.
+    host::GlBuffer ray_progress_;
     /// Length of the model's u_a array.
     int param_count_;
     int max_image_size_ = 0;
@@ -102,11 +110,15 @@ class GpuRenderer {
     std::optional<host::FloatTarget> tiles_;
     std::optional<host::FloatTarget> megapixels_;
     std::optional<host::FloatTarget> pixels_;
+    /// A copy of the pixel target's texels and surface, which a resumed pixel draw reads.
+    std::optional<host::FloatTarget> resume_;
     std::optional<host::FloatTarget> ink_;
     std::optional<host::FloatTarget> line_mask_;
     std::optional<host::FloatTarget> image_;
     /// The pixel target's first attachment as render() last read it back.
     std::vector<float> pixel_texels_;
+    /// Draws of the pixel pass in the last draw().
+    int pixel_draws_ = 0;
     /// Timings of the last draw(), in pass order.
     std::vector<std::pair<std::string, double>> pass_ms_;
 };

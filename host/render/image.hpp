@@ -45,6 +45,9 @@ struct RenderStats {
     /// invocation after 65535 iterations of all of them together): their hit is not known.
     /// Always 0 on the CPU.
     long long cut_short = 0;
+    /// Draws of the pixel pass: 1, and one more per round of continuing the rays that were cut
+    /// short (GpuRenderer::draw_pixels). Always 1 on the CPU.
+    int pixel_draws = 1;
     /// Milliseconds per pass, in pass order ("tiles", "megapixels", "pixels", "strokes",
     /// "readback", ...).
     std::vector<std::pair<std::string, double>> pass_ms;

@@ -35,7 +35,8 @@ std::string stats_json(const render::RenderStats& stats, const std::string& back
         ",\"max_steps\":" + std::to_string(stats.max_steps) +
         ",\"field_evaluations\":" + std::to_string(stats.field_evaluations) +
         ",\"interval_evaluations\":" + std::to_string(stats.interval_evaluations) +
-        ",\"cut_short\":" + std::to_string(stats.cut_short) + ",\"ms\":{";
+        ",\"cut_short\":" + std::to_string(stats.cut_short) +
+        ",\"pixel_draws\":" + std::to_string(stats.pixel_draws) + ",\"ms\":{";
     for (std::size_t k = 0; k < stats.pass_ms.size(); ++k) {
         json += (k == 0 ? "\"" : ",\"") + stats.pass_ms[k].first +
                 "\":" + json_number(stats.pass_ms[k].second);
@@ -91,7 +92,8 @@ CLI::App* add_render_command(CLI::App& app, RenderArguments& arguments) {
     render->add_flag("--stats", arguments.stats,
                      "Print one JSON line on standard error: pixels, hits, mean_steps, max_steps, "
                      "field_evaluations, interval_evaluations, cut_short (pixel rays the GL "
-                     "driver ended early) and the milliseconds of each pass (ms)");
+                     "driver ended early), pixel_draws (draws of the pixel pass, more where rays "
+                     "cut short are continued) and the milliseconds of each pass (ms)");
     render->footer("Exit status: 0 written, 1 the model has errors (printed as file:line:col: "
                    "error: ...) or the render or a write failed, 2 bad options or an unreadable "
                    "model file.");

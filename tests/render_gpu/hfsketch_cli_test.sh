@@ -31,7 +31,7 @@ check "the SVG has stroke lines" grep -q '<line x1=' "$work/render.svg"
 check "the SVG has the outline" grep -q '<polyline stroke="black" points=' "$work/render.svg"
 check "--stats prints one line" test "$(lines "$work/stats.err")" -eq 1
 check "--stats prints a JSON object with the counters" grep -Eq \
-    '^\{"backend":"gpu","pixels":4800,"hits":[0-9]+,"mean_steps":[0-9.]+,"max_steps":[0-9]+,"field_evaluations":[0-9]+,"interval_evaluations":[0-9]+,"cut_short":0,"ms":\{"context":[0-9.]+,"shaders":[0-9.]+,"tiles":[0-9.]+,"megapixels":[0-9.]+,"pixels":[0-9.]+,"strokes":[0-9.]+,"lines":[0-9.]+,"composite":[0-9.]+,"readback":[0-9.]+,"outlines":[0-9.]+\}\}$' \
+    '^\{"backend":"gpu","pixels":4800,"hits":[0-9]+,"mean_steps":[0-9.]+,"max_steps":[0-9]+,"field_evaluations":[0-9]+,"interval_evaluations":[0-9]+,"cut_short":0,"pixel_draws":1,"ms":\{"context":[0-9.]+,"shaders":[0-9.]+,"tiles":[0-9.]+,"megapixels":[0-9.]+,"pixels":[0-9.]+,"strokes":[0-9.]+,"lines":[0-9.]+,"composite":[0-9.]+,"readback":[0-9.]+,"outlines":[0-9.]+\}\}$' \
     "$work/stats.err"
 for style in shaded silhouette dither8 dither4 random; do
     "$hfsketch" render "$sphere" -o "$work/$style.png" --style "$style" --size 40x40 2> "$work/$style.err"
