@@ -1,10 +1,18 @@
-// The line pass of the GPU renderer (--lines contour): fragment (i, j) of a W x H R32F target
-// is 1 where pixel (i, j) is on a contour or crease line, else 0 (docs/rendering.md, "Lines").
+// The line pass of the GPU renderer (--lines contour), two draws into W x H R32F targets:
+// u_stage 0 writes each pixel's edge_flags (as a float) to the flags target; u_stage 1 writes 1
+// where pixel (i, j) is on a contour or crease line, else 0 (docs/rendering.md, "Lines"),
+// reading the flags of its neighbourhood. So each pixel's flags are computed once, not once for
+// every pixel within reach of it (21 at --line-width 2).
 // Compiled after "#version 450" and camera and edges.glsl. C++ twin:
 // host/cpu_reference/edges.cpp (edge_flags, is_line_pixel).
 
 // The pixel pass's surface target: (n, t) per pixel, t < 0 for a miss.
 layout(binding = 0) uniform sampler2D u_surface;
+
+// The flags target (u_stage 1); in u_stage 0 an R32F texture that is not read, so that both
+// draws have textures of the same formats bound (one llvmpipe shader variant).
+layout(binding = 1) uniform sampler2D u_flags;
+uniform int u_stage;
 
 layout(location = 0) out float o_line;
 
@@ -68,7 +76,7 @@ bool is_line_pixel(ivec2 p) {
             if (d2 >= owner_r2 || !inside_image(a)) {
                 continue;
             }
-            int flags = edge_flags(a);
+            int flags = int(texelFetch(u_flags, a, 0).x);
             if (flags == 0) {
                 continue;
             }
@@ -89,5 +97,10 @@ bool is_line_pixel(ivec2 p) {
 }
 
 void main() {
-    o_line = is_line_pixel(ivec2(gl_FragCoord.xy)) ? 1.0 : 0.0;
+    ivec2 p = ivec2(gl_FragCoord.xy);
+    if (u_stage == 0) {
+        o_line = float(edge_flags(p));
+    } else {
+        o_line = is_line_pixel(p) ? 1.0 : 0.0;
+    }
 }

@@ -320,6 +320,7 @@ void GpuRenderer::release_targets() {
     pixels_.reset();
     resume_.reset();
     ink_.reset();
+    edge_flags_.reset();
     line_mask_.reset();
     image_.reset();
 }
@@ -351,6 +352,9 @@ bool GpuRenderer::ensure_targets(int width, int height, int block, std::string& 
         ink_ = host::FloatTarget::create(*gl_, width, height, 1, error);
     }
     if (ink_) {
+        edge_flags_ = host::FloatTarget::create(*gl_, width, height, 1, error);
+    }
+    if (edge_flags_) {
         line_mask_ = host::FloatTarget::create(*gl_, width, height, 1, error);
     }
     if (line_mask_) {
@@ -538,7 +542,13 @@ bool GpuRenderer::draw(const RenderOptions& options, std::string& error) {
     }
     // (e) Lines (--lines contour), from the pixel pass's surface texels.
     if (options.lines == Lines::Contour) {
+        const Uniforms lines(*gl_, lines_.id());
         gl_->glBindTextureUnit(0, pixels_->texture(1));
+        lines.set("u_stage", 0);
+        gl_->glBindTextureUnit(1, line_mask_->texture());
+        draw_fullscreen(lines_.id(), *edge_flags_);
+        lines.set("u_stage", 1);
+        gl_->glBindTextureUnit(1, edge_flags_->texture());
         draw_fullscreen(lines_.id(), *line_mask_);
         end_pass("lines");
     }

@@ -113,6 +113,8 @@ class GpuRenderer {
     /// A copy of the pixel target's texels and surface, which a resumed pixel draw reads.
     std::optional<host::FloatTarget> resume_;
     std::optional<host::FloatTarget> ink_;
+    /// The line pass's edge flags of every pixel (lines.frag, u_stage 0).
+    std::optional<host::FloatTarget> edge_flags_;
     std::optional<host::FloatTarget> line_mask_;
     std::optional<host::FloatTarget> image_;
     /// The pixel target's first attachment as render() last read it back.
