@@ -1,4 +1,5 @@
-// Bayer ordered-dither matrices D(4) and D(8) (seed/NOTES.md 3.1), row-major: index row * n + col.
+// Bayer ordered-dither matrices D(4) and D(8) (docs/paper-notes.md 3.1), row-major:
+// index row * n + col.
 // C++ twin: host/render/bayer.hpp, which builds the same tables by the paper's recursion.
 
 // D(4), 16 levels (style dither4).

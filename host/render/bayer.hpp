@@ -1,5 +1,5 @@
 #pragma once
-// Bayer ordered-dither matrices D(4) and D(8) (seed/NOTES.md 3.1), built by the paper's
+// Bayer ordered-dither matrices D(4) and D(8) (docs/paper-notes.md 3.1), built by the paper's
 // recursion D(n) = [[4 D(n/2) + D2[0][0] U, 4 D(n/2) + D2[0][1] U], [4 D(n/2) + D2[1][0] U,
 // 4 D(n/2) + D2[1][1] U]] with D2 = [[0, 2], [3, 1]]. Stored row-major: index row * n + col.
 // GLSL twin: glsl/render/bayer.glsl (the same tables written out as const int arrays, and
@@ -43,11 +43,11 @@ inline constexpr std::array<int, 64> k_bayer8 = bayer_matrix<8>();
 
 static_assert(k_bayer8[0] == 0 && k_bayer8[1] == 32 && k_bayer8[2] == 8 && k_bayer8[3] == 40 &&
                   k_bayer8[4] == 2 && k_bayer8[5] == 34 && k_bayer8[6] == 10 && k_bayer8[7] == 42,
-              "D(8) row 0 must be 0 32 8 40 2 34 10 42 (seed/NOTES.md)");
+              "D(8) row 0 must be 0 32 8 40 2 34 10 42 (docs/paper-notes.md)");
 static_assert(k_bayer8[56] == 63 && k_bayer8[57] == 31 && k_bayer8[58] == 55 &&
                   k_bayer8[59] == 23 && k_bayer8[60] == 61 && k_bayer8[61] == 29 &&
                   k_bayer8[62] == 53 && k_bayer8[63] == 21,
-              "D(8) row 7 must be 63 31 55 23 61 29 53 21 (seed/NOTES.md)");
+              "D(8) row 7 must be 63 31 55 23 61 29 53 21 (docs/paper-notes.md)");
 
 /// D(n)[row][col] for n = 4 or 8 (any other n reads D(8)); row and col in [0, n).
 constexpr int bayer_value(int n, int row, int col) {

@@ -12,11 +12,13 @@ add_executable(frontend_tests
     limits_test.cpp)
 target_link_libraries(frontend_tests PRIVATE hf2glsl_core GTest::gtest_main hfsketch_warnings)
 target_compile_definitions(frontend_tests PRIVATE
-    HFSKETCH_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
-    HFSKETCH_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+    HFSKETCH_MODELS_DIR="${HFSKETCH_MODELS_DIR}"
+    HFSKETCH_OTHERS_MODELS_DIR="${HFSKETCH_OTHERS_MODELS_DIR}"
+    HFSKETCH_REFERENCE_DIR="${HFSKETCH_REFERENCE_DIR}"
     HFSKETCH_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
 gtest_discover_tests(frontend_tests DISCOVERY_TIMEOUT 60)
 
 # The hf2glsl command itself, end to end.
 add_test(NAME hf2glsl_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hf2glsl_cli_test.sh
-    $<TARGET_FILE:hf2glsl> ${PROJECT_SOURCE_DIR}/../shared ${PROJECT_SOURCE_DIR}/models)
+    $<TARGET_FILE:hf2glsl> ${HFSKETCH_OTHERS_MODELS_DIR} ${HFSKETCH_REFERENCE_DIR}
+    ${HFSKETCH_MODELS_DIR})

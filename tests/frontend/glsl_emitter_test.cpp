@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "hf2glsl/compile.hpp"
+#include "tests/data_files.hpp"
 
 namespace hf {
 namespace {
@@ -16,12 +17,9 @@ namespace fs = std::filesystem;
 
 std::vector<std::string> all_model_files() {
     std::vector<std::string> files;
-    for (const fs::path& folder : {fs::path(HFSKETCH_MODELS_DIR),
-                                  fs::path(HFSKETCH_SHARED_DIR) / "hyperfun" / "models"}) {
-        for (const auto& entry : fs::directory_iterator(folder)) {
-            if (entry.path().extension() == ".hf") {
-                files.push_back(entry.path().string());
-            }
+    for (const char* folder : {HFSKETCH_MODELS_DIR, HFSKETCH_OTHERS_MODELS_DIR}) {
+        for (const fs::path& file : test::data_files(folder, ".hf")) {
+            files.push_back(file.string());
         }
     }
     std::sort(files.begin(), files.end());
@@ -29,8 +27,8 @@ std::vector<std::string> all_model_files() {
 }
 
 std::string test_name(const std::string& path) {
-    const bool ours = path.rfind(HFSKETCH_MODELS_DIR, 0) == 0;
-    std::string name = (ours ? "project_" : "shared_") + fs::path(path).stem().string();
+    const bool ours = fs::path(path).parent_path() == fs::path(HFSKETCH_MODELS_DIR);
+    std::string name = (ours ? "project_" : "others_") + fs::path(path).stem().string();
     for (char& c : name) {
         if (!std::isalnum(static_cast<unsigned char>(c))) {
             c = '_';
@@ -93,7 +91,11 @@ TEST_P(EveryModel, MatchesGoldenGlsl) {
         << "scripts/update_golden.sh and review the diff";
 }
 
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(EveryModel);
+
 TEST(GlslEmitter, ModelFoldersAreNotEmpty) {
+    test::expect_data_folder(HFSKETCH_MODELS_DIR, ".hf", "the project's models");
+    test::expect_data_folder(HFSKETCH_OTHERS_MODELS_DIR, ".hf", "the models written by others");
     EXPECT_GE(all_model_files().size(), 14u);
 }
 

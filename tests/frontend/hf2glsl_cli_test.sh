@@ -1,28 +1,33 @@
 #!/usr/bin/env bash
 # End-to-end checks of the hf2glsl command: output, --eval against the reference values, exit
-# codes and messages for bad input. Usage: hf2glsl_cli_test.sh HF2GLSL SHARED_DIR MODELS_DIR
+# codes and messages for bad input.
+# Usage: hf2glsl_cli_test.sh HF2GLSL OTHERS_MODELS_DIR REFERENCE_DIR MODELS_DIR
 set -u
 hf2glsl=$1
-shared=$2
-models=$3
+others=$2
+reference=$3
+models=$4
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 # shellcheck source=tests/check.sh
 source "$(dirname "${BASH_SOURCE[0]}")/../check.sh"
 
 # GLSL to stdout and to a file.
-"$hf2glsl" "$shared/hyperfun/models/sphere.hf" > "$work/sphere.glsl"
+"$hf2glsl" "$others/sphere.hf" > "$work/sphere.glsl"
 check "prints GLSL with hf_model" grep -q "float hf_model(vec3 p)" "$work/sphere.glsl"
-"$hf2glsl" "$shared/hyperfun/models/sphere.hf" -o "$work/out.glsl"
+"$hf2glsl" "$others/sphere.hf" -o "$work/out.glsl"
 check "-o writes the same text" cmp -s "$work/sphere.glsl" "$work/out.glsl"
 
 # --eval against the reference interpreter's values, within 1e-4 relative.
-for ref in "$shared"/hyperfun/reference/*.ref; do
+references=("$reference"/*.ref)
+check "$reference holds the reference values of the 8 models written by others" \
+    test "${#references[@]}" -eq 8 -a -f "${references[0]}"
+for ref in "$reference"/*.ref; do
     name=$(basename "$ref" .ref)
     object=()
     [ "$name" = paulbourke_HF_prog_CSGobj ] && object=(--object csgobj)
-    "$hf2glsl" "$shared/hyperfun/models/$name.hf" "${object[@]}" --eval \
-        < "$shared/hyperfun/reference/$name.pts" > "$work/$name.out"
+    "$hf2glsl" "$others/$name.hf" "${object[@]}" --eval \
+        < "$reference/$name.pts" > "$work/$name.out"
     check "--eval matches the reference for $name" awk '
         NR == FNR { want[FNR] = $1; n = FNR; next }
         { got = $1; w = want[FNR]
@@ -33,7 +38,7 @@ for ref in "$shared"/hyperfun/reference/*.ref; do
 done
 
 # --grad prints four numbers.
-echo "1 2 3" | "$hf2glsl" "$shared/hyperfun/models/sphere.hf" --eval --grad > "$work/grad.out"
+echo "1 2 3" | "$hf2glsl" "$others/sphere.hf" --eval --grad > "$work/grad.out"
 check "--grad gives f and the gradient" grep -qx "11 -2 -4 -6" "$work/grad.out"
 echo "0 0 0" | "$hf2glsl" "$models/sphere.hf" -a 3 --eval > /dev/null
 check "-a is accepted" test $? -eq 0

@@ -1,5 +1,5 @@
-// models/ together must use every library function of LIBRARY.md sections 2 to 6 and every
-// language construct (issue: "Models").
+// models/ together must use every library function of docs/hyperfun/LIBRARY.md sections 2
+// to 6 and every language construct (issue: "Models").
 
 #include <filesystem>
 #include <set>
@@ -9,6 +9,7 @@
 #include "hf2glsl/builtins.hpp"
 #include "hf2glsl/checked_program.hpp"
 #include "hf2glsl/compile.hpp"
+#include "tests/data_files.hpp"
 
 namespace hf {
 namespace {
@@ -97,16 +98,17 @@ class Usage {
 
 Usage usage_of_models() {
     Usage usage;
-    for (const auto& entry : fs::directory_iterator(HFSKETCH_MODELS_DIR)) {
-        if (entry.path().extension() != ".hf") {
+    for (const fs::path& model : test::data_files(HFSKETCH_MODELS_DIR, ".hf")) {
+        std::string error;
+        const auto source = read_source_file(model.string(), error);
+        EXPECT_TRUE(source) << error;
+        if (!source) {
             continue;
         }
-        std::string error;
-        const auto source = read_source_file(entry.path().string(), error);
         CompileOptions options;
         options.emit_glsl = false;
         const CompileResult result = compile(*source, options);
-        EXPECT_TRUE(result.ok) << entry.path();
+        EXPECT_TRUE(result.ok) << model;
         if (result.ok) {
             usage.program(result.program->program);
         }

@@ -59,11 +59,7 @@ void expect_gpu_matches_cpu(const ModelCase& model, Backend backend) {
     EXPECT_GT(agreement.compared, 0) << "no point was compared: " << summary(agreement);
 }
 
-TEST(ModelFolders, exist) {
-    for (const std::filesystem::path& folder : model_folders()) {
-        EXPECT_TRUE(std::filesystem::is_directory(folder)) << folder << " is not a folder";
-    }
-}
+TEST(ModelFolders, exist) { expect_model_folders(); }
 
 std::string case_name(const testing::TestParamInfo<ModelCase>& info) { return info.param.name; }
 

@@ -164,5 +164,7 @@ std::string case_name(const testing::TestParamInfo<ModelCase>& info) { return in
 
 INSTANTIATE_TEST_SUITE_P(Models, EglInterval, testing::ValuesIn(all_model_cases()), case_name);
 
+TEST(ModelFolders, exist) { expect_model_folders(); }
+
 } // namespace
 } // namespace hf::test

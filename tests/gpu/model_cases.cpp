@@ -4,6 +4,8 @@
 #include <cctype>
 #include <map>
 
+#include "tests/data_files.hpp"
+
 namespace hf::test {
 namespace {
 
@@ -27,11 +29,8 @@ ModelCase make_case(const std::string& tag, const std::filesystem::path& path) {
 
 std::vector<ModelCase> folder_cases(const std::string& tag, const std::filesystem::path& folder) {
     std::vector<ModelCase> cases;
-    std::error_code error;
-    for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
-        if (entry.is_regular_file() && entry.path().extension() == ".hf") {
-            cases.push_back(make_case(tag, entry.path()));
-        }
+    for (const std::filesystem::path& file : data_files(folder, ".hf")) {
+        cases.push_back(make_case(tag, file));
     }
     std::sort(cases.begin(), cases.end(),
               [](const ModelCase& a, const ModelCase& b) { return a.name < b.name; });
@@ -64,14 +63,10 @@ CompiledCase compile_case(const ModelCase& model, bool with_glsl) {
     return result;
 }
 
-std::vector<std::filesystem::path> model_folders() {
-    return {HFSKETCH_MODELS_DIR, HFSKETCH_SHARED_MODELS_DIR, HFSKETCH_SPEC_VALID_DIR};
-}
-
 std::vector<ModelCase> render_model_cases() {
     std::vector<ModelCase> cases = folder_cases("models", HFSKETCH_MODELS_DIR);
-    for (ModelCase& shared : folder_cases("shared", HFSKETCH_SHARED_MODELS_DIR)) {
-        cases.push_back(std::move(shared));
+    for (ModelCase& other : folder_cases("others", HFSKETCH_OTHERS_MODELS_DIR)) {
+        cases.push_back(std::move(other));
     }
     return cases;
 }
@@ -89,9 +84,15 @@ std::vector<ModelCase> osmesa_model_cases() {
     std::vector<ModelCase> cases;
     for (const char* file : k_osmesa_files) {
         cases.push_back(
-            make_case("shared", std::filesystem::path(HFSKETCH_SHARED_MODELS_DIR) / file));
+            make_case("others", std::filesystem::path(HFSKETCH_OTHERS_MODELS_DIR) / file));
     }
     return cases;
+}
+
+void expect_model_folders() {
+    expect_data_folder(HFSKETCH_MODELS_DIR, ".hf", "the project's models");
+    expect_data_folder(HFSKETCH_OTHERS_MODELS_DIR, ".hf", "the models written by others");
+    expect_data_folder(HFSKETCH_SPEC_VALID_DIR, ".hf", "the spec programs that must work");
 }
 
 } // namespace hf::test

@@ -12,7 +12,7 @@ namespace hf::test {
 
 /// One model file and the object of it to compile.
 struct ModelCase {
-    /// Test name: folder tag and file stem, letters, digits and '_' only ("shared_csg").
+    /// Test name: folder tag and file stem, letters, digits and '_' only ("others_csg").
     std::string name;
     std::filesystem::path path;
     /// Object to compile; empty for the front end's default.
@@ -35,20 +35,20 @@ struct CompiledCase {
 /// Reads and compiles `model` (with GLSL when `with_glsl`).
 CompiledCase compile_case(const ModelCase& model, bool with_glsl);
 
-/// The folders models are read from (set by CMake: HFSKETCH_MODELS_DIR and
-/// HFSKETCH_SHARED_MODELS_DIR).
-std::vector<std::filesystem::path> model_folders();
-
 /// Every *.hf file of every model folder, sorted by name within each folder. A missing folder
-/// contributes nothing (ModelFolders.exist fails for it).
+/// contributes nothing (expect_model_folders fails for it).
 std::vector<ModelCase> all_model_cases();
 
 /// The models a picture is made of: every *.hf file of HFSKETCH_MODELS_DIR and
-/// HFSKETCH_SHARED_MODELS_DIR (not the spec programs), sorted by name within each folder.
+/// HFSKETCH_OTHERS_MODELS_DIR (not the spec programs), sorted by name within each folder.
 std::vector<ModelCase> render_model_cases();
 
-/// The few shared models the OSMesa variant runs on; a missing file stays in the list, so its
-/// test fails.
+/// The few models written by others that the OSMesa variant runs on; a missing file stays in
+/// the list, so its test fails.
 std::vector<ModelCase> osmesa_model_cases();
+
+/// Fails the current test for each model folder that is missing or holds no *.hf file: every
+/// test program made from the folders runs it as ModelFolders.exist.
+void expect_model_folders();
 
 } // namespace hf::test

@@ -10,7 +10,7 @@ target_link_libraries(interval_tests
     PRIVATE hf2glsl_core hfsketch_test_boxes GTest::gtest_main hfsketch_warnings)
 target_compile_definitions(interval_tests PRIVATE
     HFSKETCH_MODELS_DIR="${HFSKETCH_MODELS_DIR}"
-    HFSKETCH_SHARED_MODELS_DIR="${HFSKETCH_SHARED_MODELS_DIR}"
+    HFSKETCH_OTHERS_MODELS_DIR="${HFSKETCH_OTHERS_MODELS_DIR}"
     HFSKETCH_SPEC_VALID_DIR="${PROJECT_SOURCE_DIR}/tests/spec/valid")
-gtest_discover_tests(interval_tests TEST_PREFIX "interval." DISCOVERY_MODE PRE_TEST
+gtest_discover_tests(interval_tests TEST_PREFIX "interval."
                      NO_PRETTY_VALUES)

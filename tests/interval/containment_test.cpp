@@ -132,5 +132,7 @@ std::string case_name(const testing::TestParamInfo<ModelCase>& info) { return in
 
 INSTANTIATE_TEST_SUITE_P(Models, Containment, testing::ValuesIn(all_model_cases()), case_name);
 
+TEST(ModelFolders, exist) { expect_model_folders(); }
+
 } // namespace
 } // namespace hf::test

@@ -26,13 +26,13 @@ target_compile_definitions(render_tests PRIVATE
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
 
 # The default (interval) marching against the dense reference on every model of models/ and
-# HFSKETCH_SHARED_MODELS_DIR (tests/gpu/CMakeLists.txt), on a lattice of rays per model.
+# HFSKETCH_OTHERS_MODELS_DIR (tests/CMakeLists.txt), on a lattice of rays per model.
 add_executable(marching_tests marching_test.cpp ../gpu/model_cases.cpp)
 target_link_libraries(marching_tests
     PRIVATE hfsketch_render_core GTest::gtest_main hfsketch_warnings)
 target_compile_definitions(marching_tests PRIVATE
     HFSKETCH_MODELS_DIR="${HFSKETCH_MODELS_DIR}"
-    HFSKETCH_SHARED_MODELS_DIR="${HFSKETCH_SHARED_MODELS_DIR}"
+    HFSKETCH_OTHERS_MODELS_DIR="${HFSKETCH_OTHERS_MODELS_DIR}"
     HFSKETCH_SPEC_VALID_DIR="${PROJECT_SOURCE_DIR}/tests/spec/valid"
     HFSKETCH_RENDER_DIFF_DIR="${CMAKE_CURRENT_BINARY_DIR}/diffs")
 gtest_discover_tests(marching_tests DISCOVERY_TIMEOUT 60)

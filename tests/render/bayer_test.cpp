@@ -1,4 +1,5 @@
-// D(4) and D(8) against the standard Bayer matrices (seed/NOTES.md gives rows 0 and 7 of D(8)).
+// D(4) and D(8) against the standard Bayer matrices (docs/paper-notes.md gives rows 0 and 7
+// of D(8)).
 #include <algorithm>
 #include <array>
 

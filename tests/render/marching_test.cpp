@@ -1,6 +1,6 @@
 // The marching of the CPU reference (docs/rendering.md, "Marching"): the grid helpers, and the
 // default interval marching against the dense reference on every model of models/ and
-// ../shared/hyperfun/models/.
+// models/others/.
 //
 // The dense reference evaluates the CPU interpreter at up to ~2400 grid points a ray, and one
 // evaluation of the tiger costs ~10 us, so a whole 300x300 picture per model is out of reach
@@ -132,6 +132,7 @@ INSTANTIATE_TEST_SUITE_P(Models, CpuIntervalMatchesDense,
                          testing::ValuesIn(hf::test::render_model_cases()), case_name);
 
 TEST(CpuIntervalMatchesDense, EveryFolderHasModels) {
+    hf::test::expect_model_folders();
     EXPECT_GE(hf::test::render_model_cases().size(), 20u);
 }
 

@@ -25,7 +25,7 @@ constexpr double k_half_box = 5.5;
 constexpr double k_pixel = 2 * k_half_box / k_size;
 constexpr int k_block = 8;
 
-// The standard D(8) (seed/NOTES.md), written out here rather than read from the renderer.
+// The standard D(8) (docs/paper-notes.md), written out here rather than read from the renderer.
 constexpr std::array<std::array<int, 8>, 8> k_d8{{
     {0, 32, 8, 40, 2, 34, 10, 42},
     {48, 16, 56, 24, 50, 18, 58, 26},

@@ -8,7 +8,7 @@ target_link_libraries(render_gpu_test
 target_compile_definitions(render_gpu_test PRIVATE
     HFSKETCH_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
     HFSKETCH_RENDER_DIFF_DIR="${CMAKE_CURRENT_BINARY_DIR}/diffs")
-gtest_discover_tests(render_gpu_test TEST_PREFIX "render_gpu." DISCOVERY_MODE PRE_TEST
+gtest_discover_tests(render_gpu_test TEST_PREFIX "render_gpu."
                      NO_PRETTY_VALUES
                      PROPERTIES LABELS gpu ENVIRONMENT "${HFSKETCH_GL_TEST_ENVIRONMENT}")
 
@@ -18,14 +18,14 @@ set_tests_properties(hfsketch_cli
     PROPERTIES LABELS gpu ENVIRONMENT "${HFSKETCH_GL_TEST_ENVIRONMENT}")
 
 # The default (interval) marching of the shaders against their dense reference, every pixel at
-# 300x300 of every model of models/ and HFSKETCH_SHARED_MODELS_DIR.
+# 300x300 of every model of models/ and HFSKETCH_OTHERS_MODELS_DIR.
 add_executable(hit_mask_test hit_mask_test.cpp ../gpu/model_cases.cpp)
 target_link_libraries(hit_mask_test PRIVATE hfsketch_renderer GTest::gtest_main hfsketch_warnings)
 target_compile_definitions(hit_mask_test PRIVATE
     HFSKETCH_MODELS_DIR="${HFSKETCH_MODELS_DIR}"
-    HFSKETCH_SHARED_MODELS_DIR="${HFSKETCH_SHARED_MODELS_DIR}"
+    HFSKETCH_OTHERS_MODELS_DIR="${HFSKETCH_OTHERS_MODELS_DIR}"
     HFSKETCH_SPEC_VALID_DIR="${PROJECT_SOURCE_DIR}/tests/spec/valid"
     HFSKETCH_RENDER_DIFF_DIR="${CMAKE_CURRENT_BINARY_DIR}/diffs")
-gtest_discover_tests(hit_mask_test TEST_PREFIX "hit_mask." DISCOVERY_MODE PRE_TEST
+gtest_discover_tests(hit_mask_test TEST_PREFIX "hit_mask."
                      NO_PRETTY_VALUES
                      PROPERTIES LABELS gpu ENVIRONMENT "${HFSKETCH_GL_TEST_ENVIRONMENT}")

@@ -1,6 +1,6 @@
 // The default (interval) marching of the shaders against the dense reference of the shaders
 // (--marching dense), every pixel of a 300x300 picture of every model of models/ and
-// ../shared/hyperfun/models/ (issue 5): hit/miss agrees on at least 99.9% of the pixels, and
+// models/others/ (issue 5): hit/miss agrees on at least 99.9% of the pixels, and
 // where both hit, the depths are within 1e-3 of the bbox diagonal. Also one perspective,
 // orbited view of the chair, whose tile boxes are frustum slices.
 //
@@ -68,6 +68,8 @@ std::string case_name(const testing::TestParamInfo<hf::test::ModelCase>& info) {
 
 INSTANTIATE_TEST_SUITE_P(Models, GpuIntervalMatchesDense,
                          testing::ValuesIn(hf::test::render_model_cases()), case_name);
+
+TEST(ModelFolders, exist) { hf::test::expect_model_folders(); }
 
 TEST(GpuIntervalMatchesDenseViews, ChairPerspectiveOrbit) {
     const hf::test::ModelCase chair{"chair", std::string(HFSKETCH_MODELS_DIR) + "/chair.hf", ""};

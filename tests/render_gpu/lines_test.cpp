@@ -24,7 +24,7 @@ namespace {
 
 struct WidthCase {
     const char* model;
-    double paper_threshold; ///< the paper's threshold for the model (seed/NOTES.md)
+    double paper_threshold; ///< the paper's threshold for the model (docs/paper-notes.md)
     double line_width;
     /// Skip the points where inner lines meet the outline (measure_silhouette_width), and
     /// allow 1 point in 1000 off by more than a pixel (a jog of the outline that the corner

@@ -9,6 +9,7 @@
 
 #include "hf2glsl/compile.hpp"
 #include "hf2glsl/evaluator.hpp"
+#include "tests/data_files.hpp"
 
 namespace hf {
 namespace {
@@ -60,12 +61,9 @@ SpecFile read_spec(const std::string& path) {
 
 std::vector<std::string> spec_files() {
     std::vector<std::string> files;
-    for (const auto& entry : fs::recursive_directory_iterator(HFSKETCH_SPEC_DIR)) {
-        if (entry.path().extension() == ".hf") {
-            files.push_back(entry.path().string());
-        }
+    for (const fs::path& file : test::data_files(HFSKETCH_SPEC_DIR, ".hf", true)) {
+        files.push_back(file.string());
     }
-    std::sort(files.begin(), files.end());
     return files;
 }
 
@@ -128,7 +126,10 @@ TEST_P(Spec, BehavesAsWritten) {
 INSTANTIATE_TEST_SUITE_P(Files, Spec, ::testing::ValuesIn(spec_files()),
                          [](const auto& test_info) { return test_name(test_info.param); });
 
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(Spec);
+
 TEST(SpecSuite, HasAtLeastFortyErrorCases) {
+    test::expect_data_folder(HFSKETCH_SPEC_DIR, ".hf", "the spec files", true);
     int errors = 0;
     for (const std::string& path : spec_files()) {
         errors += read_spec(path).expected_errors.empty() ? 0 : 1;
