@@ -67,8 +67,9 @@ hfsketch_build() {
 }
 
 # Everything a script needs before it runs: packages, then a build, from the repository root.
+# The arguments go to hfsketch_build (--target hfsketch builds only the renderer).
 hfsketch_setup() {
     cd "$hfsketch_root" || exit 1
     hfsketch_install_packages
-    hfsketch_build
+    hfsketch_build "$@"
 }

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fuzzes the front end: builds tests/fuzz/hf2glsl_fuzzer (clang, libFuzzer, ASan and UBSan) in
 # a build folder of its own and runs it for SECONDS seconds (default 60), starting from every
-# model of models/, tests/spec/ and ../shared/hyperfun/models/ (copied into a temporary corpus,
+# model of models/ (models/others/ included) and tests/spec/ (copied into a temporary corpus,
 # so the repository is never written). Prints the number of inputs run, and exits non-zero on any
 # finding: a crash or sanitizer report, a leak, an input running over 10 s, or over 2 GiB of
 # memory. libFuzzer saves the input of a finding as crash-*, leak-*, timeout-* or oom-* in the
@@ -36,7 +36,7 @@ corpus=${HFSKETCH_FUZZ_CORPUS:-$work/corpus}
 mkdir -p "$corpus"
 # Seeds: each file under a name of its own (same-named files exist in several folders).
 shopt -s globstar nullglob
-seeds=(models/*.hf tests/spec/**/*.hf ../shared/hyperfun/models/*.hf)
+seeds=(models/**/*.hf tests/spec/**/*.hf)
 for seed in "${seeds[@]}"; do
     cp "$seed" "$corpus/seed_${seed//\//_}"
 done

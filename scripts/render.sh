@@ -1,16 +1,12 @@
 #!/usr/bin/env bash
-# Builds hfsketch and renders the default model (models/tiger.hf, else models/sphere.hf) to
-# sketch.png in the repository root. Arguments go to `hfsketch render`; paths in them are
-# relative to the repository root.
+# Builds hfsketch (the renderer only: scripts/test.sh builds the tests) and renders the default
+# model (models/tiger.hf, else models/sphere.hf) to sketch.png in the repository root. Arguments
+# go to `hfsketch render`; paths in them are relative to the repository root.
 set -euo pipefail
 # shellcheck source=scripts/common.sh
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
-hfsketch_setup
+hfsketch_setup --target hfsketch
 binary="$HFSKETCH_BUILD_DIR/host/hfsketch"
-if [ ! -x "$binary" ]; then
-    echo "hfsketch render is not built yet (issue 3)" >&2
-    exit 1
-fi
 model=models/tiger.hf
 if [ ! -f "$model" ]; then
     model=models/sphere.hf
