@@ -50,6 +50,7 @@ add_library(hfsketch_host STATIC
     gl/float_texture.cpp
     gl/float_target.cpp
     context/gl_context.cpp
+    context/egl_device_order.cpp
     context/unavailable_backends.cpp
     field_probe.cpp)
 target_compile_features(hfsketch_host PUBLIC cxx_std_20)

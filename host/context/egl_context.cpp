@@ -69,14 +69,22 @@ bool has_extension(const char* list, std::string_view name) {
 
 const char* platform_name(EglPlatform platform) {
     switch (platform) {
-    case EglPlatform::Surfaceless:
-        return "surfaceless platform";
     case EglPlatform::Device:
         return "device platform";
+    case EglPlatform::Surfaceless:
+        return "surfaceless platform";
     case EglPlatform::DefaultDisplay:
         return "default display";
     }
     return "unknown platform";
+}
+
+/// "device platform (device 2)", "surfaceless platform": an attempt as messages name it.
+std::string attempt_name(const EglAttempt& attempt) {
+    return attempt.platform == EglPlatform::Device
+               ? std::string(platform_name(attempt.platform)) + " (device " +
+                     std::to_string(attempt.device) + ")"
+               : platform_name(attempt.platform);
 }
 
 void* egl_loader(const char* name) { return reinterpret_cast<void*>(eglGetProcAddress(name)); }
@@ -118,10 +126,15 @@ class EglContext final : public GlContext {
 
     std::string backend() const override { return "EGL, " + platform_; }
 
+    std::string software_fallback() const override { return software_fallback_; }
+
+    void set_software_fallback(std::string sentence) { software_fallback_ = std::move(sentence); }
+
   private:
     EGLDisplay display_;
     EGLContext context_;
     std::string platform_;
+    std::string software_fallback_;
 };
 
 /// An OpenGL 4.5 core context on the initialised `display`; EGL_NO_CONTEXT and `error` when
@@ -163,12 +176,8 @@ EGLContext create_core_context(EGLDisplay display, std::string& error) {
     return context;
 }
 
-/// A current context on `candidate`, or nullptr with `error` saying why not.
-std::unique_ptr<GlContext> try_display(const DisplayCandidate& candidate, std::string& error) {
-    if (candidate.display == EGL_NO_DISPLAY) {
-        error = egl_failure("eglGetPlatformDisplay");
-        return nullptr;
-    }
+/// A current context on `candidate` (a display), or nullptr with `error` saying why not.
+std::unique_ptr<EglContext> try_display(const DisplayCandidate& candidate, std::string& error) {
     EGLint major = 0;
     EGLint minor = 0;
     if (eglInitialize(candidate.display, &major, &minor) != EGL_TRUE) {
@@ -186,81 +195,161 @@ std::unique_ptr<GlContext> try_display(const DisplayCandidate& candidate, std::s
     return context;
 }
 
-/// The displays one platform offers (none, with `error` set, when it is unsupported).
-std::vector<DisplayCandidate> platform_displays(EglPlatform platform, std::string& error) {
-    const char* client_extensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-    if (client_extensions == nullptr) {
-        eglGetError(); // No EGL_EXT_client_extensions: clear the error and carry on without.
-    }
-    const auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
-        eglGetProcAddress("eglGetPlatformDisplayEXT"));
-    const bool platform_base =
-        has_extension(client_extensions, "EGL_EXT_platform_base") && get_platform_display;
+/// The client extensions and eglGetPlatformDisplayEXT, when EGL_EXT_platform_base has it.
+struct PlatformBase {
+    const char* client_extensions = nullptr;
+    PFNEGLGETPLATFORMDISPLAYEXTPROC get_platform_display = nullptr;
 
-    switch (platform) {
+    PlatformBase() {
+        client_extensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+        if (client_extensions == nullptr) {
+            eglGetError(); // No EGL_EXT_client_extensions: clear the error and carry on without.
+        }
+        if (has_extension(client_extensions, "EGL_EXT_platform_base")) {
+            get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+                eglGetProcAddress("eglGetPlatformDisplayEXT"));
+        }
+    }
+
+    bool has(std::string_view extension) const {
+        return get_platform_display != nullptr && has_extension(client_extensions, extension);
+    }
+};
+
+/// The devices of EGL_EXT_device_enumeration: their handles and descriptions, index for index.
+struct EglDevices {
+    std::vector<EGLDeviceEXT> handles;
+    std::vector<EglDeviceInfo> infos;
+};
+
+/// A string of `device` (nullptr: "") without leaving an EGL error behind.
+std::string device_string(PFNEGLQUERYDEVICESTRINGEXTPROC query, EGLDeviceEXT device, EGLint name) {
+    const char* text = query(device, name);
+    if (text == nullptr) {
+        eglGetError();
+        return "";
+    }
+    return text;
+}
+
+/// Every device EGL offers; none with `why` set when it cannot list them.
+EglDevices enumerate_devices(const PlatformBase& base, std::string& why) {
+    const auto query_devices =
+        reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+    const auto query_string = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(
+        eglGetProcAddress("eglQueryDeviceStringEXT"));
+    if (!base.has("EGL_EXT_platform_device") || !query_devices || !query_string) {
+        why = "EGL_EXT_platform_device is not supported";
+        return {};
+    }
+    EGLint count = 0;
+    if (query_devices(0, nullptr, &count) != EGL_TRUE) {
+        why = egl_failure("eglQueryDevicesEXT");
+        return {};
+    }
+    EglDevices devices;
+    devices.handles.resize(static_cast<std::size_t>(std::max(count, 0)));
+    if (count > 0 && query_devices(count, devices.handles.data(), &count) != EGL_TRUE) {
+        why = egl_failure("eglQueryDevicesEXT");
+        return {};
+    }
+    devices.handles.resize(static_cast<std::size_t>(std::max(count, 0)));
+    for (std::size_t i = 0; i < devices.handles.size(); ++i) {
+        const EGLDeviceEXT handle = devices.handles[i];
+        const std::string extensions = device_string(query_string, handle, EGL_EXTENSIONS);
+        EglDeviceInfo info;
+        info.index = static_cast<int>(i);
+        info.software = has_extension(extensions.c_str(), "EGL_MESA_device_software");
+        if (has_extension(extensions.c_str(), "EGL_EXT_device_drm")) {
+            info.drm_node = device_string(query_string, handle, EGL_DRM_DEVICE_FILE_EXT);
+        }
+        if (info.drm_node.empty() &&
+            has_extension(extensions.c_str(), "EGL_EXT_device_drm_render_node")) {
+            info.drm_node = device_string(query_string, handle, EGL_DRM_RENDER_NODE_FILE_EXT);
+        }
+        if (has_extension(extensions.c_str(), "EGL_EXT_device_query_name")) {
+            info.vendor = device_string(query_string, handle, EGL_VENDOR);
+            info.renderer = device_string(query_string, handle, EGL_RENDERER_EXT);
+        }
+        devices.infos.push_back(std::move(info));
+    }
+    return devices;
+}
+
+/// The display of `attempt`; EGL_NO_DISPLAY with `error` set when EGL gives none.
+EGLDisplay attempt_display(const EglAttempt& attempt, const PlatformBase& base,
+                           const EglDevices& devices, std::string& error) {
+    EGLDisplay display = EGL_NO_DISPLAY;
+    switch (attempt.platform) {
+    case EglPlatform::Device:
+        display = base.get_platform_display(
+            EGL_PLATFORM_DEVICE_EXT, devices.handles[static_cast<std::size_t>(attempt.device)],
+            nullptr);
+        break;
     case EglPlatform::Surfaceless:
-        if (!platform_base || !has_extension(client_extensions, "EGL_MESA_platform_surfaceless")) {
+        if (!base.has("EGL_MESA_platform_surfaceless")) {
             error = "EGL_MESA_platform_surfaceless is not supported";
-            return {};
+            return EGL_NO_DISPLAY;
         }
-        return {{get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr),
-                 platform_name(platform)}};
-    case EglPlatform::Device: {
-        const auto query_devices =
-            reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
-        const auto query_device_string = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(
-            eglGetProcAddress("eglQueryDeviceStringEXT"));
-        if (!platform_base || !has_extension(client_extensions, "EGL_EXT_platform_device") ||
-            !query_devices || !query_device_string) {
-            error = "EGL_EXT_platform_device is not supported";
-            return {};
-        }
-        EGLint count = 0;
-        if (query_devices(0, nullptr, &count) != EGL_TRUE || count <= 0) {
-            error = "no EGL devices";
-            return {};
-        }
-        std::vector<EGLDeviceEXT> devices(static_cast<std::size_t>(count));
-        query_devices(count, devices.data(), &count);
-        devices.resize(static_cast<std::size_t>(count));
-        std::stable_partition(devices.begin(), devices.end(), [&](EGLDeviceEXT device) {
-            return !has_extension(query_device_string(device, EGL_EXTENSIONS),
-                                  "EGL_MESA_device_software");
-        });
-        std::vector<DisplayCandidate> candidates;
-        for (std::size_t i = 0; i < devices.size(); ++i) {
-            candidates.push_back(
-                {get_platform_display(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr),
-                 std::string(platform_name(platform)) + " (device " + std::to_string(i) + ")"});
-        }
-        return candidates;
-    }
+        display =
+            base.get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+        break;
     case EglPlatform::DefaultDisplay:
-        return {{eglGetDisplay(EGL_DEFAULT_DISPLAY), platform_name(platform)}};
+        display = eglGetDisplay(EGL_DEFAULT_DISPLAY);
+        if (display == EGL_NO_DISPLAY) {
+            error = egl_failure("eglGetDisplay");
+        }
+        return display;
     }
-    return {};
+    if (display == EGL_NO_DISPLAY) {
+        error = egl_failure("eglGetPlatformDisplayEXT");
+    }
+    return display;
 }
 
 } // namespace
 
+std::vector<EglDeviceInfo> list_egl_devices(std::string& why) {
+    return enumerate_devices(PlatformBase{}, why).infos;
+}
+
 std::unique_ptr<GlContext> create_egl_surfaceless_context(std::string& error,
                                                           const EglContextOptions& options) {
+    const PlatformBase base;
     std::string reasons;
     const auto add_reason = [&](const std::string& what, const std::string& why) {
         reasons += (reasons.empty() ? "" : "; ") + what + ": " + why;
     };
-    for (EglPlatform platform : options.platforms) {
+    std::string devices_why;
+    const EglDevices devices = enumerate_devices(base, devices_why);
+    if (!devices_why.empty() || devices.infos.empty()) {
+        add_reason(platform_name(EglPlatform::Device),
+                   devices_why.empty() ? "EGL offers no devices" : devices_why);
+    }
+    const std::vector<EglAttempt> order = egl_attempt_order(devices.infos, options.device);
+    if (options.device && order.empty()) {
+        error = "no GL context available: " + no_such_egl_device(*options.device, devices.infos);
+        return nullptr;
+    }
+    for (const EglAttempt& attempt : order) {
         std::string why;
-        const std::vector<DisplayCandidate> candidates = platform_displays(platform, why);
-        if (candidates.empty()) {
-            add_reason(platform_name(platform), why);
-        }
-        for (const DisplayCandidate& candidate : candidates) {
-            if (std::unique_ptr<GlContext> context = try_display(candidate, why)) {
-                return context;
-            }
+        const DisplayCandidate candidate{attempt_display(attempt, base, devices, why),
+                                         attempt_name(attempt)};
+        if (candidate.display == EGL_NO_DISPLAY) {
             add_reason(candidate.name, why);
+            continue;
         }
+        std::unique_ptr<EglContext> context = try_display(candidate, why);
+        if (!context) {
+            add_reason(candidate.name, why);
+            continue;
+        }
+        const std::string renderer = context->gl_string(GL_RENDERER);
+        if (is_software_fallback(devices.infos, attempt, renderer, options.device)) {
+            context->set_software_fallback("rendering in software (" + renderer +
+                                           ") although EGL offers a hardware device: " + reasons);
+        }
+        return context;
     }
     error = "no GL context available: " + (reasons.empty() ? "no EGL platform to try" : reasons);
     return nullptr;

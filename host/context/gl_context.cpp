@@ -1,18 +1,14 @@
 #include "host/context/gl_context.hpp"
 
 namespace hf::host {
-namespace {
-
-std::string gl_string(const GlFunctions& gl, GLenum name) {
-    const GLubyte* text = gl.glGetString(name);
+std::string GlContext::gl_string(GLenum name) const {
+    const GLubyte* text = gl_.glGetString(name);
     return text == nullptr ? "(unknown)" : reinterpret_cast<const char*>(text);
 }
 
-} // namespace
-
 std::string GlContext::describe() const {
-    return backend() + ": " + gl_string(gl_, GL_VENDOR) + ", " + gl_string(gl_, GL_RENDERER) +
-           ", OpenGL " + gl_string(gl_, GL_VERSION);
+    return backend() + ": " + gl_string(GL_VENDOR) + ", " + gl_string(GL_RENDERER) + ", OpenGL " +
+           gl_string(GL_VERSION);
 }
 
 bool GlContext::load_functions(std::string& error) {

@@ -29,9 +29,17 @@ class GlContext {
     /// The GL functions, resolved when the context was made.
     const GlFunctions& gl() const { return gl_; }
 
+    /// glGetString(`name`) of this context, which must be current; "(unknown)" when the driver
+    /// gives none.
+    std::string gl_string(GLenum name) const;
+
     /// "<backend>: <GL_VENDOR>, <GL_RENDERER>, OpenGL <GL_VERSION>" of this context, which must
     /// be current.
     std::string describe() const;
+
+    /// A sentence when the context renders in software although a hardware device was
+    /// offered, naming the renderer and why each hardware device failed; empty otherwise.
+    virtual std::string software_fallback() const { return {}; }
 
   protected:
     GlContext() = default;

@@ -7,6 +7,11 @@
 namespace hf::host {
 
 #ifndef HFSKETCH_HAVE_EGL
+std::vector<EglDeviceInfo> list_egl_devices(std::string& why) {
+    why = "hfsketch was built without EGL (install libegl-dev and reconfigure)";
+    return {};
+}
+
 std::unique_ptr<GlContext> create_egl_surfaceless_context(std::string& error,
                                                           const EglContextOptions&) {
     error = "no GL context available: hfsketch was built without EGL (install libegl-dev and "
