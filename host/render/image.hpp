@@ -53,8 +53,20 @@ struct RenderStats {
     std::vector<std::pair<std::string, double>> pass_ms;
 };
 
+/// The GL a GPU render ran on, as the driver names it (glGetString); all empty on the CPU.
+struct GlUsed {
+    /// How the context was made: "EGL, device platform (device 0)", "OSMesa".
+    std::string backend;
+    std::string vendor;
+    std::string renderer;
+    std::string version;
+    /// A sentence when the render ran in software although EGL offered a hardware device
+    /// (host::GlContext::software_fallback); empty otherwise.
+    std::string software_fallback;
+};
+
 /// The output of a render: the picture, the strokes (for --svg) and the silhouette outline
-/// polylines in pixel coordinates (for --svg), and the counters.
+/// polylines in pixel coordinates (for --svg), the counters and the GL it ran on.
 struct RenderResult {
     GreyImage image;
     std::vector<StrokeSegment> strokes;
@@ -65,6 +77,7 @@ struct RenderResult {
     /// 1 where the pixel's ray hit the solid (row-major, as the image).
     std::vector<std::uint8_t> hit_mask;
     RenderStats stats;
+    GlUsed gl;
 };
 
 } // namespace hf::render

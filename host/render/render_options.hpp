@@ -43,6 +43,18 @@ enum class StrokeAnchor {
 enum class Backend { Gpu, Cpu };
 enum class GlApi { Egl, Osmesa };
 
+/// The headless GL context of the GPU back end.
+struct GlChoice {
+    // Not explicit: a GlApi alone is a choice (EGL's default order).
+    GlChoice(GlApi gl_api = GlApi::Egl, std::optional<int> device = std::nullopt)
+        : api(gl_api), egl_device(device) {}
+
+    GlApi api;
+    /// The EGL device to use alone (--gl-device N); none: a hardware device first, software
+    /// only when nothing else works (host/context/egl_device_order.hpp).
+    std::optional<int> egl_device;
+};
+
 struct RenderOptions {
     Style style = Style::Strokes;
     int width = 600;

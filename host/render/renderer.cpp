@@ -35,7 +35,7 @@ bool check_image_size(const RenderOptions& options, std::string& error) {
 }
 
 std::optional<RenderResult> render_model(const CompileResult& model, const RenderOptions& options,
-                                         Backend backend, GlApi gl_api, std::string& error) {
+                                         Backend backend, const GlChoice& gl, std::string& error) {
     if (!model.ok) {
         error = "the model did not compile";
         return std::nullopt;
@@ -47,9 +47,9 @@ std::optional<RenderResult> render_model(const CompileResult& model, const Rende
         return render_cpu(model, options);
     }
     Clock::time_point start = Clock::now();
-    std::unique_ptr<host::GlContext> context = gl_api == GlApi::Egl
-                                                   ? host::create_egl_surfaceless_context(error)
-                                                   : host::create_osmesa_context(error);
+    std::unique_ptr<host::GlContext> context =
+        gl.api == GlApi::Egl ? host::create_egl_surfaceless_context(error, {gl.egl_device})
+                             : host::create_osmesa_context(error);
     if (!context) {
         return std::nullopt;
     }
@@ -65,6 +65,9 @@ std::optional<RenderResult> render_model(const CompileResult& model, const Rende
     if (result) {
         std::vector<std::pair<std::string, double>>& pass_ms = result->stats.pass_ms;
         pass_ms.insert(pass_ms.begin(), {{"context", context_ms}, {"shaders", shaders_ms}});
+        result->gl = {context->backend(), context->gl_string(GL_VENDOR),
+                      context->gl_string(GL_RENDERER), context->gl_string(GL_VERSION),
+                      context->software_fallback()};
     }
     return result;
 }

@@ -19,12 +19,13 @@ inline constexpr int k_max_image_size = 16384;
 bool check_image_size(const RenderOptions& options, std::string& error);
 
 /// Renders `model` (a successful compile) with `options`: Backend::Gpu makes a headless context
-/// of `gl_api` (EGL surfaceless or OSMesa) and draws with a GpuRenderer; Backend::Cpu calls
-/// render_cpu (one thread per core; `gl_api` is ignored). Returns nullopt and sets `error` to a
+/// of `gl` (EGL surfaceless or OSMesa) and draws with a GpuRenderer; Backend::Cpu calls
+/// render_cpu (one thread per core; `gl` is ignored). Returns nullopt and sets `error` to a
 /// plain sentence when the size is out of range, no GL context can be made ("no GL context
 /// available: ..."), a shader does not compile or GL reports an error. On the GPU the pass
-/// timings start with "context" (making the context) and "shaders" (compiling the programs).
+/// timings start with "context" (making the context) and "shaders" (compiling the programs),
+/// and the result names the GL it ran on.
 std::optional<RenderResult> render_model(const CompileResult& model, const RenderOptions& options,
-                                         Backend backend, GlApi gl_api, std::string& error);
+                                         Backend backend, const GlChoice& gl, std::string& error);
 
 } // namespace hf::render

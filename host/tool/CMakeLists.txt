@@ -5,7 +5,8 @@ if(NOT HFSKETCH_CLI11_INCLUDE_DIR)
 endif()
 
 add_executable(hfsketch
-    main.cpp render_options_cli.cpp render_command.cpp view_command.cpp bench_command.cpp)
+    main.cpp render_options_cli.cpp render_command.cpp view_command.cpp bench_command.cpp
+    gl_device_cli.cpp json_text.cpp)
 target_include_directories(hfsketch SYSTEM PRIVATE ${HFSKETCH_CLI11_INCLUDE_DIR})
 target_link_libraries(hfsketch PRIVATE hfsketch_renderer hfsketch_warnings)
 # `hfsketch view` opens a window when GLFW was found; without it, it says what to install.

@@ -24,6 +24,8 @@
 #include "host/context/osmesa_context.hpp"
 #include "host/cpu_reference/cpu_renderer.hpp"
 #include "host/render/gpu_renderer.hpp"
+#include "host/tool/gl_device_cli.hpp"
+#include "host/tool/json_text.hpp"
 #include "host/tool/render_options_cli.hpp"
 
 extern char** environ;
@@ -109,24 +111,6 @@ std::string utc_now() {
     return text;
 }
 
-/// JSON string literal of `text`.
-std::string quoted(const std::string& text) {
-    std::string out = "\"";
-    for (char c : text) {
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += c;
-        } else if (static_cast<unsigned char>(c) < 0x20) {
-            char escape[8];
-            std::snprintf(escape, sizeof escape, "\\u%04x", c);
-            out += escape;
-        } else {
-            out += c;
-        }
-    }
-    return out + "\"";
-}
-
 std::string number(double value, int digits = 3) {
     if (!std::isfinite(value)) {
         return "null";
@@ -140,11 +124,11 @@ std::string number(double value, int digits = 3) {
 class JsonObject {
   public:
     JsonObject& add(const std::string& key, const std::string& raw) {
-        text_ += (text_.empty() ? "" : ",") + quoted(key) + ":" + raw;
+        text_ += (text_.empty() ? "" : ",") + json_quoted(key) + ":" + raw;
         return *this;
     }
     JsonObject& add_string(const std::string& key, const std::string& value) {
-        return add(key, quoted(value));
+        return add(key, json_quoted(value));
     }
     JsonObject& add_number(const std::string& key, double value, int digits = 3) {
         return add(key, number(value, digits));
@@ -461,9 +445,12 @@ StyleRow Bench::run_style(render::GpuRenderer& renderer, const CompileResult& mo
         std::filesystem::temp_directory_path() /
         ("hfsketch_bench_" + std::to_string(getpid()) + ".png");
     const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
-    const std::vector<std::string> command = {self,    "render", row.path,        "-o",
-                                              output.string(), "--style", style, "--size",
-                                              arguments_.size, "--gl",  arguments_.gl};
+    std::vector<std::string> command = {self,    "render", row.path,        "-o",
+                                        output.string(), "--style", style, "--size",
+                                        arguments_.size, "--gl",  arguments_.gl};
+    if (!arguments_.gl_device.empty()) {
+        command.insert(command.end(), {"--gl-device", arguments_.gl_device});
+    }
     for (int k = 0; k < arguments_.command_runs; ++k) {
         result.commands.push_back(time_command(command, true));
     }
@@ -744,14 +731,18 @@ std::string model_json(const ModelRow& row) {
         .str();
 }
 
-std::string machine_json(const std::string& gl) {
+/// The machine: CPU, OS and the GL of `context` (gl: GlContext::describe, and its parts).
+std::string machine_json(const host::GlContext& context) {
     utsname name{};
     uname(&name);
     return JsonObject()
         .add_string("cpu", read_first_line("/proc/cpuinfo", "model name"))
         .add_number("cores", std::thread::hardware_concurrency(), 0)
         .add_string("os", std::string(name.sysname) + " " + name.release + " " + name.machine)
-        .add_string("gl", gl)
+        .add_string("gl", context.describe())
+        .add_string("gl_vendor", context.gl_string(GL_VENDOR))
+        .add_string("gl_renderer", context.gl_string(GL_RENDERER))
+        .add_string("gl_version", context.gl_string(GL_VERSION))
         .add_string("load_average", read_first_line("/proc/loadavg", ""))
         .str();
 }
@@ -794,12 +785,32 @@ CLI::App* add_bench_command(CLI::App& app, BenchArguments& arguments) {
         ->capture_default_str();
     bench->add_option("--json", arguments.json, "JSON file to write")->capture_default_str();
     bench->add_option("--gl", arguments.gl, "Headless GL: egl or osmesa")->capture_default_str();
+    add_gl_device_option(*bench, arguments.gl_device);
     return bench;
 }
 
 int run_bench(const BenchArguments& arguments) {
     if (arguments.gl != "egl" && arguments.gl != "osmesa") {
         std::cerr << "hfsketch bench: unknown --gl '" << arguments.gl << "' (egl or osmesa)\n";
+        return k_exit_usage;
+    }
+    GlDeviceChoice device;
+    try {
+        device = parse_gl_device(arguments.gl_device);
+    } catch (const UsageError& usage) {
+        std::cerr << "hfsketch bench: " << usage.message << "\n";
+        return k_exit_usage;
+    }
+    std::string error;
+    if (device.list) {
+        if (print_gl_devices(std::cout, error)) {
+            return 0;
+        }
+        std::cerr << "hfsketch bench: " << error << "\n";
+        return k_exit_failed;
+    }
+    if (device.device && arguments.gl != "egl") {
+        std::cerr << "hfsketch bench: --gl-device needs --gl egl\n";
         return k_exit_usage;
     }
     if (arguments.runs < 1 || arguments.warmup < 0 || arguments.command_runs < 1 ||
@@ -818,16 +829,18 @@ int run_bench(const BenchArguments& arguments) {
     for (const char* variable : k_no_shader_cache) {
         putenv(const_cast<char*>(variable));
     }
-    std::string error;
-    std::unique_ptr<host::GlContext> context = arguments.gl == "egl"
-                                                   ? host::create_egl_surfaceless_context(error)
-                                                   : host::create_osmesa_context(error);
+    std::unique_ptr<host::GlContext> context =
+        arguments.gl == "egl" ? host::create_egl_surfaceless_context(error, {device.device})
+                              : host::create_osmesa_context(error);
     if (!context) {
         std::cerr << "hfsketch bench: " << error << "\n";
         return k_exit_failed;
     }
+    if (!context->software_fallback().empty()) {
+        std::cerr << "hfsketch bench: warning: " << context->software_fallback() << "\n";
+    }
     const std::string started = utc_now();
-    const std::string machine = machine_json(context->describe());
+    const std::string machine = machine_json(*context);
     std::vector<ModelRow> rows;
     try {
         Bench bench(arguments, context->gl());
@@ -842,7 +855,7 @@ int run_bench(const BenchArguments& arguments) {
         return k_exit_usage;
     }
 
-    std::cout << "Machine: " << machine << "\n\n"
+    std::cout << "GL: " << context->describe() << "\nMachine: " << machine << "\n\n"
               << table(rows, arguments) << "\nTargets (issue 5: this machine, 600x600, strokes):\n"
               << targets(rows);
     std::vector<std::string> model_items;

@@ -37,6 +37,9 @@ struct BenchArguments {
     int cpu_size = 150;
     std::string json = "bench.json";
     std::string gl = "egl";
+    /// --gl-device as typed: empty (not given), "list" or a device number; also passed to the
+    /// timed `hfsketch render` commands.
+    std::string gl_device;
 };
 
 /// Adds the `bench` subcommand with every option (and its --help text) to `app`, filling
@@ -45,7 +48,8 @@ CLI::App* add_bench_command(CLI::App& app, BenchArguments& arguments);
 
 /// Runs `hfsketch bench`. Prints "hfsketch bench: <why>" on standard error and returns 1 when
 /// a model does not compile, no GL context can be made or a render fails, 2 for bad options;
-/// 0 when the table and the JSON file were written.
+/// 0 when the table and the JSON file were written (or, for `--gl-device list`, the devices
+/// listed).
 int run_bench(const BenchArguments& arguments);
 
 } // namespace hf::tool

@@ -11,6 +11,8 @@
 #include "host/render/png_io.hpp"
 #include "host/render/renderer.hpp"
 #include "host/render/svg.hpp"
+#include "host/tool/gl_device_cli.hpp"
+#include "host/tool/json_text.hpp"
 
 namespace hf::tool {
 
@@ -26,8 +28,19 @@ std::string json_number(double value) {
     return text;
 }
 
+/// The "gl" member of the --stats line: the GL the render ran on; null on the CPU.
+std::string gl_json(const render::GlUsed& gl) {
+    if (gl.backend.empty()) {
+        return "null";
+    }
+    return "{\"backend\":" + json_quoted(gl.backend) + ",\"vendor\":" + json_quoted(gl.vendor) +
+           ",\"renderer\":" + json_quoted(gl.renderer) + ",\"version\":" + json_quoted(gl.version) +
+           "}";
+}
+
 /// The --stats line: one JSON object.
-std::string stats_json(const render::RenderStats& stats, const std::string& backend) {
+std::string stats_json(const render::RenderResult& result, const std::string& backend) {
+    const render::RenderStats& stats = result.stats;
     std::string json =
         "{\"backend\":\"" + backend + "\",\"pixels\":" + std::to_string(stats.pixels) +
         ",\"hits\":" + std::to_string(stats.hits) +
@@ -41,7 +54,7 @@ std::string stats_json(const render::RenderStats& stats, const std::string& back
         json += (k == 0 ? "\"" : ",\"") + stats.pass_ms[k].first +
                 "\":" + json_number(stats.pass_ms[k].second);
     }
-    return json + "}}";
+    return json + "},\"gl\":" + gl_json(result.gl) + "}";
 }
 
 /// Most frames --turntable takes.
@@ -50,6 +63,20 @@ constexpr int k_max_turntable_frames = 1000;
 int fail(const std::string& message, int status) {
     std::cerr << "hfsketch render: " << message << "\n";
     return status;
+}
+
+/// The first frame's word on its GL: the software fallback warning, and with --verbose the GL.
+void say_gl(const render::GlUsed& gl, bool verbose) {
+    if (!gl.software_fallback.empty()) {
+        std::cerr << "hfsketch render: warning: " << gl.software_fallback << "\n";
+    }
+    if (verbose) {
+        std::cerr << "hfsketch render: "
+                  << (gl.backend.empty() ? "the CPU reference, no GL"
+                                         : gl.backend + ": " + gl.vendor + ", " + gl.renderer +
+                                               ", OpenGL " + gl.version)
+                  << "\n";
+    }
 }
 
 } // namespace
@@ -67,11 +94,11 @@ std::string turntable_path(const std::string& path, int frame, int frames) {
 CLI::App* add_render_command(CLI::App& app, RenderArguments& arguments) {
     CLI::App* render = app.add_subcommand(
         "render", "Render a HyperFun model to an 8-bit grey PNG, headless (docs/rendering.md)");
-    render->add_option("model", arguments.model, "HyperFun model file (.hf)")->required();
-    render
-        ->add_option("-o,--output", arguments.output,
-                     "PNG file to write (atomically: nothing half-written is left on failure)")
-        ->required();
+    // Required unless --gl-device list: checked by run_render.
+    render->add_option("model", arguments.model, "HyperFun model file (.hf); required");
+    render->add_option(
+        "-o,--output", arguments.output,
+        "PNG file to write (atomically: nothing half-written is left on failure); required");
     add_render_options(*render, arguments);
     render
         ->add_option("--backend", arguments.backend,
@@ -79,9 +106,11 @@ CLI::App* add_render_command(CLI::App& app, RenderArguments& arguments) {
         ->capture_default_str();
     render
         ->add_option("--gl", arguments.gl,
-                     "Headless GL context of the gpu back end: egl (surfaceless; a GPU or "
-                     "Mesa's llvmpipe) or osmesa (Mesa's software rasteriser)")
+                     "Headless GL context of the gpu back end: egl (a GPU device first, else "
+                     "Mesa's surfaceless platform, llvmpipe on a machine without a Mesa GPU "
+                     "driver) or osmesa (Mesa's software rasteriser)")
         ->capture_default_str();
+    add_gl_device_option(*render, arguments.gl_device);
     render->add_option("--svg", arguments.svg,
                        "Also write the strokes and the silhouette outline as SVG to this file");
     render->add_option("--turntable", arguments.turntable,
@@ -93,7 +122,11 @@ CLI::App* add_render_command(CLI::App& app, RenderArguments& arguments) {
                      "Print one JSON line on standard error: pixels, hits, mean_steps, max_steps, "
                      "field_evaluations, interval_evaluations, cut_short (pixel rays the GL "
                      "driver ended early), pixel_draws (draws of the pixel pass, more where rays "
-                     "cut short are continued) and the milliseconds of each pass (ms)");
+                     "cut short are continued), the milliseconds of each pass (ms) and the GL "
+                     "it ran on (gl: backend, vendor, renderer, version; null on the cpu)");
+    render->add_flag("--verbose", arguments.verbose,
+                     "Say on standard error which GL renders: how the context was made, the GL "
+                     "vendor, renderer and version");
     render->footer("Exit status: 0 written, 1 the model has errors (printed as file:line:col: "
                    "error: ...) or the render or a write failed, 2 bad options or an unreadable "
                    "model file.");
@@ -109,8 +142,22 @@ int run_render(const RenderArguments& arguments) {
     }
     const render::Backend backend =
         arguments.backend == "gpu" ? render::Backend::Gpu : render::Backend::Cpu;
-    const render::GlApi gl_api = arguments.gl == "egl" ? render::GlApi::Egl : render::GlApi::Osmesa;
+    render::GlChoice gl(arguments.gl == "egl" ? render::GlApi::Egl : render::GlApi::Osmesa);
     try {
+        const GlDeviceChoice device = parse_gl_device(arguments.gl_device);
+        if (device.list) {
+            std::string error;
+            return print_gl_devices(std::cout, error) ? 0 : fail(error, k_exit_failed);
+        }
+        if (device.device && gl.api != render::GlApi::Egl) {
+            return fail("--gl-device needs --gl egl", k_exit_usage);
+        }
+        gl.egl_device = device.device;
+        if (arguments.model.empty() || arguments.output.empty()) {
+            return fail(std::string(arguments.model.empty() ? "a model file" : "-o OUT.png") +
+                            " is required (or --gl-device list)",
+                        k_exit_usage);
+        }
         // Every option that does not depend on the model, before any work.
         make_render_options(arguments, ModelInfo{});
     } catch (const UsageError& e) {
@@ -157,9 +204,12 @@ int run_render(const RenderArguments& arguments) {
         const std::string output = frame_path(arguments.output, frame);
         const std::string svg = frame_path(arguments.svg, frame);
         const std::optional<render::RenderResult> result =
-            render::render_model(model, options, backend, gl_api, error);
+            render::render_model(model, options, backend, gl, error);
         if (!result) {
             return fail(error, k_exit_failed);
+        }
+        if (frame == 0) {
+            say_gl(result->gl, arguments.verbose);
         }
         // The SVG first: when the PNG then fails, the SVG is removed again if it is new.
         const bool svg_existed = !svg.empty() && std::filesystem::exists(svg);
@@ -173,7 +223,7 @@ int run_render(const RenderArguments& arguments) {
             return fail(error, k_exit_failed);
         }
         if (arguments.stats) {
-            std::cerr << stats_json(result->stats, arguments.backend) << "\n";
+            std::cerr << stats_json(*result, arguments.backend) << "\n";
         }
     }
     return 0;

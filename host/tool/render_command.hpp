@@ -17,7 +17,10 @@ struct RenderArguments : RenderOptionArguments {
     std::string svg;
     std::string backend = "gpu";
     std::string gl = "egl";
+    /// --gl-device as typed: empty (not given), "list" or a device number.
+    std::string gl_device;
     bool stats = false;
+    bool verbose = false;
     /// Frames of a turntable; 0: one picture.
     int turntable = 0;
 };
@@ -31,8 +34,9 @@ CLI::App* add_render_command(CLI::App& app, RenderArguments& arguments);
 std::string turntable_path(const std::string& path, int frame, int frames);
 
 /// Runs `hfsketch render`. Prints one line "hfsketch render: <why>" on standard error (or the
-/// model's diagnostics) when it fails and writes no file then. Returns the exit status: 0
-/// written, 1 the model has errors or the render or a write failed, 2 bad options or an
+/// model's diagnostics) when it fails and writes no file then; with `--gl-device list`, prints
+/// the EGL devices on standard output instead of rendering. Returns the exit status: 0 written
+/// (or listed), 1 the model has errors or the render or a write failed, 2 bad options or an
 /// unreadable model file.
 int run_render(const RenderArguments& arguments);
 

@@ -31,7 +31,7 @@ check "the SVG has stroke lines" grep -q '<line x1=' "$work/render.svg"
 check "the SVG has the outline" grep -q '<polyline stroke="black" points=' "$work/render.svg"
 check "--stats prints one line" test "$(lines "$work/stats.err")" -eq 1
 check "--stats prints a JSON object with the counters" grep -Eq \
-    '^\{"backend":"gpu","pixels":4800,"hits":[0-9]+,"mean_steps":[0-9.]+,"max_steps":[0-9]+,"field_evaluations":[0-9]+,"interval_evaluations":[0-9]+,"cut_short":0,"pixel_draws":1,"ms":\{"context":[0-9.]+,"shaders":[0-9.]+,"tiles":[0-9.]+,"megapixels":[0-9.]+,"pixels":[0-9.]+,"strokes":[0-9.]+,"lines":[0-9.]+,"composite":[0-9.]+,"readback":[0-9.]+,"outlines":[0-9.]+\}\}$' \
+    '^\{"backend":"gpu","pixels":4800,"hits":[0-9]+,"mean_steps":[0-9.]+,"max_steps":[0-9]+,"field_evaluations":[0-9]+,"interval_evaluations":[0-9]+,"cut_short":0,"pixel_draws":1,"ms":\{"context":[0-9.]+,"shaders":[0-9.]+,"tiles":[0-9.]+,"megapixels":[0-9.]+,"pixels":[0-9.]+,"strokes":[0-9.]+,"lines":[0-9.]+,"composite":[0-9.]+,"readback":[0-9.]+,"outlines":[0-9.]+\},"gl":\{"backend":"EGL, [^"]+","vendor":"[^"]+","renderer":"[^"]+","version":"[0-9]\.[0-9][^"]*"\}\}$' \
     "$work/stats.err"
 for style in shaded silhouette dither8 dither4 random; do
     "$hfsketch" render "$sphere" -o "$work/$style.png" --style "$style" --size 40x40 2> "$work/$style.err"
@@ -43,6 +43,45 @@ done
 check "--backend cpu with every option writes a PNG" test "$(png_size "$work/cpu.png")" = "32 32"
 "$hfsketch" render "$sphere" -o "$work/osmesa.png" --gl osmesa --size 32x24 2> "$work/osmesa.err"
 check "--gl osmesa writes a PNG" test "$(png_size "$work/osmesa.png")" = "32 24"
+
+# The EGL devices. On this project's test machines EGL offers Mesa's software device (llvmpipe)
+# and no hardware, so the default order (hardware devices, the surfaceless platform, the default
+# display, software devices) falls through to llvmpipe without a warning.
+"$hfsketch" render --gl-device list > "$work/devices.txt" 2> "$work/devices.err"
+check "--gl-device list exits 0" test $? -eq 0
+check "--gl-device list prints nothing on stderr" test ! -s "$work/devices.err"
+check "--gl-device list prints a line per device" test "$(lines "$work/devices.txt")" -ge 1
+check "each device line names index, kind, DRM node and GL" test -z "$(grep -Ev \
+    '^device [0-9]+: (hardware|software), [^;]+; (GL: [^,]+, .+, OpenGL [0-9]\.[0-9].*|no OpenGL 4\.5 core context \(.+\))$' \
+    "$work/devices.txt")"
+check "--gl-device list shows Mesa's software device, llvmpipe" grep -Eq \
+    '^device [0-9]+: software, no DRM node; GL: Mesa[^,]*, llvmpipe \(LLVM [^)]+\), OpenGL 4\.[0-9] \(Core Profile\) Mesa ' \
+    "$work/devices.txt"
+"$hfsketch" bench --gl-device list > "$work/bench_devices.txt" 2> "$work/bench_devices.err"
+check "hfsketch bench --gl-device list lists the same devices" \
+    cmp -s "$work/devices.txt" "$work/bench_devices.txt"
+software_device=$(sed -nE 's/^device ([0-9]+): software.*/\1/p' "$work/devices.txt" | head -n 1)
+"$hfsketch" render "$sphere" -o "$work/device.png" --size 24x24 --gl-device "$software_device" \
+    --verbose 2> "$work/device.err"
+check "--gl-device $software_device writes a PNG" test "$(png_size "$work/device.png")" = "24 24"
+check "--verbose names the device and its GL" grep -Eqx \
+    "hfsketch render: EGL, device platform \(device $software_device\): Mesa[^,]*, llvmpipe \(LLVM [^)]+\), OpenGL 4\.[0-9] \(Core Profile\) Mesa .+" \
+    "$work/device.err"
+check "a chosen software device is no fall back: no warning" test "$(lines "$work/device.err")" -eq 1
+"$hfsketch" render "$sphere" -o "$work/default.png" --size 24x24 --verbose 2> "$work/default.err"
+check "the default order renders (software fall back)" test "$(png_size "$work/default.png")" = "24 24"
+check "--verbose names the GL of the default order" grep -Eqx \
+    'hfsketch render: EGL, [a-z]+ [a-z]+( \(device [0-9]+\))?: [^,]+, .+, OpenGL [0-9]\.[0-9].*' \
+    "$work/default.err"
+if grep -q '^device [0-9]*: hardware' "$work/devices.txt"; then
+    echo "EGL offers a hardware device here: the no-warning check is skipped"
+else
+    check "no hardware device: no fall-back warning" test "$(lines "$work/default.err")" -eq 1
+fi
+"$hfsketch" render "$sphere" -o "$work/cpu_verbose.png" --size 8x8 --backend cpu --verbose \
+    2> "$work/cpu_verbose.err"
+check "--verbose on the cpu says there is no GL" \
+    test "$(cat "$work/cpu_verbose.err")" = "hfsketch render: the CPU reference, no GL"
 "$hfsketch" render "$sphere" -o "$work/turn.png" --svg "$work/turn.svg" --size 24x24 \
     --turntable 3 --crosshatch --stroke-anchor surface 2> "$work/turn.err"
 check "--turntable 3 exits 0" test $? -eq 0
@@ -59,7 +98,7 @@ check "--size 16384x1 writes a PNG" test "$(png_size "$work/widest.png")" = "163
 for option in --style --size --bbox --threshold --light --sub-light --variation --seed \
     --marching --lipschitz -a --object --view --perspective --backend --gl --stroke-length --svg \
     --stats --lines --line-width --crease-angle --stroke-direction --stroke-anchor --crosshatch \
-    --turntable; do
+    --turntable --gl-device --verbose; do
     check "--help describes $option" grep -q -- "$option" "$work/help.txt"
 done
 check "--help names the styles" grep -q "dither4" "$work/help.txt"
@@ -133,7 +172,25 @@ expect_failure "an SVG folder that does not exist" 1 \
 run_with=(env __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json)
 expect_failure "no GL available" 1 "^hfsketch render: no GL context available: " \
     "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --size 16x16 --gl egl
+expect_failure "--gl-device with no EGL devices to list" 2 \
+    "^hfsketch render: bad --gl-device '0': cannot list EGL devices: EGL_EXT_platform_device is not supported$" \
+    "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --gl-device 0
 run_with=()
+device_count=$(lines "$work/devices.txt")
+offered="devices 0 to $((device_count - 1))"
+[ "$device_count" -eq 1 ] && offered="device 0"
+expect_failure "a --gl-device EGL does not offer" 2 \
+    "^hfsketch render: bad --gl-device '$device_count': there is no EGL device $device_count \(EGL offers $offered\)$" \
+    "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --gl-device "$device_count"
+expect_failure "a --gl-device that is no number" 2 \
+    "^hfsketch render: bad --gl-device 'gpu': expected list or a device number$" \
+    "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --gl-device gpu
+expect_failure "--gl-device with --gl osmesa" 2 "^hfsketch render: --gl-device needs --gl egl$" \
+    "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --gl osmesa --gl-device 0
+expect_failure "no model" 2 "^hfsketch render: a model file is required \(or --gl-device list\)$" \
+    -o "$work/keep.png" --svg "$work/new.svg"
+expect_failure "no -o" 2 "^hfsketch render: -o OUT.png is required \(or --gl-device list\)$" \
+    "$sphere" --svg "$work/new.svg"
 expect_failure "an empty --bbox" 2 \
     "^hfsketch render: bad --bbox '0': the bounding box is empty or inverted along x$" \
     "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --bbox 0
