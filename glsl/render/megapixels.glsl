@@ -16,6 +16,8 @@ const int k_anchor_screen = 0;
 const int k_anchor_surface = 1;
 uniform int u_stroke_direction;
 uniform int u_stroke_anchor;
+// k_direction_form: the unit screen direction of --hatch-angle (hatch_screen_direction).
+uniform vec2 u_hatch_direction;
 
 // What a block's centre ray found.
 struct MegaPixel {
@@ -51,7 +53,7 @@ MegaPixel megapixel_from_centre(RaySample centre, vec3 right, vec3 up) {
     block.has_centre = true;
     block.e = centre.e;
     block.direction = (u_stroke_direction == k_direction_form)
-                          ? form_direction(centre.v, centre.n, right, up)
+                          ? form_direction(centre.v, centre.n, right, up, u_hatch_direction)
                           : stroke_direction(centre.v, centre.n, right, up);
     return block;
 }

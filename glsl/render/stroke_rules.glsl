@@ -8,12 +8,13 @@ const int k_max_strokes = 3;
 const int k_max_block_strokes = 5;
 // Ink grey of a stroke is this times E_block (0 black .. 1 white).
 const float k_stroke_ink = 0.75;
-// A pixel is inked when its centre is closer than this to the stroke segment (pixels).
-const float k_stroke_half_width = 0.5;
+// A pixel is inked when its centre is closer than this to the stroke segment (pixels); not 0.5,
+// which strokes at 30 and 60 degrees through a pixel centre meet exactly (stroke_rules.hpp).
+const float k_stroke_half_width = 0.49;
 // Below this length the screen stroke direction falls back to (1, 0).
 const float k_min_direction_length = 1e-6;
 // StrokeDirection::Form: below this screen length of s the direction turns towards the
-// surface's hatch tangent, fully at 0.
+// hatching direction, fully at 0.
 const float k_flat_direction = 0.5;
 // StrokeAnchor::Surface (particles.glsl): where the cell grid starts, in cells from the box's
 // min corner; the particle search's reach; farthest a particle a block owns lies from the
@@ -64,15 +65,14 @@ float stroke_reach(float stroke_length) {
     return k_particle_reach + 0.5 * stroke_length + k_stroke_half_width;
 }
 
-// The tangent that hatching follows where s is short: cross(n, e), e the coordinate axis least
-// aligned with the unit normal n (x before y before z on ties), normalized. It depends on the
-// normal alone, so a flat face has one hatching direction on the surface, whatever the view.
-vec3 hatch_tangent(vec3 n) {
-    vec3 a = abs(n);
-    vec3 e = (a.x <= a.y && a.x <= a.z) ? vec3(1.0, 0.0, 0.0)
-             : (a.y <= a.z)             ? vec3(0.0, 1.0, 0.0)
-                                        : vec3(0.0, 0.0, 1.0);
-    return normalize(cross(n, e));
+// The screen direction of the hatching on a surface with unit normal n: the screen direction
+// hatch (from --hatch-angle, host/render/stroke_rules.hpp's hatch_screen_direction) as a
+// vector w of the view plane, projected onto the tangent plane (w - n dot(n, w)) and back onto
+// the screen. Continuous in n; equal to hatch where the surface faces the viewer.
+vec2 hatch_direction(vec3 n, vec3 right, vec3 up, vec2 hatch) {
+    vec3 w = hatch.x * right - hatch.y * up;
+    vec3 h = w - n * dot(n, w);
+    return vec2(dot(h, right), -dot(h, up));
 }
 
 // A unit screen direction as a doubled angle (cos 2a, sin 2a): strokes have no sense, so
@@ -82,21 +82,21 @@ vec2 doubled_angle(vec2 u) {
 }
 
 // StrokeDirection::Form: the screen direction of s (as stroke_direction) blended, by doubled
-// angles, with that of hatch_tangent(n) with weight clamp(1 - |s_screen| / k_flat_direction,
-// 0, 1); (1, 0) when the blend vanishes.
-vec2 form_direction(vec3 v, vec3 n, vec3 right, vec3 up) {
+// angles, with hatch_direction(n, right, up, hatch), the weight of the hatching 1 - t^2 (3 - 2t)
+// for t = min(|s_screen| / k_flat_direction, 1); hatch where the blend vanishes.
+vec2 form_direction(vec3 v, vec3 n, vec3 right, vec3 up, vec2 hatch) {
     vec3 s = cross(v, -n);
     vec2 screen = vec2(dot(s, right), -dot(s, up));
     float len = length(screen);
-    vec3 h = hatch_tangent(n);
-    vec2 hatch = vec2(dot(h, right), -dot(h, up));
-    float hatch_len = length(hatch);
-    float weight = clamp(1.0 - len / k_flat_direction, 0.0, 1.0);
+    vec2 h = hatch_direction(n, right, up, hatch);
+    float hatch_len = length(h);
+    float t = min(len / k_flat_direction, 1.0);
+    float weight = 1.0 - t * t * (3.0 - 2.0 * t);
     vec2 a = len >= k_min_direction_length ? doubled_angle(screen / len) : vec2(0.0);
-    vec2 b = hatch_len >= k_min_direction_length ? doubled_angle(hatch / hatch_len) : vec2(0.0);
+    vec2 b = hatch_len >= k_min_direction_length ? doubled_angle(h / hatch_len) : vec2(0.0);
     vec2 d = (1.0 - weight) * a + weight * b;
     if (length(d) < k_min_direction_length) {
-        return vec2(1.0, 0.0);
+        return hatch;
     }
     float angle = 0.5 * atan(d.y, d.x);
     return vec2(cos(angle), sin(angle));

@@ -102,7 +102,8 @@ MegaPixel shade_megapixel(hf::Evaluator& f, const RenderSetup& setup, int n, int
     const RenderOptions& options = setup.options_;
     block.direction =
         options.stroke_direction == StrokeDirection::Form
-            ? form_direction(centre.v, centre.n, setup.camera_.right_, setup.camera_.up_)
+            ? form_direction(centre.v, centre.n, setup.camera_.right_, setup.camera_.up_,
+                             setup.hatch_)
             : stroke_direction(centre.v, centre.n, setup.camera_.right_, setup.camera_.up_);
     if (options.stroke_anchor == StrokeAnchor::Surface && options.style == Style::Strokes) {
         select_particles(setup, centre.p, centre.n, centre.v, bx, by, block);

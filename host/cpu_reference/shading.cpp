@@ -15,7 +15,8 @@ RenderSetup::RenderSetup(const RenderOptions& options)
       gradient_step_(camera_.diagonal_ * std::ldexp(1.0, -13)),
       particle_size_(k_particle_pixels * camera_.diagonal_ /
                  (std::sqrt(3.0) * static_cast<double>(std::max(options.width, options.height)) *
-                  options.zoom)) {}
+                  options.zoom)),
+      hatch_(hatch_screen_direction(options.hatch_angle)) {}
 
 glm::dvec3 field_gradient(hf::Evaluator& f, const glm::dvec3& p, double e) {
     glm::dvec3 dx(e, 0.0, 0.0);

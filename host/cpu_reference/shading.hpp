@@ -24,6 +24,8 @@ struct RenderSetup {
     /// StrokeAnchor::Surface: side of the particle cells,
     /// k_particle_pixels D / (sqrt(3) max(W, H) zoom).
     double particle_size_ = 0;
+    /// StrokeDirection::Form: the unit screen direction of options_.hatch_angle.
+    glm::dvec2 hatch_{1.0, 0.0};
 };
 
 /// One ray's answer.

@@ -410,6 +410,7 @@ void GpuRenderer::set_uniforms(const RenderOptions& options) const {
     // StrokeAnchor; particles.glsl.
     trace.set("u_stroke_direction", static_cast<int>(options.stroke_direction));
     trace.set("u_stroke_anchor", static_cast<int>(options.stroke_anchor));
+    trace.set("u_hatch_direction", setup.hatch_.x, setup.hatch_.y);
     trace.set("u_particle_size", setup.particle_size_);
 
     const Uniforms strokes(*gl_, strokes_.id());

@@ -31,7 +31,7 @@ enum class Lines {
 /// Which way the pencil strokes of a block run (docs/rendering.md, "Strokes").
 enum class StrokeDirection {
     Paper, ///< the paper's s = v x grad f; (1, 0) where it vanishes (a face towards the viewer)
-    Form,  ///< s, turned towards a tangent fixed on the surface where s is short (flat, facing)
+    Form,  ///< s, turned towards the hatch angle on screen where s is short (flat, facing)
 };
 
 /// What the strokes of a block are placed and seeded by (docs/rendering.md, "Strokes").
@@ -92,6 +92,9 @@ struct RenderOptions {
     /// Stroke length in pixels (default: the mega-pixel width, 8).
     double stroke_length = 8;
     StrokeDirection stroke_direction = StrokeDirection::Form;
+    /// StrokeDirection::Form: the screen angle of the hatching where the surface faces the
+    /// viewer, degrees anticlockwise from the image's x axis (45: lower left to upper right).
+    double hatch_angle = 45;
     StrokeAnchor stroke_anchor = StrokeAnchor::Surface;
     /// Two more strokes across the three of the darkest blocks (Table 1's 49-64 black points).
     bool crosshatch = false;

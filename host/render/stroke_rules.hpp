@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
@@ -21,12 +22,14 @@ inline constexpr int k_max_strokes = 3;
 inline constexpr int k_max_block_strokes = 5;
 /// Ink grey of a stroke is this times E_block (0 black .. 1 white).
 inline constexpr double k_stroke_ink = 0.75;
-/// A pixel is inked when its centre is closer than this to the stroke segment (pixels).
-inline constexpr double k_stroke_half_width = 0.5;
+/// A pixel is inked when its centre is closer than this to the stroke segment (pixels). Not
+/// 0.5: a stroke at 30 or 60 degrees through a pixel centre (the isometric cube's faces) passes
+/// exactly 0.5 from the centres beside it, which float and double would put on either side.
+inline constexpr double k_stroke_half_width = 0.49;
 /// Below this length the screen stroke direction falls back to (1, 0).
 inline constexpr double k_min_direction_length = 1e-6;
 /// StrokeDirection::Form: below this screen length of s the direction turns towards the
-/// surface's hatch tangent, fully at 0.
+/// hatching direction, fully at 0.
 inline constexpr double k_flat_direction = 0.5;
 /// StrokeAnchor::Surface: the side of the object-space cells that hold one stroke particle
 /// each, in pixels of the unzoomed view 0,0 of a cube's box: a face towards the viewer has
@@ -88,15 +91,24 @@ inline double stroke_reach(double stroke_length) {
     return k_particle_reach + 0.5 * stroke_length + k_stroke_half_width;
 }
 
-/// The tangent that hatching follows where s is short: cross(n, e), e the coordinate axis least
-/// aligned with the unit normal n (x before y before z on ties), normalized. It depends on the
-/// normal alone, so a flat face has one hatching direction on the surface, whatever the view.
-inline glm::dvec3 hatch_tangent(const glm::dvec3& n) {
-    glm::dvec3 a = glm::abs(n);
-    glm::dvec3 e = (a.x <= a.y && a.x <= a.z) ? glm::dvec3(1.0, 0.0, 0.0)
-                   : (a.y <= a.z)             ? glm::dvec3(0.0, 1.0, 0.0)
-                                              : glm::dvec3(0.0, 0.0, 1.0);
-    return glm::normalize(glm::cross(n, e));
+/// The unit screen direction (x right, y down) of the hatch angle `degrees`, counted
+/// anticlockwise from the image's x axis as artists measure it: 45 runs from lower left to
+/// upper right.
+inline glm::dvec2 hatch_screen_direction(double degrees) {
+    const double a = glm::radians(degrees);
+    return glm::dvec2(std::cos(a), -std::sin(a));
+}
+
+/// The screen direction of the hatching on a surface with unit normal n: the screen direction
+/// `hatch` (hatch_screen_direction) as a vector w of the view plane, projected onto the tangent
+/// plane (w - n dot(n, w)) and back onto the screen. It is continuous in n, and equal to `hatch`
+/// where the surface faces the viewer; it degenerates only where n lies along w in the view
+/// plane, at the silhouette, where form_direction follows s.
+inline glm::dvec2 hatch_direction(const glm::dvec3& n, const glm::dvec3& right,
+                                  const glm::dvec3& up, glm::dvec2 hatch) {
+    glm::dvec3 w = hatch.x * right - hatch.y * up;
+    glm::dvec3 h = w - n * glm::dot(n, w);
+    return glm::dvec2(glm::dot(h, right), -glm::dot(h, up));
 }
 
 /// A unit screen direction as a doubled angle (cos 2a, sin 2a): strokes have no sense, so
@@ -106,23 +118,23 @@ inline glm::dvec2 doubled_angle(glm::dvec2 u) {
 }
 
 /// StrokeDirection::Form: the screen direction of s (as stroke_direction) blended, by doubled
-/// angles, with that of hatch_tangent(n) with weight clamp(1 - |s_screen| / k_flat_direction,
-/// 0, 1); (1, 0) when the blend vanishes.
+/// angles, with hatch_direction(n, right, up, hatch), the weight of the hatching 1 - t^2 (3 - 2t)
+/// for t = min(|s_screen| / k_flat_direction, 1); `hatch` where the blend vanishes.
 inline glm::dvec2 form_direction(const glm::dvec3& v, const glm::dvec3& n, const glm::dvec3& right,
-                                 const glm::dvec3& up) {
+                                 const glm::dvec3& up, glm::dvec2 hatch) {
     glm::dvec3 s = glm::cross(v, -n);
     glm::dvec2 screen = glm::dvec2(glm::dot(s, right), -glm::dot(s, up));
     double len = glm::length(screen);
-    glm::dvec3 h = hatch_tangent(n);
-    glm::dvec2 hatch = glm::dvec2(glm::dot(h, right), -glm::dot(h, up));
-    double hatch_len = glm::length(hatch);
-    double weight = std::clamp(1.0 - len / k_flat_direction, 0.0, 1.0);
+    glm::dvec2 h = hatch_direction(n, right, up, hatch);
+    double hatch_len = glm::length(h);
+    double t = std::min(len / k_flat_direction, 1.0);
+    double weight = 1.0 - t * t * (3.0 - 2.0 * t);
     glm::dvec2 a = len >= k_min_direction_length ? doubled_angle(screen / len) : glm::dvec2(0.0);
     glm::dvec2 b =
-        hatch_len >= k_min_direction_length ? doubled_angle(hatch / hatch_len) : glm::dvec2(0.0);
+        hatch_len >= k_min_direction_length ? doubled_angle(h / hatch_len) : glm::dvec2(0.0);
     glm::dvec2 d = (1.0 - weight) * a + weight * b;
     if (glm::length(d) < k_min_direction_length) {
-        return glm::dvec2(1.0, 0.0);
+        return hatch;
     }
     double angle = 0.5 * std::atan2(d.y, d.x);
     return glm::dvec2(std::cos(angle), std::sin(angle));

@@ -200,8 +200,13 @@ void add_render_options(CLI::App& command, RenderOptionArguments& arguments) {
         ->capture_default_str();
     command
         .add_option("--stroke-direction", arguments.stroke_direction,
-                    "paper (s = v x grad f, the paper's) or form (s, turned towards a tangent "
-                    "fixed on the surface where the surface faces the viewer; style strokes)")
+                    "paper (s = v x grad f, the paper's) or form (s, turned towards the hatch "
+                    "angle where the surface faces the viewer; style strokes)")
+        ->capture_default_str();
+    command
+        .add_option("--hatch-angle", arguments.hatch_angle,
+                    "Screen angle of the strokes where the surface faces the viewer, in degrees "
+                    "anticlockwise from the image's x axis (--stroke-direction form)")
         ->capture_default_str();
     command
         .add_option("--stroke-anchor", arguments.stroke_anchor,
@@ -286,6 +291,10 @@ render::RenderOptions make_render_options(const RenderOptionArguments& arguments
         throw UsageError{"unknown --stroke-direction '" + arguments.stroke_direction +
                          "' (paper or form)"};
     }
+    if (!std::isfinite(arguments.hatch_angle)) {
+        throw UsageError{"bad --hatch-angle: expected a finite number of degrees"};
+    }
+    options.hatch_angle = arguments.hatch_angle;
     if (arguments.stroke_anchor == "screen" || arguments.stroke_anchor == "surface") {
         options.stroke_anchor = arguments.stroke_anchor == "screen" ? render::StrokeAnchor::Screen
                                                                     : render::StrokeAnchor::Surface;

@@ -34,6 +34,7 @@ struct RenderOptionArguments {
     std::string perspective; ///< empty: not given (orthographic)
     double stroke_length = 8;
     std::string stroke_direction = "form";
+    double hatch_angle = 45;
     std::string stroke_anchor = "surface";
     bool crosshatch = false;
 };

@@ -1,4 +1,5 @@
 // Table 1, the dither count, the stroke offsets and directions, and the segment distance.
+#include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -67,6 +68,68 @@ TEST(StrokeRules, DirectionIsAlongTheIsophote) {
     EXPECT_NEAR(glm::dot(s, glm::dvec2(n.x, -n.y)), 0, 1e-15);
     // Facing the viewer: no direction, the fallback (1, 0).
     EXPECT_EQ(stroke_direction(v, -v, right, up), glm::dvec2(1, 0));
+}
+
+/// Angle between two undirected screen directions, degrees.
+double undirected_degrees(glm::dvec2 a, glm::dvec2 b) {
+    const double c = std::abs(glm::dot(glm::normalize(a), glm::normalize(b)));
+    return std::acos(std::min(1.0, c)) * 180.0 / 3.14159265358979;
+}
+
+TEST(StrokeRules, HatchAngleIsAnticlockwiseOnTheImage) {
+    EXPECT_NEAR(glm::distance(hatch_screen_direction(0), glm::dvec2(1, 0)), 0, 1e-15);
+    // y grows downwards: 90 degrees points up the image.
+    EXPECT_NEAR(glm::distance(hatch_screen_direction(90), glm::dvec2(0, -1)), 0, 1e-15);
+    const double h = std::sqrt(0.5);
+    EXPECT_NEAR(glm::distance(hatch_screen_direction(45), glm::dvec2(h, -h)), 0, 1e-15);
+}
+
+// Issue 16: near a normal along the view, the form direction must not depend on which way
+// float noise tilts the normal. The rule it replaces (a tangent from the axis least aligned
+// with n) turned by 90 degrees between n = (e, 2e, 1) and n = (2e, e, 1), however small e.
+TEST(StrokeRules, FormDirectionIsContinuousWhereTheSurfaceFacesTheViewer) {
+    const glm::dvec3 v(0, 0, -1);
+    const glm::dvec3 right(1, 0, 0);
+    const glm::dvec3 up(0, 1, 0);
+    for (const double angle : {45.0, 0.0, 100.0}) {
+        const glm::dvec2 hatch = hatch_screen_direction(angle);
+        EXPECT_LT(undirected_degrees(form_direction(v, -v, right, up, hatch), hatch), 1e-9);
+        for (const double e : {1e-7, 1e-5, 1e-3}) {
+            for (const glm::dvec2 tilt : {glm::dvec2(1, 2), glm::dvec2(2, 1), glm::dvec2(-1, 2),
+                                          glm::dvec2(2, -1), glm::dvec2(-1, -1)}) {
+                const glm::dvec3 n = glm::normalize(glm::dvec3(e * tilt, 1.0));
+                EXPECT_LT(undirected_degrees(form_direction(v, n, right, up, hatch), hatch), 0.1)
+                    << "angle " << angle << ", n = (" << n.x << ", " << n.y << ", " << n.z << ")";
+            }
+        }
+    }
+}
+
+// Turned away from the viewer by more than 30 degrees (|s_screen| >= 0.5), form strokes are the
+// paper's; between, the direction turns smoothly: small steps of the normal, small turns.
+TEST(StrokeRules, FormDirectionFollowsSAwayFromTheViewerAndTurnsSmoothly) {
+    const glm::dvec3 v(0, 0, -1);
+    const glm::dvec3 right(1, 0, 0);
+    const glm::dvec3 up(0, 1, 0);
+    const glm::dvec2 hatch = hatch_screen_direction(45);
+    for (const double tilt : {31.0, 45.0, 80.0}) {
+        const double a = tilt * 3.14159265358979 / 180.0;
+        const glm::dvec3 n(std::sin(a) * 0.6, std::sin(a) * 0.8, std::cos(a));
+        EXPECT_LT(undirected_degrees(form_direction(v, n, right, up, hatch),
+                                     stroke_direction(v, n, right, up)),
+                  1e-9)
+            << "tilt " << tilt;
+    }
+    // Along a meridian of normals that does not pass the blend's one vanishing point (the
+    // screen direction of n across the hatch), 0.01 degree steps turn the stroke by little.
+    glm::dvec2 previous = form_direction(v, -v, right, up, hatch);
+    for (double tilt = 0.01; tilt < 40.0; tilt += 0.01) {
+        const double a = tilt * 3.14159265358979 / 180.0;
+        const glm::dvec3 n(std::sin(a), 0.0, std::cos(a));
+        const glm::dvec2 d = form_direction(v, n, right, up, hatch);
+        EXPECT_LT(undirected_degrees(d, previous), 0.2) << "tilt " << tilt;
+        previous = d;
+    }
 }
 
 TEST(StrokeRules, SegmentDistance) {
