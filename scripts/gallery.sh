@@ -2,7 +2,8 @@
 # Renders docs/gallery/: our answers to the paper's figures (2, 4, 5, 7, 8) with the paper's
 # rules (--lines paper --stroke-direction paper --stroke-anchor screen), then before/after
 # pictures of the three problems the paper leaves open (issue 7: line width, creases, strokes on
-# flat faces), each with the command that made it, and writes docs/gallery/README.md listing
+# flat faces) and of a face looking straight at the viewer (issue 16), each with the command
+# that made it, and writes docs/gallery/README.md listing
 # them. Usage: scripts/gallery.sh
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
@@ -70,10 +71,27 @@ figure "2 after: contour and crease lines (--crease-angle 60)" \
     beyond2_cube_contour.png models/cube.hf --style silhouette
 figure "3 before: a face towards the viewer, s = v x grad f vanishes: (1, 0) everywhere" \
     beyond3_cube_facing_paper.png models/cube.hf --view 0,54.7344 --lines paper --stroke-direction paper --stroke-anchor screen
-figure "3 after: the face's own hatch tangent (--stroke-direction form), contour lines" \
+figure "3 after: the hatch angle, 45 degrees (--stroke-direction form), contour lines" \
     beyond3_cube_facing_form.png models/cube.hf --view 0,54.7344
 figure "3 after, a round model: the ant with --crosshatch" \
     beyond3_ant_crosshatch.png models/ant.hf --crosshatch
+# Issue 16: a face looking straight at the viewer. The "before" picture was made by the form
+# rule of hfsketch a6002df (a tangent fixed by the normal), which this one no longer has, so it
+# is kept as a file and only listed here.
+{
+    echo "### 4 before: the block face-on, form strokes from a tangent fixed by the normal (hfsketch a6002df): vertical or horizontal block by block"
+    echo
+    echo "![4 before](beyond4_block_face_on_before.png)"
+    echo
+    echo '```sh'
+    echo "hfsketch render models/block.hf -o docs/gallery/beyond4_block_face_on_before.png   # at a6002df"
+    echo '```'
+    echo
+} >> "$index"
+figure "4 after: the block face-on, every stroke at the hatch angle (45 degrees)" \
+    beyond4_block_face_on_after.png models/block.hf
+figure "4 after, turned by 5 degrees: the face keeps one direction, the thin side faces follow s" \
+    beyond4_block_tilted_after.png models/block.hf --view 5,2.5
 # The ant's turntable: 12 frames, 30 degrees apart (strokes on surface particles).
 mkdir -p "$out/turntable"
 "$hfsketch" render models/ant.hf --turntable 12 --size 300x300 -o "$out/turntable/ant.png"

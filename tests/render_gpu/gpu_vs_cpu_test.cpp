@@ -2,12 +2,9 @@
 // Mesa's software GL (EGL surfaceless / llvmpipe, and OSMesa on a subset) and by the CPU
 // reference (render_cpu), must give the same picture.
 //
-// Metric: at most 0.5% of the pixels may differ by more than 64 grey levels (the shaders work in
-// float, the reference in double, so a pixel right at a threshold — silhouette, dither level,
-// stroke edge — may fall on either side; a real difference moves whole regions); 1% for the
-// strokes of the cube (k_flat_strokes_tolerance). On failure the
-// actual (GPU), expected (CPU) and diff PNGs are written to
-// <build>/tests/render_gpu/diffs/<suite>.<test>/.
+// Metric: k_gpu_cpu_tolerance (gpu_test_util.hpp), the same for every model and style: at most
+// 0.5% of the pixels may differ by more than 64 grey levels. On failure the actual (GPU),
+// expected (CPU) and diff PNGs are written to <build>/tests/render_gpu/diffs/<suite>.<test>/.
 //
 // Sizes keep the suite fast, since the CPU reference interprets the model: 200x200 for the
 // sphere and the cube, smaller for the models that cost more per evaluation (k_cases: from
@@ -21,26 +18,17 @@
 
 #include <gtest/gtest.h>
 
-#include "host/cpu_reference/cpu_renderer.hpp"
-#include "host/render/renderer.hpp"
-#include "tests/render/image_diff.hpp"
 #include "tests/render/render_test_util.hpp"
+#include "tests/render_gpu/gpu_cpu_match.hpp"
 #include "tests/render_gpu/gpu_test_util.hpp"
 
 namespace hf::render::test {
 namespace {
 
-constexpr ImageTolerance k_tolerance{64, 0.005};
-// Strokes on flat faces: a face has one E and one stroke direction, so every block of it draws
-// the same strokes relative to the pixel grid, and one pixel centre within float rounding of a
-// stroke's edge repeats in each of the face's blocks.
-constexpr ImageTolerance k_flat_strokes_tolerance{64, 0.01};
-
-/// A model of models/, the image size it is compared at and the tolerance of its strokes.
+/// A model of models/ and the image size it is compared at.
 struct ModelSize {
     const char* name;
     int size;
-    ImageTolerance strokes_tolerance = k_tolerance;
 };
 
 /// Prints the case as its model and size (gtest shows it for a failing test).
@@ -49,9 +37,7 @@ void PrintTo(const ModelSize& model, std::ostream* out) {
 }
 
 constexpr ModelSize k_cases[] = {
-    {"sphere", 200}, {"cube", 200, k_flat_strokes_tolerance},
-    {"chair", 128},  {"ant", 72},
-    {"tiger", 56},   {"loops", 72},
+    {"sphere", 200}, {"cube", 200}, {"chair", 128}, {"ant", 72}, {"tiger", 56}, {"loops", 72},
 };
 
 constexpr Style k_styles[] = {Style::Shaded,  Style::Silhouette, Style::Dither8,
@@ -60,7 +46,7 @@ constexpr Style k_styles[] = {Style::Shaded,  Style::Silhouette, Style::Dither8,
 using Case = std::tuple<ModelSize, Style>;
 
 /// Renders one case on the GPU through `gl_api` and on the CPU, and compares the pictures.
-void expect_gpu_matches_cpu(const Case& test_case, GlApi gl_api, Lines lines = Lines::Paper) {
+void expect_case_matches_cpu(const Case& test_case, GlApi gl_api, Lines lines = Lines::Paper) {
     const auto& [model_size, style] = test_case;
     std::string error;
     const std::optional<CompileResult> model = compile_project_model(model_size.name, error);
@@ -73,15 +59,7 @@ void expect_gpu_matches_cpu(const Case& test_case, GlApi gl_api, Lines lines = L
         options.stroke_anchor = StrokeAnchor::Surface;
     }
     options.params = model->info.params.value_or(std::vector<double>{});
-    const std::optional<RenderResult> gpu =
-        render_model(*model, options, Backend::Gpu, gl_api, error);
-    ASSERT_TRUE(gpu) << error;
-    const RenderResult cpu = render_cpu(*model, options);
-    const ImageTolerance tolerance =
-        style == Style::Strokes ? model_size.strokes_tolerance : k_tolerance;
-    EXPECT_TRUE(images_match(gpu->image, cpu.image, tolerance, diff_folder(diff_root())));
-    // A blank picture would match a blank reference: each case must show the model.
-    EXPECT_GT(cpu.stats.hits, 0) << "the model is not in view";
+    expect_gpu_matches_cpu(*model, options, gl_api);
 }
 
 std::string case_name(const testing::TestParamInfo<Case>& info) {
@@ -90,7 +68,7 @@ std::string case_name(const testing::TestParamInfo<Case>& info) {
 
 class EglMatchesCpu : public testing::TestWithParam<Case> {};
 
-TEST_P(EglMatchesCpu, render) { expect_gpu_matches_cpu(GetParam(), GlApi::Egl); }
+TEST_P(EglMatchesCpu, render) { expect_case_matches_cpu(GetParam(), GlApi::Egl); }
 
 INSTANTIATE_TEST_SUITE_P(AllModels, EglMatchesCpu,
                          testing::Combine(testing::ValuesIn(k_cases), testing::ValuesIn(k_styles)),
@@ -100,12 +78,11 @@ INSTANTIATE_TEST_SUITE_P(AllModels, EglMatchesCpu,
 class EglContourMatchesCpu : public testing::TestWithParam<Case> {};
 
 TEST_P(EglContourMatchesCpu, render) {
-    expect_gpu_matches_cpu(GetParam(), GlApi::Egl, Lines::Contour);
+    expect_case_matches_cpu(GetParam(), GlApi::Egl, Lines::Contour);
 }
 
 constexpr ModelSize k_contour_cases[] = {
-    {"sphere", 200}, {"cube", 200, k_flat_strokes_tolerance}, {"torus", 160},
-    {"chair", 128},  {"ant", 72},
+    {"sphere", 200}, {"cube", 200}, {"torus", 160}, {"chair", 128}, {"ant", 72},
 };
 
 INSTANTIATE_TEST_SUITE_P(Models, EglContourMatchesCpu,
@@ -189,12 +166,7 @@ TEST_P(EglOptionsMatchCpu, render) {
     RenderOptions options = options_for(*model, style, 96);
     options.height = 64;
     option.apply(options);
-    const std::optional<RenderResult> gpu =
-        render_model(*model, options, Backend::Gpu, GlApi::Egl, error);
-    ASSERT_TRUE(gpu) << error;
-    const RenderResult cpu = render_cpu(*model, options);
-    EXPECT_TRUE(images_match(gpu->image, cpu.image, k_tolerance, diff_folder(diff_root())));
-    EXPECT_GT(cpu.stats.hits, 0) << "the model is not in view";
+    expect_gpu_matches_cpu(*model, options);
 }
 
 std::string options_case_name(const testing::TestParamInfo<OptionsCase>& info) {
@@ -209,7 +181,7 @@ INSTANTIATE_TEST_SUITE_P(Chair, EglOptionsMatchCpu,
 
 class OsmesaMatchesCpu : public testing::TestWithParam<Case> {};
 
-TEST_P(OsmesaMatchesCpu, render) { expect_gpu_matches_cpu(GetParam(), GlApi::Osmesa); }
+TEST_P(OsmesaMatchesCpu, render) { expect_case_matches_cpu(GetParam(), GlApi::Osmesa); }
 
 // OSMesa is the same Mesa driver behind another window-system layer: a subset shows that the
 // context path works.
