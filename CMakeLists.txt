@@ -2,6 +2,7 @@ cmake_minimum_required(VERSION 3.22)
 project(hfsketch VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+include(GNUInstallDirs)
 
 option(HFSKETCH_WERROR "Treat warnings as errors (CI sets this)" OFF)
 set(HFSKETCH_SANITIZE "" CACHE STRING "Sanitizers to build with: empty, address, undefined or address,undefined")
@@ -45,6 +46,7 @@ find_package(glm REQUIRED)
 include(cmake/embed_glsl.cmake)
 
 add_subdirectory(glsl)
+add_subdirectory(cli)
 add_subdirectory(hf2glsl)
 add_subdirectory(host)
 

@@ -24,15 +24,16 @@ add_library(hf2glsl_core STATIC
     ${HF2GLSL_LIBRARY_SOURCES})
 add_dependencies(hf2glsl_core hfsketch_glsl_embedded)
 target_compile_features(hf2glsl_core PUBLIC cxx_std_20)
+# Installed as hf2glsl::hf2glsl (packaging/): the headers under include/, the warnings only here.
 target_include_directories(hf2glsl_core
-    PUBLIC ${PROJECT_SOURCE_DIR}
+    PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(hf2glsl_core
     PUBLIC glm::glm
-    PRIVATE hfsketch_warnings glslang::glslang glslang::glslang-default-resource-limits Threads::Threads)
+    PRIVATE $<BUILD_INTERFACE:hfsketch_warnings> glslang::glslang glslang::glslang-default-resource-limits Threads::Threads)
 
 add_executable(hf2glsl tool/main.cpp)
-target_link_libraries(hf2glsl PRIVATE hf2glsl_core hfsketch_warnings)
+target_link_libraries(hf2glsl PRIVATE hf2glsl_core hfsketch_cli hfsketch_warnings)
 
 # Debian builds glslang without RTTI: UBSan's vptr check would need its typeinfo.
 if(HFSKETCH_SANITIZE MATCHES "undefined")

@@ -7,6 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/docs_option.hpp"
+#include "cli/version.hpp"
 #include "hf2glsl/ast.hpp"
 #include "hf2glsl/atomic_write.hpp"
 #include "hf2glsl/compile.hpp"
@@ -109,6 +111,9 @@ int main(int argc, char** argv) {
                  "Skip the glslang check of the generated GLSL");
     app.footer("Exit status: 0 on success, 1 when the model has errors (printed as "
                "file:line:col: error: ...), 2 for bad options or input.");
+    app.set_version_flag("--version", hf::cli::version_line("hf2glsl"),
+                         "Print the version and the git commit it was built from, and exit");
+    hf::cli::add_docs_option(app, "hf2glsl");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

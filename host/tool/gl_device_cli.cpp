@@ -71,4 +71,10 @@ bool print_gl_devices(std::ostream& out, std::string& error) {
     return true;
 }
 
+std::string describe_default_gl() {
+    std::string error;
+    const std::unique_ptr<host::GlContext> context = host::create_egl_surfaceless_context(error);
+    return context ? "GL: " + context->describe() : "GL: none (" + error + ")";
+}
+
 } // namespace hf::tool

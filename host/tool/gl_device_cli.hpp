@@ -31,4 +31,8 @@ GlDeviceChoice parse_gl_device(const std::string& text);
 /// EGL cannot list devices.
 bool print_gl_devices(std::ostream& out, std::string& error);
 
+/// The GL that `hfsketch render` uses by default, for --version: "GL: " and GlContext::describe()
+/// of the EGL context it makes, or "GL: none (<why no context can be made>)".
+std::string describe_default_gl();
+
 } // namespace hf::tool

@@ -4,7 +4,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/docs_option.hpp"
+#include "cli/version.hpp"
 #include "host/tool/bench_command.hpp"
+#include "host/tool/gl_device_cli.hpp"
 #include "host/tool/render_command.hpp"
 #include "host/tool/view_command.hpp"
 
@@ -19,11 +22,18 @@ int main(int argc, char** argv) {
     const CLI::App* view = hf::tool::add_view_command(app, view_arguments);
     hf::tool::BenchArguments bench_arguments;
     const CLI::App* bench = hf::tool::add_bench_command(app, bench_arguments);
+    app.set_version_flag(
+        "--version",
+        [] { return hf::cli::version_line("hfsketch") + "\n" + hf::tool::describe_default_gl(); },
+        "Print the version, the git commit it was built from and the GL that `hfsketch render` "
+        "would use, and exit");
+    hf::cli::add_docs_option(app, "hfsketch");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        if (e.get_exit_code() == 0) {
-            return app.exit(e); // --help
+        // --help, --version, --generate-docs; a failed --generate-docs check-help has said why.
+        if (e.get_exit_code() == 0 || e.get_name() == "RuntimeError") {
+            return app.exit(e);
         }
         // One line, as every other failure of the command.
         std::cerr << "hfsketch: " << e.what() << " (see hfsketch --help)\n";
