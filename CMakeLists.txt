@@ -49,6 +49,7 @@ add_subdirectory(glsl)
 add_subdirectory(cli)
 add_subdirectory(hf2glsl)
 add_subdirectory(host)
+add_subdirectory(packaging)
 
 enable_testing()
 add_subdirectory(tests)
