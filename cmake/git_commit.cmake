@@ -5,10 +5,17 @@ find_package(Git QUIET)
 set(commit "")
 set(local_changes false)
 if(GIT_FOUND)
+    # A tarball unpacked inside some other checkout is no checkout of its own.
+    execute_process(COMMAND ${GIT_EXECUTABLE} -C ${SOURCE_DIR} rev-parse --show-toplevel
+        OUTPUT_VARIABLE top OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
     execute_process(COMMAND ${GIT_EXECUTABLE} -C ${SOURCE_DIR} rev-parse --short=12 HEAD
         OUTPUT_VARIABLE commit OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE status
         ERROR_QUIET)
-    if(NOT status EQUAL 0)
+    file(REAL_PATH "${SOURCE_DIR}" source_real)
+    if(top)
+        file(REAL_PATH "${top}" top)
+    endif()
+    if(NOT status EQUAL 0 OR NOT top STREQUAL source_real)
         set(commit "")
     else()
         execute_process(COMMAND ${GIT_EXECUTABLE} -C ${SOURCE_DIR} status --porcelain
