@@ -46,10 +46,10 @@ find_package(glm REQUIRED)
 include(cmake/embed_glsl.cmake)
 
 add_subdirectory(glsl)
-add_subdirectory(cli)
+add_subdirectory(hf2glsl/cli)
 add_subdirectory(hf2glsl)
 add_subdirectory(host)
-add_subdirectory(packaging)
+add_subdirectory(cmake/packaging)
 
 enable_testing()
 add_subdirectory(tests)

@@ -24,7 +24,7 @@ add_library(hf2glsl_core STATIC
     ${HF2GLSL_LIBRARY_SOURCES})
 add_dependencies(hf2glsl_core hfsketch_glsl_embedded)
 target_compile_features(hf2glsl_core PUBLIC cxx_std_20)
-# Installed as hf2glsl::hf2glsl (packaging/): the headers under include/, the warnings only here.
+# Installed as hf2glsl::hf2glsl (cmake/packaging/): the headers under include/, the warnings only here.
 target_include_directories(hf2glsl_core
     PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${PROJECT_BINARY_DIR}/generated)

@@ -7,8 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "cli/docs_option.hpp"
-#include "cli/version.hpp"
+#include "hf2glsl/cli/docs_option.hpp"
+#include "hf2glsl/cli/version.hpp"
 #include "hf2glsl/ast.hpp"
 #include "hf2glsl/atomic_write.hpp"
 #include "hf2glsl/compile.hpp"

@@ -4,8 +4,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "cli/docs_option.hpp"
-#include "cli/version.hpp"
+#include "hf2glsl/cli/docs_option.hpp"
+#include "hf2glsl/cli/version.hpp"
 #include "host/tool/bench_command.hpp"
 #include "host/tool/gl_device_cli.hpp"
 #include "host/tool/render_command.hpp"

@@ -1,4 +1,4 @@
-# Installing and shipping (packaging/), each test labelled `install`: the installed tree works
+# Installing and shipping (cmake/packaging/), each test labelled `install`: the installed tree works
 # away from the build, the Debian package works unpacked and passes lintian, the README's
 # library example builds against an installed copy, and every option has a help text.
 set(HFSKETCH_INSTALL_TEST_ARGS ${PROJECT_BINARY_DIR} $<TARGET_FILE:hfsketch> ${PROJECT_SOURCE_DIR})

@@ -1,13 +1,13 @@
-// The generators behind --generate-docs (cli/), on small CLI11 trees.
+// The generators behind --generate-docs (hf2glsl/cli/), on small CLI11 trees.
 
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
-#include "cli/bash_completion.hpp"
-#include "cli/help_texts.hpp"
-#include "cli/man_page.hpp"
+#include "hf2glsl/cli/bash_completion.hpp"
+#include "hf2glsl/cli/help_texts.hpp"
+#include "hf2glsl/cli/man_page.hpp"
 
 namespace {
 

@@ -1,10 +1,10 @@
-#include "cli/man_page.hpp"
+#include "hf2glsl/cli/man_page.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <sstream>
 
-#include "cli/cli_tree.hpp"
+#include "hf2glsl/cli/cli_tree.hpp"
 
 namespace hf::cli {
 namespace {

@@ -1,4 +1,4 @@
-#include "cli/cli_tree.hpp"
+#include "hf2glsl/cli/cli_tree.hpp"
 
 namespace hf::cli {
 

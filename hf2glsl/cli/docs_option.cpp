@@ -1,11 +1,11 @@
-#include "cli/docs_option.hpp"
+#include "hf2glsl/cli/docs_option.hpp"
 
 #include <iostream>
 
-#include "cli/bash_completion.hpp"
-#include "cli/help_texts.hpp"
-#include "cli/man_page.hpp"
-#include "cli/version.hpp"
+#include "hf2glsl/cli/bash_completion.hpp"
+#include "hf2glsl/cli/help_texts.hpp"
+#include "hf2glsl/cli/man_page.hpp"
+#include "hf2glsl/cli/version.hpp"
 
 namespace hf::cli {
 namespace {

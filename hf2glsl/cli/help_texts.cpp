@@ -1,6 +1,6 @@
-#include "cli/help_texts.hpp"
+#include "hf2glsl/cli/help_texts.hpp"
 
-#include "cli/cli_tree.hpp"
+#include "hf2glsl/cli/cli_tree.hpp"
 
 namespace hf::cli {
 

@@ -1,4 +1,4 @@
-#include "cli/version.hpp"
+#include "hf2glsl/cli/version.hpp"
 
 namespace hf::cli {
 

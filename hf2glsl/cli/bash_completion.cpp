@@ -1,8 +1,8 @@
-#include "cli/bash_completion.hpp"
+#include "hf2glsl/cli/bash_completion.hpp"
 
 #include <sstream>
 
-#include "cli/cli_tree.hpp"
+#include "hf2glsl/cli/cli_tree.hpp"
 
 namespace hf::cli {
 namespace {

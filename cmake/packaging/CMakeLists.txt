@@ -1,5 +1,5 @@
 # Installing and shipping: the man pages and bash completions written at build time from each
-# program's own command line (--generate-docs, cli/docs_option.hpp), the install rules (programs,
+# program's own command line (--generate-docs, hf2glsl/cli/docs_option.hpp), the install rules (programs,
 # pages, completions, docs and models; the front end as a CMake package), and the Debian package
 # (cpack -G DEB, scripts/package.sh).
 include(CMakePackageConfigHelpers)
@@ -55,7 +55,8 @@ set_target_properties(hf2glsl_core PROPERTIES EXPORT_NAME hf2glsl)
 install(TARGETS hf2glsl_core EXPORT hf2glsl_targets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT Development)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/hf2glsl/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hf2glsl
-    COMPONENT Development FILES_MATCHING PATTERN "*.hpp" PATTERN library EXCLUDE PATTERN tool EXCLUDE)
+    COMPONENT Development FILES_MATCHING PATTERN "*.hpp" PATTERN library EXCLUDE PATTERN tool EXCLUDE
+    PATTERN cli EXCLUDE)
 set(HFSKETCH_CONFIG_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/hf2glsl)
 install(EXPORT hf2glsl_targets NAMESPACE hf2glsl:: FILE hf2glsl-targets.cmake
     DESTINATION ${HFSKETCH_CONFIG_DIR} COMPONENT Development)
