@@ -31,6 +31,12 @@ target_include_directories(hf2glsl_core
 target_link_libraries(hf2glsl_core
     PUBLIC glm::glm
     PRIVATE $<BUILD_INTERFACE:hfsketch_warnings> glslang::glslang glslang::glslang-default-resource-limits Threads::Threads)
+# A sanitizer build's library holds instrumented code: whatever links the installed copy needs
+# the sanitizers' runtime too.
+if(HFSKETCH_SANITIZE)
+    target_link_options(hf2glsl_core INTERFACE
+        $<INSTALL_INTERFACE:-fsanitize=${HFSKETCH_SANITIZE}>)
+endif()
 
 add_executable(hf2glsl tool/main.cpp)
 target_link_libraries(hf2glsl PRIVATE hf2glsl_core hfsketch_cli hfsketch_warnings)
