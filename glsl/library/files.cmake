@@ -150,14 +150,19 @@ set(HF_GLSL_LIBRARY_FILES
     library/iv_cylinder_x.glsl
     library/iv_cylinder_y.glsl
     library/iv_cylinder_z.glsl
+    library/iv_d_blend_int.glsl
+    library/iv_d_blend_uni.glsl
     library/iv_d_cone_x.glsl
     library/iv_d_cone_y.glsl
     library/iv_d_cone_z.glsl
     library/iv_d_cylinder.glsl
     library/iv_d_ellipsoid.glsl
+    library/iv_d_int.glsl
+    library/iv_d_sub.glsl
     library/iv_d_torus_x.glsl
     library/iv_d_torus_y.glsl
     library/iv_d_torus_z.glsl
+    library/iv_d_uni.glsl
     library/iv_distance.glsl
     library/iv_ell_cone_x.glsl
     library/iv_ell_cone_y.glsl
@@ -170,6 +175,7 @@ set(HF_GLSL_LIBRARY_FILES
     library/iv_metaball.glsl
     library/iv_noise_g.glsl
     library/iv_rotate3d_x.glsl
+    library/iv_sardef.glsl
     library/iv_rotate3d_y.glsl
     library/iv_rotate3d_z.glsl
     library/iv_sawtooth.glsl

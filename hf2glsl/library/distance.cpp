@@ -13,6 +13,7 @@
 
 #include "hf2glsl/library/groups.hpp"
 #include "hf2glsl/library/library_util.hpp"
+#include "hf2glsl/library/sardef.hpp"
 
 namespace hf {
 namespace {
@@ -24,14 +25,12 @@ using library::k_center;
 using library::k_point;
 using library::k_real;
 using library::point;
+using library::sardef_intersection;
+using library::sardef_union;
 
 /// Newton steps of hfDEllipsoid and the residual that ends them early (hfDEllipsoid.c).
 constexpr int k_ellipsoid_steps = 128;
 constexpr double k_ellipsoid_tolerance = 1e-6;
-/// |v| below this counts as zero in the SARDEF operations (sardf.c).
-constexpr double k_sardef_zero = 1e-7;
-/// Bisection steps of corner_blend: enough to reach the last bit of a double.
-constexpr int k_sardef_steps = 64;
 /// pi as hfSawtooth uses it (M_PI).
 constexpr double k_pi = 3.14159265358979323846;
 
@@ -51,216 +50,6 @@ double torus_distance(double axial, double u, double v, double ring, double tube
 }
 
 // SARDEF pieces (twin: sardef.glsl).
-
-/// 1/t with IEEE semantics at t = 0 (an infinity with the sign of t), as the reference's
-/// 1/tan(alpha) is for alpha = 0.
-double reciprocal(double t) {
-    if (t == 0.0) {
-        return std::copysign(std::numeric_limits<double>::infinity(), t);
-    }
-    return 1.0 / t;
-}
-
-/// The root (-b - sqrt(b^2 - 4ac)) / (2a) of a d^2 + b d + c that the reference takes,
-/// evaluated as 2c / (-b + sqrt(b^2 - 4ac)) when b <= 0, which avoids its cancellation (a = 0
-/// at alpha = 22.5 degrees). A discriminant below 0 from rounding counts as 0.
-double lower_root(double a, double b, double c) {
-    const double root = std::sqrt(std::max(b * b - 4.0 * a * c, 0.0));
-    if (b <= 0.0) {
-        return 2.0 * c / (-b + root);
-    }
-    return (-b - root) / (2.0 * a);
-}
-
-/// The bounded SARDEF blend for x, y > 0 between the parabolas y = x^2/(4r) and x = y^2/(4r),
-/// r > 0: the value d = m^2 for which (x, y) lies on the arc, facing the origin, of the circle
-/// about (c, c), c = 2 sqrt(r) m, of radius c - d (it touches the lines x = d and y = d on those
-/// parabolas).
-///
-/// Rationale: the reference solves the squared circle condition, the quartic
-/// m^4 - 4 sqrt(r) m^3 - 4 r m^2 + 4 sqrt(r) (x + y) m - (x^2 + y^2) = 0, with a general quartic
-/// solver and takes its second root. Between m = max(x, y)/(2 sqrt(r)) (centre level with the
-/// point: condition >= 0 inside the parabolas) and m = sqrt(min(x, y)) (point on the line
-/// x = d or y = d: condition <= 0) the condition changes sign at that root, so bisection finds
-/// it without a quartic solver.
-double corner_blend(double x, double y, double r) {
-    const double sqrt_r = std::sqrt(r);
-    double lo = std::max(x, y) / (2.0 * sqrt_r);
-    double hi = std::sqrt(std::min(x, y));
-    for (int i = 0; i < k_sardef_steps; ++i) {
-        const double m = 0.5 * (lo + hi);
-        const double c = 2.0 * sqrt_r * m;
-        if (c - m * m >= glm::length(dvec2(x - c, y - c))) {
-            lo = m;
-        } else {
-            hi = m;
-        }
-    }
-    const double m = 0.5 * (lo + hi);
-    return m * m;
-}
-
-/// The fixed-radius intersection blend: d with (x - d - r)^2 + (y - d - r)^2 = r^2 (the larger
-/// root); 0 when there is none, as in the reference.
-double stripe_intersection(double x, double y, double r) {
-    const double b = -2.0 * x + 4.0 * r - 2.0 * y;
-    const double c = x * x + y * y + r * r - 2.0 * x * r - 2.0 * y * r;
-    const double discriminant = b * b - 8.0 * c;
-    if (discriminant >= 0.0) {
-        return (-b + std::sqrt(discriminant)) / 4.0;
-    }
-    return 0.0;
-}
-
-/// The fixed-radius union blend: d with (x - d + r)^2 + (y - d + r)^2 = r^2 (the smaller root);
-/// 0 when there is none, as in the reference.
-double stripe_union(double x, double y, double r) {
-    const double b = -2.0 * x - 4.0 * r - 2.0 * y;
-    const double c = x * x + y * y + r * r + 2.0 * x * r + 2.0 * y * r;
-    const double discriminant = b * b - 8.0 * c;
-    if (discriminant >= 0.0) {
-        return (-b - std::sqrt(discriminant)) / 4.0;
-    }
-    return 0.0;
-}
-
-/// uni_sardef_1: unbounded blend of angle alpha where both are positive, bounded blend of
-/// radius r where both are negative, max elsewhere.
-double sardef_union(double x, double y, double r, double alpha) {
-    if (std::abs(x) < k_sardef_zero && std::abs(y) < k_sardef_zero) {
-        return 0.0;
-    }
-    if (std::abs(x) < k_sardef_zero && y > 0.0) {
-        return y;
-    }
-    if (std::abs(x) < k_sardef_zero && y < 0.0) {
-        return 0.0;
-    }
-    if (std::abs(y) < k_sardef_zero && x > 0.0) {
-        return x;
-    }
-    if (std::abs(y) < k_sardef_zero && x < 0.0) {
-        return 0.0;
-    }
-    if (std::abs(y) > k_sardef_zero && std::abs(x) > k_sardef_zero) {
-        if (y > 0.0 && x < 0.0) {
-            return y;
-        }
-        if (x > 0.0 && y < 0.0) {
-            return x;
-        }
-        if (x > 0.0 && y > 0.0) {
-            const double t = std::tan(alpha);
-            const double g = reciprocal(t);
-            const double gt = x / y;
-            if (gt < g && gt > t) {
-                return lower_root(t * t + 2.0 * t - 1.0, -2.0 * t * (x + y), x * x + y * y);
-            }
-            if (gt >= g) {
-                return x;
-            }
-            if (gt <= t) {
-                return y;
-            }
-        }
-        if (x < 0.0 && y < 0.0) {
-            const double lim = (x + 2.0 * r) * (x + 2.0 * r) + (y + 2.0 * r) * (y + 2.0 * r);
-            if (x >= -r || y >= -r || (x >= -2.0 * r && y >= -2.0 * r && lim >= r * r)) {
-                const double xx = -x * x / (4.0 * r);
-                const double yy = -y * y / (4.0 * r);
-                if (x <= yy && y <= xx) {
-                    return -corner_blend(-x, -y, r);
-                }
-                if (y > xx) {
-                    return y;
-                }
-                if (yy < x) {
-                    return x;
-                }
-            } else {
-                if (y <= x + r && y >= x - r) {
-                    return stripe_union(x, y, r);
-                }
-                if (y < x - r) {
-                    return x;
-                }
-                if (y > x + r) {
-                    return y;
-                }
-            }
-        }
-    }
-    return 0.0;
-}
-
-/// int_sardef_1: bounded blend of radius r where both are positive, unbounded blend of angle
-/// alpha where both are negative, min elsewhere.
-double sardef_intersection(double x, double y, double r, double alpha) {
-    if (std::abs(x) < k_sardef_zero && std::abs(y) < k_sardef_zero) {
-        return 0.0;
-    }
-    if (std::abs(y) < k_sardef_zero && x > 0.0) {
-        return 0.0;
-    }
-    if (std::abs(y) < k_sardef_zero && x < 0.0) {
-        return x;
-    }
-    if (std::abs(x) < k_sardef_zero && y > 0.0) {
-        return 0.0;
-    }
-    if (std::abs(x) < k_sardef_zero && y < 0.0) {
-        return y;
-    }
-    if (std::abs(y) > k_sardef_zero && std::abs(x) > k_sardef_zero) {
-        if (x < 0.0 && y > 0.0) {
-            return x;
-        }
-        if (y < 0.0 && x > 0.0) {
-            return y;
-        }
-        if (x > 0.0 && y > 0.0) {
-            const double lim = (x - 2.0 * r) * (x - 2.0 * r) + (y - 2.0 * r) * (y - 2.0 * r);
-            if (x <= r || y <= r || (x <= 2.0 * r && y <= 2.0 * r && lim >= r * r)) {
-                const double xx = x * x / (4.0 * r);
-                const double yy = y * y / (4.0 * r);
-                if (xx <= y && yy <= x) {
-                    return corner_blend(x, y, r);
-                }
-                if (xx > y) {
-                    return y;
-                }
-                if (yy > x) {
-                    return x;
-                }
-            } else {
-                if (y <= x + r && y >= x - r) {
-                    return stripe_intersection(x, y, r);
-                }
-                if (y < x - r) {
-                    return y;
-                }
-                if (y > x + r) {
-                    return x;
-                }
-            }
-        }
-        if (x < 0.0 && y < 0.0) {
-            const double t = std::tan(alpha);
-            const double g = reciprocal(t);
-            const double gt = x / y;
-            if (gt < g && gt > t) {
-                return lower_root(1.0 - t * t - 2.0 * t, 2.0 * t * (x + y), -x * x - y * y);
-            }
-            if (gt >= g) {
-                return x;
-            }
-            if (gt <= t) {
-                return y;
-            }
-        }
-    }
-    return 0.0;
-}
 
 // The functions, in LIBRARY.md order.
 
@@ -356,41 +145,12 @@ double eval_d_sub(Args args, EvalStatus&) {
     return sardef_intersection(args[0].real, -args[1].real, args[2].real, args[3].real);
 }
 
-/// The stripe |f2 - f1| <= r blends, max outside it. Outside, both tests run in turn (they can
-/// both hold when r < 0; the second wins), as in the reference.
 double eval_d_blend_uni(Args args, EvalStatus&) {
-    const double x = args[0].real;
-    const double y = args[1].real;
-    const double r = args[2].real;
-    if (y <= x + r && y >= x - r) {
-        return stripe_union(x, y, r);
-    }
-    double d = 0.0;
-    if (y < x - r) {
-        d = x;
-    }
-    if (y > x + r) {
-        d = y;
-    }
-    return d;
+    return library::blend_union(args[0].real, args[1].real, args[2].real);
 }
 
-/// The stripe |f2 - f1| <= r blends, min outside it; outside tests as in eval_d_blend_uni.
 double eval_d_blend_int(Args args, EvalStatus&) {
-    const double x = args[0].real;
-    const double y = args[1].real;
-    const double r = args[2].real;
-    if (y <= x + r && y >= x - r) {
-        return stripe_intersection(x, y, r);
-    }
-    double d = 0.0;
-    if (y < x - r) {
-        d = y;
-    }
-    if (y > x + r) {
-        d = x;
-    }
-    return d;
+    return library::blend_intersection(args[0].real, args[1].real, args[2].real);
 }
 
 /// hfSawtooth(t, n, a, f): 0 for n <= 1 (n truncated toward 0), else
@@ -423,11 +183,11 @@ double eval_sawtooth(Args args, EvalStatus& status) {
 // shared pieces in iv_distance.glsl. The cones and tori are natural interval extensions of their
 // formulas (the box's coordinates each appear once); hfDCylinder and hfDEllipsoid are distances
 // (1-Lipschitz), bounded by the value at the box's centre plus or minus its half-diagonal. The
-// SARDEF operations and stripe blends have no interval form (a call gives up).
+// SARDEF operations and stripe blends take the hull of their branches (sardef_interval.cpp).
 
+using library::interval_point;
 using library::IntervalArgs;
 using library::IntervalVec3;
-using library::interval_point;
 using library::relative_position;
 
 Interval iv_cone_distance(Interval axial, Interval u, Interval v, Interval r) {
@@ -439,10 +199,8 @@ Interval iv_cone_distance(Interval axial, Interval u, Interval v, Interval r) {
 
 Interval iv_torus_distance(Interval axial, Interval u, Interval v, Interval ring, Interval tube) {
     IntervalStatus unused;
-    const Interval radial =
-        iv::sub(iv::sqrt(iv::add(iv::square(u), iv::square(v)), unused), ring);
-    return iv::neg(iv::sub(
-        iv::sqrt(iv::add(iv::square(radial), iv::square(axial)), unused), tube));
+    const Interval radial = iv::sub(iv::sqrt(iv::add(iv::square(u), iv::square(v)), unused), ring);
+    return iv::neg(iv::sub(iv::sqrt(iv::add(iv::square(radial), iv::square(axial)), unused), tube));
 }
 
 /// The box of the point array (argument 0) and the other arguments as numbers, for the forms
@@ -530,8 +288,8 @@ Interval iv_d_cone_z(IntervalArgs args, IntervalStatus&) {
 
 Interval iv_d_cylinder(IntervalArgs args, IntervalStatus& status) {
     const IntervalVec3 axis = interval_point(args[2]);
-    if (iv::is_point(axis.x) && iv::is_point(axis.y) && iv::is_point(axis.z) &&
-        axis.x.lo == 0.0 && axis.y.lo == 0.0 && axis.z.lo == 0.0) {
+    if (iv::is_point(axis.x) && iv::is_point(axis.y) && iv::is_point(axis.z) && axis.x.lo == 0.0 &&
+        axis.y.lo == 0.0 && axis.z.lo == 0.0) {
         status.fail("hfDCylinder: axis of zero length");
         return iv::point(0.0);
     }
@@ -539,8 +297,8 @@ Interval iv_d_cylinder(IntervalArgs args, IntervalStatus& status) {
 }
 
 Interval iv_d_ellipsoid(IntervalArgs args, IntervalStatus& status) {
-    const double axes = std::max({std::abs(args[2].real.lo), std::abs(args[3].real.lo),
-                                  std::abs(args[4].real.lo)});
+    const double axes =
+        std::max({std::abs(args[2].real.lo), std::abs(args[3].real.lo), std::abs(args[4].real.lo)});
     return lipschitz_form(args, eval_d_ellipsoid, status, axes);
 }
 
@@ -559,11 +317,60 @@ Interval iv_d_torus_z(IntervalArgs args, IntervalStatus&) {
     return iv_torus_distance(d.z, d.x, d.y, args[2].real, args[3].real);
 }
 
+/// The SARDEF operations and stripe blends: the hull of the branches a box can take
+/// (sardef_interval.cpp); r and alpha must be single numbers.
+bool blend_constants(IntervalArgs args, std::size_t count, IntervalStatus& status) {
+    for (std::size_t k = 2; k < count; ++k) {
+        if (!iv::is_point(args[k].real)) {
+            status.give_up();
+            return false;
+        }
+    }
+    return true;
+}
+
+Interval iv_d_uni(IntervalArgs args, IntervalStatus& status) {
+    if (!blend_constants(args, 4, status)) {
+        return k_unknown_interval;
+    }
+    return library::iv_sardef_union(args[0].real, args[1].real, args[2].real.lo, args[3].real.lo,
+                                    status);
+}
+
+Interval iv_d_int(IntervalArgs args, IntervalStatus& status) {
+    if (!blend_constants(args, 4, status)) {
+        return k_unknown_interval;
+    }
+    return library::iv_sardef_intersection(args[0].real, args[1].real, args[2].real.lo,
+                                           args[3].real.lo, status);
+}
+
+Interval iv_d_sub(IntervalArgs args, IntervalStatus& status) {
+    if (!blend_constants(args, 4, status)) {
+        return k_unknown_interval;
+    }
+    return library::iv_sardef_intersection(args[0].real, iv::neg(args[1].real), args[2].real.lo,
+                                           args[3].real.lo, status);
+}
+
+Interval iv_d_blend_uni(IntervalArgs args, IntervalStatus& status) {
+    if (!blend_constants(args, 3, status)) {
+        return k_unknown_interval;
+    }
+    return library::iv_blend_union(args[0].real, args[1].real, args[2].real.lo, status);
+}
+
+Interval iv_d_blend_int(IntervalArgs args, IntervalStatus& status) {
+    if (!blend_constants(args, 3, status)) {
+        return k_unknown_interval;
+    }
+    return library::iv_blend_intersection(args[0].real, args[1].real, args[2].real.lo, status);
+}
+
 /// The sum of its terms over the interval t (n, a, f single numbers).
 Interval iv_sawtooth(IntervalArgs args, IntervalStatus& status) {
     const Interval t = args[0].real;
-    if (!iv::is_point(args[1].real) || !iv::is_point(args[2].real) ||
-        !iv::is_point(args[3].real)) {
+    if (!iv::is_point(args[1].real) || !iv::is_point(args[2].real) || !iv::is_point(args[3].real)) {
         status.give_up();
         return k_unknown_interval;
     }
@@ -599,14 +406,15 @@ constexpr ParamSpec k_four[] = {k_real, k_real, k_real, k_real};
 constexpr BuiltinGroup k_group = BuiltinGroup::Distance;
 constexpr std::string_view k_shapes = "point.glsl,distance_shapes.glsl";
 constexpr std::string_view k_iv_lipschitz = "iv_conv.glsl,iv_distance.glsl";
+constexpr std::string_view k_iv_sardef = "sardef.glsl,iv_sardef.glsl";
 
 constexpr Builtin k_rows[] = {
-    {"hfdconex", "hfDConeX", k_group, k_cone, eval_d_cone_x, "hf_dconex", "d_cone_x.glsl",
-     k_shapes, iv_d_cone_x, "iv_d_cone_x.glsl", "iv_distance.glsl"},
-    {"hfdconey", "hfDConeY", k_group, k_cone, eval_d_cone_y, "hf_dconey", "d_cone_y.glsl",
-     k_shapes, iv_d_cone_y, "iv_d_cone_y.glsl", "iv_distance.glsl"},
-    {"hfdconez", "hfDConeZ", k_group, k_cone, eval_d_cone_z, "hf_dconez", "d_cone_z.glsl",
-     k_shapes, iv_d_cone_z, "iv_d_cone_z.glsl", "iv_distance.glsl"},
+    {"hfdconex", "hfDConeX", k_group, k_cone, eval_d_cone_x, "hf_dconex", "d_cone_x.glsl", k_shapes,
+     iv_d_cone_x, "iv_d_cone_x.glsl", "iv_distance.glsl"},
+    {"hfdconey", "hfDConeY", k_group, k_cone, eval_d_cone_y, "hf_dconey", "d_cone_y.glsl", k_shapes,
+     iv_d_cone_y, "iv_d_cone_y.glsl", "iv_distance.glsl"},
+    {"hfdconez", "hfDConeZ", k_group, k_cone, eval_d_cone_z, "hf_dconez", "d_cone_z.glsl", k_shapes,
+     iv_d_cone_z, "iv_d_cone_z.glsl", "iv_distance.glsl"},
     {"hfdcylinder", "hfDCylinder", k_group, k_cylinder, eval_d_cylinder, "hf_dcylinder",
      "d_cylinder.glsl", "point.glsl", iv_d_cylinder, "iv_d_cylinder.glsl", k_iv_lipschitz},
     {"hfdellipsoid", "hfDEllipsoid", k_group, k_ellipsoid, eval_d_ellipsoid, "hf_dellipsoid",
@@ -617,15 +425,18 @@ constexpr Builtin k_rows[] = {
      k_shapes, iv_d_torus_y, "iv_d_torus_y.glsl", "iv_distance.glsl"},
     {"hfdtorusz", "hfDTorusZ", k_group, k_torus, eval_d_torus_z, "hf_dtorusz", "d_torus_z.glsl",
      k_shapes, iv_d_torus_z, "iv_d_torus_z.glsl", "iv_distance.glsl"},
-    {"hfduni", "hfDUni", k_group, k_four, eval_d_uni, "hf_duni", "d_uni.glsl", "sardef.glsl"},
-    {"hfdint", "hfDInt", k_group, k_four, eval_d_int, "hf_dint", "d_int.glsl", "sardef.glsl"},
-    {"hfdsub", "hfDSub", k_group, k_four, eval_d_sub, "hf_dsub", "d_sub.glsl", "sardef.glsl"},
+    {"hfduni", "hfDUni", k_group, k_four, eval_d_uni, "hf_duni", "d_uni.glsl", "sardef.glsl",
+     iv_d_uni, "iv_d_uni.glsl", k_iv_sardef},
+    {"hfdint", "hfDInt", k_group, k_four, eval_d_int, "hf_dint", "d_int.glsl", "sardef.glsl",
+     iv_d_int, "iv_d_int.glsl", k_iv_sardef},
+    {"hfdsub", "hfDSub", k_group, k_four, eval_d_sub, "hf_dsub", "d_sub.glsl", "sardef.glsl",
+     iv_d_sub, "iv_d_sub.glsl", k_iv_sardef},
     {"hfdblenduni", "hfDBlendUni", k_group, k_three, eval_d_blend_uni, "hf_dblenduni",
-     "d_blend_uni.glsl", "sardef.glsl"},
+     "d_blend_uni.glsl", "sardef.glsl", iv_d_blend_uni, "iv_d_blend_uni.glsl", k_iv_sardef},
     {"hfdblendint", "hfDBlendInt", k_group, k_three, eval_d_blend_int, "hf_dblendint",
-     "d_blend_int.glsl", "sardef.glsl"},
-    {"hfsawtooth", "hfSawtooth", k_group, k_four, eval_sawtooth, "hf_sawtooth", "sawtooth.glsl",
-     "", iv_sawtooth, "iv_sawtooth.glsl", ""},
+     "d_blend_int.glsl", "sardef.glsl", iv_d_blend_int, "iv_d_blend_int.glsl", k_iv_sardef},
+    {"hfsawtooth", "hfSawtooth", k_group, k_four, eval_sawtooth, "hf_sawtooth", "sawtooth.glsl", "",
+     iv_sawtooth, "iv_sawtooth.glsl", ""},
 };
 
 } // namespace

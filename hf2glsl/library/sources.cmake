@@ -7,4 +7,6 @@ set(HF2GLSL_LIBRARY_SOURCES
     library/transformations.cpp
     library/blends.cpp
     library/distance.cpp
+    library/sardef.cpp
+    library/sardef_interval.cpp
     library/attributes.cpp)

@@ -913,6 +913,287 @@ mat3x2 hf_iv_space_map_step(mat3x2 p, mat3x2 target, mat3x2 source, mat3x2 b, bo
     return p;
 }
 
+// The SARDEF operations and stripe blends over intervals (docs/interval.md, "Branching library
+// functions"): the hull of every branch of the point form (sardef.glsl) that a point of the box
+// can take, each bounded over the box. Twin: hf2glsl/library/sardef_interval.cpp, where the
+// rationale is written down.
+
+// The hull of no branch yet (hf_iv_hull with it gives the other operand).
+const vec2 HF_IV_NO_BRANCH = vec2(HF_FLT_MAX, -HF_FLT_MAX);
+
+// The hull of the branches taken; unknown when none was (only NaN gets there).
+vec2 hf_iv_branches(vec2 hull) {
+    return hull.x <= hull.y ? hull : hf_interval_unknown();
+}
+
+// Whether a < b, a <= b for some point of the box.
+bool hf_iv_may_less(vec2 a, vec2 b) {
+    return a.x < b.y;
+}
+
+bool hf_iv_may_less_equal(vec2 a, vec2 b) {
+    return a.x <= b.y;
+}
+
+// A constant of the point form, widened: the interval and point forms compute it apart.
+vec2 hf_iv_constant(float v) {
+    return hf_iv_widen(vec2(v));
+}
+
+// The part of `a` above `v`, below `v`.
+vec2 hf_iv_above(vec2 a, float v) {
+    return vec2(max(a.x, v), a.y);
+}
+
+vec2 hf_iv_below(vec2 a, float v) {
+    return vec2(a.x, min(a.y, v));
+}
+
+// a / b for b of one sign (b.x > 0 or b.y < 0); unknown otherwise.
+vec2 hf_iv_quotient(vec2 a, vec2 b) {
+    if (!(b.x > 0.0 || b.y < 0.0)) {
+        return hf_interval_unknown();
+    }
+    return hf_iv_divide_one_sign(a, b);
+}
+
+// sqrt(max(v, 0)).
+vec2 hf_iv_clamped_sqrt(vec2 v) {
+    return hf_iv_sqrt(hf_iv_max(v, vec2(0.0)));
+}
+
+// hf_sardef_lower_root(a, b, c) over intervals.
+vec2 hf_iv_sardef_lower_root(vec2 a, vec2 b, vec2 c) {
+    vec2 root =
+        hf_iv_clamped_sqrt(hf_iv_sub(hf_iv_square(b), hf_iv_mul(hf_iv_mul(vec2(4.0), a), c)));
+    vec2 hull = HF_IV_NO_BRANCH;
+    if (b.x <= 0.0) {
+        hull = hf_iv_hull(hull, hf_iv_quotient(hf_iv_mul(vec2(2.0), c),
+                                               hf_iv_add(hf_iv_neg(hf_iv_below(b, 0.0)), root)));
+    }
+    if (b.y > 0.0) {
+        hull = hf_iv_hull(hull, hf_iv_quotient(hf_iv_sub(hf_iv_neg(hf_iv_above(b, 0.0)), root),
+                                               hf_iv_mul(vec2(2.0), a)));
+    }
+    return hf_iv_branches(hull);
+}
+
+// hf_sardef_corner_blend(x, y, r) for x, y > 0: m stays between its bisection's first bounds.
+vec2 hf_iv_sardef_corner_blend(vec2 x, vec2 y, float r) {
+    vec2 from = hf_iv_quotient(hf_iv_max(x, y), hf_iv_constant(2.0 * sqrt(r)));
+    vec2 to = hf_iv_sqrt(hf_iv_min(x, y));
+    return hf_iv_square(hf_iv_hull(from, to));
+}
+
+// The discriminant b^2 - 8c of both stripe blends: 8 r^2 - 4 (x - y)^2, widened by the rounding
+// of the point form's b * b - 8.0 * c.
+vec2 hf_iv_sardef_stripe_discriminant(vec2 x, vec2 y, float r) {
+    vec2 exact = hf_iv_sub(vec2(8.0 * r * r), hf_iv_mul(vec2(4.0), hf_iv_square(hf_iv_sub(x, y))));
+    float m = max(max(abs(x.x), abs(x.y)), max(abs(y.x), abs(y.y)));
+    float b = 4.0 * m + 4.0 * abs(r);
+    return hf_iv_widen_by(exact, 16.0 * (b * b + 8.0 * (2.0 * m * m + r * r + 4.0 * m * abs(r))));
+}
+
+// hf_sardef_stripe_intersection over the box; 0 where the discriminant may be negative.
+// (hf_sardef_stripe_union(x, y, r) is -hf_sardef_stripe_intersection(-x, -y, r).)
+vec2 hf_iv_sardef_stripe_intersection(vec2 x, vec2 y, float r) {
+    vec2 discriminant = hf_iv_sardef_stripe_discriminant(x, y, r);
+    vec2 hull = HF_IV_NO_BRANCH;
+    if (discriminant.x < 0.0) {
+        hull = hf_iv_hull(hull, vec2(0.0));
+    }
+    if (discriminant.y >= 0.0) {
+        vec2 minus_b = hf_iv_sub(hf_iv_mul(vec2(2.0), hf_iv_add(x, y)), vec2(4.0 * r));
+        hull = hf_iv_hull(hull, hf_iv_mul(hf_iv_add(minus_b, hf_iv_clamped_sqrt(discriminant)),
+                                          vec2(0.25)));
+    }
+    return hf_iv_branches(hull);
+}
+
+// The zero band of both operations and its edge: 0, x where |y| may be below zero, y where |x|
+// may be.
+vec2 hf_iv_sardef_zero_band(vec2 x, vec2 y, vec2 hull) {
+    vec2 ax = hf_iv_abs(x);
+    vec2 ay = hf_iv_abs(y);
+    if (ax.x <= HF_SARDEF_ZERO || ay.x <= HF_SARDEF_ZERO) {
+        hull = hf_iv_hull(hull, vec2(0.0));
+    }
+    if (ay.x < HF_SARDEF_ZERO) {
+        hull = hf_iv_hull(hull, x);
+    }
+    if (ax.x < HF_SARDEF_ZERO) {
+        hull = hf_iv_hull(hull, y);
+    }
+    return hull;
+}
+
+// The unbounded blend of angle alpha of x, y of one sign: lower_root(a, b, c) where
+// t < x / y < 1/t, x where x / y >= 1/t, y where x / y <= t; t = tan(alpha) as `tan_alpha`,
+// widened as `t`.
+vec2 hf_iv_sardef_angle_blend(vec2 x, vec2 y, float tan_alpha, vec2 t, vec2 a, vec2 b, vec2 c,
+                              vec2 hull) {
+    vec2 g = hf_iv_constant(hf_sardef_reciprocal(tan_alpha));
+    vec2 gt = hf_iv_quotient(x, y);
+    if (hf_iv_may_less(gt, g) && hf_iv_may_less(t, gt)) {
+        hull = hf_iv_hull(hull, hf_iv_sardef_lower_root(a, b, c));
+    }
+    if (hf_iv_may_less_equal(g, gt)) {
+        hull = hf_iv_hull(hull, x);
+    }
+    if (hf_iv_may_less_equal(gt, t)) {
+        hull = hf_iv_hull(hull, y);
+    }
+    return hull;
+}
+
+// The bounded blend of radius r for x, y of one sign (s = +1 both positive, -1 both negative),
+// in the terms of hf_sardef_intersection for sx = s x, sy = s y (the union's branches are the
+// same comparisons of -x and -y).
+vec2 hf_iv_sardef_bounded_blend(vec2 x, vec2 y, float r, float s, vec2 hull) {
+    vec2 sx = hf_iv_mul(vec2(s), x);
+    vec2 sy = hf_iv_mul(vec2(s), y);
+    vec2 two_r = hf_iv_constant(2.0 * r);
+    vec2 one_r = hf_iv_constant(r);
+    vec2 lim = hf_iv_add(hf_iv_square(hf_iv_sub(sx, two_r)), hf_iv_square(hf_iv_sub(sy, two_r)));
+    vec2 r_squared = hf_iv_constant(r * r);
+    bool near_may = hf_iv_may_less_equal(sx, one_r) || hf_iv_may_less_equal(sy, one_r) ||
+                    (hf_iv_may_less_equal(sx, two_r) && hf_iv_may_less_equal(sy, two_r) &&
+                     hf_iv_may_less_equal(r_squared, lim));
+    bool near_surely = sx.y <= one_r.x || sy.y <= one_r.x ||
+                       (sx.y <= two_r.x && sy.y <= two_r.x && r_squared.y <= lim.x);
+    if (near_may) {
+        vec2 xx = hf_iv_quotient(hf_iv_square(sx), hf_iv_constant(4.0 * r));
+        vec2 yy = hf_iv_quotient(hf_iv_square(sy), hf_iv_constant(4.0 * r));
+        if (hf_iv_may_less_equal(xx, sy) && hf_iv_may_less_equal(yy, sx)) {
+            hull = hf_iv_hull(hull, hf_iv_mul(vec2(s), hf_iv_sardef_corner_blend(sx, sy, r)));
+        }
+        if (hf_iv_may_less(sy, xx)) {
+            hull = hf_iv_hull(hull, y);
+        }
+        if (hf_iv_may_less(sx, yy)) {
+            hull = hf_iv_hull(hull, x);
+        }
+    }
+    if (!near_surely) {
+        vec2 diff = hf_iv_sub(sy, sx);
+        if (hf_iv_may_less_equal(diff, one_r) && hf_iv_may_less_equal(hf_iv_neg(one_r), diff)) {
+            hull = hf_iv_hull(hull,
+                              hf_iv_mul(vec2(s), hf_iv_sardef_stripe_intersection(sx, sy, r)));
+        }
+        if (hf_iv_may_less(diff, hf_iv_neg(one_r))) {
+            hull = hf_iv_hull(hull, y);
+        }
+        if (hf_iv_may_less(one_r, diff)) {
+            hull = hf_iv_hull(hull, x);
+        }
+    }
+    return hull;
+}
+
+// Whether r and alpha are single numbers the blends expect (r > 0 for the SARDEF operations,
+// both finite); the evaluation gives up otherwise.
+bool hf_iv_sardef_usable(vec2 r, vec2 alpha, bool positive_r) {
+    bool usable = hf_iv_is_point(r) && hf_iv_is_point(alpha) && !isinf(r.x) && !isnan(r.x) &&
+                  !isinf(alpha.x) && !isnan(alpha.x) && (!positive_r || r.x > 0.0);
+    if (!usable) {
+        hf_give_up();
+    }
+    return usable;
+}
+
+// hf_sardef_union over the box x times y.
+vec2 hf_iv_sardef_union(vec2 x, vec2 y, vec2 r, vec2 alpha) {
+    if (!hf_iv_sardef_usable(r, alpha, true)) {
+        return hf_interval_unknown();
+    }
+    if (hf_iv_both_points(x, y)) {
+        return hf_iv_exact(hf_sardef_union(x.x, y.x, r.x, alpha.x));
+    }
+    const float z = HF_SARDEF_ZERO;
+    vec2 hull = hf_iv_sardef_zero_band(x, y, HF_IV_NO_BRANCH);
+    if (x.y > z && y.x < -z) {
+        hull = hf_iv_hull(hull, hf_iv_above(x, z));
+    }
+    if (y.y > z && x.x < -z) {
+        hull = hf_iv_hull(hull, hf_iv_above(y, z));
+    }
+    if (x.y > z && y.y > z) {
+        vec2 px = hf_iv_above(x, z);
+        vec2 py = hf_iv_above(y, z);
+        float tan_alpha = tan(alpha.x);
+        vec2 t = hf_iv_constant(tan_alpha);
+        vec2 a = hf_iv_sub(hf_iv_add(hf_iv_square(t), hf_iv_mul(vec2(2.0), t)), vec2(1.0));
+        vec2 b = hf_iv_mul(hf_iv_mul(vec2(-2.0), t), hf_iv_add(px, py));
+        vec2 c = hf_iv_add(hf_iv_square(px), hf_iv_square(py));
+        hull = hf_iv_sardef_angle_blend(px, py, tan_alpha, t, a, b, c, hull);
+    }
+    if (x.x < -z && y.x < -z) {
+        hull = hf_iv_sardef_bounded_blend(hf_iv_below(x, -z), hf_iv_below(y, -z), r.x, -1.0, hull);
+    }
+    return hf_iv_branches(hull);
+}
+
+// hf_sardef_intersection over the box x times y.
+vec2 hf_iv_sardef_intersection(vec2 x, vec2 y, vec2 r, vec2 alpha) {
+    if (!hf_iv_sardef_usable(r, alpha, true)) {
+        return hf_interval_unknown();
+    }
+    if (hf_iv_both_points(x, y)) {
+        return hf_iv_exact(hf_sardef_intersection(x.x, y.x, r.x, alpha.x));
+    }
+    const float z = HF_SARDEF_ZERO;
+    vec2 hull = hf_iv_sardef_zero_band(x, y, HF_IV_NO_BRANCH);
+    if (x.x < -z && y.y > z) {
+        hull = hf_iv_hull(hull, hf_iv_below(x, -z));
+    }
+    if (y.x < -z && x.y > z) {
+        hull = hf_iv_hull(hull, hf_iv_below(y, -z));
+    }
+    if (x.y > z && y.y > z) {
+        hull = hf_iv_sardef_bounded_blend(hf_iv_above(x, z), hf_iv_above(y, z), r.x, 1.0, hull);
+    }
+    if (x.x < -z && y.x < -z) {
+        vec2 nx = hf_iv_below(x, -z);
+        vec2 ny = hf_iv_below(y, -z);
+        float tan_alpha = tan(alpha.x);
+        vec2 t = hf_iv_constant(tan_alpha);
+        vec2 a = hf_iv_sub(hf_iv_sub(vec2(1.0), hf_iv_square(t)), hf_iv_mul(vec2(2.0), t));
+        vec2 b = hf_iv_mul(hf_iv_mul(vec2(2.0), t), hf_iv_add(nx, ny));
+        vec2 c = hf_iv_neg(hf_iv_add(hf_iv_square(nx), hf_iv_square(ny)));
+        hull = hf_iv_sardef_angle_blend(nx, ny, tan_alpha, t, a, b, c, hull);
+    }
+    return hf_iv_branches(hull);
+}
+
+// hfDBlendInt (s = +1) or hfDBlendUni (s = -1) over the box, given the point form's value for
+// single numbers (`at_point`).
+vec2 hf_iv_sardef_stripe_blend(vec2 x, vec2 y, vec2 r, float s, float at_point) {
+    if (!hf_iv_sardef_usable(r, vec2(0.0), false)) {
+        return hf_interval_unknown();
+    }
+    if (hf_iv_both_points(x, y)) {
+        return hf_iv_exact(at_point);
+    }
+    vec2 one_r = hf_iv_constant(r.x);
+    vec2 diff = hf_iv_sub(y, x);
+    vec2 hull = HF_IV_NO_BRANCH;
+    if (hf_iv_may_less_equal(diff, one_r) && hf_iv_may_less_equal(hf_iv_neg(one_r), diff)) {
+        vec2 sx = hf_iv_mul(vec2(s), x);
+        vec2 sy = hf_iv_mul(vec2(s), y);
+        hull = hf_iv_hull(hull, hf_iv_mul(vec2(s), hf_iv_sardef_stripe_intersection(sx, sy, r.x)));
+    }
+    if (hf_iv_may_less(diff, hf_iv_neg(one_r))) {
+        hull = hf_iv_hull(hull, s > 0.0 ? y : x);
+    }
+    if (hf_iv_may_less(one_r, diff)) {
+        hull = hf_iv_hull(hull, s > 0.0 ? x : y);
+    }
+    if (r.x < 0.0) {
+        hull = hf_iv_hull(hull, vec2(0.0));
+    }
+    return hf_iv_branches(hull);
+}
+
 // LIBRARY.md section 1: the built-in functions. Twin: hf2glsl/library/math.cpp.
 
 float hf_sqrt(float v) {
@@ -1251,6 +1532,99 @@ vec2 hf_iv_lipschitz(float centre, bool failed, float h, float magnitude) {
     return hf_iv_widen_by(vec2(centre - h, centre + h), 1024.0 * (abs(centre) + h + magnitude));
 }
 
+// Pieces shared by the interval forms of the convolution surfaces (docs/interval.md): the Cauchy
+// kernel k(r) = 1/(1 + S^2 r^2)^2 decreases in the distance r, so a primitive's contribution is
+// bounded by the kernel at bounds of the box's distance to its skeleton. Twin: the iv_* helpers
+// of hf2glsl/library/convolution.cpp.
+
+// The centre of the box of an interval point.
+vec3 hf_iv_box_centre(vec2 x[3]) {
+    return 0.5 * vec3(x[0].x + x[0].y, x[1].x + x[1].y, x[2].x + x[2].y);
+}
+
+// Half the diagonal of the box of an interval point.
+float hf_iv_box_half_diagonal(vec2 x[3]) {
+    return 0.5 * length(vec3(x[0].y - x[0].x, x[1].y - x[1].x, x[2].y - x[2].x));
+}
+
+// Whether three intervals are single numbers; `v` gets them.
+bool hf_iv_point3(vec2 a, vec2 b, vec2 c, out vec3 v) {
+    v = vec3(a.x, b.x, c.x);
+    return hf_iv_is_point(a) && hf_iv_is_point(b) && hf_iv_is_point(c);
+}
+
+// k(r) for r in [r_lo, r_hi], r_lo >= 0: [k(r_hi), k(r_lo)].
+vec2 hf_iv_cauchy_kernel(float r_lo, float r_hi, float s) {
+    float q_lo = 1.0 + s * s * r_hi * r_hi;
+    float q_hi = 1.0 + s * s * r_lo * r_lo;
+    return vec2(1.0 / (q_lo * q_lo), 1.0 / (q_hi * q_hi));
+}
+
+// The largest |k'(r)| = 4 S^2 r / (1 + S^2 r^2)^3 over [r_lo, r_hi] (its peak is at
+// r = 1 / (|S| sqrt 5)).
+float hf_iv_kernel_slope(float r_lo, float r_hi, float s) {
+    float r = clamp(1.0 / (abs(s) * 2.2360679775), r_lo, r_hi);
+    float q = 1.0 + s * s * r * r;
+    return 4.0 * s * s * r / (q * q * q);
+}
+
+// The common part of `a` and the value at the box's centre plus or minus slope times the
+// half-diagonal; the latter alone when rounding makes them disjoint.
+vec2 hf_iv_with_slope(vec2 a, float centre_value, float slope, float half_diagonal) {
+    float reach = slope * half_diagonal;
+    vec2 lipschitz = vec2(centre_value - reach, centre_value + reach);
+    vec2 both = vec2(max(a.x, lipschitz.x), min(a.y, lipschitz.y));
+    return both.x <= both.y ? both : lipschitz;
+}
+
+// The segment kernel at squared distance r2 from the segment's line and position t along it;
+// adds the magnitudes of its terms to `magnitude`.
+float hf_iv_segment_kernel_rt(float r2, float t, float l, float s, inout float magnitude) {
+    float s2 = s * s;
+    float p2 = 1.0 + s2 * r2;
+    float p = sqrt(p2);
+    float q2 = 1.0 + s2 * (r2 + (l - t) * (l - t));
+    float first = t / (2.0 * p2 * (p2 + s2 * t * t));
+    float second = (l - t) / (2.0 * p2 * q2);
+    float a1 = atan(s * t / p);
+    float a2 = atan(s * (l - t) / p);
+    float denominator = 2.0 * s * p2 * p;
+    magnitude += abs(first) + abs(second) + (abs(a1) + abs(a2)) / abs(denominator);
+    return first + second + (a1 + a2) / denominator;
+}
+
+// One segment's kernel over the box x: decreasing in the distance r to the line and, along the
+// line, largest at t = l/2 and decreasing away from it.
+vec2 hf_iv_segment_kernel(vec2 x[3], vec3 b, vec3 e, float s) {
+    float l = length(e - b);
+    vec3 axis = (e - b) / l;
+    vec2 d[3] = vec2[3](hf_iv_sub(x[0], vec2(b.x)), hf_iv_sub(x[1], vec2(b.y)),
+                        hf_iv_sub(x[2], vec2(b.z)));
+    vec2 t = vec2(0.0);
+    vec2 r2 = vec2(0.0);
+    for (int i = 0; i < 3; ++i) {
+        t = hf_iv_add(t, hf_iv_mul(d[i], vec2(axis[i])));
+        // Component i of d - t axis = (I - axis axis^T) d.
+        vec3 row = -axis[i] * axis;
+        row[i] += 1.0;
+        vec2 off = hf_iv_add(hf_iv_add(hf_iv_mul(d[0], vec2(row.x)), hf_iv_mul(d[1], vec2(row.y))),
+                             hf_iv_mul(d[2], vec2(row.z)));
+        r2 = hf_iv_add(r2, hf_iv_square(off));
+    }
+    vec3 dc = hf_iv_box_centre(x) - b;
+    float h = hf_iv_box_half_diagonal(x);
+    float rc = length(dc - dot(dc, axis) * axis);
+    float r_lo = max(0.0, rc - h);
+    float r_hi = rc + h;
+    r2 = vec2(max(max(r2.x, r_lo * r_lo), 0.0), min(r2.y, r_hi * r_hi));
+    float top = clamp(0.5 * l, t.x, t.y);
+    float magnitude = 0.0;
+    float upper = hf_iv_segment_kernel_rt(r2.x, top, l, s, magnitude);
+    float lower = min(hf_iv_segment_kernel_rt(r2.y, t.x, l, s, magnitude),
+                      hf_iv_segment_kernel_rt(r2.y, t.y, l, s, magnitude));
+    return hf_iv_widen_by(vec2(lower, upper), 64.0 * magnitude);
+}
+
 // hfRotate3DX(xt, theta): inverse rotation about x by theta (radians).
 float hf_rotate3dx_3(inout float xt[3], float theta) {
     vec3 p = hf_rotate_x(vec3(xt[0], xt[1], xt[2]), theta);
@@ -1397,11 +1771,79 @@ vec2 hf_rotate3dy_iv_3(inout vec2 xt[3], vec2 theta) {
     return vec2(1.0);
 }
 
+// Interval form of hfDBlendUni(f1, f2, r) (docs/interval.md): the hull of the branches a box can
+// take (iv_sardef.glsl). Twin: iv_d_blend_uni() in hf2glsl/library/distance.cpp.
+vec2 hf_dblenduni_iv(vec2 f1, vec2 f2, vec2 r) {
+    return hf_iv_sardef_stripe_blend(f1, f2, r, -1.0, hf_dblenduni(f1.x, f2.x, r.x));
+}
+
+// Interval form of hfDConeY (docs/interval.md). Twin: iv_d_cone_y() in
+// hf2glsl/library/distance.cpp.
+vec2 hf_dconey_iv_3_3(vec2 x[3], vec2 center[3], vec2 r) {
+    return hf_iv_d_cone_value(hf_iv_sub(x[1], center[1]), hf_iv_sub(x[0], center[0]),
+                              hf_iv_sub(x[2], center[2]), r);
+}
+
+// Interval form of hfDConeX (docs/interval.md). Twin: iv_d_cone_x() in
+// hf2glsl/library/distance.cpp.
+vec2 hf_dconex_iv_3_3(vec2 x[3], vec2 center[3], vec2 r) {
+    return hf_iv_d_cone_value(hf_iv_sub(x[0], center[0]), hf_iv_sub(x[1], center[1]),
+                              hf_iv_sub(x[2], center[2]), r);
+}
+
+// Interval form of hfDConeZ (docs/interval.md). Twin: iv_d_cone_z() in
+// hf2glsl/library/distance.cpp.
+vec2 hf_dconez_iv_3_3(vec2 x[3], vec2 center[3], vec2 r) {
+    return hf_iv_d_cone_value(hf_iv_sub(x[2], center[2]), hf_iv_sub(x[0], center[0]),
+                              hf_iv_sub(x[1], center[1]), r);
+}
+
+// Interval form of hfDBlendInt(f1, f2, r) (docs/interval.md): the hull of the branches a box can
+// take (iv_sardef.glsl). Twin: iv_d_blend_int() in hf2glsl/library/distance.cpp.
+vec2 hf_dblendint_iv(vec2 f1, vec2 f2, vec2 r) {
+    return hf_iv_sardef_stripe_blend(f1, f2, r, 1.0, hf_dblendint(f1.x, f2.x, r.x));
+}
+
+// Interval form of hfDEllipsoid (docs/interval.md): a distance, bounded by its value at the box's
+// centre plus or minus the half-diagonal. Needs single-number centre and axes. Twin:
+// iv_d_ellipsoid() in hf2glsl/library/distance.cpp.
+vec2 hf_dellipsoid_iv_3_3(vec2 x[3], vec2 center[3], vec2 a, vec2 b, vec2 c) {
+    vec3 q;
+    if (!hf_iv_point3(center[0], center[1], center[2], q) || !hf_iv_is_point(a) ||
+        !hf_iv_is_point(b) || !hf_iv_is_point(c)) {
+        return hf_iv_no_form();
+    }
+    vec3 p = hf_iv_box_centre(x);
+    float at_x[3] = float[3](p.x, p.y, p.z);
+    float at_center[3] = float[3](q.x, q.y, q.z);
+    bool was_failed = hf_failed;
+    hf_failed = false;
+    float centre = hf_dellipsoid_3_3(at_x, at_center, a.x, b.x, c.x);
+    bool failed = hf_failed;
+    hf_failed = was_failed;
+    float axes = max(max(abs(a.x), abs(b.x)), abs(c.x));
+    return hf_iv_lipschitz(centre, failed, hf_iv_box_half_diagonal(x), axes);
+}
+
 // Interval form of hfDTorusX (docs/interval.md). Twin: iv_d_torus_x() in
 // hf2glsl/library/distance.cpp.
 vec2 hf_dtorusx_iv_3_3(vec2 x[3], vec2 center[3], vec2 r1, vec2 r2) {
     return hf_iv_d_torus_value(hf_iv_sub(x[0], center[0]), hf_iv_sub(x[1], center[1]),
                                hf_iv_sub(x[2], center[2]), r1, r2);
+}
+
+// Interval form of hfDTorusY (docs/interval.md). Twin: iv_d_torus_y() in
+// hf2glsl/library/distance.cpp.
+vec2 hf_dtorusy_iv_3_3(vec2 x[3], vec2 center[3], vec2 r1, vec2 r2) {
+    return hf_iv_d_torus_value(hf_iv_sub(x[1], center[1]), hf_iv_sub(x[0], center[0]),
+                               hf_iv_sub(x[2], center[2]), r1, r2);
+}
+
+// Interval form of hfDTorusZ (docs/interval.md). Twin: iv_d_torus_z() in
+// hf2glsl/library/distance.cpp.
+vec2 hf_dtorusz_iv_3_3(vec2 x[3], vec2 center[3], vec2 r1, vec2 r2) {
+    return hf_iv_d_torus_value(hf_iv_sub(x[2], center[2]), hf_iv_sub(x[0], center[0]),
+                               hf_iv_sub(x[1], center[1]), r1, r2);
 }
 
 float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
@@ -1458,9 +1900,9 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     v_c[0] = vec2(0.0);
     v_c[1] = vec2(0.0);
     v_c[2] = vec2(0.0);
-    v_star = hf_iv_no_form();
-    v_star = hf_iv_no_form();
-    v_star = hf_iv_no_form();
+    v_star = hf_dblenduni_iv(hf_dconex_iv_3_3(v_xt, v_c, vec2(0.45)), hf_dconey_iv_3_3(v_xt, v_c, vec2(0.45)), vec2(0.3));
+    v_star = hf_dblenduni_iv(v_star, hf_dconez_iv_3_3(v_xt, v_c, vec2(0.45)), vec2(0.3));
+    v_star = hf_dblendint_iv(v_star, hf_dellipsoid_iv_3_3(v_xt, v_c, vec2(3.6), vec2(3.6), vec2(3.6)), vec2(0.4));
     v_c[0] = vec2(2.2);
     v_c[1] = vec2(0.0);
     v_c[2] = vec2(0.0);
@@ -1468,12 +1910,12 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     v_c[0] = vec2(0.0);
     v_c[1] = vec2(2.2);
     v_c[2] = vec2(0.0);
-    v_collars = hf_iv_no_form();
+    v_collars = hf_dblenduni_iv(v_collars, hf_dtorusy_iv_3_3(v_xt, v_c, vec2(1.0), vec2(0.2)), vec2(0.1));
     v_c[0] = vec2(0.0);
     v_c[1] = vec2(0.0);
     v_c[2] = vec2(2.2);
-    v_collars = hf_iv_no_form();
-    return hf_iv_no_form();
+    v_collars = hf_dblenduni_iv(v_collars, hf_dtorusz_iv_3_3(v_xt, v_c, vec2(1.0), vec2(0.2)), vec2(0.1));
+    return hf_dblenduni_iv(v_star, v_collars, vec2(0.15));
 }
 
 uniform float u_a[1];
