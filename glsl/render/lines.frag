@@ -1,18 +1,28 @@
-// The line pass of the GPU renderer (--lines contour), two draws into W x H R32F targets:
-// u_stage 0 writes each pixel's edge_flags (as a float) to the flags target; u_stage 1 writes 1
-// where pixel (i, j) is on a contour or crease line, else 0 (docs/rendering.md, "Lines"),
-// reading the flags of its neighbourhood. So each pixel's flags are computed once, not once for
-// every pixel within reach of it (21 at --line-width 2).
+// The line pass of the GPU renderer (--lines contour), three draws into R32F targets:
+// u_stage 0 writes each pixel's edge_flags (as a float) to the W x H flags target; u_stage 2
+// writes 1 to the ceil(W/8) x ceil(H/8) flag-tile target where a pixel of tile (tx, ty) has
+// flags; u_stage 1 writes 1 where pixel (i, j) is on a contour or crease line, else 0
+// (docs/rendering.md, "Lines"), reading the flags of its neighbourhood. So each pixel's flags
+// are computed once, not once for every pixel within reach of it (21 at --line-width 2), and
+// the pixels with no flag tile within reach (most of the image) skip the search.
 // Compiled after "#version 450" and camera and edges.glsl. C++ twin:
 // host/cpu_reference/edges.cpp (edge_flags, is_line_pixel).
 
 // The pixel pass's surface target: (n, t) per pixel, t < 0 for a miss.
 layout(binding = 0) uniform sampler2D u_surface;
 
-// The flags target (u_stage 1); in u_stage 0 an R32F texture that is not read, so that both
-// draws have textures of the same formats bound (one llvmpipe shader variant).
+// The flags target (u_stage 1 and 2) and the flag-tile target (u_stage 1); an R32F texture
+// that is not read where a stage does not read them, so that every draw has textures of the
+// same formats bound (one llvmpipe shader variant).
 layout(binding = 1) uniform sampler2D u_flags;
+layout(binding = 2) uniform sampler2D u_flag_tiles;
 uniform int u_stage;
+
+const int k_stage_flags = 0;
+const int k_stage_mask = 1;
+const int k_stage_flag_tiles = 2;
+// Side of a flag tile in pixels.
+const int k_flag_tile_size = 8;
 
 layout(location = 0) out float o_line;
 
@@ -55,6 +65,35 @@ int edge_flags(ivec2 a) {
     return flags;
 }
 
+// Whether tile (tx, ty) of k_flag_tile_size pixels holds a pixel with edge flags.
+bool tile_has_flags(ivec2 tile) {
+    ivec2 q = tile * k_flag_tile_size;
+    for (int dy = 0; dy < k_flag_tile_size; ++dy) {
+        for (int dx = 0; dx < k_flag_tile_size; ++dx) {
+            ivec2 a = q + ivec2(dx, dy);
+            if (inside_image(a) && texelFetch(u_flags, a, 0).x != 0.0) {
+                return true;
+            }
+        }
+    }
+    return false;
+}
+
+// Whether a flag tile within `reach` pixels of p (along each axis) holds a pixel with flags.
+bool flags_within(ivec2 p, int reach) {
+    ivec2 last = textureSize(u_flag_tiles, 0) - 1;
+    ivec2 from = clamp((p - reach) / k_flag_tile_size, ivec2(0), last);
+    ivec2 to = clamp((p + reach) / k_flag_tile_size, ivec2(0), last);
+    for (int ty = from.y; ty <= to.y; ++ty) {
+        for (int tx = from.x; tx <= to.x; ++tx) {
+            if (texelFetch(u_flag_tiles, ivec2(tx, ty), 0).x != 0.0) {
+                return true;
+            }
+        }
+    }
+    return false;
+}
+
 // Pixel p is on a line when it hit and some pixel a of one surface with p (p itself, or one
 // without a depth break to p) owns an edge near p: a contour whose site (the midpoint of the
 // pixel edge between a and its neighbour) is closer than w to p's centre, a crease whose site
@@ -68,6 +107,9 @@ bool is_line_pixel(ivec2 p) {
     }
     float w = u_line_width;
     int reach = int(ceil(w + 0.5));
+    if (!flags_within(p, reach)) {
+        return false;
+    }
     float owner_r2 = (w + 0.5) * (w + 0.5);
     for (int dy = -reach; dy <= reach; ++dy) {
         for (int dx = -reach; dx <= reach; ++dx) {
@@ -98,8 +140,10 @@ bool is_line_pixel(ivec2 p) {
 
 void main() {
     ivec2 p = ivec2(gl_FragCoord.xy);
-    if (u_stage == 0) {
+    if (u_stage == k_stage_flags) {
         o_line = float(edge_flags(p));
+    } else if (u_stage == k_stage_flag_tiles) {
+        o_line = tile_has_flags(p) ? 1.0 : 0.0;
     } else {
         o_line = is_line_pixel(p) ? 1.0 : 0.0;
     }

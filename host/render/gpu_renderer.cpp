@@ -51,6 +51,12 @@ constexpr int k_pass_megapixels = 0;
 constexpr int k_pass_pixels = 1;
 constexpr int k_pass_tiles = 2;
 
+// lines.frag's u_stage values, and the side of its flag tiles.
+constexpr int k_line_stage_flags = 0;
+constexpr int k_line_stage_mask = 1;
+constexpr int k_line_stage_flag_tiles = 2;
+constexpr int k_flag_tile_size = 8;
+
 // Channels of the pixel target's texels (styles.glsl's encode_pixel): grey + 256 class, steps,
 // field evaluations, interval evaluations.
 constexpr int k_pixel_channels = 4;
@@ -321,6 +327,7 @@ void GpuRenderer::release_targets() {
     resume_.reset();
     ink_.reset();
     edge_flags_.reset();
+    flag_tiles_.reset();
     line_mask_.reset();
     image_.reset();
 }
@@ -355,6 +362,11 @@ bool GpuRenderer::ensure_targets(int width, int height, int block, std::string& 
         edge_flags_ = host::FloatTarget::create(*gl_, width, height, 1, error);
     }
     if (edge_flags_) {
+        flag_tiles_ = host::FloatTarget::create(*gl_, megapixel_count(width, k_flag_tile_size),
+                                                megapixel_count(height, k_flag_tile_size), 1,
+                                                error);
+    }
+    if (flag_tiles_) {
         line_mask_ = host::FloatTarget::create(*gl_, width, height, 1, error);
     }
     if (line_mask_) {
@@ -542,14 +554,21 @@ bool GpuRenderer::draw(const RenderOptions& options, std::string& error) {
         end_pass("strokes");
     }
     // (e) Lines (--lines contour), from the pixel pass's surface texels.
+    // Three draws with R32F textures on units 1 and 2 (one llvmpipe shader variant): each
+    // pixel's edge flags, then which 8x8 tiles hold any (lines.frag), then the line mask, whose
+    // pixels skip the search of their neighbourhood where no tile within reach has flags.
     if (options.lines == Lines::Contour) {
         const Uniforms lines(*gl_, lines_.id());
         gl_->glBindTextureUnit(0, pixels_->texture(1));
-        lines.set("u_stage", 0);
         gl_->glBindTextureUnit(1, line_mask_->texture());
+        gl_->glBindTextureUnit(2, line_mask_->texture());
+        lines.set("u_stage", k_line_stage_flags);
         draw_fullscreen(lines_.id(), *edge_flags_);
-        lines.set("u_stage", 1);
         gl_->glBindTextureUnit(1, edge_flags_->texture());
+        lines.set("u_stage", k_line_stage_flag_tiles);
+        draw_fullscreen(lines_.id(), *flag_tiles_);
+        gl_->glBindTextureUnit(2, flag_tiles_->texture());
+        lines.set("u_stage", k_line_stage_mask);
         draw_fullscreen(lines_.id(), *line_mask_);
         end_pass("lines");
     }

@@ -115,6 +115,8 @@ class GpuRenderer {
     std::optional<host::FloatTarget> ink_;
     /// The line pass's edge flags of every pixel (lines.frag, u_stage 0).
     std::optional<host::FloatTarget> edge_flags_;
+    /// Per k_flag_tile_size tile of the image: 1 where a pixel of it has edge flags (lines.frag).
+    std::optional<host::FloatTarget> flag_tiles_;
     std::optional<host::FloatTarget> line_mask_;
     std::optional<host::FloatTarget> image_;
     /// The pixel target's first attachment as render() last read it back.
