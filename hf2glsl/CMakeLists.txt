@@ -13,6 +13,7 @@ add_library(hf2glsl_core STATIC
     interval.cpp
     squares.cpp
     glsl_emitter.cpp
+    point_dependence.cpp
     glsl_library.cpp
     glsl_sources.cpp
     glsl_validate.cpp

@@ -37,33 +37,52 @@ struct PointDomain {
 
     static Value unary(UnaryOp op, Value value) {
         switch (op) {
-        case UnaryOp::Plus: return value;
+        case UnaryOp::Plus:
+            return value;
         case UnaryOp::Minus:
-        case UnaryOp::Negate: return -value;
-        case UnaryOp::Not: return ops::truthy(value) ? 0.0 : 1.0;
+        case UnaryOp::Negate:
+            return -value;
+        case UnaryOp::Not:
+            return ops::truthy(value) ? 0.0 : 1.0;
         }
         return value;
     }
 
     static Value binary(BinaryOp op, Value left, Value right, Status& status) {
         switch (op) {
-        case BinaryOp::Add: return left + right;
-        case BinaryOp::Subtract: return left - right;
-        case BinaryOp::Multiply: return left * right;
-        case BinaryOp::Divide: return ops::divide(left, right, status);
-        case BinaryOp::Power: return ops::power(left, right, status);
-        case BinaryOp::Union: return ops::set_union(left, right);
+        case BinaryOp::Add:
+            return left + right;
+        case BinaryOp::Subtract:
+            return left - right;
+        case BinaryOp::Multiply:
+            return left * right;
+        case BinaryOp::Divide:
+            return ops::divide(left, right, status);
+        case BinaryOp::Power:
+            return ops::power(left, right, status);
+        case BinaryOp::Union:
+            return ops::set_union(left, right);
         case BinaryOp::Intersection:
-        case BinaryOp::Product: return ops::set_intersection(left, right);
-        case BinaryOp::Difference: return ops::set_subtraction(left, right);
-        case BinaryOp::Less: return left < right ? 1.0 : 0.0;
-        case BinaryOp::Greater: return left > right ? 1.0 : 0.0;
-        case BinaryOp::LessEqual: return left <= right ? 1.0 : 0.0;
-        case BinaryOp::GreaterEqual: return left >= right ? 1.0 : 0.0;
-        case BinaryOp::Equal: return ops::equal(left, right);
-        case BinaryOp::NotEqual: return ops::not_equal(left, right);
-        case BinaryOp::And: return ops::truthy(left) && ops::truthy(right) ? 1.0 : 0.0;
-        case BinaryOp::Or: return ops::truthy(left) || ops::truthy(right) ? 1.0 : 0.0;
+        case BinaryOp::Product:
+            return ops::set_intersection(left, right);
+        case BinaryOp::Difference:
+            return ops::set_subtraction(left, right);
+        case BinaryOp::Less:
+            return left < right ? 1.0 : 0.0;
+        case BinaryOp::Greater:
+            return left > right ? 1.0 : 0.0;
+        case BinaryOp::LessEqual:
+            return left <= right ? 1.0 : 0.0;
+        case BinaryOp::GreaterEqual:
+            return left >= right ? 1.0 : 0.0;
+        case BinaryOp::Equal:
+            return ops::equal(left, right);
+        case BinaryOp::NotEqual:
+            return ops::not_equal(left, right);
+        case BinaryOp::And:
+            return ops::truthy(left) && ops::truthy(right) ? 1.0 : 0.0;
+        case BinaryOp::Or:
+            return ops::truthy(left) || ops::truthy(right) ? 1.0 : 0.0;
         }
         return k_nan;
     }
@@ -71,6 +90,11 @@ struct PointDomain {
     static Value square(Value v) { return v * v; }
 
     static bool condition(Value v, Status&) { return ops::truthy(v); }
+
+    /// An `if` condition: 1 true, 0 false (a point is never undecided).
+    static int branch(Value v) { return ops::truthy(v) ? 1 : 0; }
+
+    static Value join(Value a, Value) { return a; }
 
     static int index(Value value, std::size_t length, Status& status) {
         return checked_index(ops::round_half_up(value), length, status);
@@ -93,9 +117,11 @@ struct IntervalDomain {
 
     static Value unary(UnaryOp op, Value value) {
         switch (op) {
-        case UnaryOp::Plus: return value;
+        case UnaryOp::Plus:
+            return value;
         case UnaryOp::Minus:
-        case UnaryOp::Negate: return iv::neg(value);
+        case UnaryOp::Negate:
+            return iv::neg(value);
         case UnaryOp::Not: {
             const int truth = iv::truth(value);
             return iv::truth_value(truth < 0 ? -1 : 1 - truth);
@@ -106,21 +132,35 @@ struct IntervalDomain {
 
     static Value binary(BinaryOp op, Value left, Value right, Status& status) {
         switch (op) {
-        case BinaryOp::Add: return iv::add(left, right);
-        case BinaryOp::Subtract: return iv::sub(left, right);
-        case BinaryOp::Multiply: return iv::mul(left, right);
-        case BinaryOp::Divide: return iv::divide(left, right, status);
-        case BinaryOp::Power: return iv::power(left, right, status);
-        case BinaryOp::Union: return iv::set_union(left, right);
+        case BinaryOp::Add:
+            return iv::add(left, right);
+        case BinaryOp::Subtract:
+            return iv::sub(left, right);
+        case BinaryOp::Multiply:
+            return iv::mul(left, right);
+        case BinaryOp::Divide:
+            return iv::divide(left, right, status);
+        case BinaryOp::Power:
+            return iv::power(left, right, status);
+        case BinaryOp::Union:
+            return iv::set_union(left, right);
         case BinaryOp::Intersection:
-        case BinaryOp::Product: return iv::set_intersection(left, right);
-        case BinaryOp::Difference: return iv::set_subtraction(left, right);
-        case BinaryOp::Less: return iv::less(left, right);
-        case BinaryOp::Greater: return iv::less(right, left);
-        case BinaryOp::LessEqual: return iv::less_equal(left, right);
-        case BinaryOp::GreaterEqual: return iv::less_equal(right, left);
-        case BinaryOp::Equal: return iv::equal(left, right);
-        case BinaryOp::NotEqual: return iv::not_equal(left, right);
+        case BinaryOp::Product:
+            return iv::set_intersection(left, right);
+        case BinaryOp::Difference:
+            return iv::set_subtraction(left, right);
+        case BinaryOp::Less:
+            return iv::less(left, right);
+        case BinaryOp::Greater:
+            return iv::less(right, left);
+        case BinaryOp::LessEqual:
+            return iv::less_equal(left, right);
+        case BinaryOp::GreaterEqual:
+            return iv::less_equal(right, left);
+        case BinaryOp::Equal:
+            return iv::equal(left, right);
+        case BinaryOp::NotEqual:
+            return iv::not_equal(left, right);
         case BinaryOp::And:
         case BinaryOp::Or: {
             const int l = iv::truth(left);
@@ -147,6 +187,12 @@ struct IntervalDomain {
         }
         return truth > 0;
     }
+
+    /// An `if` condition: 1 true and 0 false for every point of the box, -1 when it differs
+    /// within the box (both branches are then taken and their states joined).
+    static int branch(Value v) { return iv::truth(v); }
+
+    static Value join(Value a, Value b) { return iv::hull(a, b); }
 
     // The index is the same for every point of the box, or the evaluation gives up.
     static int index(Value value, std::size_t length, Status& status) {
@@ -285,13 +331,20 @@ template <class Domain> class Frames {
             std::fill(frame.element_assigned[slot].begin(), frame.element_assigned[slot].end(), 1);
             return;
         }
-        case StmtKind::If:
-            if (Domain::condition(expression(*stmt.value, frame), *status_)) {
+        case StmtKind::If: {
+            const int truth = Domain::branch(expression(*stmt.value, frame));
+            if (failed()) {
+                return;
+            }
+            if (truth > 0) {
                 statements(stmt.body, frame);
-            } else if (!failed()) {
+            } else if (truth == 0) {
                 statements(stmt.orelse, frame);
+            } else {
+                both_branches(stmt, frame);
             }
             return;
+        }
         case StmtKind::While:
             for (;;) {
                 if (!Domain::condition(expression(*stmt.value, frame), *status_) || failed()) {
@@ -306,6 +359,63 @@ template <class Domain> class Frames {
                 if (failed()) {
                     return;
                 }
+            }
+        }
+    }
+
+    // An `if` whose condition differs within the box (intervals only): each branch runs from the
+    // same state, and the states are joined: the values' hulls, a variable assigned where either
+    // branch assigned it (a point of the other branch that reads it fails, and failing points
+    // are outside the guarantee). A branch that fails for every point it is taken at leaves the
+    // other's state; the loop budget left is the smaller.
+    [[gnu::noinline]] void both_branches(const Stmt& stmt, Frame<Value>& frame) {
+        if constexpr (std::is_same_v<Status, IntervalStatus>) {
+            join_branches(stmt, frame);
+        }
+    }
+
+    void join_branches(const Stmt& stmt, Frame<Value>& frame) {
+        const Frame<Value> before = frame;
+        const Status status_before = *status_;
+        const int budget_before = loop_budget_;
+        statements(stmt.body, frame);
+        Frame<Value> taken = frame;
+        const Status taken_status = *status_;
+        const int taken_budget = loop_budget_;
+        frame = before;
+        *status_ = status_before;
+        loop_budget_ = budget_before;
+        statements(stmt.orelse, frame);
+        if (taken_status.gave_up) {
+            status_->give_up();
+        }
+        if (status_->gave_up || (taken_status.all_failed && status_->all_failed)) {
+            return;
+        }
+        loop_budget_ = std::min(loop_budget_, taken_budget);
+        if (taken_status.all_failed) {
+            return;
+        }
+        if (status_->all_failed) {
+            frame = std::move(taken);
+            *status_ = taken_status;
+            return;
+        }
+        join_into(taken.scalars, taken.scalar_assigned, frame.scalars, frame.scalar_assigned);
+        for (std::size_t slot = 0; slot < frame.arrays.size(); ++slot) {
+            join_into(taken.arrays[slot], taken.element_assigned[slot], frame.arrays[slot],
+                      frame.element_assigned[slot]);
+        }
+    }
+
+    static void join_into(const std::vector<Value>& values, const std::vector<char>& assigned,
+                          std::vector<Value>& into, std::vector<char>& into_assigned) {
+        for (std::size_t k = 0; k < into.size(); ++k) {
+            if (assigned[k] && into_assigned[k]) {
+                into[k] = Domain::join(values[k], into[k]);
+            } else if (assigned[k]) {
+                into[k] = values[k];
+                into_assigned[k] = 1;
             }
         }
     }
@@ -437,10 +547,10 @@ double Evaluator::value(const glm::dvec3& p) {
 Interval Evaluator::interval(const glm::dvec3& box_min, const glm::dvec3& box_max) {
     ++intervals_;
     IntervalStatus status;
-    const Interval result = interval_frames_->run(
-        {Interval{box_min.x, box_max.x}, Interval{box_min.y, box_max.y},
-         Interval{box_min.z, box_max.z}},
-        params_, status);
+    const Interval result =
+        interval_frames_->run({Interval{box_min.x, box_max.x}, Interval{box_min.y, box_max.y},
+                               Interval{box_min.z, box_max.z}},
+                              params_, status);
     if (status.gave_up) {
         return k_unknown_interval;
     }

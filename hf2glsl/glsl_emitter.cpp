@@ -9,6 +9,7 @@
 #include "hf2glsl/builtins.hpp"
 #include "hf2glsl/glsl_library.hpp"
 #include "hf2glsl/glsl_sources.hpp"
+#include "hf2glsl/point_dependence.hpp"
 
 namespace hf {
 
@@ -38,9 +39,7 @@ std::string float_literal(double value) {
     return out;
 }
 
-std::string object_function(const Object& object) {
-    return mangle("hf_o_", "hf_w_", object.name);
-}
+std::string object_function(const Object& object) { return mangle("hf_o_", "hf_w_", object.name); }
 
 // The object's interval form (docs/interval.md): "hf_oi_" cannot collide with "hf_o_" + a name.
 std::string object_interval_function(const Object& object) {
@@ -52,7 +51,8 @@ std::vector<int> call_array_lengths(const Expr& call, const ObjectLayout& layout
     std::vector<int> lengths;
     for (std::size_t i = 0; i < call.operands.size(); ++i) {
         if (call.builtin->params[i].kind == ArgKind::Array) {
-            lengths.push_back(layout.arrays[static_cast<std::size_t>(call.operands[i]->slot)].length);
+            lengths.push_back(
+                layout.arrays[static_cast<std::size_t>(call.operands[i]->slot)].length);
         }
     }
     return lengths;
@@ -164,7 +164,7 @@ class ObjectEmitter {
                   bool interval)
         : program_(program), object_(program.program.objects[static_cast<std::size_t>(index)]),
           layout_(program.layouts[static_cast<std::size_t>(index)]), library_(library),
-          interval_(interval), type_(interval ? "vec2" : "float") {}
+          interval_(interval), type_(interval ? "vec2" : "float"), dependence_(object_, layout_) {}
 
     /// The object's function; its lines' source offsets are appended to `line_offsets`.
     std::string run(std::vector<std::size_t>& line_offsets) {
@@ -196,10 +196,14 @@ class ObjectEmitter {
     }
     std::string array_name(int slot) const {
         switch (slot) {
-        case k_slot_x: return "hf_x";
-        case k_slot_a: return "hf_a";
-        case k_slot_s: return "hf_s";
-        default: return mangle("v_", "w_", array(slot).name);
+        case k_slot_x:
+            return "hf_x";
+        case k_slot_a:
+            return "hf_a";
+        case k_slot_s:
+            return "hf_s";
+        default:
+            return mangle("v_", "w_", array(slot).name);
         }
     }
     std::string array_flags(int slot) const { return mangle("d_", "e_", array(slot).name); }
@@ -301,7 +305,12 @@ class ObjectEmitter {
             return;
         }
         case StmtKind::If:
-            line(depth, std::string("if (") + truthy() + "(" + value_of(*stmt.value, depth) + ")) {");
+            if (interval_ && dependence_.depends(*stmt.value)) {
+                interval_if(stmt, depth);
+                return;
+            }
+            line(depth,
+                 std::string("if (") + truthy() + "(" + value_of(*stmt.value, depth) + ")) {");
             statements(stmt.body, depth + 1);
             if (stmt.has_else) {
                 source_offset_ = stmt.offset;
@@ -322,6 +331,151 @@ class ObjectEmitter {
             line(depth + 1, std::string("if (") + stop() + ") break;");
             line(depth, "}");
             return;
+        }
+    }
+
+    // An `if` of the interval form (twin: Frames::both_branches in evaluator.cpp): where the
+    // condition differs within the box, both branches run from the same state and the states
+    // are joined (hulls; assigned where either assigned; a branch that fails for every point
+    // leaves the other's state; the smaller loop budget).
+    void interval_if(const Stmt& stmt, int depth) {
+        const std::string id = std::to_string(++temporaries_);
+        const std::string truth = "b" + id;
+        line(depth, "int " + truth + " = hf_iv_truth(" + value_of(*stmt.value, depth) + ");");
+        const std::string before = "p" + id + "_";
+        const std::string taken = "q" + id + "_";
+        save_state(stmt, before, depth);
+        line(depth, "if (" + truth + " != 0) {");
+        statements(stmt.body, depth + 1);
+        source_offset_ = stmt.offset;
+        line(depth, "}");
+        save_state(stmt, taken, depth);
+        line(depth, "if (" + truth + " < 0) {");
+        restore_state(stmt, before, depth + 1);
+        line(depth, "}");
+        line(depth, "if (" + truth + " != 1) {");
+        statements(stmt.orelse, depth + 1);
+        source_offset_ = stmt.offset;
+        line(depth, "}");
+        line(depth, "if (" + truth + " < 0) {");
+        line(depth + 1, "hf_loop_budget = min(hf_loop_budget, " + taken + "budget);");
+        line(depth + 1, "if (hf_failed && !" + taken + "failed) {");
+        restore_state(stmt, taken, depth + 2);
+        line(depth + 1, "} else if (!hf_failed && !" + taken + "failed) {");
+        join_state(stmt, taken, depth + 2);
+        line(depth + 1, "}");
+        line(depth, "}");
+    }
+
+    // A variable of the object, as (value name, flag name or "", length or 0 for a scalar).
+    struct StateVariable {
+        std::string value;
+        std::string flag;
+        int length;
+    };
+
+    // The scalars and arrays that `body` may write: assignments, and the arrays passed to
+    // built-ins that write into them (objects get copies of their arrays).
+    struct Written {
+        std::set<int> scalars;
+        std::set<int> arrays;
+    };
+    static void collect_written(const Expr& expr, Written& written) {
+        for (std::size_t k = 0; k < expr.operands.size(); ++k) {
+            const Expr& operand = *expr.operands[k];
+            if (expr.builtin != nullptr && k < expr.builtin->params.size() &&
+                expr.builtin->params[k].mutated && operand.kind == ExprKind::Name &&
+                operand.symbol == SymbolKind::Array) {
+                written.arrays.insert(operand.slot);
+            }
+            collect_written(operand, written);
+        }
+    }
+    static void collect_written(const std::vector<StmtPtr>& body, Written& written) {
+        for (const StmtPtr& stmt : body) {
+            if (stmt->kind == StmtKind::Assign) {
+                written.scalars.insert(stmt->slot);
+            } else if (stmt->kind == StmtKind::AssignElement ||
+                       stmt->kind == StmtKind::AssignList) {
+                written.arrays.insert(stmt->slot);
+            }
+            for (const Expr* expr : {stmt->index.get(), stmt->value.get()}) {
+                if (expr != nullptr) {
+                    collect_written(*expr, written);
+                }
+            }
+            collect_written(stmt->body, written);
+            collect_written(stmt->orelse, written);
+        }
+    }
+
+    std::vector<StateVariable> state_variables(const Stmt& stmt) const {
+        Written written;
+        collect_written(stmt.body, written);
+        collect_written(stmt.orelse, written);
+        std::vector<StateVariable> out;
+        for (const int slot : written.scalars) {
+            out.push_back(
+                {scalar_name(slot), scalar_tracked(slot) ? scalar_flag(slot) : std::string(), 0});
+        }
+        for (const int slot : written.arrays) {
+            const ArraySlot& a = array(slot);
+            out.push_back({array_name(slot),
+                           slot > k_slot_s && a.tracked ? array_flags(slot) : std::string(),
+                           slot == k_slot_x   ? object_.x_length
+                           : slot == k_slot_a ? object_.a_length
+                           : slot == k_slot_s ? object_.s_length
+                                              : a.length});
+        }
+        return out;
+    }
+
+    // Copies of the variables the branches write (and their flags), hf_failed and the loop
+    // budget, named `prefix`...
+    void save_state(const Stmt& stmt, const std::string& prefix, int depth) {
+        for (const StateVariable& v : state_variables(stmt)) {
+            const std::string size = v.length > 0 ? "[" + std::to_string(v.length) + "]" : "";
+            line(depth, type_ + " " + prefix + v.value + size + " = " + v.value + ";");
+            if (!v.flag.empty()) {
+                line(depth, "bool " + prefix + v.flag + size + " = " + v.flag + ";");
+            }
+        }
+        line(depth, "bool " + prefix + "failed = hf_failed;");
+        line(depth, "int " + prefix + "budget = hf_loop_budget;");
+    }
+
+    void restore_state(const Stmt& stmt, const std::string& prefix, int depth) {
+        for (const StateVariable& v : state_variables(stmt)) {
+            line(depth, v.value + " = " + prefix + v.value + ";");
+            if (!v.flag.empty()) {
+                line(depth, v.flag + " = " + prefix + v.flag + ";");
+            }
+        }
+        line(depth, "hf_failed = " + prefix + "failed;");
+        line(depth, "hf_loop_budget = " + prefix + "budget;");
+    }
+
+    // Each variable joined with its copy `prefix`...: the hull where both assigned it, the copy
+    // where only the copy's branch did.
+    void join_state(const Stmt& stmt, const std::string& prefix, int depth) {
+        for (const StateVariable& v : state_variables(stmt)) {
+            const std::string k = v.length > 0 ? "[k]" : "";
+            std::string join;
+            if (v.flag.empty()) {
+                join = v.value + k + " = hf_iv_hull(" + prefix + v.value + k + ", " + v.value + k +
+                       ");";
+            } else {
+                join = "if (" + prefix + v.flag + k + " && " + v.flag + k + ") { " + v.value + k +
+                       " = hf_iv_hull(" + prefix + v.value + k + ", " + v.value + k +
+                       "); } else if (" + prefix + v.flag + k + ") { " + v.value + k + " = " +
+                       prefix + v.value + k + "; " + v.flag + k + " = true; }";
+            }
+            if (v.length > 0) {
+                line(depth,
+                     "for (int k = 0; k < " + std::to_string(v.length) + "; ++k) { " + join + " }");
+            } else {
+                line(depth, join);
+            }
         }
     }
 
@@ -443,8 +597,8 @@ class ObjectEmitter {
         }
         // Sequencing mode is on here (needs_sequencing), so the index has its own variable.
         const std::string index = "i" + std::to_string(++temporaries_);
-        line(depth, "int " + index + " = " + index_function() + "(" + index_value + ", " +
-                        length + ");");
+        line(depth,
+             "int " + index + " = " + index_function() + "(" + index_value + ", " + length + ");");
         return settle("(" + array_flags(expr.slot) + "[" + index + "] ? " + name + "[" + index +
                           "] : " + unassigned() + ")",
                       depth);
@@ -452,37 +606,58 @@ class ObjectEmitter {
 
     [[gnu::noinline]] static std::string unary(UnaryOp op, const std::string& operand) {
         switch (op) {
-        case UnaryOp::Plus: return operand;
+        case UnaryOp::Plus:
+            return operand;
         case UnaryOp::Minus:
-        case UnaryOp::Negate: return "(-" + operand + ")";
-        case UnaryOp::Not: return "(hf_truthy(" + operand + ") ? 0.0 : 1.0)";
+        case UnaryOp::Negate:
+            return "(-" + operand + ")";
+        case UnaryOp::Not:
+            return "(hf_truthy(" + operand + ") ? 0.0 : 1.0)";
         }
         return operand;
     }
 
     [[gnu::noinline]] static std::string binary(BinaryOp op, const std::string& left,
                                                 const std::string& right) {
-        auto infix = [&](const char* symbol) { return "(" + left + " " + symbol + " " + right + ")"; };
-        auto call = [&](const char* name) { return std::string(name) + "(" + left + ", " + right + ")"; };
+        auto infix = [&](const char* symbol) {
+            return "(" + left + " " + symbol + " " + right + ")";
+        };
+        auto call = [&](const char* name) {
+            return std::string(name) + "(" + left + ", " + right + ")";
+        };
         auto compare = [&](const char* symbol) {
             return "(" + left + " " + symbol + " " + right + " ? 1.0 : 0.0)";
         };
         switch (op) {
-        case BinaryOp::Add: return infix("+");
-        case BinaryOp::Subtract: return infix("-");
-        case BinaryOp::Multiply: return infix("*");
-        case BinaryOp::Divide: return call("hf_divide");
-        case BinaryOp::Power: return call("hf_power");
-        case BinaryOp::Union: return call("hf_set_union");
+        case BinaryOp::Add:
+            return infix("+");
+        case BinaryOp::Subtract:
+            return infix("-");
+        case BinaryOp::Multiply:
+            return infix("*");
+        case BinaryOp::Divide:
+            return call("hf_divide");
+        case BinaryOp::Power:
+            return call("hf_power");
+        case BinaryOp::Union:
+            return call("hf_set_union");
         case BinaryOp::Intersection:
-        case BinaryOp::Product: return call("hf_set_intersection");
-        case BinaryOp::Difference: return call("hf_set_subtraction");
-        case BinaryOp::Less: return compare("<");
-        case BinaryOp::Greater: return compare(">");
-        case BinaryOp::LessEqual: return compare("<=");
-        case BinaryOp::GreaterEqual: return compare(">=");
-        case BinaryOp::Equal: return call("hf_equal");
-        case BinaryOp::NotEqual: return call("hf_not_equal");
+        case BinaryOp::Product:
+            return call("hf_set_intersection");
+        case BinaryOp::Difference:
+            return call("hf_set_subtraction");
+        case BinaryOp::Less:
+            return compare("<");
+        case BinaryOp::Greater:
+            return compare(">");
+        case BinaryOp::LessEqual:
+            return compare("<=");
+        case BinaryOp::GreaterEqual:
+            return compare(">=");
+        case BinaryOp::Equal:
+            return call("hf_equal");
+        case BinaryOp::NotEqual:
+            return call("hf_not_equal");
         case BinaryOp::And:
             return "(hf_truthy(" + left + ") && hf_truthy(" + right + ") ? 1.0 : 0.0)";
         case BinaryOp::Or:
@@ -493,10 +668,13 @@ class ObjectEmitter {
 
     [[gnu::noinline]] static std::string interval_unary(UnaryOp op, const std::string& operand) {
         switch (op) {
-        case UnaryOp::Plus: return operand;
+        case UnaryOp::Plus:
+            return operand;
         case UnaryOp::Minus:
-        case UnaryOp::Negate: return "hf_iv_neg(" + operand + ")";
-        case UnaryOp::Not: return "hf_iv_not(" + operand + ")";
+        case UnaryOp::Negate:
+            return "hf_iv_neg(" + operand + ")";
+        case UnaryOp::Not:
+            return "hf_iv_not(" + operand + ")";
         }
         return operand;
     }
@@ -510,23 +688,39 @@ class ObjectEmitter {
             return std::string(name) + "(" + right + ", " + left + ")";
         };
         switch (op) {
-        case BinaryOp::Add: return call("hf_iv_add");
-        case BinaryOp::Subtract: return call("hf_iv_sub");
-        case BinaryOp::Multiply: return call("hf_iv_mul");
-        case BinaryOp::Divide: return call("hf_iv_divide");
-        case BinaryOp::Power: return call("hf_iv_power");
-        case BinaryOp::Union: return call("hf_iv_set_union");
+        case BinaryOp::Add:
+            return call("hf_iv_add");
+        case BinaryOp::Subtract:
+            return call("hf_iv_sub");
+        case BinaryOp::Multiply:
+            return call("hf_iv_mul");
+        case BinaryOp::Divide:
+            return call("hf_iv_divide");
+        case BinaryOp::Power:
+            return call("hf_iv_power");
+        case BinaryOp::Union:
+            return call("hf_iv_set_union");
         case BinaryOp::Intersection:
-        case BinaryOp::Product: return call("hf_iv_set_intersection");
-        case BinaryOp::Difference: return call("hf_iv_set_subtraction");
-        case BinaryOp::Less: return call("hf_iv_less");
-        case BinaryOp::Greater: return swapped("hf_iv_less");
-        case BinaryOp::LessEqual: return call("hf_iv_less_equal");
-        case BinaryOp::GreaterEqual: return swapped("hf_iv_less_equal");
-        case BinaryOp::Equal: return call("hf_iv_equal");
-        case BinaryOp::NotEqual: return call("hf_iv_not_equal");
-        case BinaryOp::And: return call("hf_iv_and");
-        case BinaryOp::Or: return call("hf_iv_or");
+        case BinaryOp::Product:
+            return call("hf_iv_set_intersection");
+        case BinaryOp::Difference:
+            return call("hf_iv_set_subtraction");
+        case BinaryOp::Less:
+            return call("hf_iv_less");
+        case BinaryOp::Greater:
+            return swapped("hf_iv_less");
+        case BinaryOp::LessEqual:
+            return call("hf_iv_less_equal");
+        case BinaryOp::GreaterEqual:
+            return swapped("hf_iv_less_equal");
+        case BinaryOp::Equal:
+            return call("hf_iv_equal");
+        case BinaryOp::NotEqual:
+            return call("hf_iv_not_equal");
+        case BinaryOp::And:
+            return call("hf_iv_and");
+        case BinaryOp::Or:
+            return call("hf_iv_or");
         }
         return left;
     }
@@ -552,7 +746,7 @@ class ObjectEmitter {
         for (std::size_t k = expr.operands.size(); k-- > 0;) {
             const Expr& arg = *expr.operands[k];
             args[k] = builtin.params[k].kind == ArgKind::Array ? array_argument(arg, depth)
-                                                                : emit(arg, depth);
+                                                               : emit(arg, depth);
         }
         std::string text = (interval_ ? glsl_interval_instance_name(builtin, lengths)
                                       : glsl_instance_name(builtin, lengths)) +
@@ -583,6 +777,7 @@ class ObjectEmitter {
     LibraryCollector& library_;
     const bool interval_;
     const std::string type_;
+    const PointDependence dependence_;
     std::ostringstream out_;
     std::vector<std::size_t>* line_offsets_ = nullptr;
     std::size_t source_offset_ = 0;
@@ -640,7 +835,8 @@ std::string model_entry(const Object& main) {
         << "    }\n"
         << "    // The operations keep bounds finite (an infinite constant is the largest float):\n"
         << "    // beyond HF_IV_HUGE a bound stands for infinity.\n"
-        << "    return vec2(f.x <= -HF_IV_HUGE ? -hf_inf() : f.x, f.y >= HF_IV_HUGE ? hf_inf() : f.y);\n"
+        << "    return vec2(f.x <= -HF_IV_HUGE ? -hf_inf() : f.x, f.y >= HF_IV_HUGE ? hf_inf() : "
+           "f.y);\n"
         << "}\n";
     return out.str();
 }

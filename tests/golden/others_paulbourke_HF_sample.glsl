@@ -1233,7 +1233,17 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
         v_yt = hf_iv_sub(hf_x[1], v_y0[hf_iv_index(v_i, 9)]);
         v_zt = hf_iv_sub(hf_x[2], v_z0[hf_iv_index(v_i, 9)]);
         v_r = hf_sqrt_iv(hf_iv_add(hf_iv_add(hf_iv_square(v_xt), hf_iv_square(v_yt)), hf_iv_square(v_zt)));
-        if (hf_iv_truthy(hf_iv_less_equal(v_r, v_d[hf_iv_index(v_i, 9)]))) {
+        int b1 = hf_iv_truth(hf_iv_less_equal(v_r, v_d[hf_iv_index(v_i, 9)]));
+        vec2 p1_v_sum = v_sum;
+        vec2 p1_v_r2 = v_r2;
+        vec2 p1_v_r4 = v_r4;
+        vec2 p1_v_r6 = v_r6;
+        vec2 p1_v_d2 = v_d2;
+        vec2 p1_v_d4 = v_d4;
+        vec2 p1_v_d6 = v_d6;
+        bool p1_failed = hf_failed;
+        int p1_budget = hf_loop_budget;
+        if (b1 != 0) {
             v_r2 = hf_iv_square(v_r);
             v_r4 = hf_iv_square(v_r2);
             v_r6 = hf_iv_mul(v_r4, v_r2);
@@ -1241,6 +1251,50 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
             v_d4 = hf_iv_square(v_d2);
             v_d6 = hf_iv_mul(v_d4, v_d2);
             v_sum = hf_iv_add(v_sum, hf_iv_sub(hf_iv_add(hf_iv_sub(vec2(1.0), hf_iv_divide(hf_iv_mul(vec2(22.0), v_r2), hf_iv_mul(vec2(9.0), v_d2))), hf_iv_divide(hf_iv_mul(vec2(17.0), v_r4), hf_iv_mul(vec2(9.0), v_d4))), hf_iv_divide(hf_iv_mul(vec2(4.0), v_r6), hf_iv_mul(vec2(9.0), v_d6))));
+        }
+        vec2 q1_v_sum = v_sum;
+        vec2 q1_v_r2 = v_r2;
+        vec2 q1_v_r4 = v_r4;
+        vec2 q1_v_r6 = v_r6;
+        vec2 q1_v_d2 = v_d2;
+        vec2 q1_v_d4 = v_d4;
+        vec2 q1_v_d6 = v_d6;
+        bool q1_failed = hf_failed;
+        int q1_budget = hf_loop_budget;
+        if (b1 < 0) {
+            v_sum = p1_v_sum;
+            v_r2 = p1_v_r2;
+            v_r4 = p1_v_r4;
+            v_r6 = p1_v_r6;
+            v_d2 = p1_v_d2;
+            v_d4 = p1_v_d4;
+            v_d6 = p1_v_d6;
+            hf_failed = p1_failed;
+            hf_loop_budget = p1_budget;
+        }
+        if (b1 != 1) {
+        }
+        if (b1 < 0) {
+            hf_loop_budget = min(hf_loop_budget, q1_budget);
+            if (hf_failed && !q1_failed) {
+                v_sum = q1_v_sum;
+                v_r2 = q1_v_r2;
+                v_r4 = q1_v_r4;
+                v_r6 = q1_v_r6;
+                v_d2 = q1_v_d2;
+                v_d4 = q1_v_d4;
+                v_d6 = q1_v_d6;
+                hf_failed = q1_failed;
+                hf_loop_budget = q1_budget;
+            } else if (!hf_failed && !q1_failed) {
+                v_sum = hf_iv_hull(q1_v_sum, v_sum);
+                v_r2 = hf_iv_hull(q1_v_r2, v_r2);
+                v_r4 = hf_iv_hull(q1_v_r4, v_r4);
+                v_r6 = hf_iv_hull(q1_v_r6, v_r6);
+                v_d2 = hf_iv_hull(q1_v_d2, v_d2);
+                v_d4 = hf_iv_hull(q1_v_d4, v_d4);
+                v_d6 = hf_iv_hull(q1_v_d6, v_d6);
+            }
         }
         v_i = hf_iv_add(v_i, vec2(1.0));
         if (hf_failed || hf_gave_up) break;

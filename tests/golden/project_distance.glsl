@@ -957,19 +957,28 @@ vec2 hf_iv_quotient(vec2 a, vec2 b) {
     return hf_iv_divide_one_sign(a, b);
 }
 
-// sqrt(max(v, 0)).
+// sqrt(max(v, 0)), never below 0 (the widening of hf_iv_sqrt can take its lower bound there).
 vec2 hf_iv_clamped_sqrt(vec2 v) {
-    return hf_iv_sqrt(hf_iv_max(v, vec2(0.0)));
+    return hf_iv_max(hf_iv_sqrt(hf_iv_max(v, vec2(0.0))), vec2(0.0));
 }
 
-// hf_sardef_lower_root(a, b, c) over intervals.
+// hf_sardef_lower_root(a, b, c) over intervals; where -b + root may reach 0 and a c < 0, the
+// first form is bounded by sqrt(c / -a) in size (root >= sqrt(-4ac)), with the sign of c.
 vec2 hf_iv_sardef_lower_root(vec2 a, vec2 b, vec2 c) {
     vec2 root =
         hf_iv_clamped_sqrt(hf_iv_sub(hf_iv_square(b), hf_iv_mul(hf_iv_mul(vec2(4.0), a), c)));
     vec2 hull = HF_IV_NO_BRANCH;
     if (b.x <= 0.0) {
-        hull = hf_iv_hull(hull, hf_iv_quotient(hf_iv_mul(vec2(2.0), c),
-                                               hf_iv_add(hf_iv_neg(hf_iv_below(b, 0.0)), root)));
+        vec2 denominator = hf_iv_add(hf_iv_neg(hf_iv_below(b, 0.0)), root);
+        if (denominator.x > 0.0) {
+            hull = hf_iv_hull(hull, hf_iv_quotient(hf_iv_mul(vec2(2.0), c), denominator));
+        } else if (a.y < 0.0 && c.x >= 0.0) {
+            hull = hf_iv_hull(hull, hf_iv_widen(vec2(0.0, sqrt(c.y / -a.y))));
+        } else if (a.x > 0.0 && c.y <= 0.0) {
+            hull = hf_iv_hull(hull, hf_iv_widen(vec2(-sqrt(-c.x / a.x), 0.0)));
+        } else {
+            hull = hf_iv_hull(hull, hf_interval_unknown());
+        }
     }
     if (b.y > 0.0) {
         hull = hf_iv_hull(hull, hf_iv_quotient(hf_iv_sub(hf_iv_neg(hf_iv_above(b, 0.0)), root),
@@ -1182,13 +1191,16 @@ vec2 hf_iv_sardef_stripe_blend(vec2 x, vec2 y, vec2 r, float s, float at_point) 
         vec2 sy = hf_iv_mul(vec2(s), y);
         hull = hf_iv_hull(hull, hf_iv_mul(vec2(s), hf_iv_sardef_stripe_intersection(sx, sy, r.x)));
     }
-    if (hf_iv_may_less(diff, hf_iv_neg(one_r))) {
+    // Outside the stripe both tests run in turn and the second wins (both hold only for r < 0).
+    if (hf_iv_may_less(diff, hf_iv_neg(one_r)) && hf_iv_may_less_equal(diff, one_r)) {
         hull = hf_iv_hull(hull, s > 0.0 ? y : x);
     }
     if (hf_iv_may_less(one_r, diff)) {
         hull = hf_iv_hull(hull, s > 0.0 ? x : y);
     }
-    if (r.x < 0.0) {
+    // Neither holds only where x - r and x + r round to the same number.
+    float magnitude = max(max(abs(x.x), abs(x.y)), abs(r.x));
+    if (r.x < 0.0 && -2.0 * r.x <= HF_IV_REL * magnitude) {
         hull = hf_iv_hull(hull, vec2(0.0));
     }
     return hf_iv_branches(hull);

@@ -23,8 +23,10 @@ gtest_discover_tests(gpu_eval_test TEST_PREFIX "gpu_eval." NO_PRETTY_VALUES
 
 # gpu_interval_test: every model's hf_model_interval on the GPU against its hf_model values and
 # against the CPU's Evaluator::interval (docs/interval.md); blend_interval_test: the SARDEF
-# operations' and stripe blends' interval forms over boxes reaching each of their branches.
-add_executable(gpu_interval_test gpu_interval_test.cpp blend_interval_test.cpp model_cases.cpp
+# operations' and stripe blends' interval forms over boxes reaching each of their branches;
+# branch_interval_test: programs whose if conditions differ within a box (the joined branches).
+add_executable(gpu_interval_test gpu_interval_test.cpp blend_interval_test.cpp
+    branch_interval_test.cpp model_cases.cpp
     backends.cpp)
 target_link_libraries(gpu_interval_test
     PRIVATE hf2glsl_core hfsketch_host hfsketch_test_boxes GTest::gtest_main hfsketch_warnings)

@@ -20,8 +20,7 @@
 
 #include "hf2glsl/compile.hpp"
 #include "hf2glsl/evaluator.hpp"
-#include "host/field_probe.hpp"
-#include "tests/gpu/backends.hpp"
+#include "tests/gpu/probe_boxes.hpp"
 #include "tests/interval/boxes.hpp"
 
 namespace hf::test {
@@ -159,62 +158,44 @@ TEST_P(BlendInterval, gpu_interval_contains_gpu_values) {
     const BlendCase& c = GetParam();
     const CompileResult compiled = compile_blend(c);
     ASSERT_TRUE(compiled.ok) << source_of(c);
-    std::vector<glm::vec3> lo;
-    std::vector<glm::vec3> hi;
-    std::vector<glm::vec3> points;
-    std::vector<std::size_t> first_point;
+    ProbeBoxes boxes;
     HashStream hash(k_seed + 2);
     for (const Box& box : plane_boxes(c.r)) {
-        lo.emplace_back(box.lo);
-        hi.emplace_back(box.hi);
-        first_point.push_back(points.size());
-        for (const glm::dvec3& p : samples_of(box, hash)) {
-            points.push_back(glm::clamp(glm::vec3(p), lo.back(), hi.back()));
-        }
+        boxes.add(box, samples_of(box, hash));
     }
-    first_point.push_back(points.size());
-
+    boxes.first_point.push_back(boxes.points.size());
     std::string error;
-    const std::unique_ptr<host::GlContext> context = create_context(Backend::Egl, error);
-    ASSERT_NE(context, nullptr) << error;
-    std::optional<host::FieldProbe> point_probe =
-        host::FieldProbe::create(context->gl(), compiled.glsl, error);
-    ASSERT_TRUE(point_probe) << error;
-    const std::optional<std::vector<float>> values = point_probe->evaluate(points, {}, error);
-    ASSERT_TRUE(values) << error;
-    std::optional<host::FieldProbe> interval_probe =
-        host::FieldProbe::create_interval(context->gl(), compiled.glsl, error);
-    ASSERT_TRUE(interval_probe) << error;
-    const std::optional<std::vector<glm::vec2>> intervals =
-        interval_probe->evaluate_boxes(lo, hi, {}, error);
-    ASSERT_TRUE(intervals) << error;
+    const std::optional<ProbeValues> probed = run_probes(compiled.glsl, boxes, error);
+    ASSERT_TRUE(probed) << error;
 
     int violations = 0;
     int unknown = 0;
     int unproved = 0;
     std::ostringstream report;
-    for (std::size_t b = 0; b < lo.size(); ++b) {
-        const glm::vec2 bounds = (*intervals)[b];
+    for (std::size_t b = 0; b < boxes.lo.size(); ++b) {
+        const glm::vec2 bounds = probed->intervals[b];
         if (std::isinf(bounds.x) && std::isinf(bounds.y) && ++unknown <= 5) {
-            report << "[" << lo[b].x << ", " << hi[b].x << "] x [" << lo[b].y << ", " << hi[b].y
-                   << "]: unknown\n";
+            report << "[" << boxes.lo[b].x << ", " << boxes.hi[b].x << "] x [" << boxes.lo[b].y
+                   << ", " << boxes.hi[b].y << "]: unknown\n";
         }
         float highest = -INFINITY;
-        for (std::size_t i = first_point[b]; i < first_point[b + 1]; ++i) {
-            const float v = (*values)[i];
+        for (std::size_t i = boxes.first_point[b]; i < boxes.first_point[b + 1]; ++i) {
+            const float v = probed->values[i];
             highest = std::max(highest, v);
             if (!(bounds.x <= v && v <= bounds.y) && ++violations <= 5) {
-                report << "[" << lo[b].x << ", " << hi[b].x << "] x [" << lo[b].y << ", " << hi[b].y
-                       << "]: [" << bounds.x << ", " << bounds.y << "] misses " << v << " at ("
-                       << points[i].x << ", " << points[i].y << ")\n";
+                report << "[" << boxes.lo[b].x << ", " << boxes.hi[b].x << "] x [" << boxes.lo[b].y
+                       << ", " << boxes.hi[b].y << "]: [" << bounds.x << ", " << bounds.y
+                       << "] misses " << v << " at (" << boxes.points[i].x << ", "
+                       << boxes.points[i].y << ")\n";
             }
         }
-        const bool small = hi[b].x - lo[b].x <= k_small_box && hi[b].y - lo[b].y <= k_small_box &&
-                           !reaches_zero_band(lo[b], hi[b]);
+        const bool small = boxes.hi[b].x - boxes.lo[b].x <= k_small_box &&
+                           boxes.hi[b].y - boxes.lo[b].y <= k_small_box &&
+                           !reaches_zero_band(boxes.lo[b], boxes.hi[b]);
         if (small && highest < -k_clear_margin && !(bounds.y < 0.0f) && ++unproved <= 5) {
-            report << "[" << lo[b].x << ", " << hi[b].x << "] x [" << lo[b].y << ", " << hi[b].y
-                   << "]: every sample <= " << highest << " but the interval is [" << bounds.x
-                   << ", " << bounds.y << "]\n";
+            report << "[" << boxes.lo[b].x << ", " << boxes.hi[b].x << "] x [" << boxes.lo[b].y
+                   << ", " << boxes.hi[b].y << "]: every sample <= " << highest
+                   << " but the interval is [" << bounds.x << ", " << bounds.y << "]\n";
         }
     }
     std::printf("%s: %d boxes, %d unknown, %d violations, %d clear boxes not proved\n", c.call,
