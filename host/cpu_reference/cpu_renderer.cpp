@@ -1,7 +1,6 @@
 #include "host/cpu_reference/cpu_renderer.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -16,16 +15,11 @@
 #include "host/cpu_reference/shading.hpp"
 #include "host/cpu_reference/strokes.hpp"
 #include "host/cpu_reference/styles.hpp"
+#include "host/render/stopwatch.hpp"
 
 namespace hf::render {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double milliseconds_since(Clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 std::size_t index_of(int x, int y, int width) {
     return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +

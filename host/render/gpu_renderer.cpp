@@ -1,7 +1,6 @@
 #include "host/render/gpu_renderer.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <string_view>
@@ -19,13 +18,12 @@
 #include "host/gl/shader_program.hpp"
 #include "host/render/driver_log.hpp"
 #include "host/render/renderer.hpp"
+#include "host/render/stopwatch.hpp"
 #include "host/render/stroke_rules.hpp"
 
 namespace hf::render {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 // The shader files of each program, in the order they are concatenated after "#version 450"
 // (and, for the trace pass, the model). Each file needs the ones before it.
@@ -233,10 +231,6 @@ void set_camera_uniforms(const Uniforms& uniforms, const Camera& camera) {
     uniforms.set("u_start_back", camera.start_back_);
     uniforms.set("u_eye", camera.eye_);
     uniforms.set("u_tan_half_fov", camera.tan_half_fov_);
-}
-
-double milliseconds_since(Clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
 std::size_t texel_count(int width, int height) {

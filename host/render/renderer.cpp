@@ -1,24 +1,14 @@
 #include "host/render/renderer.hpp"
 
-#include <chrono>
 #include <memory>
 
 #include "host/context/egl_context.hpp"
 #include "host/context/osmesa_context.hpp"
 #include "host/cpu_reference/cpu_renderer.hpp"
 #include "host/render/gpu_renderer.hpp"
+#include "host/render/stopwatch.hpp"
 
 namespace hf::render {
-
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double milliseconds_since(Clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-} // namespace
 
 bool check_image_size(const RenderOptions& options, std::string& error) {
     const std::string size = std::to_string(options.width) + "x" + std::to_string(options.height);
