@@ -42,6 +42,8 @@ find_package(Threads REQUIRED)
 # Debian's glslang package needs Threads found first.
 find_package(glslang REQUIRED)
 find_package(glm REQUIRED)
+# The JSON of hfsketch render --stats and hfsketch bench (nlohmann-json3-dev).
+find_package(nlohmann_json 3 REQUIRED)
 
 include(cmake/embed_glsl.cmake)
 

@@ -12,7 +12,7 @@
 #include "host/render/renderer.hpp"
 #include "host/render/svg.hpp"
 #include "host/tool/gl_device_cli.hpp"
-#include "host/tool/json_text.hpp"
+#include "host/tool/stats_json.hpp"
 
 namespace hf::tool {
 
@@ -21,41 +21,6 @@ namespace {
 /// Exit statuses of `hfsketch render`.
 constexpr int k_exit_failed = 1;
 constexpr int k_exit_usage = 2;
-
-std::string json_number(double value) {
-    char text[40];
-    std::snprintf(text, sizeof text, "%.3f", value);
-    return text;
-}
-
-/// The "gl" member of the --stats line: the GL the render ran on; null on the CPU.
-std::string gl_json(const render::GlUsed& gl) {
-    if (gl.backend.empty()) {
-        return "null";
-    }
-    return "{\"backend\":" + json_quoted(gl.backend) + ",\"vendor\":" + json_quoted(gl.vendor) +
-           ",\"renderer\":" + json_quoted(gl.renderer) + ",\"version\":" + json_quoted(gl.version) +
-           "}";
-}
-
-/// The --stats line: one JSON object.
-std::string stats_json(const render::RenderResult& result, const std::string& backend) {
-    const render::RenderStats& stats = result.stats;
-    std::string json =
-        "{\"backend\":\"" + backend + "\",\"pixels\":" + std::to_string(stats.pixels) +
-        ",\"hits\":" + std::to_string(stats.hits) +
-        ",\"mean_steps\":" + json_number(stats.mean_steps) +
-        ",\"max_steps\":" + std::to_string(stats.max_steps) +
-        ",\"field_evaluations\":" + std::to_string(stats.field_evaluations) +
-        ",\"interval_evaluations\":" + std::to_string(stats.interval_evaluations) +
-        ",\"cut_short\":" + std::to_string(stats.cut_short) +
-        ",\"pixel_draws\":" + std::to_string(stats.pixel_draws) + ",\"ms\":{";
-    for (std::size_t k = 0; k < stats.pass_ms.size(); ++k) {
-        json += (k == 0 ? "\"" : ",\"") + stats.pass_ms[k].first +
-                "\":" + json_number(stats.pass_ms[k].second);
-    }
-    return json + "},\"gl\":" + gl_json(result.gl) + "}";
-}
 
 /// Most frames --turntable takes.
 constexpr int k_max_turntable_frames = 1000;

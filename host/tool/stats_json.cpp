@@ -1,0 +1,32 @@
+#include "host/tool/stats_json.hpp"
+
+#include "host/tool/json_output.hpp"
+
+namespace hf::tool {
+
+std::string stats_json(const render::RenderResult& result, const std::string& backend) {
+    const render::RenderStats& stats = result.stats;
+    Json json = {{"backend", backend},
+                 {"pixels", stats.pixels},
+                 {"hits", stats.hits},
+                 {"mean_steps", json_number(stats.mean_steps)},
+                 {"max_steps", stats.max_steps},
+                 {"field_evaluations", stats.field_evaluations},
+                 {"interval_evaluations", stats.interval_evaluations},
+                 {"cut_short", stats.cut_short},
+                 {"pixel_draws", stats.pixel_draws}};
+    Json ms = Json::object();
+    for (const auto& [pass, pass_ms] : stats.pass_ms) {
+        ms[pass] = json_number(pass_ms);
+    }
+    json["ms"] = ms;
+    const render::GlUsed& gl = result.gl;
+    json["gl"] = gl.backend.empty() ? Json(nullptr)
+                                    : Json{{"backend", gl.backend},
+                                           {"vendor", gl.vendor},
+                                           {"renderer", gl.renderer},
+                                           {"version", gl.version}};
+    return json.dump();
+}
+
+} // namespace hf::tool
