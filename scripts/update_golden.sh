@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Rewrites tests/golden/*.glsl from the current emitter and library; review `git diff` after.
+# Rewrites tests/golden/*.glsl from the current emitter and library (each the model's own code,
+# with a line naming each piece of glsl/library/ it pulls in); review `git diff` after.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 hfsketch_setup

@@ -5,6 +5,8 @@ add_executable(frontend_tests
     checker_test.cpp
     evaluator_test.cpp
     glsl_emitter_test.cpp
+    golden_glsl.cpp
+    golden_glsl_test.cpp
     model_info_test.cpp
     diagnostics_test.cpp
     reference_models_test.cpp
@@ -15,7 +17,8 @@ target_compile_definitions(frontend_tests PRIVATE
     HFSKETCH_MODELS_DIR="${HFSKETCH_MODELS_DIR}"
     HFSKETCH_OTHERS_MODELS_DIR="${HFSKETCH_OTHERS_MODELS_DIR}"
     HFSKETCH_REFERENCE_DIR="${HFSKETCH_REFERENCE_DIR}"
-    HFSKETCH_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
+    HFSKETCH_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
+    HFSKETCH_GLSL_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/glsl/library")
 gtest_discover_tests(frontend_tests DISCOVERY_TIMEOUT 60)
 
 # The hf2glsl command itself, end to end.

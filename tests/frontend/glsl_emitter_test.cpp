@@ -3,12 +3,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include <gtest/gtest.h>
 
 #include "hf2glsl/compile.hpp"
 #include "tests/data_files.hpp"
+#include "tests/frontend/golden_glsl.hpp"
 
 namespace hf {
 namespace {
@@ -60,8 +62,12 @@ INSTANTIATE_TEST_SUITE_P(Models, EveryModel, ::testing::ValuesIn(all_model_files
                          [](const auto& test_info) { return test_name(test_info.param); });
 
 // Golden GLSL: the emitted text of every model is kept in tests/golden/ so that a change to the
-// emitter or the library shows up as a reviewable diff. HFSKETCH_UPDATE_GOLDEN=1 rewrites them
-// (scripts/update_golden.sh); a missing golden file is a failure.
+// emitter or the library shows up as a reviewable diff. A golden holds the model's own code and
+// a line per library piece the text holds (a file of glsl/library/, or a template's instance
+// with what its placeholders stand for; golden_glsl.hpp); the test compares the whole emitted
+// text with the golden and those files.
+// HFSKETCH_UPDATE_GOLDEN=1 rewrites them (scripts/update_golden.sh); a missing golden file is a
+// failure.
 TEST_P(EveryModel, MatchesGoldenGlsl) {
     std::string error;
     const auto source = read_source_file(GetParam(), error);
@@ -75,18 +81,22 @@ TEST_P(EveryModel, MatchesGoldenGlsl) {
     named.name = fs::path(GetParam()).filename().string(); // no machine paths in the goldens
     const CompileResult result = compile(named, options);
     ASSERT_TRUE(result.ok);
+    const test::LibraryFiles library = test::read_library_files(HFSKETCH_GLSL_LIBRARY_DIR);
+    ASSERT_FALSE(library.empty()) << "no library files in " << HFSKETCH_GLSL_LIBRARY_DIR;
     const fs::path golden = fs::path(HFSKETCH_GOLDEN_DIR) / (test_name(GetParam()) + ".glsl");
     const char* update = std::getenv("HFSKETCH_UPDATE_GOLDEN");
     if (update != nullptr && std::string(update) == "1") {
-        std::ofstream(golden, std::ios::binary) << result.glsl;
+        std::ofstream(golden, std::ios::binary) << test::golden_from_glsl(result.glsl, library);
         return;
     }
     std::ifstream file(golden, std::ios::binary);
     ASSERT_TRUE(file) << "missing golden file " << golden
                       << " (run scripts/update_golden.sh and review the diff)";
-    std::ostringstream expected;
-    expected << file.rdbuf();
-    EXPECT_EQ(result.glsl, expected.str())
+    std::ostringstream text;
+    text << file.rdbuf();
+    const std::optional<std::string> expected = test::glsl_from_golden(text.str(), library, error);
+    ASSERT_TRUE(expected) << golden << ": " << error;
+    EXPECT_EQ(result.glsl, *expected)
         << "the GLSL of " << GetParam() << " changed; if that is intended, run "
         << "scripts/update_golden.sh and review the diff";
 }
