@@ -21,8 +21,8 @@ using render::milliseconds_since;
 
 namespace {
 
-/// Milliseconds of --command-runs runs of the whole `hfsketch render` command in `style`, cold
-/// (shader caches off) and warm (on, after one run that fills them).
+/// Times --command-runs runs of the whole `hfsketch render` command in `style` into `result`:
+/// cold (shader caches off), then warm (on, after one run that fills them), and their medians.
 void time_commands(const BenchArguments& arguments, const std::string& model_path,
                    const std::string& style, StyleRow& result) {
     const std::filesystem::path output = std::filesystem::temp_directory_path() /

@@ -36,10 +36,9 @@ std::string lipschitz_text(const ModelRow& row) {
 
 std::string table(const std::vector<ModelRow>& rows, const BenchArguments& arguments) {
     std::ostringstream out;
-    out << "| model | style | GPU frame ms | of it marching | points/px | intervals/px | compile "
-           "ms "
-           "| command ms cold / warm | CPU ref ms | paper L | paper frame ms | evals/px paper / "
-           "ours | evals ratio | x paper | x CPU |\n";
+    out << "| model | style | GPU frame ms | of it marching | points/px | intervals/px | "
+           "compile ms | command ms cold / warm | CPU ref ms | paper L | paper frame ms | "
+           "evals/px paper / ours | evals ratio | x paper | x CPU |\n";
     out << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const ModelRow& row : rows) {
         for (const StyleRow& style : row.styles) {
@@ -73,13 +72,11 @@ std::string table(const std::vector<ModelRow>& rows, const BenchArguments& argum
     out << "\nGPU frame: median of " << arguments.runs << " frames after " << arguments.warmup
         << " warm-up, one context, programs compiled once (every drawing pass, no read-back); "
            "of it marching: the passes that march rays (tiles, mega-pixels, pixels), the rest is "
-           "strokes, lines and composite. points/px, intervals/px: field evaluations at points and "
-           "over boxes per image pixel "
-           "(tiles and block centres included), at the full size. compile: linking the programs "
-           "plus the first full-size frame minus a later one (llvmpipe compiles the shaders at "
-           "the first draw), with the driver's shader cache off. command: the whole `hfsketch "
-           "render MODEL -o OUT.png --style S` "
-           "(median of "
+           "strokes, lines and composite. points/px, intervals/px: field evaluations at points "
+           "and over boxes per image pixel (tiles and block centres included), at the full size. "
+           "compile: linking the programs plus the first full-size frame minus a later one "
+           "(llvmpipe compiles the shaders at the first draw), with the driver's shader cache "
+           "off. command: the whole `hfsketch render MODEL -o OUT.png --style S` (median of "
         << arguments.command_runs
         << "), cold: the shader cache off, warm: on and filled by a run before. CPU ref: the "
            "CPU reference (interval marching) at "
