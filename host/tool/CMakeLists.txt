@@ -1,8 +1,8 @@
-# The machine-readable output of the commands (--stats, bench.json), a library of its own for
-# tests/tool.
-add_library(hfsketch_json_output STATIC
-    json_output.cpp stats_json.cpp bench/bench_json.cpp bench/measures.cpp)
-target_link_libraries(hfsketch_json_output
+# What the commands print and write that needs no GL (the --stats line, the bench table and
+# JSON), a library of its own for tests/tool.
+add_library(hfsketch_tool_output STATIC
+    json_output.cpp stats_json.cpp bench/bench_json.cpp bench/bench_table.cpp bench/measures.cpp)
+target_link_libraries(hfsketch_tool_output
     PUBLIC hfsketch_render_core hfsketch_cli nlohmann_json::nlohmann_json
     PRIVATE hfsketch_warnings)
 
@@ -10,11 +10,11 @@ target_link_libraries(hfsketch_json_output
 # bench/: `hfsketch bench`, a file per job (bench_command.cpp is its command line).
 add_executable(hfsketch
     main.cpp render_options_cli.cpp render_command.cpp view_command.cpp bench_command.cpp
-    gl_device_cli.cpp bench/bench_case.cpp bench/bench_render.cpp bench/bench_table.cpp
-    bench/lipschitz_search.cpp bench/machine.cpp bench/model_list.cpp bench/timed_command.cpp)
+    gl_device_cli.cpp bench/bench_case.cpp bench/bench_render.cpp bench/lipschitz_search.cpp
+    bench/machine.cpp bench/model_list.cpp bench/timed_command.cpp)
 # hfsketch_cli: --version, and CLI11 (its include folder).
 target_link_libraries(hfsketch
-    PRIVATE hfsketch_renderer hfsketch_json_output hfsketch_cli hfsketch_warnings)
+    PRIVATE hfsketch_renderer hfsketch_tool_output hfsketch_cli hfsketch_warnings)
 # `hfsketch view` opens a window when GLFW was found; without it, it says what to install.
 if(TARGET hfsketch_viewer)
     target_link_libraries(hfsketch PRIVATE hfsketch_viewer)

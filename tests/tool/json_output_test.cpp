@@ -10,6 +10,7 @@
 #include "host/tool/bench/bench_json.hpp"
 #include "host/tool/json_output.hpp"
 #include "host/tool/stats_json.hpp"
+#include "tests/tool/bench_row_example.hpp"
 
 namespace hf::tool {
 namespace {
@@ -70,37 +71,8 @@ TEST(JsonNumber, RoundsAndWritesNullForWhatIsNotFinite) {
     EXPECT_TRUE(json_number(INFINITY).is_null());
 }
 
-bench::ModelRow model_row(bool paper_found) {
-    bench::ModelRow row;
-    row.name = "sphere";
-    row.path = "models/sphere.hf";
-    row.compile_ms = 900;
-    row.search_counts = {10, 5, 0.5};
-    bench::LipschitzTry attempt;
-    attempt.lipschitz = 10;
-    attempt.agreement = 0.9995;
-    attempt.counts = {30, 0, 0.5};
-    row.tries.push_back(attempt);
-    if (paper_found) {
-        row.paper_lipschitz = 10;
-    }
-    bench::StyleRow style;
-    style.style = "strokes";
-    style.frame_ms = 20;
-    style.frames = {19.5, 20, 21};
-    style.pass_ms = {{"tiles", 2}, {"pixels", 10}};
-    style.command_ms = 1800;
-    style.commands = {1800};
-    style.cpu_ms_scaled = 400;
-    style.paper_frame_ms = 60;
-    style.paper_measured = true;
-    style.paper_counts = {40, 0, 0.5};
-    row.styles.push_back(style);
-    return row;
-}
-
 TEST(BenchJson, ModelHasItsMembersInOrder) {
-    const Json json = Json::parse(bench::model_json(model_row(true)).dump());
+    const Json json = Json::parse(bench::model_json(test::model_row(true)).dump());
     EXPECT_EQ(keys(json), (std::vector<std::string>{
                               "model", "path", "link_ms", "first_frame_ms", "compile_ms",
                               "dense_reference", "default_marching_at_search_size",
@@ -114,7 +86,8 @@ TEST(BenchJson, ModelHasItsMembersInOrder) {
                                         "command_cold_ms", "command_warm_ms_median",
                                         "command_warm_ms", "cpu_reference", "paper", "ratios"}));
     EXPECT_EQ(style["frame_ms"], Json::parse("[19.5, 20.0, 21.0]"));
-    EXPECT_EQ(keys(style["pass_ms_median"]), (std::vector<std::string>{"tiles", "pixels"}));
+    EXPECT_EQ(keys(style["pass_ms_median"]),
+              (std::vector<std::string>{"tiles", "pixels", "strokes"}));
     EXPECT_EQ(style["paper"]["frame_measured"], true);
     EXPECT_EQ(style["ratios"]["paper_evaluations_over_ours_at_search_size"], 2.0);
     EXPECT_EQ(style["ratios"]["paper_frame_over_ours"], 3.0);
@@ -123,7 +96,7 @@ TEST(BenchJson, ModelHasItsMembersInOrder) {
 }
 
 TEST(BenchJson, WithoutThePapersLipschitzItsNumbersAreNull) {
-    const Json json = Json::parse(bench::model_json(model_row(false)).dump());
+    const Json json = Json::parse(bench::model_json(test::model_row(false)).dump());
     EXPECT_TRUE(json["paper_lipschitz"].is_null());
     const Json& style = json["styles"][0];
     EXPECT_TRUE(style["paper"].is_null());
@@ -138,7 +111,7 @@ TEST(BenchJson, DocumentHasTheSettingsAndEveryModel) {
     const Json machine = {{"cpu", "test \"cpu\""}};
     const Json json =
         Json::parse(bench::bench_json("2026-01-01T00:00:00Z", "2026-01-01T00:01:00Z", machine,
-                                      arguments, {model_row(true), model_row(false)})
+                                      arguments, {test::model_row(true), test::model_row(false)})
                         .dump());
     EXPECT_EQ(keys(json),
               (std::vector<std::string>{"started", "finished", "machine", "settings", "models"}));
