@@ -20,4 +20,6 @@ set(HF_GLSL_RENDER_FILES
     render/stroke.frag
     render/lines.frag
     render/composite.frag
-    render/present.frag)
+    render/present.frag
+    render/overlay.vert
+    render/overlay.frag)

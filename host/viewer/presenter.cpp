@@ -2,30 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
-#include "hf2glsl/glsl_sources.hpp"
 #include "host/gl/float_target.hpp"
 #include "host/gl/gl_errors.hpp"
-#include "host/gl/shader_program.hpp"
+#include "host/viewer/viewer_program.hpp"
 
 namespace hf::viewer {
 
 std::optional<Presenter> Presenter::create(const host::GlFunctions& gl, std::string& error) {
-    std::string vertex_text;
-    std::string fragment_text;
-    try {
-        vertex_text = glsl_source("render/fullscreen.vert");
-        fragment_text = glsl_source("render/present.frag");
-    } catch (const std::runtime_error& e) {
-        error = std::string("the viewer's shaders are missing: ") + e.what();
-        return std::nullopt;
-    }
-    const host::ShaderStage stages[] = {{GL_VERTEX_SHADER, {vertex_text}},
-                                        {GL_FRAGMENT_SHADER, {fragment_text}}};
-    std::optional<host::GlProgram> program = host::build_program(gl, stages, error);
+    std::optional<host::GlProgram> program =
+        build_viewer_program(gl, "render/fullscreen.vert", "render/present.frag", "present", error);
     if (!program) {
-        error = "the present shaders did not build: " + error;
         return std::nullopt;
     }
     GLuint vertex_array = 0;

@@ -18,6 +18,7 @@
 #include "host/viewer/camera_controls.hpp"
 #include "host/viewer/hot_reload.hpp"
 #include "host/viewer/key_bindings.hpp"
+#include "host/viewer/key_overlay.hpp"
 #include "host/viewer/presenter.hpp"
 #include "host/viewer/screenshot.hpp"
 #include "host/viewer/window_title.hpp"
@@ -59,6 +60,8 @@ struct InputState {
     bool present = true;
     /// C or F12 was pressed.
     bool screenshot = false;
+    /// H shows the list of keys over the picture (not in screenshots).
+    bool help = false;
     bool quit = false;
     /// The cursor position of the last cursor event, in framebuffer pixels. Buttons and the
     /// wheel act there: querying the position when their event is handled could give a later
@@ -110,6 +113,10 @@ void on_key(GLFWwindow* window, int key, int, int action, int mods) {
     case KeyCommand::Screenshot:
         input.screenshot = true;
         break;
+    case KeyCommand::ToggleHelp:
+        input.help = !input.help;
+        input.present = true;
+        break;
     case KeyCommand::Quit:
         input.quit = true;
         break;
@@ -153,16 +160,17 @@ class Viewer {
   public:
     Viewer(const ViewerSettings& settings, ModelWatcher watcher, render::RenderOptions options,
            std::unique_ptr<host::GlfwWindow> window, render::GpuRenderer renderer,
-           Presenter presenter)
+           Presenter presenter, KeyOverlay overlay)
         : settings_(settings), watcher_(std::move(watcher)), options_(std::move(options)),
           input_(options_, options_.perspective_fov.value_or(k_default_fov)),
           window_(std::move(window)), renderer_(std::move(renderer)),
-          presenter_(std::move(presenter)) {
+          presenter_(std::move(presenter)), overlay_(std::move(overlay)) {
         title_.model = std::filesystem::path(settings.model_path).filename().string();
     }
 
     ~Viewer() {
         // GL objects before their context.
+        overlay_.reset();
         presenter_.reset();
         renderer_.reset();
     }
@@ -190,6 +198,7 @@ class Viewer {
     std::unique_ptr<host::GlfwWindow> window_;
     std::optional<render::GpuRenderer> renderer_;
     std::optional<Presenter> presenter_;
+    std::optional<KeyOverlay> overlay_;
 
     host::PixelSize size_;
     /// Frames shown so far; the frame being made is frame_ after the increment in run().
@@ -358,6 +367,9 @@ int Viewer::run() {
         }
         presenter_->draw_to_window({renderer_->image_texture(), shown_scale_}, size_.width,
                                    size_.height);
+        if (input_.help) {
+            overlay_->draw(size_.width, size_.height);
+        }
         if (!write_screenshots()) {
             status = k_exit_failed;
             break;
@@ -409,15 +421,19 @@ int run_viewer(const ViewerSettings& settings) {
     std::optional<render::GpuRenderer> renderer =
         render::GpuRenderer::create(window->gl(), *first.model, error);
     std::optional<Presenter> presenter;
+    std::optional<KeyOverlay> overlay;
     if (renderer) {
         presenter = Presenter::create(window->gl(), error);
     }
-    if (!renderer || !presenter) {
+    if (presenter) {
+        overlay = KeyOverlay::create(window->gl(), error);
+    }
+    if (!renderer || !presenter || !overlay) {
         std::cerr << "hfsketch view: " << error << "\n";
         return k_exit_failed;
     }
     Viewer viewer(settings, std::move(watcher), std::move(options), std::move(window),
-                  std::move(*renderer), std::move(*presenter));
+                  std::move(*renderer), std::move(*presenter), std::move(*overlay));
     return viewer.run();
 }
 

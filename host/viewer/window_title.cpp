@@ -39,7 +39,18 @@ std::string window_title(const render::RenderOptions& options, const TitleStatus
         formatted("%g", options.azimuth) + "," + formatted("%g", options.elevation) +
         " | threshold " + formatted("%.2f", options.threshold) + " | variation " +
         formatted("%g", options.variation) + " | seed " + std::to_string(options.seed) +
-        " | stroke " + formatted("%g", options.stroke_length) + " px";
+        " | stroke " + formatted("%g", options.stroke_length) + " px | direction " +
+        (options.stroke_direction == render::StrokeDirection::Form
+             ? "form, hatch " + formatted("%g", options.hatch_angle)
+             : std::string("paper")) +
+        " | anchor " +
+        (options.stroke_anchor == render::StrokeAnchor::Surface ? "surface" : "screen") +
+        (options.crosshatch ? " | crosshatch" : "") + " | lines " +
+        (options.lines == render::Lines::Contour
+             ? "contour " + formatted("%g", options.line_width) + " px, crease " +
+                   formatted("%g", options.crease_angle)
+             : std::string("paper")) +
+        " | H: keys";
     if (status.frame_ms) {
         title += " | " + formatted("%.1f", *status.frame_ms) + " ms";
     }

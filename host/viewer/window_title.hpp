@@ -21,8 +21,10 @@ struct TitleStatus {
 };
 
 /// "hfsketch view: sphere.hf | strokes | view 0,0 | threshold 0.20 | variation 10 | seed 1 |
-/// stroke 8 px | 12.3 ms" (the view as --view AZ,EL takes it), with " | preview" at half
-/// resolution and " | error" after a failed reload.
+/// stroke 8 px | direction form, hatch 45 | anchor surface | lines contour 2 px, crease 60 |
+/// H: keys | 12.3 ms" (the view as --view AZ,EL takes it; " | crosshatch" after the anchor with
+/// crosshatching; "direction paper" and "lines paper" without the settings they ignore), with
+/// " | preview" at half resolution and " | error" after a failed reload.
 std::string window_title(const render::RenderOptions& options, const TitleStatus& status);
 
 } // namespace hf::viewer

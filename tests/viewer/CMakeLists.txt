@@ -1,5 +1,6 @@
 # Viewer tests (built when GLFW is found, as the viewer): viewer_unit_test checks the camera
-# controls, keys, hot reload, titles and the camera's zoom and pan without a window;
+# controls, keys, the H overlay's list, hot reload, titles and the camera's zoom and pan without a
+# window; viewer_overlay_test draws the H overlay offscreen;
 # hfsketch_view runs `hfsketch view` end to end under an Xvfb of its own (skipped when Xvfb is
 # not installed) and compares its screenshots with `hfsketch render` through image_compare;
 # fake_input drives its mouse and keys through XTEST. hfsketch_view_garbage writes 200 seeded
@@ -11,11 +12,19 @@ endif()
 add_executable(viewer_unit_test
     camera_controls_test.cpp
     key_bindings_test.cpp
+    key_overlay_geometry_test.cpp
     hot_reload_test.cpp
     window_title_test.cpp)
 target_link_libraries(viewer_unit_test
     PRIVATE hfsketch_viewer GTest::gtest_main hfsketch_warnings)
 gtest_discover_tests(viewer_unit_test TEST_PREFIX "viewer." DISCOVERY_TIMEOUT 60)
+
+# The H overlay drawn offscreen through EGL (Mesa's llvmpipe here).
+add_executable(viewer_overlay_test key_overlay_test.cpp)
+target_link_libraries(viewer_overlay_test
+    PRIVATE hfsketch_viewer GTest::gtest_main hfsketch_warnings)
+gtest_discover_tests(viewer_overlay_test TEST_PREFIX "viewer." DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS gpu ENVIRONMENT "${HFSKETCH_GL_TEST_ENVIRONMENT}")
 
 add_executable(image_compare image_compare.cpp)
 target_link_libraries(image_compare PRIVATE render_test_support hfsketch_warnings)

@@ -197,6 +197,19 @@ if [ "$have_x_tools" = yes ]; then
     "$fake_input" resize "$window" 200 100
     screenshot_matches "a resized window shows the picture of its size" 3 input_resized \
         --size 200x100 "${keys_options[@]}"
+    # The keys of the picture options; H's list of keys is drawn over the window, not into
+    # screenshots.
+    "$fake_input" key 6 key x key o key n key w key e shift-key e shift-key e
+    wait_for "the picture option keys change the settings" title_has "$window" \
+        "| strokes | view 0,0 | threshold 0.24 | variation 8 | seed 2 | stroke 9 px | direction paper | anchor screen | crosshatch | lines contour 3 px, crease 55 | H: keys"
+    picture_options=(--style strokes --threshold 0.24 --variation 8 --seed 2 --stroke-length 9
+        --stroke-direction paper --stroke-anchor screen --crosshatch --line-width 3
+        --crease-angle 55)
+    screenshot_matches "the picture option keys' settings match render" 4 input_picture \
+        --size 200x100 "${picture_options[@]}"
+    "$fake_input" key h
+    screenshot_matches "a screenshot with the list of keys shown is the picture alone" 5 \
+        input_help --size 200x100 "${picture_options[@]}"
     "$fake_input" key q
     wait "$viewer_pid"
     check "Q quits with status 0" test $? -eq 0
