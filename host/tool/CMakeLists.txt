@@ -1,9 +1,18 @@
+# The parts of the command that its unit tests (tests/tool/) reach without a GL: --frames and
+# the progress line.
+find_package(Threads REQUIRED)
+add_library(hfsketch_tool_parts STATIC frame_range.cpp progress_line.cpp ticker.cpp)
+target_compile_features(hfsketch_tool_parts PUBLIC cxx_std_20)
+target_include_directories(hfsketch_tool_parts PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hfsketch_tool_parts PUBLIC Threads::Threads PRIVATE hfsketch_warnings)
+
 # The hfsketch command. It lands in <build>/host/hfsketch, where scripts/render.sh looks for it.
 add_executable(hfsketch
     main.cpp render_options_cli.cpp render_command.cpp view_command.cpp bench_command.cpp
     gl_device_cli.cpp json_text.cpp)
 # hfsketch_cli: --version, and CLI11 (its include folder).
-target_link_libraries(hfsketch PRIVATE hfsketch_renderer hfsketch_cli hfsketch_warnings)
+target_link_libraries(hfsketch
+    PRIVATE hfsketch_renderer hfsketch_cli hfsketch_tool_parts hfsketch_warnings)
 # `hfsketch view` opens a window when GLFW was found; without it, it says what to install.
 if(TARGET hfsketch_viewer)
     target_link_libraries(hfsketch PRIVATE hfsketch_viewer)

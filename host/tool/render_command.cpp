@@ -1,18 +1,22 @@
 #include "host/tool/render_command.hpp"
 
-#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <unistd.h>
 
 #include "hf2glsl/atomic_write.hpp"
 #include "hf2glsl/compile.hpp"
 #include "host/render/png_io.hpp"
 #include "host/render/renderer.hpp"
 #include "host/render/svg.hpp"
+#include "host/tool/frame_range.hpp"
 #include "host/tool/gl_device_cli.hpp"
 #include "host/tool/json_text.hpp"
+#include "host/tool/progress_line.hpp"
+#include "host/tool/ticker.hpp"
 
 namespace hf::tool {
 
@@ -41,15 +45,15 @@ std::string gl_json(const render::GlUsed& gl) {
 /// The --stats line: one JSON object.
 std::string stats_json(const render::RenderResult& result, const std::string& backend) {
     const render::RenderStats& stats = result.stats;
-    std::string json =
-        "{\"backend\":\"" + backend + "\",\"pixels\":" + std::to_string(stats.pixels) +
-        ",\"hits\":" + std::to_string(stats.hits) +
-        ",\"mean_steps\":" + json_number(stats.mean_steps) +
-        ",\"max_steps\":" + std::to_string(stats.max_steps) +
-        ",\"field_evaluations\":" + std::to_string(stats.field_evaluations) +
-        ",\"interval_evaluations\":" + std::to_string(stats.interval_evaluations) +
-        ",\"cut_short\":" + std::to_string(stats.cut_short) +
-        ",\"pixel_draws\":" + std::to_string(stats.pixel_draws) + ",\"ms\":{";
+    std::string json = "{\"backend\":\"" + backend +
+                       "\",\"pixels\":" + std::to_string(stats.pixels) +
+                       ",\"hits\":" + std::to_string(stats.hits) +
+                       ",\"mean_steps\":" + json_number(stats.mean_steps) +
+                       ",\"max_steps\":" + std::to_string(stats.max_steps) +
+                       ",\"field_evaluations\":" + std::to_string(stats.field_evaluations) +
+                       ",\"interval_evaluations\":" + std::to_string(stats.interval_evaluations) +
+                       ",\"cut_short\":" + std::to_string(stats.cut_short) +
+                       ",\"pixel_draws\":" + std::to_string(stats.pixel_draws) + ",\"ms\":{";
     for (std::size_t k = 0; k < stats.pass_ms.size(); ++k) {
         json += (k == 0 ? "\"" : ",\"") + stats.pass_ms[k].first +
                 "\":" + json_number(stats.pass_ms[k].second);
@@ -65,18 +69,25 @@ int fail(const std::string& message, int status) {
     return status;
 }
 
+/// How often the progress line's time is brought up to date while a frame renders.
+constexpr std::chrono::milliseconds k_progress_period{200};
+
 /// The first frame's word on its GL: the software fallback warning, and with --verbose the GL.
-void say_gl(const render::GlUsed& gl, bool verbose) {
+void say_gl(const render::GlUsed& gl, bool verbose, ProgressLine& progress) {
     if (!gl.software_fallback.empty()) {
-        std::cerr << "hfsketch render: warning: " << gl.software_fallback << "\n";
+        progress.message("hfsketch render: warning: " + gl.software_fallback);
     }
     if (verbose) {
-        std::cerr << "hfsketch render: "
-                  << (gl.backend.empty() ? "the CPU reference, no GL"
-                                         : gl.backend + ": " + gl.vendor + ", " + gl.renderer +
-                                               ", OpenGL " + gl.version)
-                  << "\n";
+        progress.message("hfsketch render: " + (gl.backend.empty()
+                                                    ? std::string("the CPU reference, no GL")
+                                                    : gl.backend + ": " + gl.vendor + ", " +
+                                                          gl.renderer + ", OpenGL " + gl.version));
     }
+}
+
+double steady_seconds() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
 }
 
 } // namespace
@@ -118,6 +129,14 @@ CLI::App* add_render_command(CLI::App& app, RenderArguments& arguments) {
                        "degrees from each frame to the next starting at --view, written as "
                        "NAME_00.png, NAME_01.png, ... for -o NAME.png (and NAME_00.svg, ... for "
                        "--svg); 1 to 1000");
+    render->add_option("--frames", arguments.frames,
+                       "With --turntable N: render only frames FIRST-LAST of the N, counted from "
+                       "0 as the file names (0-9: NAME_00.png to NAME_09.png), with the same "
+                       "names and pictures as the whole run, to split a turntable across "
+                       "processes or machines");
+    render->add_flag("--quiet", arguments.quiet,
+                     "No progress line (otherwise shown on standard error when it is a "
+                     "terminal, for every turntable and a picture that takes over a second)");
     render->add_flag("--stats", arguments.stats,
                      "Print one JSON line on standard error: pixels, hits, mean_steps, max_steps, "
                      "field_evaluations, interval_evaluations, cut_short (pixel rays the GL "
@@ -168,15 +187,19 @@ int run_render(const RenderArguments& arguments) {
                         " frames",
                     k_exit_usage);
     }
-    const int frames = std::max(arguments.turntable, 1);
+    std::string error;
+    const std::optional<FrameRange> range =
+        parse_frame_range(arguments.frames, arguments.turntable, error);
+    if (!range) {
+        return fail(error, k_exit_usage);
+    }
     // The files of every frame: -o and --svg themselves without --turntable.
     auto frame_path = [&](const std::string& path, int frame) {
         return arguments.turntable == 0 || path.empty()
                    ? path
                    : turntable_path(path, frame, arguments.turntable);
     };
-    std::string error;
-    for (int frame = 0; frame < frames; ++frame) {
+    for (int frame = range->first; frame <= range->last; ++frame) {
         for (const std::string* path : {&arguments.output, &arguments.svg}) {
             if (!path->empty() && !output_writable(frame_path(*path, frame), error)) {
                 return fail(error, k_exit_failed);
@@ -198,34 +221,49 @@ int run_render(const RenderArguments& arguments) {
     }
     const render::RenderOptions first = make_render_options(arguments, model.info);
 
-    for (int frame = 0; frame < frames; ++frame) {
+    ProgressSettings progress_settings;
+    progress_settings.terminal = ::isatty(STDERR_FILENO) == 1;
+    progress_settings.quiet = arguments.quiet;
+    progress_settings.from_start = arguments.turntable > 0;
+    ProgressLine progress(std::cerr, "hfsketch render: ", range->count(), progress_settings,
+                          steady_seconds);
+    // Declared after the line it draws, so it stops first.
+    const Ticker ticker([&progress] { progress.update(); }, k_progress_period);
+    progress.update();
+    auto failed = [&progress](const std::string& message) {
+        progress.clear();
+        return fail(message, k_exit_failed);
+    };
+    for (int frame = range->first; frame <= range->last; ++frame) {
         render::RenderOptions options = first;
-        options.azimuth = first.azimuth + 360.0 * frame / frames;
+        options.azimuth = first.azimuth + 360.0 * frame / range->total;
         const std::string output = frame_path(arguments.output, frame);
         const std::string svg = frame_path(arguments.svg, frame);
         const std::optional<render::RenderResult> result =
             render::render_model(model, options, backend, gl, error);
         if (!result) {
-            return fail(error, k_exit_failed);
+            return failed(error);
         }
-        if (frame == 0) {
-            say_gl(result->gl, arguments.verbose);
+        if (frame == range->first) {
+            say_gl(result->gl, arguments.verbose, progress);
         }
         // The SVG first: when the PNG then fails, the SVG is removed again if it is new.
         const bool svg_existed = !svg.empty() && std::filesystem::exists(svg);
         if (!svg.empty() && !write_file_atomically(svg, render::render_svg(*result), error)) {
-            return fail(error, k_exit_failed);
+            return failed(error);
         }
         if (!render::write_png(output, result->image, error)) {
             if (!svg.empty() && !svg_existed) {
                 std::filesystem::remove(svg);
             }
-            return fail(error, k_exit_failed);
+            return failed(error);
         }
         if (arguments.stats) {
-            std::cerr << stats_json(*result, arguments.backend) << "\n";
+            progress.message(stats_json(*result, arguments.backend));
         }
+        progress.frame_done();
     }
+    progress.finish();
     return 0;
 }
 

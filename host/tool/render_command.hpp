@@ -23,6 +23,10 @@ struct RenderArguments : RenderOptionArguments {
     bool verbose = false;
     /// Frames of a turntable; 0: one picture.
     int turntable = 0;
+    /// --frames FIRST-LAST as typed: empty (every frame of the turntable).
+    std::string frames;
+    /// No progress line on standard error.
+    bool quiet = false;
 };
 
 /// Adds the `render` subcommand with every option (and its --help text) to `app`, filling
@@ -35,7 +39,9 @@ std::string turntable_path(const std::string& path, int frame, int frames);
 
 /// Runs `hfsketch render`. Prints one line "hfsketch render: <why>" on standard error (or the
 /// model's diagnostics) when it fails and writes no file then; with `--gl-device list`, prints
-/// the EGL devices on standard output instead of rendering. Returns the exit status: 0 written
+/// the EGL devices on standard output instead of rendering. When standard error is a terminal
+/// and not --quiet, a turntable, or a picture that takes over a second, shows a progress line
+/// there (progress_line.hpp). Returns the exit status: 0 written
 /// (or listed), 1 the model has errors or the render or a write failed, 2 bad options or an
 /// unreadable model file.
 int run_render(const RenderArguments& arguments);

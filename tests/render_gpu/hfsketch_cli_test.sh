@@ -90,6 +90,45 @@ for frame in 00 01 02; do
     check "--turntable 3 writes the SVG of frame $frame" test -s "$work/turn_$frame.svg"
 done
 check "--turntable writes no unnumbered picture" test ! -e "$work/turn.png"
+check "--turntable into a file (no terminal) shows no progress" \
+    test -z "$(grep 'frames' "$work/turn.err")"
+# --frames: a part of a turntable has the whole run's file names and bytes (the cube, which
+# looks different from each side).
+mkdir "$work/whole" "$work/part"
+cube=$models/cube.hf
+"$hfsketch" render "$cube" -o "$work/whole/t.png" --svg "$work/whole/t.svg" --size 64x64 \
+    --turntable 6 --view 20,10 2> "$work/whole.err"
+check "--turntable 6 exits 0" test $? -eq 0
+"$hfsketch" render "$cube" -o "$work/part/t.png" --svg "$work/part/t.svg" --size 64x64 \
+    --turntable 6 --view 20,10 --frames 2-4 2> "$work/part.err"
+check "--turntable 6 --frames 2-4 exits 0" test $? -eq 0
+check "--frames 2-4 writes frames 2, 3 and 4 alone" \
+    test "$(cd "$work/part" && echo *)" = "t_02.png t_02.svg t_03.png t_03.svg t_04.png t_04.svg"
+for frame in 02 03 04; do
+    check "--frames 2-4: frame $frame is the whole run's, byte for byte" \
+        cmp -s "$work/whole/t_$frame.png" "$work/part/t_$frame.png"
+    check "--frames 2-4: the SVG of frame $frame is the whole run's" \
+        cmp -s "$work/whole/t_$frame.svg" "$work/part/t_$frame.svg"
+done
+differ() { ! cmp -s "$1" "$2"; }
+check "frames 1 and 2 differ (the check above can fail)" \
+    differ "$work/whole/t_01.png" "$work/whole/t_02.png"
+# On a terminal (script(1) gives the run one) a turntable shows its progress, rewritten with
+# '\r'; --quiet turns it off.
+if command -v script > /dev/null; then
+    script -qec "'$hfsketch' render '$sphere' -o '$work/tty.png' --size 16x16 --turntable 2" \
+        "$work/tty.log" > /dev/null
+    check "on a terminal a turntable shows frames done" grep -q '1/2 frames, ' "$work/tty.log"
+    check "on a terminal the progress line is rewritten with a carriage return" \
+        grep -q $'\r' "$work/tty.log"
+    check "on a terminal the progress line ends with the total" \
+        grep -Eq 'hfsketch render: 2/2 frames in [0-9.]+ s' "$work/tty.log"
+    script -qec "'$hfsketch' render '$sphere' -o '$work/tty.png' --size 16x16 --turntable 2 --quiet" \
+        "$work/quiet.log" > /dev/null
+    check "--quiet shows no progress on a terminal" test -z "$(grep 'frames' "$work/quiet.log")"
+else
+    echo "script not found (util-linux): the terminal progress checks are skipped"
+fi
 # The largest size, which GL (llvmpipe too) must allow.
 "$hfsketch" render "$sphere" -o "$work/widest.png" --style shaded --size 16384x1 \
     2> "$work/widest.err"
@@ -98,7 +137,7 @@ check "--size 16384x1 writes a PNG" test "$(png_size "$work/widest.png")" = "163
 for option in --style --size --bbox --threshold --light --sub-light --variation --seed \
     --marching --lipschitz -a --object --view --perspective --backend --gl --stroke-length --svg \
     --stats --lines --line-width --crease-angle --stroke-direction --stroke-anchor --crosshatch \
-    --turntable --gl-device --verbose; do
+    --turntable --frames --quiet --gl-device --verbose; do
     check "--help describes $option" grep -q -- "$option" "$work/help.txt"
 done
 check "--help names the styles" grep -q "dither4" "$work/help.txt"
@@ -157,6 +196,23 @@ expect_failure "an unknown stroke direction" 2 \
 expect_failure "a negative turntable" 2 \
     "^hfsketch render: bad --turntable: expected 1 to 1000 frames$" \
     "$sphere" -o "$work/keep.png" --turntable -1
+# Bad --frames: a sentence, exit 2, and no frame written.
+expect_frames_failure() { # description, message (grep -E), then the arguments after the model
+    local what=$1 message=$2
+    shift 2
+    expect_failure "$what" 2 "$message" "$sphere" -o "$work/keep.png" --svg "$work/new.svg" "$@"
+    check "$what writes no frame" test -z "$(find "$work" -maxdepth 1 -name 'keep_*')"
+}
+expect_frames_failure "--frames after the last frame" \
+    "^hfsketch render: bad --frames '2-6': --turntable 6 has frames 0 to 5$" --turntable 6 --frames 2-6
+expect_frames_failure "--frames backwards" \
+    "^hfsketch render: bad --frames '4-2': the first frame comes after the last$" \
+    --turntable 6 --frames 4-2
+expect_frames_failure "--frames garbage" \
+    "^hfsketch render: bad --frames 'two': expected FIRST-LAST, frame numbers counted from 0 as in the file names \(e.g. 0-9\)$" \
+    --turntable 6 --frames two
+expect_frames_failure "--frames without --turntable" \
+    "^hfsketch render: --frames needs --turntable N \(it picks frames of a turntable\)$" --frames 0-1
 expect_failure "a bad light" 2 "^hfsketch render: bad --light '1,2': expected X,Y,Z$" \
     "$sphere" -o "$work/keep.png" --light 1,2
 expect_failure "an unknown option" 2 "^hfsketch: .*--bogus" "$sphere" -o "$work/keep.png" --bogus
