@@ -227,8 +227,11 @@ int run_render(const RenderArguments& arguments) {
     progress_settings.from_start = arguments.turntable > 0;
     ProgressLine progress(std::cerr, "hfsketch render: ", range->count(), progress_settings,
                           steady_seconds);
-    // Declared after the line it draws, so it stops first.
-    const Ticker ticker([&progress] { progress.update(); }, k_progress_period);
+    // Declared after the line it draws, so it stops first; no thread where nothing is shown.
+    std::optional<Ticker> ticker;
+    if (progress_settings.terminal && !progress_settings.quiet) {
+        ticker.emplace([&progress] { progress.update(); }, k_progress_period);
+    }
     progress.update();
     auto failed = [&progress](const std::string& message) {
         progress.clear();
