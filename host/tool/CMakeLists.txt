@@ -6,6 +6,14 @@ target_link_libraries(hfsketch_tool_output
     PUBLIC hfsketch_render_core hfsketch_cli nlohmann_json::nlohmann_json
     PRIVATE hfsketch_warnings)
 
+# The parts of the command that its unit tests (tests/tool/) reach without a GL: --frames and
+# the progress line.
+find_package(Threads REQUIRED)
+add_library(hfsketch_tool_parts STATIC frame_range.cpp progress_line.cpp ticker.cpp)
+target_compile_features(hfsketch_tool_parts PUBLIC cxx_std_20)
+target_include_directories(hfsketch_tool_parts PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hfsketch_tool_parts PUBLIC Threads::Threads PRIVATE hfsketch_warnings)
+
 # The hfsketch command. It lands in <build>/host/hfsketch, where scripts/render.sh looks for it.
 # bench/: `hfsketch bench`, a file per job (bench_command.cpp is its command line).
 add_executable(hfsketch
@@ -14,7 +22,8 @@ add_executable(hfsketch
     bench/machine.cpp bench/model_list.cpp bench/timed_command.cpp)
 # hfsketch_cli: --version, and CLI11 (its include folder).
 target_link_libraries(hfsketch
-    PRIVATE hfsketch_renderer hfsketch_tool_output hfsketch_cli hfsketch_warnings)
+    PRIVATE hfsketch_renderer hfsketch_tool_output hfsketch_cli hfsketch_tool_parts
+            hfsketch_warnings)
 # `hfsketch view` opens a window when GLFW was found; without it, it says what to install.
 if(TARGET hfsketch_viewer)
     target_link_libraries(hfsketch PRIVATE hfsketch_viewer)
