@@ -21,7 +21,19 @@ namespace {
 // Largest model file read (a bigger one is refused before it is parsed).
 constexpr std::streamoff k_max_source_bytes = 64 << 20;
 
-// Reads "-- bbox: ..." and "-- params: ..." comment lines into `info`.
+/// Whether a "-- params:" value is the word "none" (any case).
+bool is_none(std::string text) {
+    const std::size_t first = text.find_first_not_of(" \t");
+    text = first == std::string::npos ? "" : text.substr(first);
+    for (char& c : text) {
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    }
+    return text == "none";
+}
+
+// Reads "-- bbox: ..." and "-- params: ..." comment lines into `info`. A comment never makes a
+// program fail (the HyperFun tools ignore comments): one that does not parse is a warning and
+// is ignored, and "-- params: none" means no parameters.
 void read_metadata_comments(const std::string& text, ModelInfo& info, DiagnosticSink& sink) {
     std::size_t line_start = 0;
     while (line_start < text.size()) {
@@ -52,14 +64,21 @@ void read_metadata_comments(const std::string& text, ModelInfo& info, Diagnostic
             const std::size_t at = line_start + comment;
             std::string error;
             if (auto value = value_after("bbox:")) {
-                info.bbox = parse_bbox(*value, error);
-                if (!info.bbox) {
-                    sink.error(at, "malformed '-- bbox:' comment: " + error);
+                if (auto box = parse_bbox(*value, error)) {
+                    info.bbox = box;
+                } else {
+                    sink.warning(at, "'-- bbox:' comment ignored: " + error);
                 }
             } else if (auto params = value_after("params:")) {
-                info.params = parse_number_list(*params, error);
-                if (!info.params) {
-                    sink.error(at, "malformed '-- params:' comment: " + error);
+                if (is_none(*params)) {
+                    info.params = std::vector<double>{};
+                } else if (auto numbers = parse_number_list(*params, error)) {
+                    info.params = numbers;
+                } else {
+                    const bool empty = params->find_first_not_of(" \t") == std::string::npos;
+                    sink.warning(at, "'-- params:' comment ignored: expected 'none' or numbers "
+                                     "separated by commas" +
+                                         (empty ? std::string() : " (" + error + ")"));
                 }
             }
         }

@@ -61,6 +61,16 @@ check "a model error exits 1" test $? -eq 1
 check "the diagnostic names file, line and column" \
     grep -qx "$work/bad.hf:2:7: error: hfSphere takes 3 arguments but 1 were given" "$work/bad.err"
 check "no output file after an error" test ! -e "$work/bad.glsl"
+# A comment never makes a model fail: a warning on stderr, exit 0, the GLSL written.
+printf -- '-- params: none\n-- bbox: 1,2,3,4\nm(x[3], a[1]) {\n  m = 1;\n}\n' > "$work/comment.hf"
+"$hf2glsl" "$work/comment.hf" -o "$work/comment.glsl" 2> "$work/comment.err"
+check "a comment that does not parse exits 0" test $? -eq 0
+check "a comment that does not parse is a warning with the source line and a caret" \
+    test "$(cat "$work/comment.err")" = "$work/comment.hf:2:1: warning: '-- bbox:' comment ignored: the bounding box must be 1, 2, 3 or 6 numbers, not 4
+  -- bbox: 1,2,3,4
+  ^"
+check "a comment that does not parse leaves the GLSL written" \
+    grep -q "float hf_model(vec3 p)" "$work/comment.glsl"
 "$hf2glsl" "$work/missing.hf" 2> "$work/missing.err"
 check "a missing file exits 2" test $? -eq 2
 check "a missing file is explained" grep -q "cannot open model file" "$work/missing.err"

@@ -74,6 +74,32 @@ TEST(ModelInfo, CommentsAreRead) {
     EXPECT_EQ(result.info.object, "m");
 }
 
+TEST(ModelInfo, ParamsNoneMeansNoParameters) {
+    const auto result = test::compile_text("-- params: None\nm(x[3], a[2]) { m = a[1]; }\n");
+    ASSERT_TRUE(result.ok);
+    EXPECT_TRUE(result.diagnostics.empty());
+    ASSERT_TRUE(result.info.params);
+    EXPECT_TRUE(result.info.params->empty());
+}
+
+// A comment never makes a program fail: one that does not parse is a warning, and ignored.
+TEST(ModelInfo, UnreadableCommentsAreWarnings) {
+    const std::string text = "-- bbox: 2,1\n-- params:\nm(x[3], a[1]) { m = 1; }\n";
+    const auto result = test::compile_text(text);
+    ASSERT_TRUE(result.ok);
+    EXPECT_FALSE(result.info.bbox);
+    EXPECT_FALSE(result.info.params);
+    EXPECT_EQ(format_diagnostics(SourceFile{"test.hf", text}, result.diagnostics),
+              "test.hf:1:1: warning: '-- bbox:' comment ignored: the bounding box is empty or "
+              "inverted along x\n"
+              "  -- bbox: 2,1\n"
+              "  ^\n"
+              "test.hf:2:1: warning: '-- params:' comment ignored: expected 'none' or numbers "
+              "separated by commas\n"
+              "  -- params:\n"
+              "  ^\n");
+}
+
 TEST(ModelInfo, ObjectChoice) {
     const std::string text = "first(x[3], a[1]) { first = 1; }\n"
                              "my_model(x[3], a[1]) { my_model = 2; }\n"

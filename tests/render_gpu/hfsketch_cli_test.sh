@@ -206,18 +206,18 @@ expect_failure "a --bbox too thin for single precision" 2 \
 expect_failure "a size one over the limit" 2 \
     "^hfsketch render: bad --size '16385x8': the image size 16385x8 is too large: at most 16384 pixels per side$" \
     "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --size 16385x8
-# A model whose bbox comment is inverted: a diagnostic at the comment, the source line, a caret.
-printf -- '-- bbox: 2,1\nm(x[3], a[1]) {\n  m = 1;\n}\n' > "$work/inverted.hf"
-"$hfsketch" render "$work/inverted.hf" -o "$work/keep.png" --svg "$work/new.svg" \
+# A model whose bbox comment is inverted: a warning at the comment with the source line and a
+# caret, and the model renders in the default box (a comment never makes a model fail).
+printf -- '-- bbox: 2,1\nm(x[3], a[1]) {\n  m = 1 - x[1] * x[1] - x[2] * x[2] - x[3] * x[3];\n}\n' \
+    > "$work/inverted.hf"
+"$hfsketch" render "$work/inverted.hf" -o "$work/inverted.png" --size 32x24 \
     2> "$work/inverted.err"
-check "an inverted bbox comment exits 1" test $? -eq 1
-check "an inverted bbox comment is reported at the comment" test "$(cat "$work/inverted.err")" = \
-    "$work/inverted.hf:1:1: error: malformed '-- bbox:' comment: the bounding box is empty or inverted along x
+check "an inverted bbox comment still renders (exit 0)" test $? -eq 0
+check "an inverted bbox comment is a warning at the comment" test "$(head -n 3 "$work/inverted.err")" = \
+    "$work/inverted.hf:1:1: warning: '-- bbox:' comment ignored: the bounding box is empty or inverted along x
   -- bbox: 2,1
   ^"
-check "an inverted bbox comment leaves the output untouched" \
-    test "$(cat "$work/keep.png")" = "old picture"
-check "an inverted bbox comment writes no SVG" test ! -e "$work/new.svg"
+check "an inverted bbox comment does not stop the picture" test -s "$work/inverted.png"
 
 # Fields with no value or infinite values render, on both back ends: a field that fails
 # everywhere (sqrt of a negative number) and one that is -inf everywhere are the background,

@@ -19,7 +19,9 @@ namespace fs = std::filesystem;
 struct SpecFile {
     std::string path;
     std::string object;
-    std::vector<std::string> expected_errors;
+    /// Every expected diagnostic in order: "error 4:1: message", "warning ...", "note ...".
+    std::vector<std::string> expected_diagnostics;
+    bool expects_error = false;
     struct Point {
         glm::dvec3 p;
         std::string value;
@@ -39,14 +41,23 @@ SpecFile read_spec(const std::string& path) {
     spec.path = path;
     std::ifstream file(path);
     std::string line;
-    const std::string error_marker = "-- expect error: ";
     const std::string value_marker = "-- expect value: ";
     const std::string object_marker = "-- object: ";
     while (std::getline(file, line)) {
         line = trimmed(line);
-        if (line.rfind(error_marker, 0) == 0) {
-            spec.expected_errors.push_back(line.substr(error_marker.size()));
-        } else if (line.rfind(value_marker, 0) == 0) {
+        bool diagnostic = false;
+        for (const char* severity : {"error", "warning", "note"}) {
+            const std::string marker = std::string("-- expect ") + severity + ": ";
+            if (line.rfind(marker, 0) == 0) {
+                spec.expected_diagnostics.push_back(severity + (" " + line.substr(marker.size())));
+                spec.expects_error = spec.expects_error || marker == "-- expect error: ";
+                diagnostic = true;
+            }
+        }
+        if (diagnostic) {
+            continue;
+        }
+        if (line.rfind(value_marker, 0) == 0) {
             std::istringstream fields(line.substr(value_marker.size()));
             SpecFile::Point point;
             std::string equals;
@@ -81,7 +92,7 @@ class Spec : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Spec, BehavesAsWritten) {
     const SpecFile spec = read_spec(GetParam());
-    ASSERT_FALSE(spec.expected_errors.empty() && spec.expected_values.empty())
+    ASSERT_TRUE(spec.expects_error || !spec.expected_values.empty())
         << GetParam() << " has no expectation line";
     std::string error;
     const auto source = read_source_file(GetParam(), error);
@@ -93,15 +104,18 @@ TEST_P(Spec, BehavesAsWritten) {
     std::string actual;
     for (const Diagnostic& d : result.diagnostics) {
         const LineColumn where = line_column(source->text, d.offset);
-        actual += std::to_string(where.line) + ":" + std::to_string(where.column) + ": " +
-                  d.message + "\n";
+        const char* severity = d.severity == Severity::Error     ? "error "
+                               : d.severity == Severity::Warning ? "warning "
+                                                                 : "note ";
+        actual += severity + std::to_string(where.line) + ":" + std::to_string(where.column) +
+                  ": " + d.message + "\n";
     }
     std::string expected;
-    for (const std::string& e : spec.expected_errors) {
+    for (const std::string& e : spec.expected_diagnostics) {
         expected += e + "\n";
     }
     EXPECT_EQ(actual, expected) << GetParam() << "\n" << format_diagnostics(*source, result.diagnostics);
-    if (!spec.expected_errors.empty()) {
+    if (spec.expects_error) {
         EXPECT_FALSE(result.ok);
         return;
     }
@@ -132,7 +146,7 @@ TEST(SpecSuite, HasAtLeastFortyErrorCases) {
     test::expect_data_folder(HFSKETCH_SPEC_DIR, ".hf", "the spec files", true);
     int errors = 0;
     for (const std::string& path : spec_files()) {
-        errors += read_spec(path).expected_errors.empty() ? 0 : 1;
+        errors += read_spec(path).expects_error ? 1 : 0;
     }
     EXPECT_GE(errors, 40);
 }
