@@ -4,8 +4,24 @@
 
 namespace hf {
 
-LineColumn line_column(std::string_view text, std::size_t offset) {
+namespace {
+
+// `offset` within `text`, and the end of the text before its final line end.
+std::size_t reported_offset(std::string_view text, std::size_t offset) {
     offset = std::min(offset, text.size());
+    if (offset == text.size() && offset > 0 && text[offset - 1] == '\n') {
+        --offset;
+        if (offset > 0 && text[offset - 1] == '\r') {
+            --offset;
+        }
+    }
+    return offset;
+}
+
+} // namespace
+
+LineColumn line_column(std::string_view text, std::size_t offset) {
+    offset = reported_offset(text, offset);
     LineColumn where;
     std::size_t line_start = 0;
     for (std::size_t i = 0; i < offset; ++i) {
@@ -31,6 +47,12 @@ void DiagnosticSink::warning(std::size_t offset, std::string message) {
     diagnostics_.push_back({Severity::Warning, offset, std::move(message)});
 }
 
+void DiagnosticSink::note(std::size_t offset, std::string message) {
+    if (error_count_ <= k_max_errors) {
+        diagnostics_.push_back({Severity::Note, offset, std::move(message)});
+    }
+}
+
 namespace {
 
 std::string_view severity_word(Severity severity) {
@@ -47,7 +69,7 @@ std::string_view severity_word(Severity severity) {
 
 // The source line around `offset`, without its line end ("\n" or "\r\n").
 std::string_view source_line(std::string_view text, std::size_t offset) {
-    offset = std::min(offset, text.size());
+    offset = reported_offset(text, offset);
     std::size_t begin = offset;
     while (begin > 0 && text[begin - 1] != '\n') {
         --begin;

@@ -21,7 +21,8 @@ struct LineColumn {
     int column = 1;
 };
 
-/// Line and column of `offset` in `text`; "\r\n" counts as one line end.
+/// Line and column of `offset` in `text`; "\r\n" counts as one line end. The end of a text
+/// that ends in a line end is the end of its last line (a place in the file, not a line past it).
 LineColumn line_column(std::string_view text, std::size_t offset);
 
 enum class Severity { Error, Warning, Note };
@@ -41,6 +42,9 @@ class DiagnosticSink {
 
     void error(std::size_t offset, std::string message);
     void warning(std::size_t offset, std::string message);
+    /// A note on the error reported just before (where something it is about began); dropped
+    /// with that error past the limit.
+    void note(std::size_t offset, std::string message);
     bool has_errors() const { return error_count_ > 0; }
     int error_count() const { return error_count_; }
     const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }

@@ -208,6 +208,7 @@ class Parser {
                 advance();
             }
         }
+        const std::size_t open_brace = peek().offset;
         if (!accept(TokenKind::LeftBrace)) {
             if (!at(TokenKind::End)) {
                 sink_.error(peek().offset,
@@ -215,11 +216,11 @@ class Parser {
             }
             return result;
         }
-        body(result);
+        body(result, open_brace);
         return result;
     }
 
-    void body(Object& object) {
+    void body(Object& object, std::size_t open_brace) {
         bool seen_statement = false;
         while (!at(TokenKind::RightBrace) && !at(TokenKind::End)) {
             if (at(TokenKind::KwArray)) {
@@ -237,6 +238,7 @@ class Parser {
         if (!accept(TokenKind::RightBrace)) {
             sink_.error(peek().offset, "expected '}' to close object '" + object.name +
                                            "' but found end of file");
+            sink_.note(open_brace, "the '{' of object '" + object.name + "' is never closed");
         }
     }
 

@@ -132,5 +132,23 @@ TEST(Parser, LongChainIsAnErrorNotACrash) {
               "expression is too long or too deeply nested (more than 4096 operators in a chain)");
 }
 
+// An object left open: the error at the end of the last line (a place in the file), then a
+// note at the '{' that was never closed, as compilers print them.
+TEST(Parser, UnclosedObjectPointsAtItsBrace) {
+    for (const std::string line_end : {"\n", "\r\n"}) {
+        const std::string text =
+            "m(x[3], a[1])" + line_end + "{" + line_end + "  m = 1;" + line_end;
+        const CompileResult result = test::compile_text(text);
+        ASSERT_FALSE(result.ok);
+        EXPECT_EQ(format_diagnostics(SourceFile{"open.hf", text}, result.diagnostics),
+                  "open.hf:3:9: error: expected '}' to close object 'm' but found end of file\n"
+                  "    m = 1;\n"
+                  "          ^\n"
+                  "open.hf:2:1: note: the '{' of object 'm' is never closed\n"
+                  "  {\n"
+                  "  ^\n");
+    }
+}
+
 } // namespace
 } // namespace hf
