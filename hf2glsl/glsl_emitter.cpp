@@ -58,6 +58,26 @@ std::vector<int> call_array_lengths(const Expr& call, const ObjectLayout& layout
     return lengths;
 }
 
+/// SharedArrays of a call (glsl_library.hpp): empty unless the function writes into an array
+/// that is also passed as another argument.
+std::vector<int> call_shared_arrays(const Expr& call) {
+    const std::span<const ParamSpec> params = call.builtin->params;
+    std::vector<int> shared(call.operands.size());
+    bool any = false;
+    for (std::size_t k = 0; k < shared.size(); ++k) {
+        shared[k] = static_cast<int>(k);
+        for (std::size_t i = 0; i < k && params[k].kind == ArgKind::Array; ++i) {
+            if (params[i].kind == ArgKind::Array &&
+                call.operands[i]->slot == call.operands[k]->slot) {
+                shared[k] = static_cast<int>(i);
+                any = any || params[i].mutated || params[k].mutated;
+                break;
+            }
+        }
+    }
+    return any ? shared : std::vector<int>{};
+}
+
 bool is_template(const std::string& text) { return text.find("HF_SUFFIX") != std::string::npos; }
 
 // "// requires: a.glsl, b.glsl" lines at the top of a library file.
@@ -102,7 +122,8 @@ std::vector<std::string> split_list(std::string_view list) {
 class LibraryCollector {
   public:
     /// The point form of `builtin` (or, with `interval`, its interval form) for these lengths.
-    void use(const Builtin& builtin, const std::vector<int>& lengths, bool interval = false) {
+    void use(const Builtin& builtin, const std::vector<int>& lengths, bool interval,
+             const std::vector<int>& shared) {
         const std::string_view requires_list =
             interval ? builtin.glsl_interval_requires : builtin.glsl_requires;
         for (const std::string& file : split_list(requires_list)) {
@@ -117,11 +138,11 @@ class LibraryCollector {
         for (const std::string& required : declared_requirements(text)) {
             use_helper(required);
         }
-        const std::string name = interval ? glsl_interval_instance_name(builtin, lengths)
-                                          : glsl_instance_name(builtin, lengths);
+        const std::string name = interval ? glsl_interval_instance_name(builtin, lengths, shared)
+                                          : glsl_instance_name(builtin, lengths, shared);
         if (instances_seen_.insert(name).second) {
-            instances_.push_back(interval ? glsl_interval_instance_text(builtin, lengths)
-                                          : glsl_instance_text(builtin, lengths));
+            instances_.push_back(interval ? glsl_interval_instance_text(builtin, lengths, shared)
+                                          : glsl_instance_text(builtin, lengths, shared));
         }
     }
 
@@ -547,18 +568,23 @@ class ObjectEmitter {
             // No interval form: the whole evaluation gives up (its arguments do not matter).
             return settle("hf_iv_no_form()", depth);
         }
-        library_.use(builtin, lengths, interval_);
+        const std::vector<int> shared = call_shared_arrays(expr);
+        library_.use(builtin, lengths, interval_, shared);
         std::vector<std::string> args(expr.operands.size());
         for (std::size_t k = expr.operands.size(); k-- > 0;) {
             const Expr& arg = *expr.operands[k];
             args[k] = builtin.params[k].kind == ArgKind::Array ? array_argument(arg, depth)
                                                                 : emit(arg, depth);
         }
-        std::string text = (interval_ ? glsl_interval_instance_name(builtin, lengths)
-                                      : glsl_instance_name(builtin, lengths)) +
+        std::string text = (interval_ ? glsl_interval_instance_name(builtin, lengths, shared)
+                                      : glsl_instance_name(builtin, lengths, shared)) +
                            "(";
+        bool first = true;
         for (std::size_t k = 0; k < args.size(); ++k) {
-            text += (k == 0 ? "" : ", ") + args[k];
+            if (shared.empty() || shared[k] == static_cast<int>(k)) {
+                text += (first ? "" : ", ") + args[k];
+                first = false;
+            }
         }
         return settle(text + ")", depth);
     }

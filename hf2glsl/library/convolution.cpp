@@ -330,13 +330,16 @@ double eval_conv_mesh(Args args, EvalStatus& status) {
 /// by EPS on every call; theta[n] is clamped to 360 and, when above 180, set to 180 after its
 /// excess has been handled as a second arc turned by a further -180 degrees.
 double eval_conv_arc(Args args, EvalStatus&) {
-    const dvec3 p = point(args[0]);
     const ArgValue& radius = args[2];
     const ArgValue& theta = args[3];
     const ArgValue& angle = args[5];
     const ArgValue& s = args[6];
     double f = 0.0;
+    // Each element is read when the reference reads it (hfConvArc.c), so that a call passing
+    // one array as several arguments (theta and angle) sees the writes as the reference does.
     for (int n = 0; n < s.length; ++n) {
+        const dvec3 center = triple(args[1], n);
+        const double r = radius.data[n];
         angle.data[n] += k_eps;
         dvec3 k = triple(args[4], n) + dvec3(k_eps);
         double k_length = glm::length(k);
@@ -346,18 +349,20 @@ double eval_conv_arc(Args args, EvalStatus&) {
         k /= k_length;
         const double cos_a = std::cos(k_degree * -angle.data[n]);
         const double sin_a = std::sin(k_degree * -angle.data[n]);
-        const dvec3 local = rotate_about(k, cos_a, sin_a, p - triple(args[1], n));
         if (theta.data[n] > 360.0) {
             theta.data[n] = 360.0;
         }
         if (theta.data[n] > 180.0) {
             const double excess = (theta.data[n] - 180.0) * k_degree;
             theta.data[n] = 180.0;
+            const dvec3 local = rotate_about(k, cos_a, sin_a, point(args[0]) - center);
             const dvec3 turned = rotate_about(dvec3(0.0, 0.0, 1.0), std::cos(k_degree * -180.0),
                                               std::sin(k_degree * -180.0), local);
-            f += arc_kernel(turned, radius.data[n], s.data[n], excess);
+            f += arc_kernel(turned, r, s.data[n], excess);
         }
-        f += arc_kernel(local, radius.data[n], s.data[n], theta.data[n] * k_degree);
+        const double th = theta.data[n] * k_degree;
+        const dvec3 local = rotate_about(k, cos_a, sin_a, point(args[0]) - center);
+        f += arc_kernel(local, r, s.data[n], th);
     }
     return f - args[7].real;
 }

@@ -87,7 +87,8 @@ void add_helper(const std::string& file, std::set<std::string>& added, std::stri
 /// A fragment shader that calls the instance of `builtin` with zero-filled arrays; with
 /// `interval`, its interval form (docs/interval.md) with vec2 arguments, after the point form
 /// (an interval form may call it).
-std::string test_shader(const Builtin& builtin, bool interval = false) {
+std::string test_shader(const Builtin& builtin, bool interval = false,
+                        const std::vector<int>& shared = {}) {
     const std::vector<int> lengths = plausible_lengths(builtin);
     std::string shader = "#version 450\n";
     std::set<std::string> added;
@@ -108,21 +109,28 @@ std::string test_shader(const Builtin& builtin, bool interval = false) {
         add_declared_requirements(text, added, shader);
         shader += text;
     };
-    add_instance(builtin.glsl_file, glsl_instance_text(builtin, lengths));
+    add_instance(builtin.glsl_file, glsl_instance_text(builtin, lengths, shared));
     if (interval) {
         for (const std::string& helper : split_list(builtin.glsl_interval_requires)) {
             add_helper(helper, added, shader);
         }
-        add_instance(builtin.glsl_interval_file, glsl_interval_instance_text(builtin, lengths));
+        add_instance(builtin.glsl_interval_file,
+                     glsl_interval_instance_text(builtin, lengths, shared));
     }
     const std::string type = interval ? "vec2" : "float";
     shader += "\nlayout(location = 0) out vec4 o_color;\nvoid main() {\n";
-    std::string call = (interval ? glsl_interval_instance_name(builtin, lengths)
-                                 : glsl_instance_name(builtin, lengths)) +
+    std::string call = (interval ? glsl_interval_instance_name(builtin, lengths, shared)
+                                 : glsl_instance_name(builtin, lengths, shared)) +
                        "(";
     std::size_t next_array = 0;
+    bool first = true;
     for (std::size_t k = 0; k < builtin.params.size(); ++k) {
-        call += k > 0 ? ", " : "";
+        if (!shared.empty() && shared[k] != static_cast<int>(k)) {
+            next_array += builtin.params[k].kind == ArgKind::Array ? 1 : 0;
+            continue;
+        }
+        call += first ? "" : ", ";
+        first = false;
         if (builtin.params[k].kind == ArgKind::Array) {
             const std::string name = "a" + std::to_string(k);
             const std::string length = std::to_string(lengths[next_array++]);
@@ -160,6 +168,28 @@ TEST(GlslLibrary, EveryIntervalFormCompiles) {
         }
         std::string shader;
         ASSERT_NO_THROW(shader = test_shader(builtin, true));
+        const GlslCheck check = validate_glsl_fragment(shader);
+        EXPECT_TRUE(check.ok) << check.log << "\n--- shader ---\n" << shader;
+    }
+}
+
+// An array passed as several arguments of a function that writes into one of them is one
+// parameter of the instance (glsl_library.hpp, SharedArrays): GLSL copies `inout` arrays, and
+// hfConvArc(x, c, r, t, k, t, S, T) must see its writes to angle in theta, as the reference.
+TEST(GlslLibrary, SharedArraysAreOneParameter) {
+    const Builtin* arc = find_builtin("hfconvarc");
+    ASSERT_NE(arc, nullptr);
+    const std::vector<int> lengths = {3, 6, 2, 2, 6, 2, 2};
+    const std::vector<int> shared = {0, 1, 2, 3, 4, 3, 6, 7};
+    EXPECT_EQ(glsl_instance_name(*arc, lengths, shared), "hf_convarc_3_6_2_2_6_2_2_5is3");
+    const std::string text = glsl_instance_text(*arc, lengths, shared);
+    EXPECT_NE(text.find("#define angle theta\nfloat hf_convarc_3_6_2_2_6_2_2_5is3(float x[3], "),
+              std::string::npos)
+        << text;
+    EXPECT_EQ(text.find("float angle["), std::string::npos) << text;
+    EXPECT_NE(text.find("#undef angle\n"), std::string::npos) << text;
+    for (const bool interval : {false, true}) {
+        const std::string shader = test_shader(*arc, interval, shared);
         const GlslCheck check = validate_glsl_fragment(shader);
         EXPECT_TRUE(check.ok) << check.log << "\n--- shader ---\n" << shader;
     }
