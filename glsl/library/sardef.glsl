@@ -45,11 +45,17 @@ float hf_sardef_corner_blend(float x, float y, float r) {
     return m * m;
 }
 
+// b^2 - 8c of both stripe blends, written as 8 r^2 - 4 (x - y)^2, which it equals: in float,
+// b^2 - 8c cancels (b^2 and 8c are about 16 x^2), and for large x and y the difference is rounding
+// noise, often negative, which gives 0 where the reference (in double) blends.
+float hf_sardef_stripe_discriminant(float x, float y, float r) {
+    return 8.0 * r * r - 4.0 * (x - y) * (x - y);
+}
+
 // The fixed-radius intersection blend; 0 when there is no root.
 float hf_sardef_stripe_intersection(float x, float y, float r) {
     float b = -2.0 * x + 4.0 * r - 2.0 * y;
-    float c = x * x + y * y + r * r - 2.0 * x * r - 2.0 * y * r;
-    float discriminant = b * b - 8.0 * c;
+    float discriminant = hf_sardef_stripe_discriminant(x, y, r);
     if (discriminant >= 0.0) {
         return (-b + sqrt(discriminant)) / 4.0;
     }
@@ -59,8 +65,7 @@ float hf_sardef_stripe_intersection(float x, float y, float r) {
 // The fixed-radius union blend; 0 when there is no root.
 float hf_sardef_stripe_union(float x, float y, float r) {
     float b = -2.0 * x - 4.0 * r - 2.0 * y;
-    float c = x * x + y * y + r * r + 2.0 * x * r + 2.0 * y * r;
-    float discriminant = b * b - 8.0 * c;
+    float discriminant = hf_sardef_stripe_discriminant(x, y, r);
     if (discriminant >= 0.0) {
         return (-b - sqrt(discriminant)) / 4.0;
     }

@@ -179,7 +179,9 @@ double eval_superell(Args args, EvalStatus&) {
         std::abs(s2) < k_eps) {
         return k_sentinel;
     }
-    return superell_value(glm::abs((point(args[0]) - point(args[1])) / dvec3(a, b, c)), s1, s2);
+    // fabs, as the reference: glm::abs keeps the sign of -0, and pow(-0, e < 0) is -inf.
+    const dvec3 scaled = (point(args[0]) - point(args[1])) / dvec3(a, b, c);
+    return superell_value({std::fabs(scaled.x), std::fabs(scaled.y), std::fabs(scaled.z)}, s1, s2);
 }
 
 /// Centre i of an N-element primitive: (x0[i], y0[i], z0[i]).

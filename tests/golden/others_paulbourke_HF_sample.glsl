@@ -626,7 +626,9 @@ float hf_asin(float v) {
         hf_fail();
         return 0.0;
     }
-    return asin(v);
+    // From atan, not asin: Mesa's asin and acos are off by up to 3e-4 (GLSL allows it), its
+    // atan keeps float precision; (1 - v)(1 + v) keeps it near |v| = 1, where 1 - v*v loses it.
+    return atan(v, sqrt((1.0 - v) * (1.0 + v)));
 }
 
 float hf_acos(float v) {
@@ -634,7 +636,7 @@ float hf_acos(float v) {
         hf_fail();
         return 0.0;
     }
-    return acos(v);
+    return atan(sqrt((1.0 - v) * (1.0 + v)), v); // as hf_asin
 }
 
 float hf_atan(float v) {

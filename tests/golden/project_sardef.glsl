@@ -666,11 +666,17 @@ float hf_sardef_corner_blend(float x, float y, float r) {
     return m * m;
 }
 
+// b^2 - 8c of both stripe blends, written as 8 r^2 - 4 (x - y)^2, which it equals: in float,
+// b^2 - 8c cancels (b^2 and 8c are about 16 x^2), and for large x and y the difference is rounding
+// noise, often negative, which gives 0 where the reference (in double) blends.
+float hf_sardef_stripe_discriminant(float x, float y, float r) {
+    return 8.0 * r * r - 4.0 * (x - y) * (x - y);
+}
+
 // The fixed-radius intersection blend; 0 when there is no root.
 float hf_sardef_stripe_intersection(float x, float y, float r) {
     float b = -2.0 * x + 4.0 * r - 2.0 * y;
-    float c = x * x + y * y + r * r - 2.0 * x * r - 2.0 * y * r;
-    float discriminant = b * b - 8.0 * c;
+    float discriminant = hf_sardef_stripe_discriminant(x, y, r);
     if (discriminant >= 0.0) {
         return (-b + sqrt(discriminant)) / 4.0;
     }
@@ -680,8 +686,7 @@ float hf_sardef_stripe_intersection(float x, float y, float r) {
 // The fixed-radius union blend; 0 when there is no root.
 float hf_sardef_stripe_union(float x, float y, float r) {
     float b = -2.0 * x - 4.0 * r - 2.0 * y;
-    float c = x * x + y * y + r * r + 2.0 * x * r + 2.0 * y * r;
-    float discriminant = b * b - 8.0 * c;
+    float discriminant = hf_sardef_stripe_discriminant(x, y, r);
     if (discriminant >= 0.0) {
         return (-b - sqrt(discriminant)) / 4.0;
     }
@@ -1057,7 +1062,9 @@ float hf_asin(float v) {
         hf_fail();
         return 0.0;
     }
-    return asin(v);
+    // From atan, not asin: Mesa's asin and acos are off by up to 3e-4 (GLSL allows it), its
+    // atan keeps float precision; (1 - v)(1 + v) keeps it near |v| = 1, where 1 - v*v loses it.
+    return atan(v, sqrt((1.0 - v) * (1.0 + v)));
 }
 
 float hf_acos(float v) {
@@ -1065,7 +1072,7 @@ float hf_acos(float v) {
         hf_fail();
         return 0.0;
     }
-    return acos(v);
+    return atan(sqrt((1.0 - v) * (1.0 + v)), v); // as hf_asin
 }
 
 float hf_atan(float v) {

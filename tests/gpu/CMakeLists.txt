@@ -32,3 +32,11 @@ target_compile_definitions(gpu_interval_test PRIVATE
     HFSKETCH_SPEC_VALID_DIR="${PROJECT_SOURCE_DIR}/tests/spec/valid")
 gtest_discover_tests(gpu_interval_test TEST_PREFIX "gpu_interval."
                      NO_PRETTY_VALUES PROPERTIES ${hfsketch_gpu_test_properties})
+
+# library_agreement_test: every row of the built-in table in GLSL against the CPU evaluator at
+# 1024 random argument sets (degenerate values, shared arrays).
+add_executable(library_agreement_test library_agreement_test.cpp backends.cpp)
+target_link_libraries(library_agreement_test
+    PRIVATE hf2glsl_core hfsketch_host GTest::gtest_main hfsketch_warnings)
+gtest_discover_tests(library_agreement_test TEST_PREFIX "library_agreement." NO_PRETTY_VALUES
+                     PROPERTIES ${hfsketch_gpu_test_properties})
