@@ -19,6 +19,7 @@ vec2 hf_convarc_ivHF_SUFFIX(vec2 x[HF_LEN_0], vec2 center[HF_LEN_1], vec2 radius
             !hf_iv_is_point(angle[n]) || !hf_iv_is_point(s[n])) {
             return hf_iv_no_form();
         }
+        float r = radius[n].x; // read where hf_convarc reads it (the arrays may be one)
         float an = angle[n].x + HF_EPS;
         angle[n] = vec2(an);
         k += vec3(HF_EPS);
@@ -35,14 +36,14 @@ vec2 hf_convarc_ivHF_SUFFIX(vec2 x[HF_LEN_0], vec2 center[HF_LEN_1], vec2 radius
         if (th > 180.0) {
             vec3 turned = hf_conv_rotate_about(vec3(0.0, 0.0, 1.0), cos(HF_CONV_DEGREE * -180.0),
                                                sin(HF_CONV_DEGREE * -180.0), local);
-            centre_value += hf_conv_arc_kernel(turned, radius[n].x, s[n].x,
+            centre_value += hf_conv_arc_kernel(turned, r, s[n].x,
                                                (th - 180.0) * HF_CONV_DEGREE);
             th = 180.0;
         }
-        centre_value += hf_conv_arc_kernel(local, radius[n].x, s[n].x, th * HF_CONV_DEGREE);
+        centre_value += hf_conv_arc_kernel(local, r, s[n].x, th * HF_CONV_DEGREE);
         theta[n] = vec2(th);
         float rho = length(local.xy);
-        float ring = abs(radius[n].x);
+        float ring = abs(r);
         float near = length(vec2(rho - ring, local.z));
         float far = length(vec2(rho + ring, local.z));
         float r_min = max(0.0, near - h);

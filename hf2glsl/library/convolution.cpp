@@ -686,13 +686,18 @@ Interval iv_conv_arc(IntervalArgs args, IntervalStatus& status) {
         double an = 0.0;
         double sn = 0.0;
         if (!point_triple(args[1], n, center) || !point_triple(args[4], n, k) ||
-            !point_element(radius, n, r) || !point_element(theta, n, th) ||
-            !point_element(angle, n, an) || !point_element(s, n, sn)) {
+            !point_element(radius, n, r) || !point_element(angle, n, an) ||
+            !point_element(s, n, sn)) {
             status.give_up();
             return k_unknown_interval;
         }
         an += k_eps;
         angle.data[n] = iv::point(an);
+        // theta after the write to angle, as eval_conv_arc (they may be one array).
+        if (!point_element(theta, n, th)) {
+            status.give_up();
+            return k_unknown_interval;
+        }
         k += dvec3(k_eps);
         double k_length = glm::length(k);
         if (k_length < k_eps) {

@@ -1143,6 +1143,7 @@ vec2 hf_convarc_iv_3_15_5_5_15_5_5(vec2 x[3], vec2 center[15], vec2 radius[5],
             !hf_iv_is_point(angle[n]) || !hf_iv_is_point(s[n])) {
             return hf_iv_no_form();
         }
+        float r = radius[n].x; // read where hf_convarc reads it (the arrays may be one)
         float an = angle[n].x + HF_EPS;
         angle[n] = vec2(an);
         k += vec3(HF_EPS);
@@ -1159,14 +1160,14 @@ vec2 hf_convarc_iv_3_15_5_5_15_5_5(vec2 x[3], vec2 center[15], vec2 radius[5],
         if (th > 180.0) {
             vec3 turned = hf_conv_rotate_about(vec3(0.0, 0.0, 1.0), cos(HF_CONV_DEGREE * -180.0),
                                                sin(HF_CONV_DEGREE * -180.0), local);
-            centre_value += hf_conv_arc_kernel(turned, radius[n].x, s[n].x,
+            centre_value += hf_conv_arc_kernel(turned, r, s[n].x,
                                                (th - 180.0) * HF_CONV_DEGREE);
             th = 180.0;
         }
-        centre_value += hf_conv_arc_kernel(local, radius[n].x, s[n].x, th * HF_CONV_DEGREE);
+        centre_value += hf_conv_arc_kernel(local, r, s[n].x, th * HF_CONV_DEGREE);
         theta[n] = vec2(th);
         float rho = length(local.xy);
-        float ring = abs(radius[n].x);
+        float ring = abs(r);
         float near = length(vec2(rho - ring, local.z));
         float far = length(vec2(rho + ring, local.z));
         float r_min = max(0.0, near - h);
