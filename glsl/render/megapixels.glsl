@@ -7,7 +7,8 @@
 // its interval evaluations (at most 1023 counted, so that the sum stays exact in a float). A
 // block without a centre hit has direction (0, 0); every other direction is a unit vector. The
 // target's second and third attachments hold the particles (encode_particles;
-// StrokeAnchor::Surface): (particle 0, particle 1) and (particle 2, particle count, 0).
+// StrokeAnchor::Surface): (particle 0, particle 1) and (particle 2, particle count, w), w the
+// grid index + 1 a centre ray cut short goes on from in a resumed draw (trace.frag), else 0.
 
 // u_stroke_direction: the values of enum class StrokeDirection; u_stroke_anchor: StrokeAnchor.
 const int k_direction_paper = 0;
@@ -63,6 +64,12 @@ MegaPixel megapixel_from_centre(RaySample centre, vec3 right, vec3 up) {
 vec4 encode_megapixel(MegaPixel block, int evaluations, int intervals) {
     vec2 direction = block.has_centre ? block.direction : vec2(0.0);
     return vec4(block.e, direction, float(evaluations) + 16384.0 * float(min(intervals, 1023)));
+}
+
+// The field and interval evaluations a texel of the mega-pixel target counts.
+ivec2 megapixel_counts(vec4 texel) {
+    int intervals = int(floor(texel.w / 16384.0));
+    return ivec2(int(texel.w) - 16384 * intervals, intervals);
 }
 
 // The block stored in a texel of the mega-pixel target.

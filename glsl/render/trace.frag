@@ -30,14 +30,16 @@ uniform int u_block;
 layout(binding = 0) uniform sampler2D u_megapixels;
 layout(binding = 1) uniform sampler2D u_tiles;
 
-// Resumed pixel draws (GpuRenderer::draw_pixels): with u_resume 1, the pixel pass continues the
-// rays the previous draw cut short, from copies of its texels and surface texels (a cut-short
-// ray's surface texel holds the grid index its search goes on from in x); every other fragment
-// discards, keeping its texels.
+// Resumed draws (GpuRenderer::draw_resumed) of the mega-pixel and the pixel pass: with u_resume
+// 1, the pass continues the rays the previous draw cut short, from copies of its first
+// attachment (the counters so far) on unit 2 and of the attachment that holds where a cut-short
+// search goes on (resume_state) on unit 3; every other fragment discards, keeping its texels.
+// The pixel pass keeps that grid index in the surface texel's x (its status in the texel), the
+// mega-pixel pass keeps it + 1 in the third attachment's w (0: not cut short).
 uniform int u_resume;
 layout(binding = 2) uniform sampler2D u_resume_texels;
-layout(binding = 3) uniform sampler2D u_resume_surface;
-// What the pixel draw tells the host: rays still cut short, and (resumed) rays that got further.
+layout(binding = 3) uniform sampler2D u_resume_state;
+// What the draw tells the host: rays still cut short, and (resumed) rays that got further.
 layout(std430, binding = 0) buffer RayProgress {
     uint cut_short_rays;
     uint advanced_rays;
@@ -51,15 +53,8 @@ layout(location = 2) out vec4 o_particles;
 const int k_status_done = 0;      // a hit or a miss
 const int k_status_cut_short = 1; // the loop ended early: llvmpipe ends every loop of a shader
                                   // invocation after 65535 iterations of all its loops together
-                                  // (LP_MAX_TGSI_LOOP_ITERATIONS), which dense or Lipschitz
-                                  // marching of a model with loops can reach
-const int k_status_window = 2;    // dense window: u_dense_count grid points, none inside
-
-// Dense marching over the window of grid indices [u_dense_from, u_dense_from + u_dense_count)
-// only (u_dense_count 0: every grid point from u_dense_from on), so that a dense scan can be
-// split over several draws (GpuRenderer::dense_hits).
-uniform int u_dense_from;
-uniform int u_dense_count;
+                                  // (LP_MAX_TGSI_LOOP_ITERATIONS), which a model with
+                                  // loops can reach
 
 // Phases of trace_ray's evaluation loop.
 const int k_phase_tile = 0;     // tile_bound's descent (intervals only)
@@ -124,9 +119,9 @@ TileBound tile_at(vec2 point) {
 // here the loops below make every evaluation of the ray or the tile through the single call of
 // field() and the single call of hf_model_interval(), and a phase says what the value is for;
 // the evaluations and their order are those of the reference.
-// `status` says how the search ended (k_status_*). A ray of the interval marching starts at
-// grid index `resume_from` when that is not negative (else where its tile lets it); when it is
-// cut short, every grid point before `resume_at` is outside.
+// `status` says how the search ended (k_status_*). A ray of the interval or dense marching
+// starts at grid index `resume_from` when that is not negative (else where its tile lets it, or
+// at 0); when it is cut short, every grid point before `resume_at` is outside.
 RaySample trace_ray(vec2 point, bool tile_pass, inout TileBound tile, int resume_from,
                     out int status, out int resume_at) {
     status = k_status_done;
@@ -159,20 +154,16 @@ RaySample trace_ray(vec2 point, bool tile_pass, inout TileBound tile, int resume
             phase = k_phase_start;
         } else {
             phase = k_phase_grid;
-            if (u_marching == k_marching_interval) {
-                if (resume_from >= 0) {
-                    k = resume_from;
-                } else {
-                    TileBound bound = tile_at(point);
-                    k = tile_start_index(ray, t0, t1, bound.depth, bound.empty);
-                }
-                level = segment_level(k);
-            } else {
-                k = u_dense_from;
-                level = 0; // dense: every grid point
+            if (resume_from >= 0) {
+                k = resume_from;
+            } else if (u_marching == k_marching_interval) {
+                TileBound bound = tile_at(point);
+                k = tile_start_index(ray, t0, t1, bound.depth, bound.empty);
             }
+            // Dense: every grid point.
+            level = (u_marching == k_marching_interval) ? segment_level(k) : 0;
             if (k > grid) {
-                return result; // the tile is empty, or the dense window is past the ray's end
+                return result; // the tile is empty
             }
         }
     }
@@ -303,12 +294,6 @@ RaySample trace_ray(vec2 point, bool tile_pass, inout TileBound tile, int resume
                         phase = k_phase_done; // a miss
                         continue;
                     }
-                    if (u_marching == k_marching_dense && u_dense_count > 0 &&
-                        k >= u_dense_from + u_dense_count) {
-                        status = k_status_window;
-                        phase = k_phase_done;
-                        continue;
-                    }
                     if (u_marching == k_marching_interval) {
                         level = segment_level(k);
                     }
@@ -389,15 +374,17 @@ void main() {
                  : (u_pass == k_pass_megapixels) ? megapixel_centre(u_block, cell.x, cell.y)
                                                  : vec2(cell) + 0.5;
     TileBound tile = TileBound(false, 0.0, 0);
+    bool megapixel_pass = u_pass == k_pass_megapixels;
     // A resumed draw: the counters so far, and where the search goes on.
     vec4 earlier = vec4(0.0);
     int resume_from = -1;
-    if (u_pass == k_pass_pixels && u_resume != 0) {
+    if (!tile_pass && u_resume != 0) {
         earlier = texelFetch(u_resume_texels, cell, 0);
-        if (texel_status(earlier) != k_status_cut_short) {
+        vec4 state = texelFetch(u_resume_state, cell, 0);
+        if (megapixel_pass ? state.w == 0.0 : texel_status(earlier) != k_status_cut_short) {
             discard;
         }
-        resume_from = int(texelFetch(u_resume_surface, cell, 0).x);
+        resume_from = megapixel_pass ? int(state.w) - 1 : int(state.x);
     }
     int status;
     int resume_at;
@@ -408,18 +395,31 @@ void main() {
         o_texel = vec4(tile.depth, tile.empty ? 1.0 : 0.0, float(tile.intervals), 0.0);
         return;
     }
-    if (u_pass == k_pass_megapixels) {
+    if (status == k_status_cut_short) {
+        atomicAdd(u_progress.cut_short_rays, 1u);
+    }
+    if (u_resume != 0 && (status != k_status_cut_short || resume_at > resume_from)) {
+        atomicAdd(u_progress.advanced_rays, 1u);
+    }
+    if (megapixel_pass) {
         if (status == k_status_cut_short) {
-            result.hit = false; // not resumed: the block has no centre (docs/rendering.md)
+            // No centre yet: a resumed draw looks for it from resume_at (the Lipschitz stepping
+            // is not resumed, its block has none).
+            result.hit = false;
         }
         MegaPixel centre_block = megapixel_from_centre(result, u_right, u_up);
         if (centre_block.has_centre && u_stroke_anchor == k_anchor_surface &&
             u_style == k_style_strokes) {
             select_particles(result.p, result.n, result.v, cell.x, cell.y, centre_block);
         }
-        o_texel = encode_megapixel(centre_block, result.evaluations, result.intervals);
+        ivec2 counts = megapixel_counts(earlier);
+        o_texel = encode_megapixel(centre_block, result.evaluations + counts.x,
+                                   result.intervals + counts.y);
         o_surface = encode_particles_01(centre_block);
         o_particles = encode_particles_2(centre_block);
+        if (status == k_status_cut_short) {
+            o_particles.w = float(resume_at + 1);
+        }
         return;
     }
     if (result.hit) {
@@ -427,10 +427,6 @@ void main() {
     }
     if (status == k_status_cut_short) {
         o_surface.x = float(resume_at);
-        atomicAdd(u_progress.cut_short_rays, 1u);
-    }
-    if (u_resume != 0 && (status != k_status_cut_short || resume_at > resume_from)) {
-        atomicAdd(u_progress.advanced_rays, 1u);
     }
     if (u_lines == k_lines_contour) {
         result.silhouette = false;

@@ -57,7 +57,6 @@ constexpr int k_pixel_channels = 4;
 // styles.glsl's k_class_background.
 constexpr int k_class_background = 0;
 // trace.frag's k_status_*: how a pixel's search ended.
-constexpr int k_status_done = 0;
 constexpr int k_status_cut_short = 1;
 
 // trace.frag's RayProgress (binding 0).
@@ -66,9 +65,14 @@ struct RayProgress {
     GLuint advanced_rays = 0;
 };
 constexpr GLuint k_ray_progress_binding = 0;
-// Resumed pixel draws at most per frame. Each gives every ray still searching a fresh loop
-// count; a ray that gets no further in one (a single evaluation beyond the limit) ends them.
+// Resumed draws at most per pass and frame. Each gives every ray still searching a fresh loop
+// count; a draw that gets no ray further (a single evaluation beyond the limit) ends them. The
+// dense scan of the tiger (4097 grid points at most) took 18 at 64x64.
 constexpr int k_max_resumed_draws = 256;
+// The attachments a resumed draw of the pixel and of the mega-pixel pass reads where a search
+// goes on from (trace.frag's u_resume_state): the surface texels, the second particle texels.
+constexpr int k_pixel_state_attachment = 1;
+constexpr int k_megapixel_state_attachment = 2;
 
 /// The status of a pixel texel (styles.glsl's encode_pixel).
 int texel_status(const float* texel) { return static_cast<int>(texel[0]) / 1024; }
@@ -399,8 +403,6 @@ void GpuRenderer::set_uniforms(const RenderOptions& options) const {
     trace.set("u_depth_lo", depth_lo);
     trace.set("u_depth_hi", depth_hi);
     trace.set("u_loop_probe_count", 2);
-    trace.set("u_dense_from", dense_from_);
-    trace.set("u_dense_count", dense_count_);
     // shading.glsl.
     trace.set("u_threshold", options.threshold);
     trace.set("u_gradient_step", setup.gradient_step_);
@@ -434,7 +436,8 @@ void GpuRenderer::draw_fullscreen(GLuint program, const host::FloatTarget& targe
     gl_->glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
-int GpuRenderer::draw_pixels(const RenderOptions& options) {
+int GpuRenderer::draw_resumed(const RenderOptions& options, const host::FloatTarget& target,
+                              int state_attachment) {
     const Uniforms trace(*gl_, trace_.id());
     const RayProgress none;
     RayProgress progress;
@@ -443,17 +446,18 @@ int GpuRenderer::draw_pixels(const RenderOptions& options) {
         if (resumed > 0) {
             // The rays cut short go on from their texels (trace.frag reads the copies on units 2
             // and 3; the others discard, keeping their texels).
-            for (int attachment = 0; attachment < 2; ++attachment) {
-                gl_->glCopyImageSubData(pixels_->texture(attachment), GL_TEXTURE_2D, 0, 0, 0, 0,
-                                        resume_->texture(attachment), GL_TEXTURE_2D, 0, 0, 0, 0,
-                                        width_, height_, 1);
+            const int attachments[] = {0, state_attachment};
+            for (int unit = 0; unit < 2; ++unit) {
+                gl_->glCopyImageSubData(target.texture(attachments[unit]), GL_TEXTURE_2D, 0, 0, 0,
+                                        0, resume_->texture(unit), GL_TEXTURE_2D, 0, 0, 0, 0,
+                                        target.width(), target.height(), 1);
             }
         }
         trace.set("u_resume", resumed > 0 ? 1 : 0);
         gl_->glNamedBufferSubData(ray_progress_.id(), 0, sizeof(none), &none);
-        draw_fullscreen(trace_.id(), *pixels_);
-        if (options.marching != Marching::Interval) {
-            break; // the dense scan is split by dense_hits, the Lipschitz stepping not resumed
+        draw_fullscreen(trace_.id(), target);
+        if (options.marching == Marching::Lipschitz) {
+            break; // the Lipschitz stepping is not resumed
         }
         gl_->glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
         gl_->glGetNamedBufferSubData(ray_progress_.id(), 0, sizeof(progress), &progress);
@@ -487,7 +491,7 @@ bool GpuRenderer::draw(const RenderOptions& options, std::string& error) {
     gl_->glDisable(GL_BLEND);
     gl_->glBindVertexArray(vertex_array_.id());
     gl_->glBindBufferBase(GL_SHADER_STORAGE_BUFFER, k_ray_progress_binding, ray_progress_.id());
-    // Units 2 and 3 hold the resumed pixel draw's input in every trace pass (the variant).
+    // Units 2 and 3 hold a resumed draw's input in every trace pass (the variant).
     gl_->glBindTextureUnit(2, resume_->texture(0));
     gl_->glBindTextureUnit(3, resume_->texture(1));
     // Every pass waits for the GPU before its time is taken (glFinish), so each time is the
@@ -513,16 +517,17 @@ bool GpuRenderer::draw(const RenderOptions& options, std::string& error) {
     }
     // (b) Mega-pixels, starting from the tiles' bounds.
     gl_->glBindTextureUnit(1, tiles_->texture());
+    megapixel_draws_ = 0;
     if (uses_megapixels(options.style)) {
         trace_uniforms.set("u_pass", k_pass_megapixels);
         gl_->glBindTextureUnit(0, pixels_->texture());
-        draw_fullscreen(trace, *megapixels_);
+        megapixel_draws_ = draw_resumed(options, *megapixels_, k_megapixel_state_attachment);
         end_pass("megapixels");
     }
     // (c) Pixels, reading the mega-pixels of the dithering styles.
     trace_uniforms.set("u_pass", k_pass_pixels);
     gl_->glBindTextureUnit(0, megapixels_->texture());
-    pixel_draws_ = draw_pixels(options);
+    pixel_draws_ = draw_resumed(options, *pixels_, k_pixel_state_attachment);
     end_pass("pixels");
     // (d) Strokes: up to k_max_block_strokes quads per block, the darkest ink wins.
     const float white = 1.0f;
@@ -605,6 +610,7 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options, st
     RenderStats& stats = result.stats;
     stats.pass_ms = pass_ms_;
     stats.pixel_draws = pixel_draws_;
+    stats.megapixel_draws = megapixel_draws_;
     long long rays = 0;
     long long total_steps = 0;
     auto add_ray = [&](long long steps, long long evaluations, long long intervals) {
@@ -682,63 +688,23 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options, st
     const Clock::time_point outline_start = Clock::now();
     result.outlines = trace_outlines(result.hit_mask, options.width, options.height);
     stats.pass_ms.emplace_back("outlines", milliseconds_since(outline_start));
-    pixel_texels_ = std::move(*pixels);
     return result;
 }
 
-std::optional<RenderResult> GpuRenderer::dense_hits(const RenderOptions& options, int window,
+std::optional<RenderResult> GpuRenderer::dense_hits(const RenderOptions& options,
                                                     std::string& error) {
     RenderOptions dense = options;
     dense.marching = Marching::Dense;
     dense.style = Style::Silhouette;
     dense.lines = Lines::Paper;
-    const std::size_t count = texel_count(options.width, options.height);
-    std::vector<std::uint8_t> decided(count, 0);
-    std::optional<RenderResult> merged;
-    std::vector<std::uint8_t> hit_mask(count, 0);
-    std::vector<float> hit_t(count, -1.0f);
-    std::size_t left = count;
-    window = std::max(window, 1);
-    // A ray has at most 4097 grid points (ceil(D / h) + 1).
-    for (int from = 0; left > 0 && from <= (1 << k_grid_log2) + 1;) {
-        dense_from_ = from;
-        dense_count_ = window;
-        std::optional<RenderResult> part = render(dense, error);
-        dense_from_ = 0;
-        dense_count_ = 0;
-        if (!part) {
-            return std::nullopt;
-        }
-        if (part->stats.cut_short > 0) {
-            if (window == 1) {
-                error = "a dense ray is cut short even one grid point at a time";
-                return std::nullopt;
-            }
-            window /= 2; // the same window again, smaller
-            continue;
-        }
-        for (std::size_t k = 0; k < count; ++k) {
-            const float* texel = pixel_texels_.data() + k_pixel_channels * k;
-            if (decided[k] == 0 && texel_status(texel) == k_status_done) {
-                decided[k] = 1;
-                --left;
-                hit_mask[k] = texel_hit(texel) ? 1 : 0;
-                hit_t[k] = part->hit_t[k];
-            }
-        }
-        if (!merged) {
-            merged = std::move(part);
-        } else {
-            merged->stats.field_evaluations += part->stats.field_evaluations;
-            merged->image = std::move(part->image);
-        }
-        from += window;
+    std::optional<RenderResult> result = render(dense, error);
+    if (result && result->stats.cut_short > 0) {
+        error = std::to_string(result->stats.cut_short) +
+                " rays of the dense scan are still cut short after " +
+                std::to_string(result->stats.pixel_draws) + " draws";
+        return std::nullopt;
     }
-    merged->hit_mask = std::move(hit_mask);
-    merged->hit_t = std::move(hit_t);
-    merged->stats.hits = std::count(merged->hit_mask.begin(), merged->hit_mask.end(),
-                                    std::uint8_t{1});
-    return merged;
+    return result;
 }
 
 } // namespace hf::render

@@ -50,13 +50,10 @@ class GpuRenderer {
     std::optional<RenderResult> render(const RenderOptions& options, std::string& error);
 
     /// The dense reference's hits for every pixel of `options` (its marching and style are
-    /// ignored): the dense scan split over draws of `window` grid points each (halved where a
-    /// ray is still cut short, see RenderStats::cut_short), so that no draw reaches llvmpipe's
-    /// loop limit. Returns a RenderResult whose hit_mask and hit_t are exact (its image is the
-    /// last draw's) and whose counters add up every draw; nullopt with `error` when a draw fails
-    /// or a ray is cut short even in a window of one grid point.
-    std::optional<RenderResult> dense_hits(const RenderOptions& options, int window,
-                                           std::string& error);
+    /// ignored): a silhouette render with --marching dense, whose rays cut short by llvmpipe's
+    /// loop limit go on in resumed draws (RenderStats::pixel_draws). Returns nullopt with
+    /// `error` when the render fails or a ray is still cut short at the end.
+    std::optional<RenderResult> dense_hits(const RenderOptions& options, std::string& error);
 
     /// The picture of the last draw(): an R32F W x H texture of grey bytes 0..255, row 0 at the
     /// top; 0 before the first draw.
@@ -83,10 +80,12 @@ class GpuRenderer {
     /// Draws a fullscreen triangle with `program` into `target`.
     void draw_fullscreen(GLuint program, const host::FloatTarget& target) const;
 
-    /// Draws the pixel pass, then continues the rays llvmpipe's loop limit cut short in further
-    /// draws while they get further (interval marching).
-    /// Returns the number of draws.
-    int draw_pixels(const RenderOptions& options);
+    /// Draws the mega-pixel or the pixel pass (u_pass set) into `target`, then continues the
+    /// rays llvmpipe's loop limit cut short in further draws while they get further (interval
+    /// and dense marching), from copies of the target's first attachment and of
+    /// `state_attachment` (trace.frag's u_resume_state). Returns the number of draws.
+    int draw_resumed(const RenderOptions& options, const host::FloatTarget& target,
+                     int state_attachment);
 
     const host::GlFunctions* gl_;
     host::GlProgram trace_;
@@ -94,15 +93,12 @@ class GpuRenderer {
     host::GlProgram lines_;
     host::GlProgram composite_;
     host::GlVertexArray vertex_array_;
-    /// trace.frag's RayProgress: rays of the last pixel draw still cut short, and rays it got
+    /// trace.frag's RayProgress: rays of the last draw still cut short, and rays it got
     /// further.
     host::GlBuffer ray_progress_;
     /// Length of the model's u_a array.
     int param_count_;
     int max_image_size_ = 0;
-    /// The dense window of the next draws (trace.frag's u_dense_from, u_dense_count).
-    int dense_from_ = 0;
-    int dense_count_ = 0;
 
     int width_ = 0;
     int height_ = 0;
@@ -110,17 +106,17 @@ class GpuRenderer {
     std::optional<host::FloatTarget> tiles_;
     std::optional<host::FloatTarget> megapixels_;
     std::optional<host::FloatTarget> pixels_;
-    /// A copy of the pixel target's texels and surface, which a resumed pixel draw reads.
+    /// A copy of the first and the state attachment of the pixel or the mega-pixel target,
+    /// which a resumed draw reads (W x H, the mega-pixel target's texels at its top left).
     std::optional<host::FloatTarget> resume_;
     std::optional<host::FloatTarget> ink_;
     /// The line pass's edge flags of every pixel (lines.frag, u_stage 0).
     std::optional<host::FloatTarget> edge_flags_;
     std::optional<host::FloatTarget> line_mask_;
     std::optional<host::FloatTarget> image_;
-    /// The pixel target's first attachment as render() last read it back.
-    std::vector<float> pixel_texels_;
-    /// Draws of the pixel pass in the last draw().
+    /// Draws of the pixel and of the mega-pixel pass in the last draw().
     int pixel_draws_ = 0;
+    int megapixel_draws_ = 0;
     /// Timings of the last draw(), in pass order.
     std::vector<std::pair<std::string, double>> pass_ms_;
 };

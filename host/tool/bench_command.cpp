@@ -48,9 +48,6 @@ constexpr double k_target_tiger_command_ms = 1500;
 constexpr double k_target_sphere_frame_ms = 15;
 constexpr double k_target_evaluation_ratio = 10;
 
-/// Grid points per draw of the dense reference (GpuRenderer::dense_hits halves it as needed).
-constexpr int k_dense_window = 512;
-
 struct BenchFailure {
     std::string message;
 };
@@ -331,8 +328,7 @@ void Bench::search_lipschitz(render::GpuRenderer& renderer, const CompileResult&
     render::RenderOptions options = command_options(model, "shaded", search_size);
     Clock::time_point start = Clock::now();
     std::string error;
-    const std::optional<render::RenderResult> dense =
-        renderer.dense_hits(options, k_dense_window, error);
+    const std::optional<render::RenderResult> dense = renderer.dense_hits(options, error);
     if (!dense) {
         throw BenchFailure{error};
     }

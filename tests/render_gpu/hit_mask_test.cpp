@@ -6,9 +6,9 @@
 //
 // Both methods run in the same program on the same float grid, so conservative intervals make
 // them agree exactly; a difference points at an interval that is not conservative (or at the
-// descent). The dense scan is split over draws of a few grid points (GpuRenderer::dense_hits):
-// in one draw, llvmpipe would end the rays of models with loops early (its 65535 loop
-// iterations per shader invocation). The default marching must not be cut short at all.
+// descent). The dense scan goes on in resumed draws (GpuRenderer::dense_hits): in one draw,
+// llvmpipe would end the rays of models with loops early (its 65535 loop iterations per shader
+// invocation). The default marching must not be cut short at all.
 // tests/render/marching_test.cpp does the same with the CPU reference on a lattice of rays.
 
 #include <iostream>
@@ -25,8 +25,6 @@ namespace hf::render::test {
 namespace {
 
 constexpr int k_size = 300;
-/// Grid points per draw of the dense scan (halved by dense_hits where needed).
-constexpr int k_dense_window = 512;
 
 void expect_gpu_interval_matches_dense(const hf::test::ModelCase& model_case,
                                        void (*adjust)(RenderOptions&)) {
@@ -41,7 +39,7 @@ void expect_gpu_interval_matches_dense(const hf::test::ModelCase& model_case,
     const std::optional<RenderResult> interval = renderer->render(options, error);
     ASSERT_TRUE(interval) << error;
     EXPECT_EQ(interval->stats.cut_short, 0) << "rays of the default marching were cut short";
-    const std::optional<RenderResult> dense = renderer->dense_hits(options, k_dense_window, error);
+    const std::optional<RenderResult> dense = renderer->dense_hits(options, error);
     ASSERT_TRUE(dense) << error;
     const HitComparison comparison =
         compare_hits(interval->hit_mask, interval->hit_t, dense->hit_mask, dense->hit_t,
