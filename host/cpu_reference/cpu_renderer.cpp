@@ -140,6 +140,8 @@ void pixel_pass(const RenderSetup& setup, const hf::Evaluator& prototype, int th
     image.pixels.assign(index_of(0, height, width), k_white);
     std::vector<std::uint8_t>& hit = result.hit_mask;
     hit.assign(image.pixels.size(), 0);
+    result.line_ink.assign(image.pixels.size(), 0);
+    const bool inks_lines = setup.options_.style != Style::Shaded;
     std::vector<int> steps(image.pixels.size(), 0);
     surfels.assign(image.pixels.size(), Surfel{});
     const bool contour = setup.options_.lines == Lines::Contour;
@@ -162,6 +164,7 @@ void pixel_pass(const RenderSetup& setup, const hf::Evaluator& prototype, int th
                     : grid.blocks[index_of(i / grid.n, j / grid.n, grid.blocks_x)];
             image.pixels[k] = pixel_grey(setup, pixel, block, i, j);
             hit[k] = pixel.hit ? 1 : 0;
+            result.line_ink[k] = pixel.hit && pixel.silhouette && inks_lines ? 1 : 0;
             steps[k] = pixel.steps;
         }
     }));
@@ -214,6 +217,7 @@ void line_pass(const RenderSetup& setup, const std::vector<Surfel>& surfels, Ren
         for (std::size_t k = 0; k < mask.size(); ++k) {
             if (mask[k] != 0) {
                 result.image.pixels[k] = k_black;
+                result.line_ink[k] = 1;
             }
         }
     }
@@ -249,7 +253,7 @@ RenderResult render_cpu(const CompileResult& model, const RenderOptions& options
         stroke_pass(setup, prototype, threads, grid, result.hit_mask, result);
     }
 
-    // Pass "outlines": the boundary of the hit mask, for --svg.
+    // Pass "outlines": the boundary of the hit mask (RenderResult::outlines).
     Clock::time_point start = Clock::now();
     result.outlines = trace_outlines(result.hit_mask, options.width, options.height);
     result.stats.pass_ms.emplace_back("outlines", milliseconds_since(start));

@@ -1,5 +1,6 @@
 #pragma once
-// The silhouette outline for --svg: the boundary of the hit mask traced as closed polylines.
+// The silhouette outline (RenderResult::outlines): the boundary of the hit mask traced as closed
+// polylines.
 
 #include <cstdint>
 #include <vector>

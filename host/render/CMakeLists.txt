@@ -1,10 +1,13 @@
 # Render code shared by the GPU renderer and the CPU reference: the camera, hash, Bayer tables,
 # stroke rules and lighting of docs/rendering.md (each mirrored by glsl/render/<same name>.glsl),
-# PNG encoding, and reading a GL driver's shader log back to the model (driver_log).
+# PNG encoding, the pen paths of --svg (line_paths, path_order), and reading a GL driver's
+# shader log back to the model (driver_log).
 # hfsketch_render_core also holds the CPU reference (../cpu_reference).
 add_library(hfsketch_render_core STATIC
     camera.cpp
     driver_log.cpp
+    line_paths.cpp
+    path_order.cpp
     png_io.cpp)
 target_compile_features(hfsketch_render_core PUBLIC cxx_std_20)
 target_include_directories(hfsketch_render_core PUBLIC ${PROJECT_SOURCE_DIR})

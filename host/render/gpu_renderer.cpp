@@ -54,8 +54,9 @@ constexpr int k_pass_tiles = 2;
 // Channels of the pixel target's texels (styles.glsl's encode_pixel): grey + 256 class, steps,
 // field evaluations, interval evaluations.
 constexpr int k_pixel_channels = 4;
-// styles.glsl's k_class_background.
+// styles.glsl's k_class_background and k_class_silhouette.
 constexpr int k_class_background = 0;
+constexpr int k_class_silhouette = 1;
 // trace.frag's k_status_*: how a pixel's search ended.
 constexpr int k_status_cut_short = 1;
 
@@ -77,10 +78,11 @@ constexpr int k_megapixel_state_attachment = 2;
 /// The status of a pixel texel (styles.glsl's encode_pixel).
 int texel_status(const float* texel) { return static_cast<int>(texel[0]) / 1024; }
 
+/// The class of a pixel texel (styles.glsl's texel_class).
+int texel_class(const float* texel) { return (static_cast<int>(texel[0]) / 256) % 4; }
+
 /// Whether a pixel texel is not background.
-bool texel_hit(const float* texel) {
-    return (static_cast<int>(texel[0]) / 256) % 4 != k_class_background;
-}
+bool texel_hit(const float* texel) { return texel_class(texel) != k_class_background; }
 // Channels of the mega-pixel target's texels (megapixels.glsl): E, direction, counts (field
 // evaluations + k_megapixel_interval_unit * interval evaluations).
 constexpr int k_megapixel_channels = 4;
@@ -598,6 +600,13 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options, st
     if (!surface) {
         return std::nullopt;
     }
+    std::optional<std::vector<float>> line_mask;
+    if (options.lines == Lines::Contour) {
+        line_mask = line_mask_->read_back(error);
+        if (!line_mask) {
+            return std::nullopt;
+        }
+    }
     std::optional<std::vector<float>> tiles;
     if (options.marching == Marching::Interval) {
         tiles = tiles_->read_back(error);
@@ -669,12 +678,18 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options, st
     result.image.height = options.height;
     result.image.pixels.resize(count);
     result.hit_mask.assign(count, 0);
+    result.line_ink.assign(count, 0);
     result.hit_t.resize(count);
     for (std::size_t k = 0; k < count; ++k) {
         result.hit_t[k] = (*surface)[k_pixel_channels * k + 3];
         result.image.pixels[k] = static_cast<std::uint8_t>((*image)[k]);
         const float* texel = pixels->data() + k_pixel_channels * k;
         result.hit_mask[k] = texel_hit(texel) ? 1 : 0;
+        // As composite.frag inks them.
+        if (options.style != Style::Shaded) {
+            result.line_ink[k] = line_mask ? ((*line_mask)[k] > 0.5f ? 1 : 0)
+                                           : (texel_class(texel) == k_class_silhouette ? 1 : 0);
+        }
         stats.cut_short += texel_status(texel) == k_status_cut_short ? 1 : 0;
         add_ray(static_cast<long long>(texel[1]), static_cast<long long>(texel[2]),
                 static_cast<long long>(texel[3]));

@@ -68,8 +68,9 @@ struct GlUsed {
     std::string software_fallback;
 };
 
-/// The output of a render: the picture, the strokes (for --svg) and the silhouette outline
-/// polylines in pixel coordinates (for --svg), the counters and the GL it ran on.
+/// The output of a render: the picture, the strokes and the line ink (for --svg), the
+/// silhouette outline polylines in pixel coordinates (the line tests measure against them), the
+/// counters and the GL it ran on.
 struct RenderResult {
     GreyImage image;
     std::vector<StrokeSegment> strokes;
@@ -79,6 +80,10 @@ struct RenderResult {
     std::vector<float> hit_t;
     /// 1 where the pixel's ray hit the solid (row-major, as the image).
     std::vector<std::uint8_t> hit_mask;
+    /// 1 where the picture's lines inked the pixel black (row-major, as the image): the line
+    /// pass's line pixels (--lines contour), or the silhouette pixels (--lines paper); none in
+    /// the shaded style. --svg draws them as pen paths (line_paths.hpp).
+    std::vector<std::uint8_t> line_ink;
     RenderStats stats;
     GlUsed gl;
 };

@@ -3,6 +3,8 @@
 #include <cstdio>
 
 #include "host/cpu_reference/styles.hpp"
+#include "host/render/line_paths.hpp"
+#include "host/render/path_order.hpp"
 
 namespace hf::render {
 
@@ -37,10 +39,20 @@ std::string render_svg(const RenderResult& result) {
                "\" x2=\"" + number(stroke.to.x) + "\" y2=\"" + number(stroke.to.y) +
                "\" stroke=\"rgb(" + grey + "," + grey + "," + grey + ")\"/>\n";
     }
-    for (const std::vector<glm::dvec2>& outline : result.outlines) {
-        svg += "<polyline stroke=\"black\" points=\"";
-        for (std::size_t k = 0; k < outline.size(); ++k) {
-            svg += (k == 0 ? "" : " ") + number(outline[k].x) + "," + number(outline[k].y);
+    svg += "</g>\n";
+    std::vector<LinePath> paths =
+        trace_line_paths(result.line_ink, result.image.width, result.image.height);
+    order_paths(paths);
+    svg += "<g stroke=\"black\" fill=\"none\" stroke-linecap=\"round\" "
+           "stroke-linejoin=\"round\">\n";
+    for (const LinePath& path : paths) {
+        svg += "<polyline stroke-width=\"" + number(path.width) + "\" points=\"";
+        for (std::size_t k = 0; k < path.points.size(); ++k) {
+            svg += (k == 0 ? "" : " ") + number(path.points[k].x) + "," + number(path.points[k].y);
+        }
+        if (path.points.size() == 1) {
+            // A dot: a zero-length segment, which the round caps draw.
+            svg += " " + number(path.points[0].x) + "," + number(path.points[0].y);
         }
         svg += "\"/>\n";
     }

@@ -1,6 +1,6 @@
 #pragma once
-// The vector form of a render (--svg): the pencil strokes as <line> elements and the silhouette
-// outline as closed <polyline> elements (docs/rendering.md, "Output").
+// The vector form of a render (--svg), a drawing for a pen plotter: the pencil strokes as <line>
+// elements and every line of the picture as <polyline> pen paths (docs/rendering.md, "Output").
 
 #include <string>
 
@@ -9,8 +9,10 @@
 namespace hf::render {
 
 /// An SVG document of `result` in pixel coordinates (viewBox 0 0 W H, y down): a white
-/// background, every stroke as a 1 px <line> in its grey (255 * grey rounded), every outline as
-/// a black 1 px <polyline>.
+/// background, every stroke as a 1 px <line> in its grey (255 * grey rounded), in the order of
+/// result.strokes (block rows, top to bottom), then the line ink (result.line_ink) as black
+/// <polyline> pen paths with round caps and joins at their widths (trace_line_paths), in
+/// order_paths' nearest-endpoint order.
 std::string render_svg(const RenderResult& result);
 
 } // namespace hf::render

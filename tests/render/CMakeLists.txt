@@ -14,6 +14,7 @@ add_executable(render_tests
     lighting_test.cpp
     png_io_test.cpp
     outline_test.cpp
+    line_paths_test.cpp
     sphere_analytic_test.cpp
     render_paths_test.cpp
     determinism_test.cpp

@@ -6,6 +6,7 @@
 
 #include "host/cpu_reference/cpu_renderer.hpp"
 #include "host/cpu_reference/outline.hpp"
+#include "tests/render/mask_rows.hpp"
 #include "tests/render/render_test_util.hpp"
 
 namespace hf::render {
@@ -20,29 +21,19 @@ double signed_area(const std::vector<glm::dvec2>& loop) {
     return area / 2;
 }
 
-std::vector<std::uint8_t> mask(const std::vector<std::string>& rows) {
-    std::vector<std::uint8_t> out;
-    for (const std::string& row : rows) {
-        for (char c : row) {
-            out.push_back(c == '#' ? 1 : 0);
-        }
-    }
-    return out;
-}
-
 TEST(Outline, OnePixel) {
-    auto loops = trace_outlines(mask({"...", ".#.", "..."}), 3, 3);
+    auto loops = trace_outlines(text_mask({"...", ".#.", "..."}), 3, 3);
     ASSERT_EQ(loops.size(), 1u);
     EXPECT_EQ(loops[0], (std::vector<glm::dvec2>{{1, 1}, {2, 1}, {2, 2}, {1, 2}, {1, 1}}));
 }
 
 TEST(Outline, DiagonalNeighboursAreSeparateAndHolesRunBackwards) {
-    auto diagonal = trace_outlines(mask({"#.", ".#"}), 2, 2);
+    auto diagonal = trace_outlines(text_mask({"#.", ".#"}), 2, 2);
     ASSERT_EQ(diagonal.size(), 2u);
     EXPECT_DOUBLE_EQ(signed_area(diagonal[0]), 1);
     EXPECT_DOUBLE_EQ(signed_area(diagonal[1]), 1);
 
-    auto ring = trace_outlines(mask({"####", "#..#", "####"}), 4, 3);
+    auto ring = trace_outlines(text_mask({"####", "#..#", "####"}), 4, 3);
     ASSERT_EQ(ring.size(), 2u);
     double outer = std::max(signed_area(ring[0]), signed_area(ring[1]));
     double hole = std::min(signed_area(ring[0]), signed_area(ring[1]));
@@ -55,7 +46,7 @@ TEST(Outline, DiagonalNeighboursAreSeparateAndHolesRunBackwards) {
 }
 
 TEST(Outline, ImageBorderClosesTheLoop) {
-    auto loops = trace_outlines(mask({"##", "##"}), 2, 2);
+    auto loops = trace_outlines(text_mask({"##", "##"}), 2, 2);
     ASSERT_EQ(loops.size(), 1u);
     EXPECT_DOUBLE_EQ(signed_area(loops[0]), 4);
 }

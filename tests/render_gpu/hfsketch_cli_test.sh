@@ -24,11 +24,12 @@ sphere=$models/sphere.hf
     --stats 2> "$work/stats.err"
 check "render exits 0" test $? -eq 0
 check "render.png is an 80x60 PNG" test "$(png_size "$work/render.png")" = "80 60"
-check "--svg writes an SVG with strokes and the outline" \
+check "--svg writes an SVG with strokes and the lines" \
     grep -q '<svg xmlns="http://www.w3.org/2000/svg" width="80" height="60" viewBox="0 0 80 60">' \
     "$work/render.svg"
 check "the SVG has stroke lines" grep -q '<line x1=' "$work/render.svg"
-check "the SVG has the outline" grep -q '<polyline stroke="black" points=' "$work/render.svg"
+check "the SVG has the lines as pen paths" grep -qE '<polyline stroke-width="[0-9.]+" points=' \
+    "$work/render.svg"
 check "--stats prints one line" test "$(lines "$work/stats.err")" -eq 1
 check "--stats prints a JSON object with the counters" grep -Eq \
     '^\{"backend":"gpu","pixels":4800,"hits":[0-9]+,"mean_steps":[0-9.]+,"max_steps":[0-9]+,"field_evaluations":[0-9]+,"interval_evaluations":[0-9]+,"cut_short":0,"pixel_draws":1,"ms":\{"context":[0-9.]+,"shaders":[0-9.]+,"tiles":[0-9.]+,"megapixels":[0-9.]+,"pixels":[0-9.]+,"strokes":[0-9.]+,"lines":[0-9.]+,"composite":[0-9.]+,"readback":[0-9.]+,"outlines":[0-9.]+\},"gl":\{"backend":"EGL, [^"]+","vendor":"[^"]+","renderer":"[^"]+","version":"[0-9]\.[0-9][^"]*"\}\}$' \
