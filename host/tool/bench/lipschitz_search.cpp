@@ -12,13 +12,6 @@
 
 namespace hf::tool::bench {
 
-namespace {
-
-/// Grid points per draw of the dense reference (GpuRenderer::dense_hits halves it as needed).
-constexpr int k_dense_window = 512;
-
-} // namespace
-
 void search_lipschitz(const BenchArguments& arguments, render::GpuRenderer& renderer,
                       const CompileResult& model, ModelRow& row) {
     using render::Clock;
@@ -28,8 +21,7 @@ void search_lipschitz(const BenchArguments& arguments, render::GpuRenderer& rend
     render::RenderOptions options = command_options(model, "shaded", search_size);
     Clock::time_point start = Clock::now();
     std::string error;
-    const std::optional<render::RenderResult> dense =
-        renderer.dense_hits(options, k_dense_window, error);
+    const std::optional<render::RenderResult> dense = renderer.dense_hits(options, error);
     if (!dense) {
         throw BenchFailure{error};
     }
