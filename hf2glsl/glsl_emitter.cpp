@@ -363,16 +363,17 @@ class ObjectEmitter {
         const std::string id = std::to_string(++temporaries_);
         const std::string truth = "b" + id;
         line(depth, "int " + truth + " = hf_iv_truth(" + value_of(*stmt.value, depth) + ");");
+        const std::vector<StateVariable> state = state_variables(stmt);
         const std::string before = "p" + id + "_";
         const std::string taken = "q" + id + "_";
-        save_state(stmt, before, depth);
+        save_state(state, before, depth);
         line(depth, "if (" + truth + " != 0) {");
         statements(stmt.body, depth + 1);
         source_offset_ = stmt.offset;
         line(depth, "}");
-        save_state(stmt, taken, depth);
+        save_state(state, taken, depth);
         line(depth, "if (" + truth + " < 0) {");
-        restore_state(stmt, before, depth + 1);
+        restore_state(state, before, depth + 1);
         line(depth, "}");
         line(depth, "if (" + truth + " != 1) {");
         statements(stmt.orelse, depth + 1);
@@ -381,9 +382,9 @@ class ObjectEmitter {
         line(depth, "if (" + truth + " < 0) {");
         line(depth + 1, "hf_loop_budget = min(hf_loop_budget, " + taken + "budget);");
         line(depth + 1, "if (hf_failed && !" + taken + "failed) {");
-        restore_state(stmt, taken, depth + 2);
+        restore_state(state, taken, depth + 2);
         line(depth + 1, "} else if (!hf_failed && !" + taken + "failed) {");
-        join_state(stmt, taken, depth + 2);
+        join_state(state, taken, depth + 2);
         line(depth + 1, "}");
         line(depth, "}");
     }
@@ -453,8 +454,8 @@ class ObjectEmitter {
 
     // Copies of the variables the branches write (and their flags), hf_failed and the loop
     // budget, named `prefix`...
-    void save_state(const Stmt& stmt, const std::string& prefix, int depth) {
-        for (const StateVariable& v : state_variables(stmt)) {
+    void save_state(const std::vector<StateVariable>& state, const std::string& prefix, int depth) {
+        for (const StateVariable& v : state) {
             const std::string size = v.length > 0 ? "[" + std::to_string(v.length) + "]" : "";
             line(depth, type_ + " " + prefix + v.value + size + " = " + v.value + ";");
             if (!v.flag.empty()) {
@@ -465,8 +466,9 @@ class ObjectEmitter {
         line(depth, "int " + prefix + "budget = hf_loop_budget;");
     }
 
-    void restore_state(const Stmt& stmt, const std::string& prefix, int depth) {
-        for (const StateVariable& v : state_variables(stmt)) {
+    void restore_state(const std::vector<StateVariable>& state, const std::string& prefix,
+                       int depth) {
+        for (const StateVariable& v : state) {
             line(depth, v.value + " = " + prefix + v.value + ";");
             if (!v.flag.empty()) {
                 line(depth, v.flag + " = " + prefix + v.flag + ";");
@@ -478,8 +480,8 @@ class ObjectEmitter {
 
     // Each variable joined with its copy `prefix`...: the hull where both assigned it, the copy
     // where only the copy's branch did.
-    void join_state(const Stmt& stmt, const std::string& prefix, int depth) {
-        for (const StateVariable& v : state_variables(stmt)) {
+    void join_state(const std::vector<StateVariable>& state, const std::string& prefix, int depth) {
+        for (const StateVariable& v : state) {
             const std::string k = v.length > 0 ? "[k]" : "";
             std::string join;
             if (v.flag.empty()) {
