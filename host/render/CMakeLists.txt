@@ -6,9 +6,11 @@
 add_library(hfsketch_render_core STATIC
     camera.cpp
     driver_log.cpp
+    image_region.cpp
     line_paths.cpp
     path_order.cpp
-    png_io.cpp)
+    png_io.cpp
+    render_stats.cpp)
 target_compile_features(hfsketch_render_core PUBLIC cxx_std_20)
 target_include_directories(hfsketch_render_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hfsketch_render_core

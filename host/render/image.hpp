@@ -35,6 +35,10 @@ struct StrokeSegment {
 struct RenderStats {
     long long pixels = 0;
     long long hits = 0;
+    /// Rays cast (pixel and block centre rays) and their steps together: mean_steps is
+    /// total_steps / rays (0 without rays).
+    long long rays = 0;
+    long long total_steps = 0;
     double mean_steps = 0;
     long long max_steps = 0;
     /// Evaluations of f at points (marching, bisections, gradients) and over boxes (the
@@ -55,6 +59,11 @@ struct RenderStats {
     /// "readback", ...).
     std::vector<std::pair<std::string, double>> pass_ms;
 };
+
+/// Adds the counters of `part`, the render of one region of a tiling, to `total` (the
+/// timings pass by pass, the draws as the most of any region), so that the counters of every
+/// region together are the whole picture's.
+void add_region_stats(RenderStats& total, const RenderStats& part);
 
 /// The GL a GPU render ran on, as the driver names it (glGetString); all empty on the CPU.
 struct GlUsed {

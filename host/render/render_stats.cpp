@@ -1,0 +1,32 @@
+#include <algorithm>
+
+#include "host/render/image.hpp"
+
+namespace hf::render {
+
+void add_region_stats(RenderStats& total, const RenderStats& part) {
+    total.pixels += part.pixels;
+    total.hits += part.hits;
+    total.rays += part.rays;
+    total.total_steps += part.total_steps;
+    total.mean_steps =
+        total.rays > 0 ? static_cast<double>(total.total_steps) / static_cast<double>(total.rays)
+                       : 0.0;
+    total.max_steps = std::max(total.max_steps, part.max_steps);
+    total.field_evaluations += part.field_evaluations;
+    total.interval_evaluations += part.interval_evaluations;
+    total.cut_short += part.cut_short;
+    total.pixel_draws = std::max(total.pixel_draws, part.pixel_draws);
+    total.megapixel_draws = std::max(total.megapixel_draws, part.megapixel_draws);
+    for (const auto& [pass, ms] : part.pass_ms) {
+        auto same = std::find_if(total.pass_ms.begin(), total.pass_ms.end(),
+                                 [&](const auto& entry) { return entry.first == pass; });
+        if (same == total.pass_ms.end()) {
+            total.pass_ms.emplace_back(pass, ms);
+        } else {
+            same->second += ms;
+        }
+    }
+}
+
+} // namespace hf::render
