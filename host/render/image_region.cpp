@@ -30,11 +30,15 @@ int window_margin(const RenderOptions& options) {
 
 ImageRegion render_window(const ImageRegion& region, const RenderOptions& options) {
     const int margin = window_margin(options);
+    // Both ends aligned: a block's centre ray starts where the tile pass bounded that point,
+    // and the tile of a block's centre (8 bx + 4) lies in the window only when the window ends
+    // on a block boundary or at the image's edge (where the whole picture clamps alike).
     auto align_down = [](int v) { return v - v % k_window_alignment; };
+    auto align_up = [](int v) { return align_down(v + k_window_alignment - 1); };
     const int x0 = align_down(std::max(region.x - margin, 0));
     const int y0 = align_down(std::max(region.y - margin, 0));
-    const int x1 = std::min(region.right() + margin, options.width);
-    const int y1 = std::min(region.bottom() + margin, options.height);
+    const int x1 = std::min(align_up(region.right() + margin), options.width);
+    const int y1 = std::min(align_up(region.bottom() + margin), options.height);
     return ImageRegion{x0, y0, x1 - x0, y1 - y0};
 }
 

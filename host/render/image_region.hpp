@@ -42,8 +42,8 @@ inline constexpr int k_window_alignment = 8;
 int window_margin(const RenderOptions& options);
 
 /// The part of the image the passes draw so that every pixel of `region` (inside the image) is
-/// what the whole picture has there: `region` grown by window_margin, its top-left corner moved
-/// back to a multiple of k_window_alignment, clipped to the image.
+/// what the whole picture has there: `region` grown by window_margin, its corners moved out to
+/// multiples of k_window_alignment, clipped to the image.
 ImageRegion render_window(const ImageRegion& region, const RenderOptions& options);
 
 /// Whether the block of side `block` at (bx, by) of the block grid, or a tile of that side,
