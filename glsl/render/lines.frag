@@ -24,14 +24,19 @@ const int k_stage_flag_tiles = 2;
 // Side of a flag tile in pixels.
 const int k_flag_tile_size = 8;
 
+// The image pixel of the targets' texel (0, 0) (trace.frag's u_origin). The draws work in
+// target texels; a window's edges are the image's or lie beyond what its kept pixels read.
+uniform ivec2 u_origin;
+
 layout(location = 0) out float o_line;
 
-bool inside_image(ivec2 q) {
-    return q.x >= 0 && q.y >= 0 && q.x < u_width && q.y < u_height;
+bool inside_target(ivec2 q) {
+    ivec2 size = textureSize(u_surface, 0);
+    return q.x >= 0 && q.y >= 0 && q.x < size.x && q.y < size.y;
 }
 
 Surfel surfel_at(ivec2 q) {
-    return surfel_from_texel(texelFetch(u_surface, q, 0), q.x, q.y);
+    return surfel_from_texel(texelFetch(u_surface, q, 0), q.x + u_origin.x, q.y + u_origin.y);
 }
 
 // 4-neighbour k of a pixel: +x, -x, +y, -y.
@@ -50,8 +55,8 @@ int edge_flags(ivec2 a) {
     int flags = 0;
     for (int axis = 0; axis < 2; ++axis) {
         ivec2 step = neighbour_step(2 * axis);
-        bool has_plus = inside_image(a + step);
-        bool has_minus = inside_image(a - step);
+        bool has_plus = inside_target(a + step);
+        bool has_minus = inside_target(a - step);
         Surfel plus = surfel_at(has_plus ? a + step : a);
         Surfel minus = surfel_at(has_minus ? a - step : a);
         int edge_plus = has_plus ? pair_edge(sa, plus) : 0;
@@ -71,7 +76,7 @@ bool tile_has_flags(ivec2 tile) {
     for (int dy = 0; dy < k_flag_tile_size; ++dy) {
         for (int dx = 0; dx < k_flag_tile_size; ++dx) {
             ivec2 a = q + ivec2(dx, dy);
-            if (inside_image(a) && texelFetch(u_flags, a, 0).x != 0.0) {
+            if (inside_target(a) && texelFetch(u_flags, a, 0).x != 0.0) {
                 return true;
             }
         }
@@ -115,7 +120,7 @@ bool is_line_pixel(ivec2 p) {
         for (int dx = -reach; dx <= reach; ++dx) {
             ivec2 a = p + ivec2(dx, dy);
             float d2 = float(dx * dx + dy * dy);
-            if (d2 >= owner_r2 || !inside_image(a)) {
+            if (d2 >= owner_r2 || !inside_target(a)) {
                 continue;
             }
             int flags = int(texelFetch(u_flags, a, 0).x);

@@ -8,9 +8,12 @@ layout(location = 2) flat in float v_grey;
 
 layout(location = 0) out float o_ink;
 
+// The image pixel of the target's texel (0, 0) (stroke.vert).
+uniform ivec2 u_origin;
+
 void main() {
-    // gl_FragCoord.xy is the pixel centre (i + 0.5, j + 0.5) in image coordinates.
-    if (segment_distance(gl_FragCoord.xy, v_from, v_to) >= k_stroke_half_width) {
+    // gl_FragCoord.xy + u_origin is the pixel centre (i + 0.5, j + 0.5) in image coordinates.
+    if (segment_distance(gl_FragCoord.xy + vec2(u_origin), v_from, v_to) >= k_stroke_half_width) {
         discard;
     }
     o_ink = v_grey;

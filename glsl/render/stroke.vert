@@ -8,8 +8,10 @@ layout(binding = 0) uniform sampler2D u_megapixels;
 // The mega-pixel target's second and third attachments: the particles (megapixels.glsl).
 layout(binding = 1) uniform sampler2D u_particles_01;
 layout(binding = 2) uniform sampler2D u_particles_2;
-// W and H of the image, in pixels.
-uniform vec2 u_image_size;
+// Width and height of the ink target, in pixels, and the image pixel of its texel (0, 0)
+// (trace.frag's u_origin): the mega-pixel target's texel (0, 0) is block u_origin / 8.
+uniform vec2 u_target_size;
+uniform ivec2 u_origin;
 uniform float u_stroke_length;
 uniform uint u_seed;
 
@@ -35,7 +37,9 @@ void main() {
         gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
         return;
     }
-    StrokeSegment segment = block_stroke(block, bx, by, k, u_stroke_length, u_seed);
+    ivec2 image_block = ivec2(bx, by) + u_origin / k_stroke_block;
+    StrokeSegment segment =
+        block_stroke(block, image_block.x, image_block.y, k, u_stroke_length, u_seed);
     v_from = segment.from;
     v_to = segment.to;
     v_grey = segment.grey;
@@ -48,6 +52,7 @@ void main() {
     vec2 across = vec2(-direction.y, direction.x) * reach;
     vec2 end = ((gl_VertexID & 1) == 0) ? segment.from - along : segment.to + along;
     vec2 corner = end + (((gl_VertexID >> 1) == 0) ? -across : across);
-    // Pixel coordinates (y down) to clip space; framebuffer row 0 is image row 0 (trace.frag).
-    gl_Position = vec4(corner / u_image_size * 2.0 - 1.0, 0.0, 1.0);
+    // Image pixel coordinates (y down) to the target's clip space; framebuffer row 0 is the
+    // target's top row (trace.frag).
+    gl_Position = vec4((corner - vec2(u_origin)) / u_target_size * 2.0 - 1.0, 0.0, 1.0);
 }

@@ -26,6 +26,10 @@ const int k_pass_tiles = 2;
 uniform int u_pass;
 // Mega-pixel width n of the style (8; 4 for dither4).
 uniform int u_block;
+// The image pixel of the targets' texel (0, 0): a render of part of the image (a poster's
+// tile) draws targets of its window only, whose corner is a multiple of 8
+// (host/render/image_region.hpp). Rays, tiles and blocks are those of the whole image.
+uniform ivec2 u_origin;
 
 layout(binding = 0) uniform sampler2D u_megapixels;
 layout(binding = 1) uniform sampler2D u_tiles;
@@ -104,7 +108,8 @@ struct TileBound {
 // The tile texel of image point `point` (written by the tile pass).
 TileBound tile_at(vec2 point) {
     ivec2 tiles = textureSize(u_tiles, 0);
-    ivec2 tile = clamp(ivec2(floor(point / float(k_tile_size))), ivec2(0), tiles - 1);
+    ivec2 tile = clamp(ivec2(floor(point / float(k_tile_size))) - u_origin / k_tile_size,
+                       ivec2(0), tiles - 1);
     vec4 texel = texelFetch(u_tiles, tile, 0);
     return TileBound(texel.y != 0.0, texel.x, 0);
 }
@@ -366,13 +371,16 @@ RaySample trace_ray(vec2 point, bool tile_pass, inout TileBound tile, int resume
 }
 
 void main() {
-    // Tile (tx, ty) in the tile pass, block (bx, by) in the mega-pixel pass, pixel (i, j) in the
-    // pixel pass. trace_ray is called once (each call would inline the model again).
+    // Texel `cell` of the target is tile (tx, ty) of the image in the tile pass, block (bx, by)
+    // in the mega-pixel pass, pixel (i, j) in the pixel pass. trace_ray is called once (each
+    // call would inline the model again).
     ivec2 cell = ivec2(gl_FragCoord.xy);
     bool tile_pass = u_pass == k_pass_tiles;
-    vec2 point = tile_pass ? vec2(cell * k_tile_size)
-                 : (u_pass == k_pass_megapixels) ? megapixel_centre(u_block, cell.x, cell.y)
-                                                 : vec2(cell) + 0.5;
+    int cell_size = tile_pass ? k_tile_size : (u_pass == k_pass_megapixels) ? u_block : 1;
+    ivec2 image_cell = cell + u_origin / cell_size;
+    vec2 point = tile_pass ? vec2(image_cell * k_tile_size)
+                 : (u_pass == k_pass_megapixels) ? megapixel_centre(u_block, image_cell.x, image_cell.y)
+                                                 : vec2(image_cell) + 0.5;
     TileBound tile = TileBound(false, 0.0, 0);
     bool megapixel_pass = u_pass == k_pass_megapixels;
     // A resumed draw: the counters so far, and where the search goes on.
@@ -410,7 +418,8 @@ void main() {
         MegaPixel centre_block = megapixel_from_centre(result, u_right, u_up);
         if (centre_block.has_centre && u_stroke_anchor == k_anchor_surface &&
             u_style == k_style_strokes) {
-            select_particles(result.p, result.n, result.v, cell.x, cell.y, centre_block);
+            select_particles(result.p, result.n, result.v, image_cell.x, image_cell.y,
+                             centre_block);
         }
         ivec2 counts = megapixel_counts(earlier);
         o_texel = encode_megapixel(centre_block, result.evaluations + counts.x,
@@ -435,7 +444,8 @@ void main() {
     if (u_style == k_style_dither8 || u_style == k_style_dither4 || u_style == k_style_random) {
         block = decode_megapixel(texelFetch(u_megapixels, cell / u_block, 0));
     }
-    o_texel = encode_pixel(pixel_grey(result, block, cell.x, cell.y), pixel_class(result), status,
+    o_texel = encode_pixel(pixel_grey(result, block, image_cell.x, image_cell.y),
+                           pixel_class(result), status,
                            result.steps + int(earlier.y), result.evaluations + int(earlier.z),
                            result.intervals + int(earlier.w));
 }

@@ -65,6 +65,7 @@ using GlLoader = void* (*)(const char* name);
     X(PFNGLPROGRAMUNIFORM1UIPROC, glProgramUniform1ui)                                             \
     X(PFNGLPROGRAMUNIFORM1FPROC, glProgramUniform1f)                                               \
     X(PFNGLPROGRAMUNIFORM2FPROC, glProgramUniform2f)                                               \
+    X(PFNGLPROGRAMUNIFORM2IPROC, glProgramUniform2i)                                               \
     X(PFNGLPROGRAMUNIFORM3FPROC, glProgramUniform3f)                                               \
     X(PFNGLCOPYIMAGESUBDATAPROC, glCopyImageSubData)                                               \
     X(PFNGLCREATEBUFFERSPROC, glCreateBuffers)                                                     \

@@ -28,9 +28,9 @@ namespace {
 // The shader files of each program, in the order they are concatenated after "#version 450"
 // (and, for the trace pass, the model). Each file needs the ones before it.
 constexpr std::string_view k_trace_files[] = {
-    "render/hash.glsl",     "render/bayer.glsl",      "render/camera.glsl",
-    "render/lighting.glsl", "render/stroke_rules.glsl", "render/marching.glsl",
-    "render/shading.glsl",  "render/megapixels.glsl", "render/styles.glsl",
+    "render/hash.glsl",      "render/bayer.glsl",        "render/camera.glsl",
+    "render/lighting.glsl",  "render/stroke_rules.glsl", "render/marching.glsl",
+    "render/shading.glsl",   "render/megapixels.glsl",   "render/styles.glsl",
     "render/particles.glsl", "render/trace.frag"};
 constexpr std::string_view k_stroke_vertex_files[] = {
     "render/hash.glsl",       "render/stroke_rules.glsl", "render/shading.glsl",
@@ -192,6 +192,9 @@ class Uniforms {
         gl_.glProgramUniform3f(program_, location(name), static_cast<float>(value.x),
                                static_cast<float>(value.y), static_cast<float>(value.z));
     }
+    void set(const char* name, int x, int y) const {
+        gl_.glProgramUniform2i(program_, location(name), x, y);
+    }
     void set(const char* name, double x, double y) const {
         gl_.glProgramUniform2f(program_, location(name), static_cast<float>(x),
                                static_cast<float>(y));
@@ -246,9 +249,8 @@ std::size_t texel_count(int width, int height) {
 } // namespace
 
 GpuRenderer::GpuRenderer(const host::GlFunctions& gl, host::GlProgram trace,
-                         host::GlProgram strokes, host::GlProgram lines,
-                         host::GlProgram composite, host::GlVertexArray vertex_array,
-                         int param_count)
+                         host::GlProgram strokes, host::GlProgram lines, host::GlProgram composite,
+                         host::GlVertexArray vertex_array, int param_count)
     : gl_(&gl), trace_(std::move(trace)), strokes_(std::move(strokes)), lines_(std::move(lines)),
       composite_(std::move(composite)), vertex_array_(std::move(vertex_array)),
       param_count_(param_count) {
@@ -312,8 +314,8 @@ std::optional<GpuRenderer> GpuRenderer::create(const host::GlFunctions& gl,
     GLuint vertex_array = 0;
     gl.glCreateVertexArrays(1, &vertex_array);
     GpuRenderer renderer(gl, std::move(*trace_program), std::move(*stroke_program),
-                         std::move(*lines_program), std::move(*composite_program), host::GlVertexArray(gl, vertex_array),
-                         model.info.param_count);
+                         std::move(*lines_program), std::move(*composite_program),
+                         host::GlVertexArray(gl, vertex_array), model.info.param_count);
     if (!host::check_gl_errors(gl, "creating the GPU renderer", error)) {
         return std::nullopt;
     }
@@ -341,9 +343,9 @@ bool GpuRenderer::ensure_targets(int width, int height, int block, std::string& 
     // The three trace passes draw into three attachments each (trace.frag's o_texel, o_surface
     // and o_particles) of one format: llvmpipe compiles a shader variant per combination of
     // target formats.
-    tiles_ = host::FloatTarget::create(*gl_, megapixel_count(width, k_tile_size),
-                                       megapixel_count(height, k_tile_size), k_tile_channels,
-                                       error, 3);
+    tiles_ =
+        host::FloatTarget::create(*gl_, megapixel_count(width, k_tile_size),
+                                  megapixel_count(height, k_tile_size), k_tile_channels, error, 3);
     if (tiles_) {
         megapixels_ = host::FloatTarget::create(*gl_, megapixel_count(width, block),
                                                 megapixel_count(height, block),
@@ -362,9 +364,9 @@ bool GpuRenderer::ensure_targets(int width, int height, int block, std::string& 
         edge_flags_ = host::FloatTarget::create(*gl_, width, height, 1, error);
     }
     if (edge_flags_) {
-        flag_tiles_ = host::FloatTarget::create(*gl_, megapixel_count(width, k_flag_tile_size),
-                                                megapixel_count(height, k_flag_tile_size), 1,
-                                                error);
+        flag_tiles_ =
+            host::FloatTarget::create(*gl_, megapixel_count(width, k_flag_tile_size),
+                                      megapixel_count(height, k_flag_tile_size), 1, error);
     }
     if (flag_tiles_) {
         line_mask_ = host::FloatTarget::create(*gl_, width, height, 1, error);
@@ -384,11 +386,12 @@ bool GpuRenderer::ensure_targets(int width, int height, int block, std::string& 
     return true;
 }
 
-void GpuRenderer::set_uniforms(const RenderOptions& options) const {
+void GpuRenderer::set_uniforms(const RenderOptions& options, const ImageRegion& window) const {
     const RenderSetup setup(options);
     const Camera& camera = setup.camera_;
 
     const Uniforms trace(*gl_, trace_.id());
+    trace.set("u_origin", window.x, window.y);
     std::vector<float> params(static_cast<std::size_t>(std::max(param_count_, 1)), 0.0f);
     for (std::size_t k = 0; k < params.size() && k < options.params.size(); ++k) {
         params[k] = static_cast<float>(options.params[k]);
@@ -424,13 +427,15 @@ void GpuRenderer::set_uniforms(const RenderOptions& options) const {
     trace.set("u_particle_size", setup.particle_size_);
 
     const Uniforms strokes(*gl_, strokes_.id());
-    strokes.set("u_image_size", static_cast<double>(options.width),
-                static_cast<double>(options.height));
+    strokes.set("u_origin", window.x, window.y);
+    strokes.set("u_target_size", static_cast<double>(window.width),
+                static_cast<double>(window.height));
     strokes.set("u_stroke_length", options.stroke_length);
     strokes.set("u_seed", options.seed);
     strokes.set("u_crosshatch", options.crosshatch);
 
     const Uniforms lines(*gl_, lines_.id());
+    lines.set("u_origin", window.x, window.y);
     set_camera_uniforms(lines, camera);
     lines.set("u_line_width", options.line_width);
     lines.set("u_cos_crease", cos_crease(options));
@@ -478,6 +483,11 @@ int GpuRenderer::draw_resumed(const RenderOptions& options, const host::FloatTar
 }
 
 bool GpuRenderer::draw(const RenderOptions& options, std::string& error) {
+    return draw_window(options, whole_image(options), error);
+}
+
+bool GpuRenderer::draw_window(const RenderOptions& options, const ImageRegion& window,
+                              std::string& error) {
     if (!check_image_size(options, error)) {
         return false;
     }
@@ -489,10 +499,10 @@ bool GpuRenderer::draw(const RenderOptions& options, std::string& error) {
         return false;
     }
     const int block = megapixel_size(options.style);
-    if (!ensure_targets(options.width, options.height, block, error)) {
+    if (!ensure_targets(window.width, window.height, block, error)) {
         return false;
     }
-    set_uniforms(options);
+    set_uniforms(options, window);
     pass_ms_.clear();
     const GLuint trace = trace_.id();
     const Uniforms trace_uniforms(*gl_, trace);
@@ -592,13 +602,28 @@ bool GpuRenderer::draw(const RenderOptions& options, std::string& error) {
 }
 
 std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options, std::string& error) {
-    if (!draw(options, error)) {
+    return render(options, whole_image(options), error);
+}
+
+std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options,
+                                                const ImageRegion& region, std::string& error) {
+    if (region.width < 1 || region.height < 1 || region.x < 0 || region.y < 0 ||
+        region.right() > options.width || region.bottom() > options.height) {
+        error = "the region " + std::to_string(region.width) + "x" + std::to_string(region.height) +
+                " at " + std::to_string(region.x) + "," + std::to_string(region.y) +
+                " is not a part of the " + std::to_string(options.width) + "x" +
+                std::to_string(options.height) + " image";
+        return std::nullopt;
+    }
+    const ImageRegion window = render_window(region, options);
+    if (!draw_window(options, window, error)) {
         return std::nullopt;
     }
     const Clock::time_point readback_start = Clock::now();
     std::optional<std::vector<float>> image = image_->read_back(error);
     std::optional<std::vector<float>> pixels = image ? pixels_->read_back(error) : std::nullopt;
-    std::optional<std::vector<float>> surface = pixels ? pixels_->read_back(error, 1) : std::nullopt;
+    std::optional<std::vector<float>> surface =
+        pixels ? pixels_->read_back(error, 1) : std::nullopt;
     std::optional<std::vector<float>> blocks;
     std::optional<std::vector<float>> particles_01;
     std::optional<std::vector<float>> particles_2;
@@ -633,88 +658,104 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options, st
     stats.pass_ms = pass_ms_;
     stats.pixel_draws = pixel_draws_;
     stats.megapixel_draws = megapixel_draws_;
-    long long rays = 0;
-    long long total_steps = 0;
     auto add_ray = [&](long long steps, long long evaluations, long long intervals) {
-        ++rays;
-        total_steps += steps;
+        ++stats.rays;
+        stats.total_steps += steps;
         stats.max_steps = std::max(stats.max_steps, steps);
         stats.field_evaluations += evaluations;
         stats.interval_evaluations += intervals;
     };
 
-    if (tiles) {
-        for (std::size_t k = 0; k < tiles->size(); k += k_tile_channels) {
-            stats.interval_evaluations += static_cast<long long>((*tiles)[k + 2]);
+    // The cells (tiles, blocks) of a target of the window whose top-left pixel is in the region.
+    auto for_owned_cells = [&](const host::FloatTarget& target, int size, auto&& visit) {
+        const int first_x = window.x / size;
+        const int first_y = window.y / size;
+        for (int cy = 0; cy < target.height(); ++cy) {
+            for (int cx = 0; cx < target.width(); ++cx) {
+                if (owns_cell(region, size, first_x + cx, first_y + cy)) {
+                    visit(first_x + cx, first_y + cy,
+                          texel_count(target.width(), cy) + static_cast<std::size_t>(cx));
+                }
+            }
         }
+    };
+    if (tiles) {
+        for_owned_cells(*tiles_, k_tile_size, [&](int, int, std::size_t at) {
+            stats.interval_evaluations +=
+                static_cast<long long>((*tiles)[k_tile_channels * at + 2]);
+        });
     }
 
     // The mega-pixels, in the CPU reference's form: the strokes and their counters.
     if (blocks) {
-        const int blocks_x = megapixels_->width();
-        for (int by = 0; by < megapixels_->height(); ++by) {
-            for (int bx = 0; bx < blocks_x; ++bx) {
-                const float* texel = blocks->data() +
-                                     k_megapixel_channels * texel_count(blocks_x, by) +
-                                     k_megapixel_channels * static_cast<std::size_t>(bx);
-                MegaPixel block;
-                block.has_centre = texel[1] != 0.0f || texel[2] != 0.0f;
-                block.e = texel[0];
-                block.direction =
-                    block.has_centre ? glm::dvec2(texel[1], texel[2]) : glm::dvec2(1.0, 0.0);
-                const std::size_t at = k_megapixel_channels * texel_count(blocks_x, by) +
-                                       k_megapixel_channels * static_cast<std::size_t>(bx);
-                const float* p01 = particles_01->data() + at;
-                const float* p2 = particles_2->data() + at;
-                block.particles = {glm::dvec2(p01[0], p01[1]), glm::dvec2(p01[2], p01[3]),
-                                   glm::dvec2(p2[0], p2[1])};
-                block.particle_count = static_cast<int>(p2[2]);
-                const auto intervals =
-                    static_cast<long long>(std::floor(texel[3] / k_megapixel_interval_unit));
-                const auto evaluations =
-                    static_cast<long long>(texel[3]) -
-                    intervals * static_cast<long long>(k_megapixel_interval_unit);
-                add_ray(evaluations - (block.has_centre ? k_gradient_evaluations : 0), evaluations,
-                        intervals);
-                if (options.style == Style::Strokes) {
-                    const BlockStrokes strokes = block_strokes(block, bx, by, options);
-                    result.strokes.insert(result.strokes.end(), strokes.segments.begin(),
-                                          strokes.segments.begin() + strokes.count);
-                }
+        for_owned_cells(*megapixels_, block_, [&](int bx, int by, std::size_t at) {
+            const float* texel = blocks->data() + k_megapixel_channels * at;
+            MegaPixel block;
+            block.has_centre = texel[1] != 0.0f || texel[2] != 0.0f;
+            block.e = texel[0];
+            block.direction =
+                block.has_centre ? glm::dvec2(texel[1], texel[2]) : glm::dvec2(1.0, 0.0);
+            const float* p01 = particles_01->data() + k_megapixel_channels * at;
+            const float* p2 = particles_2->data() + k_megapixel_channels * at;
+            block.particles = {glm::dvec2(p01[0], p01[1]), glm::dvec2(p01[2], p01[3]),
+                               glm::dvec2(p2[0], p2[1])};
+            block.particle_count = static_cast<int>(p2[2]);
+            const auto intervals =
+                static_cast<long long>(std::floor(texel[3] / k_megapixel_interval_unit));
+            const auto evaluations = static_cast<long long>(texel[3]) -
+                                     intervals * static_cast<long long>(k_megapixel_interval_unit);
+            add_ray(evaluations - (block.has_centre ? k_gradient_evaluations : 0), evaluations,
+                    intervals);
+            if (options.style == Style::Strokes) {
+                const BlockStrokes strokes = block_strokes(block, bx, by, options);
+                result.strokes.insert(result.strokes.end(), strokes.segments.begin(),
+                                      strokes.segments.begin() + strokes.count);
             }
-        }
+        });
     }
 
-    // The picture, the hit mask, the hits' t and the per-pixel counters.
-    const std::size_t count = texel_count(options.width, options.height);
-    result.image.width = options.width;
-    result.image.height = options.height;
+    // The picture, the hit mask, the hits' t and the per-pixel counters of the region.
+    const std::size_t count = region.pixel_count();
+    result.image.width = region.width;
+    result.image.height = region.height;
     result.image.pixels.resize(count);
     result.hit_mask.assign(count, 0);
     result.line_ink.assign(count, 0);
     result.hit_t.resize(count);
-    for (std::size_t k = 0; k < count; ++k) {
-        result.hit_t[k] = (*surface)[k_pixel_channels * k + 3];
-        result.image.pixels[k] = static_cast<std::uint8_t>((*image)[k]);
-        const float* texel = pixels->data() + k_pixel_channels * k;
-        result.hit_mask[k] = texel_hit(texel) ? 1 : 0;
-        // As composite.frag inks them.
-        if (options.style != Style::Shaded) {
-            result.line_ink[k] = line_mask ? ((*line_mask)[k] > 0.5f ? 1 : 0)
-                                           : (texel_class(texel) == k_class_silhouette ? 1 : 0);
+    for (int y = 0; y < region.height; ++y) {
+        for (int x = 0; x < region.width; ++x) {
+            const std::size_t k = texel_count(region.width, y) + static_cast<std::size_t>(x);
+            const std::size_t at = texel_count(window.width, region.y - window.y + y) +
+                                   static_cast<std::size_t>(region.x - window.x + x);
+            result.hit_t[k] = (*surface)[k_pixel_channels * at + 3];
+            result.image.pixels[k] = static_cast<std::uint8_t>((*image)[at]);
+            const float* texel = pixels->data() + k_pixel_channels * at;
+            result.hit_mask[k] = texel_hit(texel) ? 1 : 0;
+            // As composite.frag inks them.
+            if (options.style != Style::Shaded) {
+                result.line_ink[k] = line_mask ? ((*line_mask)[at] > 0.5f ? 1 : 0)
+                                               : (texel_class(texel) == k_class_silhouette ? 1 : 0);
+            }
+            stats.cut_short += texel_status(texel) == k_status_cut_short ? 1 : 0;
+            add_ray(static_cast<long long>(texel[1]), static_cast<long long>(texel[2]),
+                    static_cast<long long>(texel[3]));
         }
-        stats.cut_short += texel_status(texel) == k_status_cut_short ? 1 : 0;
-        add_ray(static_cast<long long>(texel[1]), static_cast<long long>(texel[2]),
-                static_cast<long long>(texel[3]));
     }
     stats.pixels = static_cast<long long>(count);
     stats.hits = std::count(result.hit_mask.begin(), result.hit_mask.end(), std::uint8_t{1});
     stats.mean_steps =
-        rays > 0 ? static_cast<double>(total_steps) / static_cast<double>(rays) : 0.0;
+        stats.rays > 0 ? static_cast<double>(stats.total_steps) / static_cast<double>(stats.rays)
+                       : 0.0;
     stats.pass_ms.emplace_back("readback", milliseconds_since(readback_start));
 
     const Clock::time_point outline_start = Clock::now();
-    result.outlines = trace_outlines(result.hit_mask, options.width, options.height);
+    result.outlines = trace_outlines(result.hit_mask, region.width, region.height);
+    const glm::dvec2 corner(region.x, region.y);
+    for (std::vector<glm::dvec2>& outline : result.outlines) {
+        for (glm::dvec2& point : outline) {
+            point += corner;
+        }
+    }
     stats.pass_ms.emplace_back("outlines", milliseconds_since(outline_start));
     return result;
 }

@@ -11,6 +11,7 @@
 #include "host/gl/float_target.hpp"
 #include "host/gl/gl_object.hpp"
 #include "host/render/image.hpp"
+#include "host/render/image_region.hpp"
 #include "host/render/render_options.hpp"
 
 namespace hf::render {
@@ -44,10 +45,19 @@ class GpuRenderer {
     /// `error` when the size is out of range for this GL or GL reports an error.
     bool draw(const RenderOptions& options, std::string& error);
 
-    /// draw(), then reads back the picture (row 0 at the top), the strokes (computed on the
-    /// host from the mega-pixel target with the shared stroke rules, as the shader draws
-    /// them), the silhouette outline and the counters, with the time of every pass.
+    /// render(options, whole_image(options), error).
     std::optional<RenderResult> render(const RenderOptions& options, std::string& error);
+
+    /// Draws the window of `region` (render_window: the targets hold that part of the image
+    /// only), then reads back what the whole picture has in `region`, as render_cpu does for a
+    /// region (cpu_renderer.hpp): the picture, hit mask, line ink and hit t of its pixels
+    /// (row 0 at the top), the strokes of the blocks it owns (computed on the host from the
+    /// mega-pixel target with the shared stroke rules, as the shader draws them), the
+    /// silhouette outline of its hit mask in image coordinates, and its counters (its pixels,
+    /// the blocks and tiles it owns), with the time of every pass. Returns nullopt and sets
+    /// `error` when `region` is empty or not inside the image, or as draw() does.
+    std::optional<RenderResult> render(const RenderOptions& options, const ImageRegion& region,
+                                       std::string& error);
 
     /// The dense reference's hits for every pixel of `options` (its marching and style are
     /// ignored): a silhouette render with --marching dense, whose rays cut short by llvmpipe's
@@ -65,17 +75,22 @@ class GpuRenderer {
 
   private:
     GpuRenderer(const host::GlFunctions& gl, host::GlProgram trace, host::GlProgram strokes,
-                host::GlProgram lines, host::GlProgram composite,
-                host::GlVertexArray vertex_array, int param_count);
+                host::GlProgram lines, host::GlProgram composite, host::GlVertexArray vertex_array,
+                int param_count);
 
     /// Drops every render target.
     void release_targets();
 
-    /// (Re)creates the targets for a W x H image with n x n mega-pixels when they differ.
+    /// Draws `window` of the image of `options` (whole_image, or a render_window) into the
+    /// targets, as draw() does.
+    bool draw_window(const RenderOptions& options, const ImageRegion& window, std::string& error);
+
+    /// (Re)creates the targets for a W x H window with n x n mega-pixels when they differ.
     bool ensure_targets(int width, int height, int block, std::string& error);
 
-    /// Uploads the uniforms of `options` to every program.
-    void set_uniforms(const RenderOptions& options) const;
+    /// Uploads the uniforms of `options` and of the window whose top-left pixel is `origin` to
+    /// every program.
+    void set_uniforms(const RenderOptions& options, const ImageRegion& window) const;
 
     /// Draws a fullscreen triangle with `program` into `target`.
     void draw_fullscreen(GLuint program, const host::FloatTarget& target) const;

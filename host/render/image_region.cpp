@@ -34,7 +34,9 @@ ImageRegion render_window(const ImageRegion& region, const RenderOptions& option
     // and the tile of a block's centre (8 bx + 4) lies in the window only when the window ends
     // on a block boundary or at the image's edge (where the whole picture clamps alike).
     auto align_down = [](int v) { return v - v % k_window_alignment; };
-    auto align_up = [](int v) { return align_down(v + k_window_alignment - 1); };
+    auto align_up = [](int v) {
+        return v + (k_window_alignment - v % k_window_alignment) % k_window_alignment;
+    };
     const int x0 = align_down(std::max(region.x - margin, 0));
     const int y0 = align_down(std::max(region.y - margin, 0));
     const int x1 = std::min(align_up(region.right() + margin), options.width);
