@@ -11,15 +11,16 @@ hfsketch_root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 HFSKETCH_BUILD_DIR=${HFSKETCH_BUILD_DIR:-build}
 
 # Build tools, GL headers and libraries (EGL, Mesa's software drivers for EGL and OSMesa, GLFW),
-# glslang, GLM, stb, CLI11, nlohmann-json (the JSON of --stats and bench), GoogleTest, and for
+# glslang, GLM, stb, libpng, CLI11, nlohmann-json (the JSON of --stats and bench), GoogleTest, and for
 # the viewer's tests Xvfb, xprop and xwininfo (x11-utils) and XTEST input (libxtst6); for the
 # package and its tests (scripts/package.sh, tests/install) dpkg-shlibdeps (dpkg-dev), file
-# (CPack finds the programs with it), lintian and man (man-db).
+# (CPack finds the programs with it), lintian and man (man-db); for the --svg tests
+# rsvg-convert (librsvg2-bin), which draws the SVG back into pixels.
 hfsketch_packages=(
     cmake ninja-build g++ pkg-config
     libgl-dev libegl-dev libgl1-mesa-dri libosmesa6-dev libglfw3-dev
-    glslang-dev glslang-tools libglm-dev libstb-dev libcli11-dev nlohmann-json3-dev libgtest-dev
-    xvfb x11-utils libxtst6 dpkg-dev file lintian man-db
+    glslang-dev glslang-tools libglm-dev libstb-dev libpng-dev libcli11-dev nlohmann-json3-dev libgtest-dev
+    xvfb x11-utils libxtst6 dpkg-dev file lintian man-db librsvg2-bin
 )
 
 # What scripts/fuzz.sh needs besides: clang, its sanitizer and libFuzzer runtimes, and

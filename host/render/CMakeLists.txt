@@ -10,6 +10,7 @@ add_library(hfsketch_render_core STATIC
     line_paths.cpp
     path_order.cpp
     png_io.cpp
+    png_rows.cpp
     render_stats.cpp)
 target_compile_features(hfsketch_render_core PUBLIC cxx_std_20)
 target_include_directories(hfsketch_render_core PUBLIC ${PROJECT_SOURCE_DIR})
@@ -17,10 +18,13 @@ target_link_libraries(hfsketch_render_core
     PUBLIC hf2glsl_core glm::glm Threads::Threads
     PRIVATE hfsketch_warnings)
 
-find_path(HFSKETCH_STB_INCLUDE_DIR stb/stb_image_write.h)
+find_path(HFSKETCH_STB_INCLUDE_DIR stb/stb_image.h)
 if(NOT HFSKETCH_STB_INCLUDE_DIR)
-    message(FATAL_ERROR "hfsketch: stb/stb_image_write.h not found (install libstb-dev)")
+    message(FATAL_ERROR "hfsketch: stb/stb_image.h not found (install libstb-dev)")
 endif()
+# PNG output row by row, so that a poster is never held whole (png_rows.cpp).
+find_package(PNG REQUIRED)
+target_link_libraries(hfsketch_render_core PRIVATE PNG::PNG)
 target_include_directories(hfsketch_render_core SYSTEM PRIVATE ${HFSKETCH_STB_INCLUDE_DIR})
 
 # The GPU renderer (glsl/render/ in OpenGL 4.5 core), the headless front door that picks a
@@ -28,7 +32,8 @@ target_include_directories(hfsketch_render_core SYSTEM PRIVATE ${HFSKETCH_STB_IN
 add_library(hfsketch_renderer STATIC
     gpu_renderer.cpp
     renderer.cpp
-    svg.cpp)
+    svg.cpp
+    tiled_render.cpp)
 target_compile_features(hfsketch_renderer PUBLIC cxx_std_20)
 target_link_libraries(hfsketch_renderer
     PUBLIC hfsketch_render_core hfsketch_host

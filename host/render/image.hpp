@@ -15,6 +15,10 @@ struct GreyImage {
     int height = 0;
     std::vector<std::uint8_t> pixels; ///< width * height values
 
+    std::size_t pixel_count() const {
+        return static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+    }
+
     std::uint8_t at(int x, int y) const {
         return pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
                       static_cast<std::size_t>(x)];

@@ -2,11 +2,8 @@
 
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <string_view>
-
-#define STB_IMAGE_WRITE_IMPLEMENTATION
-#define STB_IMAGE_WRITE_STATIC
-#include <stb/stb_image_write.h>
 
 #define STB_IMAGE_IMPLEMENTATION
 #define STB_IMAGE_STATIC
@@ -14,28 +11,36 @@
 #include <stb/stb_image.h>
 
 #include "hf2glsl/atomic_write.hpp"
+#include "host/render/png_rows.hpp"
 
 namespace hf::render {
 
 namespace {
 
-void append_bytes(void* context, void* data, int size) {
-    auto* out = static_cast<std::vector<std::uint8_t>*>(context);
-    const auto* bytes = static_cast<const std::uint8_t*>(data);
-    out->insert(out->end(), bytes, bytes + size);
+/// Encodes `image` into `sink`; false with `error` when it is empty or the sink fails.
+bool encode_into(const GreyImage& image, PngByteSink sink, std::string& error) {
+    if (image.pixels.size() != image.pixel_count()) {
+        error = "cannot encode an image whose pixels do not fill it";
+        return false;
+    }
+    std::unique_ptr<PngRowWriter> writer =
+        PngRowWriter::start(image.width, image.height, std::move(sink), error);
+    return writer && writer->write_rows(image.pixels, error) && writer->finish(error);
 }
 
 } // namespace
 
 std::vector<std::uint8_t> encode_png(const GreyImage& image) {
     std::vector<std::uint8_t> out;
-    if (image.width <= 0 || image.height <= 0 ||
-        image.pixels.size() !=
-            static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height)) {
-        return out;
-    }
-    if (stbi_write_png_to_func(append_bytes, &out, image.width, image.height, 1,
-                               image.pixels.data(), image.width) == 0) {
+    std::string error;
+    const bool encoded = encode_into(
+        image,
+        [&out](std::string_view bytes, std::string&) {
+            out.insert(out.end(), bytes.begin(), bytes.end());
+            return true;
+        },
+        error);
+    if (!encoded) {
         out.clear();
     }
     return out;
@@ -61,13 +66,19 @@ std::optional<GreyImage> decode_png(std::span<const std::uint8_t> bytes, std::st
 }
 
 bool write_png(const std::string& path, const GreyImage& image, std::string& error) {
-    std::vector<std::uint8_t> bytes = encode_png(image);
-    if (bytes.empty()) {
+    if (image.width <= 0 || image.height <= 0) {
         error = "cannot encode an empty image as PNG";
         return false;
     }
-    return hf::write_file_atomically(
-        path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), error);
+    std::optional<hf::AtomicFile> file = hf::AtomicFile::open(path, error);
+    return file &&
+           encode_into(
+               image,
+               [&file](std::string_view bytes, std::string& sink_error) {
+                   return file->write(bytes, sink_error);
+               },
+               error) &&
+           file->commit(error);
 }
 
 std::optional<GreyImage> read_png(const std::string& path, std::string& error) {

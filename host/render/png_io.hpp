@@ -1,5 +1,5 @@
 #pragma once
-// 8-bit greyscale PNG encoding and decoding (stb_image_write / stb_image).
+// 8-bit greyscale PNG encoding (libpng, png_rows.hpp) and decoding (stb_image).
 
 #include <cstdint>
 #include <optional>

@@ -25,23 +25,27 @@ std::string number(double value) {
 } // namespace
 
 std::string render_svg(const RenderResult& result) {
-    const std::string width = std::to_string(result.image.width);
-    const std::string height = std::to_string(result.image.height);
+    return render_svg(result.image.width, result.image.height, result.strokes, result.line_ink);
+}
+
+std::string render_svg(int image_width, int image_height, const std::vector<StrokeSegment>& strokes,
+                       const std::vector<std::uint8_t>& line_ink) {
+    const std::string width = std::to_string(image_width);
+    const std::string height = std::to_string(image_height);
     std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
                       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
                       width + "\" height=\"" + height + "\" viewBox=\"0 0 " + width + " " + height +
                       "\">\n";
     svg += "<rect width=\"" + width + "\" height=\"" + height + "\" fill=\"white\"/>\n";
     svg += "<g stroke-width=\"1\" fill=\"none\">\n";
-    for (const StrokeSegment& stroke : result.strokes) {
+    for (const StrokeSegment& stroke : strokes) {
         const std::string grey = std::to_string(grey_byte(stroke.grey));
         svg += "<line x1=\"" + number(stroke.from.x) + "\" y1=\"" + number(stroke.from.y) +
                "\" x2=\"" + number(stroke.to.x) + "\" y2=\"" + number(stroke.to.y) +
                "\" stroke=\"rgb(" + grey + "," + grey + "," + grey + ")\"/>\n";
     }
     svg += "</g>\n";
-    std::vector<LinePath> paths =
-        trace_line_paths(result.line_ink, result.image.width, result.image.height);
+    std::vector<LinePath> paths = trace_line_paths(line_ink, image_width, image_height);
     order_paths(paths);
     svg += "<g stroke=\"black\" fill=\"none\" stroke-linecap=\"round\" "
            "stroke-linejoin=\"round\">\n";

@@ -2,7 +2,9 @@
 // The vector form of a render (--svg), a drawing for a pen plotter: the pencil strokes as <line>
 // elements and every line of the picture as <polyline> pen paths (docs/rendering.md, "Output").
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "host/render/image.hpp"
 
@@ -14,5 +16,10 @@ namespace hf::render {
 /// <polyline> pen paths with round caps and joins at their widths (trace_line_paths), in
 /// order_paths' nearest-endpoint order.
 std::string render_svg(const RenderResult& result);
+
+/// The same document made from its parts: a width x height picture's strokes and line ink
+/// (row-major, non-zero = inked), as a tiled render keeps them (tiled_render.hpp).
+std::string render_svg(int width, int height, const std::vector<StrokeSegment>& strokes,
+                       const std::vector<std::uint8_t>& line_ink);
 
 } // namespace hf::render

@@ -1,7 +1,7 @@
 # What the commands print and write that needs no GL (the --stats line, the bench table and
 # JSON), a library of its own for tests/tool.
 add_library(hfsketch_tool_output STATIC
-    json_output.cpp stats_json.cpp bench/bench_json.cpp bench/bench_table.cpp bench/measures.cpp)
+    json_output.cpp stats_json.cpp peak_memory.cpp bench/bench_json.cpp bench/bench_table.cpp bench/measures.cpp)
 target_link_libraries(hfsketch_tool_output
     PUBLIC hfsketch_render_core hfsketch_cli nlohmann_json::nlohmann_json
     PRIVATE hfsketch_warnings)

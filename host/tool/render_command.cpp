@@ -4,16 +4,19 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
+#include <new>
 #include <optional>
 #include <unistd.h>
 
 #include "hf2glsl/atomic_write.hpp"
 #include "hf2glsl/compile.hpp"
-#include "host/render/png_io.hpp"
+#include "host/render/png_rows.hpp"
 #include "host/render/renderer.hpp"
 #include "host/render/svg.hpp"
 #include "host/tool/frame_range.hpp"
 #include "host/tool/gl_device_cli.hpp"
+#include "host/tool/peak_memory.hpp"
 #include "host/tool/progress_line.hpp"
 #include "host/tool/stats_json.hpp"
 #include "host/tool/ticker.hpp"
@@ -99,6 +102,14 @@ CLI::App* add_render_command(CLI::App& app, RenderArguments& arguments) {
                        "0 as the file names (0-9: NAME_00.png to NAME_09.png), with the same "
                        "names and pictures as the whole run, to split a turntable across "
                        "processes or machines");
+    render
+        ->add_option("--tile-size", arguments.tile_size,
+                     "Draw the picture in tiles of N x N pixels (" +
+                         std::to_string(render::k_min_tile_size) +
+                         " or more), one after another, and write the PNG as they come: memory "
+                         "follows the tile size, not the picture's, and the picture is the same "
+                         "for every tile size")
+        ->capture_default_str();
     render->add_flag("--quiet", arguments.quiet,
                      "No progress line (otherwise shown on standard error when it is a "
                      "terminal, for every turntable and a picture that takes over a second)");
@@ -106,8 +117,10 @@ CLI::App* add_render_command(CLI::App& app, RenderArguments& arguments) {
                      "Print one JSON line on standard error: pixels, hits, mean_steps, max_steps, "
                      "field_evaluations, interval_evaluations, cut_short (pixel rays the GL "
                      "driver ended early), pixel_draws (draws of the pixel pass, more where rays "
-                     "cut short are continued), the milliseconds of each pass (ms) and the GL "
-                     "it ran on (gl: backend, vendor, renderer, version; null on the cpu)");
+                     "cut short are continued), tiles (how many the picture was drawn in), "
+                     "peak_rss_mib (the most memory the process held, MiB), the milliseconds "
+                     "of each pass (ms) and the GL it ran on (gl: backend, vendor, renderer, "
+                     "version; null on the cpu)");
     render->add_flag("--verbose", arguments.verbose,
                      "Say on standard error which GL renders: how the context was made, the GL "
                      "vendor, renderer and version");
@@ -146,6 +159,11 @@ int run_render(const RenderArguments& arguments) {
         make_render_options(arguments, ModelInfo{});
     } catch (const UsageError& e) {
         return fail(e.message, k_exit_usage);
+    }
+    if (arguments.tile_size < render::k_min_tile_size) {
+        return fail("bad --tile-size: expected at least " +
+                        std::to_string(render::k_min_tile_size) + " pixels",
+                    k_exit_usage);
     }
     if (arguments.turntable < 0 || arguments.turntable > k_max_turntable_frames) {
         return fail("bad --turntable: expected 1 to " + std::to_string(k_max_turntable_frames) +
@@ -207,9 +225,36 @@ int run_render(const RenderArguments& arguments) {
         options.azimuth = first.azimuth + 360.0 * frame / range->total;
         const std::string output = frame_path(arguments.output, frame);
         const std::string svg = frame_path(arguments.svg, frame);
-        const std::optional<render::RenderResult> result =
-            render::render_model(model, options, backend, gl, error);
-        if (!result) {
+        // The PNG is written as the bands of tiles come, into a temporary renamed over the
+        // output at the end; a failure removes it.
+        std::optional<AtomicFile> png_file = AtomicFile::open(output, error);
+        if (!png_file) {
+            return failed(error);
+        }
+        std::unique_ptr<render::PngRowWriter> png = render::PngRowWriter::start(
+            options.width, options.height,
+            [&png_file](std::string_view bytes, std::string& write_error) {
+                return png_file->write(bytes, write_error);
+            },
+            error);
+        if (!png) {
+            return failed(error);
+        }
+        render::TiledOutput tiled_output;
+        tiled_output.rows = [&png](std::span<const std::uint8_t> rows, std::string& write_error) {
+            return png->write_rows(rows, write_error);
+        };
+        tiled_output.keep_svg_parts = !svg.empty();
+        std::optional<render::TiledResult> result;
+        try {
+            result = render::render_tiled(model, options, backend, gl, arguments.tile_size,
+                                          tiled_output, error);
+        } catch (const std::bad_alloc&) {
+            return failed("not enough memory to render the " + std::to_string(options.width) + "x" +
+                          std::to_string(options.height) +
+                          " picture (a smaller --tile-size needs less)");
+        }
+        if (!result || !png->finish(error)) {
             return failed(error);
         }
         if (frame == range->first) {
@@ -217,17 +262,22 @@ int run_render(const RenderArguments& arguments) {
         }
         // The SVG first: when the PNG then fails, the SVG is removed again if it is new.
         const bool svg_existed = !svg.empty() && std::filesystem::exists(svg);
-        if (!svg.empty() && !write_file_atomically(svg, render::render_svg(*result), error)) {
+        if (!svg.empty() &&
+            !write_file_atomically(svg,
+                                   render::render_svg(result->width, result->height,
+                                                      result->strokes, result->line_ink),
+                                   error)) {
             return failed(error);
         }
-        if (!render::write_png(output, result->image, error)) {
+        if (!png_file->commit(error)) {
             if (!svg.empty() && !svg_existed) {
                 std::filesystem::remove(svg);
             }
             return failed(error);
         }
         if (arguments.stats) {
-            progress.message(stats_json(*result, arguments.backend));
+            progress.message(stats_json(result->stats, result->gl, arguments.backend, result->tiles,
+                                        peak_rss_mib()));
         }
         progress.frame_done();
     }

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "host/render/tiled_render.hpp"
 #include "host/tool/render_options_cli.hpp"
 
 namespace hf::tool {
@@ -27,6 +28,8 @@ struct RenderArguments : RenderOptionArguments {
     std::string frames;
     /// No progress line on standard error.
     bool quiet = false;
+    /// Side of the tiles a picture is drawn in (render_tiled), pixels.
+    int tile_size = render::k_default_tile_size;
 };
 
 /// Adds the `render` subcommand with every option (and its --help text) to `app`, filling

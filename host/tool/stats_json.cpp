@@ -4,8 +4,8 @@
 
 namespace hf::tool {
 
-std::string stats_json(const render::RenderResult& result, const std::string& backend) {
-    const render::RenderStats& stats = result.stats;
+std::string stats_json(const render::RenderStats& stats, const render::GlUsed& gl,
+                       const std::string& backend, int tiles, double peak_rss_mib) {
     Json json = {{"backend", backend},
                  {"pixels", stats.pixels},
                  {"hits", stats.hits},
@@ -14,13 +14,14 @@ std::string stats_json(const render::RenderResult& result, const std::string& ba
                  {"field_evaluations", stats.field_evaluations},
                  {"interval_evaluations", stats.interval_evaluations},
                  {"cut_short", stats.cut_short},
-                 {"pixel_draws", stats.pixel_draws}};
+                 {"pixel_draws", stats.pixel_draws},
+                 {"tiles", tiles},
+                 {"peak_rss_mib", json_number(peak_rss_mib, 1)}};
     Json ms = Json::object();
     for (const auto& [pass, pass_ms] : stats.pass_ms) {
         ms[pass] = json_number(pass_ms);
     }
     json["ms"] = ms;
-    const render::GlUsed& gl = result.gl;
     json["gl"] = gl.backend.empty() ? Json(nullptr)
                                     : Json{{"backend", gl.backend},
                                            {"vendor", gl.vendor},

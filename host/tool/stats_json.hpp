@@ -8,8 +8,10 @@
 namespace hf::tool {
 
 /// One JSON object on one line (no newline): `backend` (as typed: gpu or cpu), the counters of
-/// `result.stats`, "ms" with each pass's milliseconds in pass order, and "gl", the GL the
-/// render ran on (backend, vendor, renderer, version), null on the CPU.
-std::string stats_json(const render::RenderResult& result, const std::string& backend);
+/// `stats`, "tiles" (how many the picture was drawn in), "peak_rss_mib" (the process's peak
+/// resident memory so far, MiB), "ms" with each pass's milliseconds in pass order, and "gl",
+/// the GL the render ran on (backend, vendor, renderer, version), null on the CPU.
+std::string stats_json(const render::RenderStats& stats, const render::GlUsed& gl,
+                       const std::string& backend, int tiles, double peak_rss_mib);
 
 } // namespace hf::tool

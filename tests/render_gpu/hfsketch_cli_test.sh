@@ -32,7 +32,7 @@ check "the SVG has the lines as pen paths" grep -qE '<polyline stroke-width="[0-
     "$work/render.svg"
 check "--stats prints one line" test "$(lines "$work/stats.err")" -eq 1
 check "--stats prints a JSON object with the counters" grep -Eq \
-    '^\{"backend":"gpu","pixels":4800,"hits":[0-9]+,"mean_steps":[0-9.]+,"max_steps":[0-9]+,"field_evaluations":[0-9]+,"interval_evaluations":[0-9]+,"cut_short":0,"pixel_draws":1,"ms":\{"context":[0-9.]+,"shaders":[0-9.]+,"tiles":[0-9.]+,"megapixels":[0-9.]+,"pixels":[0-9.]+,"strokes":[0-9.]+,"lines":[0-9.]+,"composite":[0-9.]+,"readback":[0-9.]+,"outlines":[0-9.]+\},"gl":\{"backend":"EGL, [^"]+","vendor":"[^"]+","renderer":"[^"]+","version":"[0-9]\.[0-9][^"]*"\}\}$' \
+    '^\{"backend":"gpu","pixels":4800,"hits":[0-9]+,"mean_steps":[0-9.]+,"max_steps":[0-9]+,"field_evaluations":[0-9]+,"interval_evaluations":[0-9]+,"cut_short":0,"pixel_draws":1,"tiles":1,"peak_rss_mib":[0-9.]+,"ms":\{"context":[0-9.]+,"shaders":[0-9.]+,"tiles":[0-9.]+,"megapixels":[0-9.]+,"pixels":[0-9.]+,"strokes":[0-9.]+,"lines":[0-9.]+,"composite":[0-9.]+,"readback":[0-9.]+,"outlines":[0-9.]+\},"gl":\{"backend":"EGL, [^"]+","vendor":"[^"]+","renderer":"[^"]+","version":"[0-9]\.[0-9][^"]*"\}\}$' \
     "$work/stats.err"
 for style in shaded silhouette dither8 dither4 random; do
     "$hfsketch" render "$sphere" -o "$work/$style.png" --style "$style" --size 40x40 2> "$work/$style.err"
@@ -130,6 +130,27 @@ if command -v script > /dev/null; then
 else
     echo "script not found (util-linux): the terminal progress checks are skipped"
 fi
+# Tiles (--tile-size): the same picture for every tile size, PNG and SVG byte for byte, with
+# the same counters; tile sides that cut through blocks and strokes.
+counters() { sed -E 's/,"pixel_draws".*//' "$1"; }
+chair=$models/chair.hf
+"$hfsketch" render "$chair" -o "$work/whole.png" --svg "$work/whole.svg" --size 203x157 \
+    --stats 2> "$work/whole.err"
+for tile in 16 37 100; do
+    "$hfsketch" render "$chair" -o "$work/tiled_$tile.png" --svg "$work/tiled_$tile.svg" \
+        --size 203x157 --tile-size "$tile" --stats 2> "$work/tiled_$tile.err"
+    check "--tile-size $tile exits 0" test $? -eq 0
+    check "--tile-size $tile: the PNG is the whole picture's, byte for byte" \
+        cmp -s "$work/tiled_$tile.png" "$work/whole.png"
+    check "--tile-size $tile: the SVG is the whole picture's" \
+        cmp -s "$work/tiled_$tile.svg" "$work/whole.svg"
+    check "--tile-size $tile: the counters are the whole picture's" \
+        test "$(counters "$work/tiled_$tile.err")" = "$(counters "$work/whole.err")"
+done
+check "--tile-size 37 draws 6 x 5 tiles" grep -q '"tiles":30,' "$work/tiled_37.err"
+"$hfsketch" render "$chair" -o "$work/seed.png" --size 203x157 --tile-size 37 --seed 2
+check "another seed gives another picture (the checks above can fail)" \
+    test "$(cmp -s "$work/seed.png" "$work/whole.png"; echo $?)" -eq 1
 # The largest size, which GL (llvmpipe too) must allow.
 "$hfsketch" render "$sphere" -o "$work/widest.png" --style shaded --size 16384x1 \
     2> "$work/widest.err"
@@ -180,6 +201,9 @@ expect_failure "size 0" 2 \
 expect_failure "size 100000x100000" 2 \
     "^hfsketch render: bad --size '100000x100000': the image size 100000x100000 is too large: at most 16384 pixels per side$" \
     "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --size 100000x100000
+expect_failure "a tile size below 16" 2 \
+    "^hfsketch render: bad --tile-size: expected at least 16 pixels$" \
+    "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --tile-size 8
 expect_failure "a malformed size" 2 "^hfsketch render: bad --size 'big': expected WIDTHxHEIGHT" \
     "$sphere" -o "$work/keep.png" --size big
 expect_failure "unknown lines" 2 \

@@ -37,17 +37,19 @@ render::RenderResult gpu_result() {
 }
 
 TEST(StatsJson, IsOneLineWithTheCountersInOrder) {
-    const std::string text = stats_json(gpu_result(), "gpu");
+    const std::string text = stats_json(gpu_result().stats, gpu_result().gl, "gpu", 4, 123.456);
     EXPECT_EQ(text.find('\n'), std::string::npos) << text;
     const Json json = Json::parse(text);
     EXPECT_EQ(keys(json),
               (std::vector<std::string>{"backend", "pixels", "hits", "mean_steps", "max_steps",
                                         "field_evaluations", "interval_evaluations", "cut_short",
-                                        "pixel_draws", "ms", "gl"}));
+                                        "pixel_draws", "tiles", "peak_rss_mib", "ms", "gl"}));
     EXPECT_EQ(json["backend"], "gpu");
     EXPECT_EQ(json["pixels"], 4800);
     EXPECT_EQ(json["field_evaluations"], 12345678901LL);
     EXPECT_EQ(json["mean_steps"], 7.123);
+    EXPECT_EQ(json["tiles"], 4);
+    EXPECT_EQ(json["peak_rss_mib"], 123.5);
     EXPECT_EQ(keys(json["ms"]), (std::vector<std::string>{"tiles", "pixels", "readback"}));
     EXPECT_EQ(json["ms"]["tiles"], 1.235);
     EXPECT_EQ(json["ms"]["pixels"], 0.0);
@@ -58,9 +60,7 @@ TEST(StatsJson, IsOneLineWithTheCountersInOrder) {
 }
 
 TEST(StatsJson, GlIsNullOnTheCpu) {
-    render::RenderResult result = gpu_result();
-    result.gl = {};
-    EXPECT_TRUE(Json::parse(stats_json(result, "cpu"))["gl"].is_null());
+    EXPECT_TRUE(Json::parse(stats_json(gpu_result().stats, {}, "cpu", 1, 1.0))["gl"].is_null());
 }
 
 TEST(JsonNumber, RoundsAndWritesNullForWhatIsNotFinite) {

@@ -1,0 +1,131 @@
+#include "host/render/tiled_render.hpp"
+
+#include <algorithm>
+#include <memory>
+
+#include "host/context/egl_context.hpp"
+#include "host/context/osmesa_context.hpp"
+#include "host/cpu_reference/cpu_renderer.hpp"
+#include "host/render/gpu_renderer.hpp"
+#include "host/render/image_region.hpp"
+#include "host/render/renderer.hpp"
+#include "host/render/stopwatch.hpp"
+
+namespace hf::render {
+
+namespace {
+
+/// Renders one region of the picture; nullopt with `error` on failure.
+using RegionRender =
+    std::function<std::optional<RenderResult>(const ImageRegion& region, std::string& error)>;
+
+/// Draws every tile with `render_region`, band by band, into `output`.
+std::optional<TiledResult> draw_tiles(const RenderOptions& options, int tile_size,
+                                      const TiledOutput& output, const RegionRender& render_region,
+                                      TiledResult result, std::string& error) {
+    result.width = options.width;
+    result.height = options.height;
+    if (output.keep_svg_parts) {
+        result.line_ink.assign(whole_image(options).pixel_count(), 0);
+    }
+    const std::vector<ImageRegion> tiles = tile_regions(options.width, options.height, tile_size);
+    result.tiles = static_cast<int>(tiles.size());
+    std::vector<std::uint8_t> band;
+    for (std::size_t first = 0; first < tiles.size();) {
+        // The tiles of one band share its rows.
+        const ImageRegion& left = tiles[first];
+        band.assign(static_cast<std::size_t>(options.width) * static_cast<std::size_t>(left.height),
+                    0);
+        std::size_t next = first;
+        for (; next < tiles.size() && tiles[next].y == left.y; ++next) {
+            const ImageRegion& tile = tiles[next];
+            std::optional<RenderResult> part = render_region(tile, error);
+            if (!part) {
+                return std::nullopt;
+            }
+            for (int row = 0; row < tile.height; ++row) {
+                const auto from =
+                    part->image.pixels.begin() + static_cast<std::ptrdiff_t>(row) * tile.width;
+                std::copy(from, from + tile.width,
+                          band.begin() + static_cast<std::ptrdiff_t>(row) * options.width + tile.x);
+                if (output.keep_svg_parts) {
+                    const auto ink =
+                        part->line_ink.begin() + static_cast<std::ptrdiff_t>(row) * tile.width;
+                    std::copy(ink, ink + tile.width,
+                              result.line_ink.begin() +
+                                  static_cast<std::ptrdiff_t>(tile.y + row) * options.width +
+                                  tile.x);
+                }
+            }
+            if (output.keep_svg_parts) {
+                result.strokes.insert(result.strokes.end(), part->strokes.begin(),
+                                      part->strokes.end());
+            }
+            add_region_stats(result.stats, part->stats);
+        }
+        if (!output.rows(band, error)) {
+            return std::nullopt;
+        }
+        first = next;
+    }
+    // A whole render lists the strokes block by block, row-major; each tile lists its own so.
+    std::stable_sort(result.strokes.begin(), result.strokes.end(),
+                     [](const StrokeSegment& a, const StrokeSegment& b) {
+                         return a.block_y != b.block_y ? a.block_y < b.block_y
+                                                       : a.block_x < b.block_x;
+                     });
+    return result;
+}
+
+} // namespace
+
+std::optional<TiledResult> render_tiled(const CompileResult& model, const RenderOptions& options,
+                                        Backend backend, const GlChoice& gl, int tile_size,
+                                        const TiledOutput& output, std::string& error) {
+    if (!model.ok) {
+        error = "the model did not compile";
+        return std::nullopt;
+    }
+    if (!check_image_size(options, error)) {
+        return std::nullopt;
+    }
+    if (tile_size < k_min_tile_size) {
+        error = "the tile size " + std::to_string(tile_size) + " is too small: at least " +
+                std::to_string(k_min_tile_size) + " pixels";
+        return std::nullopt;
+    }
+    if (backend == Backend::Cpu) {
+        return draw_tiles(
+            options, std::max(options.width, options.height), output,
+            [&](const ImageRegion&, std::string&) -> std::optional<RenderResult> {
+                return render_cpu(model, options);
+            },
+            TiledResult{}, error);
+    }
+    Clock::time_point start = Clock::now();
+    std::unique_ptr<host::GlContext> context =
+        gl.api == GlApi::Egl ? host::create_egl_surfaceless_context(error, {gl.egl_device})
+                             : host::create_osmesa_context(error);
+    if (!context) {
+        return std::nullopt;
+    }
+    TiledResult result;
+    result.stats.pass_ms.emplace_back("context", milliseconds_since(start));
+    start = Clock::now();
+    // The renderer's GL objects go before the context that owns them.
+    std::optional<GpuRenderer> renderer = GpuRenderer::create(context->gl(), model, error);
+    if (!renderer) {
+        return std::nullopt;
+    }
+    result.stats.pass_ms.emplace_back("shaders", milliseconds_since(start));
+    result.gl = {context->backend(), context->gl_string(GL_VENDOR), context->gl_string(GL_RENDERER),
+                 context->gl_string(GL_VERSION), context->software_fallback()};
+    return draw_tiles(
+        options, tile_size, output,
+        [&](const ImageRegion& region, std::string& region_error) {
+            return renderer->render(options, region, region_error);
+        },
+        std::move(result), error);
+}
+
+} // namespace hf::render
