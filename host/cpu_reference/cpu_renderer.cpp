@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -26,235 +27,391 @@ std::size_t index_of(int x, int y, int width) {
            static_cast<std::size_t>(x);
 }
 
-/// The block grid of a render: n x n blocks, blocks_x x blocks_y of them, row-major.
-struct BlockGrid {
-    int n = 8;
-    int blocks_x = 0;
-    int blocks_y = 0;
-    std::vector<MegaPixel> blocks; ///< empty when the style does not use them
+/// What one ray or tile cost. Kept item by item, so that a region counts the items it owns
+/// and the regions of a tiling count every item once.
+struct Cost {
+    /// The ray's field evaluations along its march (its "steps"; 0 for a tile).
+    int steps = 0;
+    /// Evaluations at points (the march and the gradient) and over boxes.
+    long long points = 0;
+    long long intervals = 0;
 };
 
-/// Per-ray step counts, summed in a fixed order so the stats do not depend on the threads.
-struct StepTally {
-    long long rays = 0;
-    long long total = 0;
-    long long max = 0;
+EvaluationCounts counts_of(const hf::Evaluator& f) {
+    return EvaluationCounts{f.evaluation_count(), f.interval_count()};
+}
 
-    void add(int steps) {
+/// The cost of what `f` evaluated since `before`, with `steps` steps.
+Cost cost_since(const hf::Evaluator& f, const EvaluationCounts& before, int steps) {
+    return Cost{steps, f.evaluation_count() - before.points, f.interval_count() - before.intervals};
+}
+
+/// The costs of the items a region owns, summed in a fixed order so the stats do not depend
+/// on the threads.
+struct Tally {
+    long long rays = 0;
+    long long total_steps = 0;
+    long long max_steps = 0;
+    long long points = 0;
+    long long intervals = 0;
+
+    void add(const Cost& cost) {
+        points += cost.points;
+        intervals += cost.intervals;
+    }
+    void add_ray(const Cost& cost) {
         ++rays;
-        total += steps;
-        max = std::max(max, static_cast<long long>(steps));
+        total_steps += cost.steps;
+        max_steps = std::max(max_steps, static_cast<long long>(cost.steps));
+        add(cost);
     }
 };
 
-/// The tile bounds of the interval marching, tiles_x x tiles_y of them, row-major; empty for
-/// the other methods (rays then start at t0).
+/// The window's part of the block grid of a render: n x n blocks (first_x + x, first_y + y),
+/// x < blocks_x, y < blocks_y, row-major.
+struct BlockGrid {
+    int n = 8;
+    int first_x = 0;
+    int first_y = 0;
+    int blocks_x = 0;
+    int blocks_y = 0;
+    std::vector<MegaPixel> blocks; ///< empty when the style does not use them
+    std::vector<Cost> costs;
+
+    const MegaPixel& at_pixel(int i, int j) const {
+        return blocks[index_of(i / n - first_x, j / n - first_y, blocks_x)];
+    }
+};
+
+/// The window's part of the tile bounds of the interval marching: tiles (first_x + x,
+/// first_y + y), x < tiles_x, y < tiles_y, row-major, of the whole image's image_tiles_x x
+/// image_tiles_y; empty for the other methods (rays then start at t0).
 struct TileGrid {
+    int first_x = 0;
+    int first_y = 0;
     int tiles_x = 0;
     int tiles_y = 0;
+    int image_tiles_x = 0;
+    int image_tiles_y = 0;
     std::vector<TileBound> tiles;
+    std::vector<Cost> costs;
 
     /// The bound of the tile holding image point (px, py); nullptr without tiles.
     const TileBound* at(double px, double py) const {
         if (tiles.empty()) {
             return nullptr;
         }
-        const int tx = std::clamp(static_cast<int>(std::floor(px / k_tile_size)), 0, tiles_x - 1);
-        const int ty = std::clamp(static_cast<int>(std::floor(py / k_tile_size)), 0, tiles_y - 1);
+        // Clamped to the whole image's grid, as the whole render does (the centre of a partial
+        // block may lie beyond the image), then found in the window's part.
+        const int tx =
+            std::clamp(static_cast<int>(std::floor(px / k_tile_size)), 0, image_tiles_x - 1) -
+            first_x;
+        const int ty =
+            std::clamp(static_cast<int>(std::floor(py / k_tile_size)), 0, image_tiles_y - 1) -
+            first_y;
+        if (tx < 0 || ty < 0 || tx >= tiles_x || ty >= tiles_y) {
+            throw std::logic_error("render_cpu: a ray outside the tiles of its window");
+        }
         return &tiles[index_of(tx, ty, tiles_x)];
     }
 };
 
-void add_counts(RenderStats& stats, const EvaluationCounts& counts) {
-    stats.field_evaluations += counts.points;
-    stats.interval_evaluations += counts.intervals;
-}
-
-/// Pass "tiles" (interval marching only): the bound of every k_tile_size x k_tile_size tile.
-TileGrid tile_pass(const RenderSetup& setup, const hf::Evaluator& prototype, int threads,
-                   RenderStats& stats) {
+/// Pass "tiles" (interval marching only): the bound of every k_tile_size x k_tile_size tile
+/// that a pixel of `window` or the centre of one of its blocks lies in.
+TileGrid tile_pass(const RenderSetup& setup, const ImageRegion& window,
+                   const hf::Evaluator& prototype, int threads, RenderStats& stats) {
     TileGrid grid;
     if (setup.march_.marching != Marching::Interval) {
         return grid;
     }
     Clock::time_point start = Clock::now();
-    grid.tiles_x = megapixel_count(setup.options_.width, k_tile_size);
-    grid.tiles_y = megapixel_count(setup.options_.height, k_tile_size);
+    const RenderOptions& options = setup.options_;
+    const int n = megapixel_size(options.style);
+    // The centre of the window's last, partial block may lie beyond the window.
+    const bool blocks = uses_megapixels(options.style);
+    const int right = blocks ? n * megapixel_count(window.right(), n) : window.right();
+    const int bottom = blocks ? n * megapixel_count(window.bottom(), n) : window.bottom();
+    grid.image_tiles_x = megapixel_count(options.width, k_tile_size);
+    grid.image_tiles_y = megapixel_count(options.height, k_tile_size);
+    grid.first_x = window.x / k_tile_size;
+    grid.first_y = window.y / k_tile_size;
+    grid.tiles_x = std::min(megapixel_count(right, k_tile_size), grid.image_tiles_x) - grid.first_x;
+    grid.tiles_y =
+        std::min(megapixel_count(bottom, k_tile_size), grid.image_tiles_y) - grid.first_y;
     grid.tiles.resize(index_of(0, grid.tiles_y, grid.tiles_x));
-    add_counts(stats, parallel_rows(grid.tiles_y, threads, prototype, [&](hf::Evaluator& f, int ty) {
+    grid.costs.resize(grid.tiles.size());
+    parallel_rows(grid.tiles_y, threads, prototype, [&](hf::Evaluator& f, int ty) {
         for (int tx = 0; tx < grid.tiles_x; ++tx) {
-            grid.tiles[index_of(tx, ty, grid.tiles_x)] =
-                tile_bound(f, setup.camera_, setup.march_, tx, ty);
+            const EvaluationCounts before = counts_of(f);
+            const std::size_t k = index_of(tx, ty, grid.tiles_x);
+            grid.tiles[k] =
+                tile_bound(f, setup.camera_, setup.march_, grid.first_x + tx, grid.first_y + ty);
+            grid.costs[k] = cost_since(f, before, 0);
         }
-    }));
+    });
     stats.pass_ms.emplace_back("tiles", milliseconds_since(start));
     return grid;
 }
 
-/// Pass "megapixels": the centre ray of every block (styles that use blocks only).
-BlockGrid megapixel_pass(const RenderSetup& setup, const hf::Evaluator& prototype, int threads,
-                         const TileGrid& tiles, RenderStats& stats, StepTally& tally) {
+/// Pass "megapixels": the centre ray of every block that `window` touches (styles that use
+/// blocks only).
+BlockGrid megapixel_pass(const RenderSetup& setup, const ImageRegion& window,
+                         const hf::Evaluator& prototype, int threads, const TileGrid& tiles,
+                         RenderStats& stats) {
     const RenderOptions& options = setup.options_;
     BlockGrid grid;
     grid.n = megapixel_size(options.style);
-    grid.blocks_x = megapixel_count(options.width, grid.n);
-    grid.blocks_y = megapixel_count(options.height, grid.n);
+    grid.first_x = window.x / grid.n;
+    grid.first_y = window.y / grid.n;
+    grid.blocks_x = megapixel_count(window.right(), grid.n) - grid.first_x;
+    grid.blocks_y = megapixel_count(window.bottom(), grid.n) - grid.first_y;
     if (!uses_megapixels(options.style)) {
         return grid;
     }
     Clock::time_point start = Clock::now();
     grid.blocks.resize(index_of(0, grid.blocks_y, grid.blocks_x));
+    grid.costs.resize(grid.blocks.size());
     const double half = 0.5 * static_cast<double>(grid.n);
-    add_counts(stats, parallel_rows(grid.blocks_y, threads, prototype, [&](hf::Evaluator& f, int by) {
-        for (int bx = 0; bx < grid.blocks_x; ++bx) {
-            grid.blocks[index_of(bx, by, grid.blocks_x)] = shade_megapixel(
-                f, setup, grid.n, bx, by,
-                tiles.at(static_cast<double>(grid.n * bx) + half,
-                         static_cast<double>(grid.n * by) + half));
+    parallel_rows(grid.blocks_y, threads, prototype, [&](hf::Evaluator& f, int y) {
+        const int by = grid.first_y + y;
+        for (int x = 0; x < grid.blocks_x; ++x) {
+            const int bx = grid.first_x + x;
+            const EvaluationCounts before = counts_of(f);
+            const std::size_t k = index_of(x, y, grid.blocks_x);
+            grid.blocks[k] = shade_megapixel(f, setup, grid.n, bx, by,
+                                             tiles.at(static_cast<double>(grid.n * bx) + half,
+                                                      static_cast<double>(grid.n * by) + half));
+            grid.costs[k] = cost_since(f, before, grid.blocks[k].steps);
         }
-    }));
-    for (const MegaPixel& block : grid.blocks) {
-        tally.add(block.steps);
-    }
+    });
     stats.pass_ms.emplace_back("megapixels", milliseconds_since(start));
     return grid;
 }
 
-/// Pass "pixels": every pixel's own ray and its grey in the style, and its surfel (what the
-/// GPU's surface target holds). Fills the hit mask.
-void pixel_pass(const RenderSetup& setup, const hf::Evaluator& prototype, int threads,
-                const TileGrid& tiles, const BlockGrid& grid, RenderResult& result,
-                StepTally& tally, std::vector<Surfel>& surfels) {
+/// What the pixel pass found at the pixels of a window (row-major, window.width x
+/// window.height): grey in the style, hit, line ink, the surfel (what the GPU's surface target
+/// holds) and the cost of the pixel's ray.
+struct WindowPixels {
+    std::vector<std::uint8_t> grey;
+    std::vector<std::uint8_t> hit;
+    std::vector<std::uint8_t> ink;
+    std::vector<Surfel> surfels;
+    std::vector<Cost> costs;
+};
+
+/// Pass "pixels": every pixel's own ray over `window`.
+WindowPixels pixel_pass(const RenderSetup& setup, const ImageRegion& window,
+                        const hf::Evaluator& prototype, int threads, const TileGrid& tiles,
+                        const BlockGrid& grid, RenderStats& stats) {
     Clock::time_point start = Clock::now();
-    const int width = setup.options_.width;
-    const int height = setup.options_.height;
-    GreyImage& image = result.image;
-    image.width = width;
-    image.height = height;
-    image.pixels.assign(index_of(0, height, width), k_white);
-    std::vector<std::uint8_t>& hit = result.hit_mask;
-    hit.assign(image.pixels.size(), 0);
-    result.line_ink.assign(image.pixels.size(), 0);
+    WindowPixels pixels;
+    const std::size_t count = window.pixel_count();
+    pixels.grey.assign(count, k_white);
+    pixels.hit.assign(count, 0);
+    pixels.ink.assign(count, 0);
+    pixels.surfels.assign(count, Surfel{});
+    pixels.costs.assign(count, Cost{});
     const bool inks_lines = setup.options_.style != Style::Shaded;
-    std::vector<int> steps(image.pixels.size(), 0);
-    surfels.assign(image.pixels.size(), Surfel{});
     const bool contour = setup.options_.lines == Lines::Contour;
     const MegaPixel no_block;
-    add_counts(result.stats, parallel_rows(height, threads, prototype, [&](hf::Evaluator& f, int j) {
-        for (int i = 0; i < width; ++i) {
+    parallel_rows(window.height, threads, prototype, [&](hf::Evaluator& f, int y) {
+        const int j = window.y + y;
+        for (int x = 0; x < window.width; ++x) {
+            const int i = window.x + x;
             const double px = static_cast<double>(i) + 0.5;
             const double py = static_cast<double>(j) + 0.5;
+            const EvaluationCounts before = counts_of(f);
             RaySample pixel = trace_ray(f, setup, px, py, tiles.at(px, py));
-            const std::size_t k = index_of(i, j, width);
+            const std::size_t k = index_of(x, y, window.width);
+            pixels.costs[k] = cost_since(f, before, pixel.steps);
             if (pixel.hit) {
-                surfels[k] = make_surfel(setup.camera_, i, j, pixel.n, pixel.t);
+                pixels.surfels[k] = make_surfel(setup.camera_, i, j, pixel.n, pixel.t);
             }
             if (contour) {
                 pixel.silhouette = false;
             }
-            const MegaPixel& block =
-                grid.blocks.empty()
-                    ? no_block
-                    : grid.blocks[index_of(i / grid.n, j / grid.n, grid.blocks_x)];
-            image.pixels[k] = pixel_grey(setup, pixel, block, i, j);
-            hit[k] = pixel.hit ? 1 : 0;
-            result.line_ink[k] = pixel.hit && pixel.silhouette && inks_lines ? 1 : 0;
-            steps[k] = pixel.steps;
+            const MegaPixel& block = grid.blocks.empty() ? no_block : grid.at_pixel(i, j);
+            pixels.grey[k] = pixel_grey(setup, pixel, block, i, j);
+            pixels.hit[k] = pixel.hit ? 1 : 0;
+            pixels.ink[k] = pixel.hit && pixel.silhouette && inks_lines ? 1 : 0;
         }
-    }));
-    for (int s : steps) {
-        tally.add(s);
-    }
-    result.stats.pixels = static_cast<long long>(hit.size());
-    result.stats.hits = std::count(hit.begin(), hit.end(), std::uint8_t{1});
-    result.stats.pass_ms.emplace_back("pixels", milliseconds_since(start));
+    });
+    stats.pass_ms.emplace_back("pixels", milliseconds_since(start));
+    return pixels;
 }
 
-/// Pass "strokes": each block's segments (kept in result.strokes in block order), then their
-/// ink on every pixel that is not background.
-void stroke_pass(const RenderSetup& setup, const hf::Evaluator& prototype, int threads,
-                 const BlockGrid& grid, const std::vector<std::uint8_t>& hit,
+/// Pass "lines" (--lines contour): the line mask from the window's surfels, drawn black in
+/// every style but shaded (the GPU does this in its composite pass).
+void line_pass(const RenderSetup& setup, const ImageRegion& window, WindowPixels& pixels,
+               RenderStats& stats) {
+    Clock::time_point start = Clock::now();
+    const RenderOptions& options = setup.options_;
+    const std::vector<std::uint8_t> mask =
+        line_mask(pixels.surfels, window.width, window.height, options);
+    if (options.style != Style::Shaded) {
+        for (std::size_t k = 0; k < mask.size(); ++k) {
+            if (mask[k] != 0) {
+                pixels.grey[k] = k_black;
+                pixels.ink[k] = 1;
+            }
+        }
+    }
+    stats.pass_ms.emplace_back("lines", milliseconds_since(start));
+}
+
+/// The values of `window_values` (row-major over `window`) at the pixels of `region`, which
+/// lies inside the window.
+template <class T>
+std::vector<T> crop(std::vector<T>&& window_values, const ImageRegion& window,
+                    const ImageRegion& region) {
+    if (window == region) {
+        return std::move(window_values);
+    }
+    std::vector<T> values;
+    values.reserve(region.pixel_count());
+    for (int j = region.y; j < region.bottom(); ++j) {
+        const auto row =
+            window_values.begin() +
+            static_cast<std::ptrdiff_t>(index_of(region.x - window.x, j - window.y, window.width));
+        values.insert(values.end(), row, row + region.width);
+    }
+    return values;
+}
+
+/// Pass "strokes": the segments of each block of the window (result.strokes keeps those of the
+/// blocks `region` owns, in block order), then their ink on every pixel of the region that is
+/// not background.
+void stroke_pass(const RenderSetup& setup, const ImageRegion& region,
+                 const hf::Evaluator& prototype, int threads, const BlockGrid& grid,
                  RenderResult& result) {
     Clock::time_point start = Clock::now();
     const RenderOptions& options = setup.options_;
-    std::vector<BlockStrokes> strokes(grid.blocks.size());
-    for (int by = 0; by < grid.blocks_y; ++by) {
-        for (int bx = 0; bx < grid.blocks_x; ++bx) {
-            BlockStrokes& block = strokes[index_of(bx, by, grid.blocks_x)];
-            block = block_strokes(grid.blocks[index_of(bx, by, grid.blocks_x)], bx, by, options);
-            for (int k = 0; k < block.count; ++k) {
-                result.strokes.push_back(block.segments[static_cast<std::size_t>(k)]);
+    StrokeGrid strokes{grid.first_x, grid.first_y, grid.blocks_x, grid.blocks_y,
+                       std::vector<BlockStrokes>(grid.blocks.size())};
+    for (int y = 0; y < grid.blocks_y; ++y) {
+        const int by = grid.first_y + y;
+        for (int x = 0; x < grid.blocks_x; ++x) {
+            const int bx = grid.first_x + x;
+            const std::size_t k = index_of(x, y, grid.blocks_x);
+            BlockStrokes& block = strokes.blocks[k];
+            block = block_strokes(grid.blocks[k], bx, by, options);
+            if (!owns_cell(region, grid.n, bx, by)) {
+                continue;
+            }
+            for (int s = 0; s < block.count; ++s) {
+                result.strokes.push_back(block.segments[static_cast<std::size_t>(s)]);
             }
         }
     }
-    parallel_rows(options.height, threads, prototype, [&](hf::Evaluator&, int j) {
-        for (int i = 0; i < options.width; ++i) {
-            if (hit[index_of(i, j, options.width)] == 0) {
+    parallel_rows(region.height, threads, prototype, [&](hf::Evaluator&, int y) {
+        for (int x = 0; x < region.width; ++x) {
+            const std::size_t k = index_of(x, y, region.width);
+            if (result.hit_mask[k] == 0) {
                 continue;
             }
-            std::uint8_t& grey = result.image.pixels[index_of(i, j, options.width)];
-            grey = std::min(grey, grey_byte(stroke_ink(i, j, strokes, grid.blocks_x, grid.blocks_y,
+            std::uint8_t& grey = result.image.pixels[k];
+            grey = std::min(grey, grey_byte(stroke_ink(region.x + x, region.y + y, strokes,
                                                        options.stroke_length)));
         }
     });
     result.stats.pass_ms.emplace_back("strokes", milliseconds_since(start));
 }
 
-/// Pass "lines" (--lines contour): the line mask from the surfels, drawn black in every style
-/// but shaded (the GPU does this in its composite pass).
-void line_pass(const RenderSetup& setup, const std::vector<Surfel>& surfels, RenderResult& result) {
-    Clock::time_point start = Clock::now();
-    const RenderOptions& options = setup.options_;
-    const std::vector<std::uint8_t> mask =
-        line_mask(surfels, options.width, options.height, options);
-    if (options.style != Style::Shaded) {
-        for (std::size_t k = 0; k < mask.size(); ++k) {
-            if (mask[k] != 0) {
-                result.image.pixels[k] = k_black;
-                result.line_ink[k] = 1;
+/// The counters of the items `region` owns: the tiles and blocks whose top-left pixel lies in
+/// it, and its pixels' rays.
+void count_region(const ImageRegion& region, const ImageRegion& window, const TileGrid& tiles,
+                  const BlockGrid& grid, const WindowPixels& pixels, RenderStats& stats) {
+    Tally tally;
+    for (int y = 0; y < tiles.tiles_y; ++y) {
+        for (int x = 0; x < tiles.tiles_x; ++x) {
+            if (owns_cell(region, k_tile_size, tiles.first_x + x, tiles.first_y + y)) {
+                tally.add(tiles.costs[index_of(x, y, tiles.tiles_x)]);
             }
         }
     }
-    result.stats.pass_ms.emplace_back("lines", milliseconds_since(start));
+    if (!grid.costs.empty()) {
+        for (int y = 0; y < grid.blocks_y; ++y) {
+            for (int x = 0; x < grid.blocks_x; ++x) {
+                if (owns_cell(region, grid.n, grid.first_x + x, grid.first_y + y)) {
+                    tally.add_ray(grid.costs[index_of(x, y, grid.blocks_x)]);
+                }
+            }
+        }
+    }
+    for (int j = region.y; j < region.bottom(); ++j) {
+        for (int i = region.x; i < region.right(); ++i) {
+            tally.add_ray(pixels.costs[index_of(i - window.x, j - window.y, window.width)]);
+        }
+    }
+    stats.rays = tally.rays;
+    stats.total_steps = tally.total_steps;
+    stats.max_steps = tally.max_steps;
+    stats.mean_steps =
+        tally.rays > 0 ? static_cast<double>(tally.total_steps) / static_cast<double>(tally.rays)
+                       : 0.0;
+    stats.field_evaluations = tally.points;
+    stats.interval_evaluations = tally.intervals;
 }
 
 } // namespace
 
 RenderResult render_cpu(const CompileResult& model, const RenderOptions& options, int threads) {
+    return render_cpu(model, options, whole_image(options), threads);
+}
+
+RenderResult render_cpu(const CompileResult& model, const RenderOptions& options,
+                        const ImageRegion& region, int threads) {
     if (!model.ok || !model.program) {
         throw std::invalid_argument("render_cpu needs a successful compile");
     }
     if (options.width <= 0 || options.height <= 0) {
         throw std::invalid_argument("render_cpu needs a positive image size");
     }
+    if (region.width <= 0 || region.height <= 0 || region.x < 0 || region.y < 0 ||
+        region.right() > options.width || region.bottom() > options.height) {
+        throw std::invalid_argument("render_cpu needs a region that is not empty and lies "
+                                    "inside the image");
+    }
     const RenderSetup setup(options);
     const hf::Evaluator prototype(model.program, options.params);
+    const ImageRegion window = render_window(region, options);
     RenderResult result;
-    StepTally tally;
 
-    const TileGrid tiles = tile_pass(setup, prototype, threads, result.stats);
-    const BlockGrid grid = megapixel_pass(setup, prototype, threads, tiles, result.stats, tally);
-    std::vector<Surfel> surfels;
-    pixel_pass(setup, prototype, threads, tiles, grid, result, tally, surfels);
+    const TileGrid tiles = tile_pass(setup, window, prototype, threads, result.stats);
+    const BlockGrid grid = megapixel_pass(setup, window, prototype, threads, tiles, result.stats);
+    WindowPixels pixels = pixel_pass(setup, window, prototype, threads, tiles, grid, result.stats);
     if (options.lines == Lines::Contour) {
-        line_pass(setup, surfels, result);
+        line_pass(setup, window, pixels, result.stats);
     }
-    result.hit_t.resize(surfels.size());
-    for (std::size_t k = 0; k < surfels.size(); ++k) {
-        result.hit_t[k] = static_cast<float>(surfels[k].t);
+    count_region(region, window, tiles, grid, pixels, result.stats);
+    result.image.width = region.width;
+    result.image.height = region.height;
+    result.image.pixels = crop(std::move(pixels.grey), window, region);
+    result.hit_mask = crop(std::move(pixels.hit), window, region);
+    result.line_ink = crop(std::move(pixels.ink), window, region);
+    result.hit_t.reserve(region.pixel_count());
+    for (int j = region.y; j < region.bottom(); ++j) {
+        for (int i = region.x; i < region.right(); ++i) {
+            result.hit_t.push_back(static_cast<float>(
+                pixels.surfels[index_of(i - window.x, j - window.y, window.width)].t));
+        }
     }
+    result.stats.pixels = static_cast<long long>(region.pixel_count());
+    result.stats.hits = std::count(result.hit_mask.begin(), result.hit_mask.end(), std::uint8_t{1});
     if (options.style == Style::Strokes) {
-        stroke_pass(setup, prototype, threads, grid, result.hit_mask, result);
+        stroke_pass(setup, region, prototype, threads, grid, result);
     }
 
-    // Pass "outlines": the boundary of the hit mask (RenderResult::outlines).
+    // Pass "outlines": the boundary of the region's hit mask (RenderResult::outlines).
     Clock::time_point start = Clock::now();
-    result.outlines = trace_outlines(result.hit_mask, options.width, options.height);
+    result.outlines = trace_outlines(result.hit_mask, region.width, region.height);
+    const glm::dvec2 corner(static_cast<double>(region.x), static_cast<double>(region.y));
+    for (std::vector<glm::dvec2>& outline : result.outlines) {
+        for (glm::dvec2& point : outline) {
+            point += corner;
+        }
+    }
     result.stats.pass_ms.emplace_back("outlines", milliseconds_since(start));
-
-    result.stats.max_steps = tally.max;
-    result.stats.mean_steps =
-        tally.rays > 0 ? static_cast<double>(tally.total) / static_cast<double>(tally.rays) : 0.0;
     return result;
 }
 

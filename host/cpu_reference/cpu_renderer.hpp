@@ -4,20 +4,41 @@
 
 #include "hf2glsl/compile.hpp"
 #include "host/render/image.hpp"
+#include "host/render/image_region.hpp"
 #include "host/render/render_options.hpp"
 
 namespace hf::render {
 
-/// Renders `model` (a successful compile) with `options` on `threads` threads (0: one per
-/// core). Deterministic: the result does not depend on the thread count.
+/// Renders the whole image of `options`: render_cpu(model, options, whole_image(options),
+/// threads).
+RenderResult render_cpu(const CompileResult& model, const RenderOptions& options, int threads = 0);
+
+/// Renders `region` of the image of `options` from `model` (a successful compile) on `threads`
+/// threads (0: one per core): every value is what the whole render has there, byte for byte.
+/// The passes draw render_window(region, options) only, at the whole image's pixel, block and
+/// tile coordinates, so memory grows with the window, not the image. Deterministic: the result
+/// does not depend on the thread count.
 /// Passes, in order (each listed in stats.pass_ms when it ran): "tiles" (the tile bounds of
 /// the interval marching), "megapixels" (block centre rays; dither, random and strokes styles),
-/// "pixels", "strokes" (strokes style), "outlines".
-/// stats.mean_steps / max_steps are over every ray cast (pixel and block centre rays; a ray
-/// that misses the bbox counts 0); stats.field_evaluations also counts gradients, and
-/// stats.interval_evaluations the interval evaluations of the rays and the tiles.
-/// Throws std::invalid_argument when `model` is not a successful compile or the image size is
-/// not positive.
-RenderResult render_cpu(const CompileResult& model, const RenderOptions& options, int threads = 0);
+/// "pixels", "lines" (--lines contour), "strokes" (strokes style), "outlines".
+/// The result (the GPU renderer's region render gives the same):
+/// - image, hit_mask, line_ink, hit_t: region.width x region.height, the region's pixels,
+///   row-major;
+/// - strokes: those of the blocks the region owns (owns_cell(region, n, bx, by)), in the whole
+///   image's pixel coordinates, blocks in row-major order of the block grid, each block's
+///   strokes in their order k;
+/// - outlines: trace_outlines of the region's hit mask, moved by (region.x, region.y) into the
+///   whole image's pixel coordinates;
+/// - stats: pixels and hits of the region; rays, total_steps, max_steps, mean_steps
+///   (total_steps / rays), field_evaluations and interval_evaluations over the pixel rays of
+///   the region's pixels, the centre rays of the blocks it owns and the tile pass's tiles it
+///   owns (owns_cell(region, k_tile_size, tx, ty)), so that add_region_stats over the regions
+///   of a tiling gives the whole render's counters (pass_ms aside). A ray that misses the bbox
+///   counts with 0 steps; field_evaluations also counts gradients, and interval_evaluations
+///   the interval evaluations of the rays and the tiles.
+/// Throws std::invalid_argument when `model` is not a successful compile, the image size is
+/// not positive, or `region` is empty or not inside the image.
+RenderResult render_cpu(const CompileResult& model, const RenderOptions& options,
+                        const ImageRegion& region, int threads = 0);
 
 } // namespace hf::render

@@ -70,7 +70,9 @@ int pair_edge(const Surfel& a, const Surfel& b, double cos_crease);
 bool crease_through(const Surfel& a, const Surfel& m, const Surfel& p, double cos_crease);
 
 /// The line mask of a W x H image of surfels (row-major): 1 where a pixel is on a contour or
-/// crease line, else 0.
+/// crease line, else 0. The rules read only the surfels and the pixels' offsets from each
+/// other, so the surfels may be a render window's (made at the whole image's pixels); the
+/// array's edges count as the image's, which is right for the pixels of the window's region.
 std::vector<std::uint8_t> line_mask(const std::vector<Surfel>& surfels, int width, int height,
                                     const RenderOptions& options);
 

@@ -51,23 +51,22 @@ BlockStrokes block_strokes(const MegaPixel& block, int bx, int by, const RenderO
     return strokes;
 }
 
-double stroke_ink(int i, int j, const std::vector<BlockStrokes>& blocks, int blocks_x, int blocks_y,
-                  double stroke_length) {
+double stroke_ink(int i, int j, const StrokeGrid& grid, double stroke_length) {
     glm::dvec2 q(static_cast<double>(i) + 0.5, static_cast<double>(j) + 0.5);
     double reach = stroke_reach(stroke_length);
     // Blocks whose centre (8 b + 4) lies within `reach` of the pixel centre.
-    int bx0 = std::max(0, static_cast<int>(std::floor((q.x - reach - 4.0) / k_block)));
-    int bx1 =
-        std::min(blocks_x - 1, static_cast<int>(std::floor((q.x + reach - 4.0) / k_block)) + 1);
-    int by0 = std::max(0, static_cast<int>(std::floor((q.y - reach - 4.0) / k_block)));
-    int by1 =
-        std::min(blocks_y - 1, static_cast<int>(std::floor((q.y + reach - 4.0) / k_block)) + 1);
+    int bx0 = std::max(grid.first_x, static_cast<int>(std::floor((q.x - reach - 4.0) / k_block)));
+    int bx1 = std::min(grid.first_x + grid.blocks_x - 1,
+                       static_cast<int>(std::floor((q.x + reach - 4.0) / k_block)) + 1);
+    int by0 = std::max(grid.first_y, static_cast<int>(std::floor((q.y - reach - 4.0) / k_block)));
+    int by1 = std::min(grid.first_y + grid.blocks_y - 1,
+                       static_cast<int>(std::floor((q.y + reach - 4.0) / k_block)) + 1);
     double ink = 1.0;
     for (int by = by0; by <= by1; ++by) {
         for (int bx = bx0; bx <= bx1; ++bx) {
-            const BlockStrokes& strokes =
-                blocks[static_cast<std::size_t>(by) * static_cast<std::size_t>(blocks_x) +
-                       static_cast<std::size_t>(bx)];
+            const BlockStrokes& strokes = grid.blocks[static_cast<std::size_t>(by - grid.first_y) *
+                                                          static_cast<std::size_t>(grid.blocks_x) +
+                                                      static_cast<std::size_t>(bx - grid.first_x)];
             for (int k = 0; k < strokes.count; ++k) {
                 const StrokeSegment& segment = strokes.segments[static_cast<std::size_t>(k)];
                 if (segment_distance(q, segment.from, segment.to) < k_stroke_half_width) {

@@ -28,10 +28,20 @@ int block_stroke_count(const MegaPixel& block, bool crosshatch);
 /// `options.stroke_length` long, grey 0.75 E_block.
 BlockStrokes block_strokes(const MegaPixel& block, int bx, int by, const RenderOptions& options);
 
-/// Darkest grey (0..1) of the strokes of the blocks around pixel (i, j) whose segment passes
-/// within 0.5 of the pixel centre; 1 (white) when none does. `blocks` is row-major,
-/// `blocks_x` x `blocks_y`.
-double stroke_ink(int i, int j, const std::vector<BlockStrokes>& blocks, int blocks_x, int blocks_y,
-                  double stroke_length);
+/// The strokes of a rectangle of the image's block grid: blocks (first_x + x, first_y + y),
+/// x < blocks_x, y < blocks_y, row-major (the whole grid, or a render window's part of it).
+struct StrokeGrid {
+    int first_x = 0;
+    int first_y = 0;
+    int blocks_x = 0;
+    int blocks_y = 0;
+    std::vector<BlockStrokes> blocks;
+};
+
+/// Darkest grey (0..1) of the strokes of the blocks around pixel (i, j) of the image whose
+/// segment passes within 0.5 of the pixel centre; 1 (white) when none does. Blocks outside
+/// `grid` count as having none: right at the image's edges, and for a window's grid right for
+/// the pixels its margin was grown for (window_margin).
+double stroke_ink(int i, int j, const StrokeGrid& grid, double stroke_length);
 
 } // namespace hf::render
