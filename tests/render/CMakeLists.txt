@@ -18,6 +18,7 @@ add_executable(render_tests
     sphere_analytic_test.cpp
     render_paths_test.cpp
     determinism_test.cpp
+    region_render_test.cpp
     driver_log_test.cpp)
 target_link_libraries(render_tests
     PRIVATE render_test_support hfsketch_render_core GTest::gtest_main hfsketch_warnings)
