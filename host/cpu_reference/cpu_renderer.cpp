@@ -1,6 +1,7 @@
 #include "host/cpu_reference/cpu_renderer.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -102,17 +103,17 @@ struct TileGrid {
             return nullptr;
         }
         // Clamped to the whole image's grid, as the whole render does (the centre of a partial
-        // block may lie beyond the image), then found in the window's part.
+        // block may lie beyond the image), then found in the window's part, which tile_pass
+        // makes large enough (the clamp there only keeps a bug from reading outside it).
         const int tx =
             std::clamp(static_cast<int>(std::floor(px / k_tile_size)), 0, image_tiles_x - 1) -
             first_x;
         const int ty =
             std::clamp(static_cast<int>(std::floor(py / k_tile_size)), 0, image_tiles_y - 1) -
             first_y;
-        if (tx < 0 || ty < 0 || tx >= tiles_x || ty >= tiles_y) {
-            throw std::logic_error("render_cpu: a ray outside the tiles of its window");
-        }
-        return &tiles[index_of(tx, ty, tiles_x)];
+        assert(tx >= 0 && ty >= 0 && tx < tiles_x && ty < tiles_y);
+        return &tiles[index_of(std::clamp(tx, 0, tiles_x - 1), std::clamp(ty, 0, tiles_y - 1),
+                               tiles_x)];
     }
 };
 
