@@ -57,6 +57,9 @@ std::vector<RegionCase> region_cases() {
                                [](RenderOptions& o) { o.lines = Lines::Paper; }});
     cases.push_back(RegionCase{"cube_silhouette_paper_lines", "cube.hf", Style::Silhouette,
                                [](RenderOptions& o) { o.lines = Lines::Paper; }});
+    // No margin: the centre of a block a region owns may lie beyond its window.
+    cases.push_back(RegionCase{"gimbal_dither8_paper_lines", "gimbal.hf", Style::Dither8,
+                               [](RenderOptions& o) { o.lines = Lines::Paper; }});
     cases.push_back(RegionCase{"cube_dither8_width_9_5", "cube.hf", Style::Dither8,
                                [](RenderOptions& o) { o.line_width = 9.5; }});
     cases.push_back(RegionCase{"sphere_strokes_long_crosshatch", "sphere.hf", Style::Strokes,
