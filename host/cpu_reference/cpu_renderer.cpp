@@ -47,8 +47,8 @@ Cost cost_since(const hf::Evaluator& f, const EvaluationCounts& before, int step
     return Cost{steps, f.evaluation_count() - before.points, f.interval_count() - before.intervals};
 }
 
-/// The costs of the items a region owns, summed in a fixed order so the stats do not depend
-/// on the threads.
+/// The costs of the items a region owns. Each pass tallies row by row and adds the rows up in
+/// order, so the stats do not depend on the threads.
 struct Tally {
     long long rays = 0;
     long long total_steps = 0;
@@ -66,6 +66,15 @@ struct Tally {
         max_steps = std::max(max_steps, static_cast<long long>(cost.steps));
         add(cost);
     }
+    void add_rows(const std::vector<Tally>& rows) {
+        for (const Tally& row : rows) {
+            rays += row.rays;
+            total_steps += row.total_steps;
+            max_steps = std::max(max_steps, row.max_steps);
+            points += row.points;
+            intervals += row.intervals;
+        }
+    }
 };
 
 /// The window's part of the block grid of a render: n x n blocks (first_x + x, first_y + y),
@@ -77,7 +86,6 @@ struct BlockGrid {
     int blocks_x = 0;
     int blocks_y = 0;
     std::vector<MegaPixel> blocks; ///< empty when the style does not use them
-    std::vector<Cost> costs;
 
     const MegaPixel& at_pixel(int i, int j) const {
         return blocks[index_of(i / n - first_x, j / n - first_y, blocks_x)];
@@ -95,7 +103,6 @@ struct TileGrid {
     int image_tiles_x = 0;
     int image_tiles_y = 0;
     std::vector<TileBound> tiles;
-    std::vector<Cost> costs;
 
     /// The bound of the tile holding image point (px, py); nullptr without tiles.
     const TileBound* at(double px, double py) const {
@@ -118,9 +125,10 @@ struct TileGrid {
 };
 
 /// Pass "tiles" (interval marching only): the bound of every k_tile_size x k_tile_size tile
-/// that a pixel of `window` or the centre of one of its blocks lies in.
-TileGrid tile_pass(const RenderSetup& setup, const ImageRegion& window,
-                   const hf::Evaluator& prototype, int threads, RenderStats& stats) {
+/// that a pixel of `window` or the centre of one of its blocks lies in; tallies the tiles that
+/// `region` owns.
+TileGrid tile_pass(const RenderSetup& setup, const ImageRegion& window, const ImageRegion& region,
+                   const hf::Evaluator& prototype, int threads, RenderStats& stats, Tally& tally) {
     TileGrid grid;
     if (setup.march_.marching != Marching::Interval) {
         return grid;
@@ -140,25 +148,29 @@ TileGrid tile_pass(const RenderSetup& setup, const ImageRegion& window,
     grid.tiles_y =
         std::min(megapixel_count(bottom, k_tile_size), grid.image_tiles_y) - grid.first_y;
     grid.tiles.resize(index_of(0, grid.tiles_y, grid.tiles_x));
-    grid.costs.resize(grid.tiles.size());
-    parallel_rows(grid.tiles_y, threads, prototype, [&](hf::Evaluator& f, int ty) {
-        for (int tx = 0; tx < grid.tiles_x; ++tx) {
+    std::vector<Tally> rows(static_cast<std::size_t>(grid.tiles_y));
+    parallel_rows(grid.tiles_y, threads, prototype, [&](hf::Evaluator& f, int y) {
+        const int ty = grid.first_y + y;
+        for (int x = 0; x < grid.tiles_x; ++x) {
+            const int tx = grid.first_x + x;
             const EvaluationCounts before = counts_of(f);
-            const std::size_t k = index_of(tx, ty, grid.tiles_x);
-            grid.tiles[k] =
-                tile_bound(f, setup.camera_, setup.march_, grid.first_x + tx, grid.first_y + ty);
-            grid.costs[k] = cost_since(f, before, 0);
+            grid.tiles[index_of(x, y, grid.tiles_x)] =
+                tile_bound(f, setup.camera_, setup.march_, tx, ty);
+            if (owns_cell(region, k_tile_size, tx, ty)) {
+                rows[static_cast<std::size_t>(y)].add(cost_since(f, before, 0));
+            }
         }
     });
+    tally.add_rows(rows);
     stats.pass_ms.emplace_back("tiles", milliseconds_since(start));
     return grid;
 }
 
 /// Pass "megapixels": the centre ray of every block that `window` touches (styles that use
-/// blocks only).
+/// blocks only); tallies the blocks that `region` owns.
 BlockGrid megapixel_pass(const RenderSetup& setup, const ImageRegion& window,
-                         const hf::Evaluator& prototype, int threads, const TileGrid& tiles,
-                         RenderStats& stats) {
+                         const ImageRegion& region, const hf::Evaluator& prototype, int threads,
+                         const TileGrid& tiles, RenderStats& stats, Tally& tally) {
     const RenderOptions& options = setup.options_;
     BlockGrid grid;
     grid.n = megapixel_size(options.style);
@@ -171,7 +183,7 @@ BlockGrid megapixel_pass(const RenderSetup& setup, const ImageRegion& window,
     }
     Clock::time_point start = Clock::now();
     grid.blocks.resize(index_of(0, grid.blocks_y, grid.blocks_x));
-    grid.costs.resize(grid.blocks.size());
+    std::vector<Tally> rows(static_cast<std::size_t>(grid.blocks_y));
     const double half = 0.5 * static_cast<double>(grid.n);
     parallel_rows(grid.blocks_y, threads, prototype, [&](hf::Evaluator& f, int y) {
         const int by = grid.first_y + y;
@@ -182,28 +194,32 @@ BlockGrid megapixel_pass(const RenderSetup& setup, const ImageRegion& window,
             grid.blocks[k] = shade_megapixel(f, setup, grid.n, bx, by,
                                              tiles.at(static_cast<double>(grid.n * bx) + half,
                                                       static_cast<double>(grid.n * by) + half));
-            grid.costs[k] = cost_since(f, before, grid.blocks[k].steps);
+            if (owns_cell(region, grid.n, bx, by)) {
+                rows[static_cast<std::size_t>(y)].add_ray(
+                    cost_since(f, before, grid.blocks[k].steps));
+            }
         }
     });
+    tally.add_rows(rows);
     stats.pass_ms.emplace_back("megapixels", milliseconds_since(start));
     return grid;
 }
 
 /// What the pixel pass found at the pixels of a window (row-major, window.width x
-/// window.height): grey in the style, hit, line ink, the surfel (what the GPU's surface target
-/// holds) and the cost of the pixel's ray.
+/// window.height): grey in the style, hit, line ink and the surfel (what the GPU's surface
+/// target holds).
 struct WindowPixels {
     std::vector<std::uint8_t> grey;
     std::vector<std::uint8_t> hit;
     std::vector<std::uint8_t> ink;
     std::vector<Surfel> surfels;
-    std::vector<Cost> costs;
 };
 
-/// Pass "pixels": every pixel's own ray over `window`.
+/// Pass "pixels": every pixel's own ray over `window`; tallies the rays of `region`'s pixels.
 WindowPixels pixel_pass(const RenderSetup& setup, const ImageRegion& window,
-                        const hf::Evaluator& prototype, int threads, const TileGrid& tiles,
-                        const BlockGrid& grid, RenderStats& stats) {
+                        const ImageRegion& region, const hf::Evaluator& prototype, int threads,
+                        const TileGrid& tiles, const BlockGrid& grid, RenderStats& stats,
+                        Tally& tally) {
     Clock::time_point start = Clock::now();
     WindowPixels pixels;
     const std::size_t count = window.pixel_count();
@@ -211,7 +227,7 @@ WindowPixels pixel_pass(const RenderSetup& setup, const ImageRegion& window,
     pixels.hit.assign(count, 0);
     pixels.ink.assign(count, 0);
     pixels.surfels.assign(count, Surfel{});
-    pixels.costs.assign(count, Cost{});
+    std::vector<Tally> rows(static_cast<std::size_t>(window.height));
     const bool inks_lines = setup.options_.style != Style::Shaded;
     const bool contour = setup.options_.lines == Lines::Contour;
     const MegaPixel no_block;
@@ -224,7 +240,9 @@ WindowPixels pixel_pass(const RenderSetup& setup, const ImageRegion& window,
             const EvaluationCounts before = counts_of(f);
             RaySample pixel = trace_ray(f, setup, px, py, tiles.at(px, py));
             const std::size_t k = index_of(x, y, window.width);
-            pixels.costs[k] = cost_since(f, before, pixel.steps);
+            if (region.contains(i, j)) {
+                rows[static_cast<std::size_t>(y)].add_ray(cost_since(f, before, pixel.steps));
+            }
             if (pixel.hit) {
                 pixels.surfels[k] = make_surfel(setup.camera_, i, j, pixel.n, pixel.t);
             }
@@ -237,6 +255,7 @@ WindowPixels pixel_pass(const RenderSetup& setup, const ImageRegion& window,
             pixels.ink[k] = pixel.hit && pixel.silhouette && inks_lines ? 1 : 0;
         }
     });
+    tally.add_rows(rows);
     stats.pass_ms.emplace_back("pixels", milliseconds_since(start));
     return pixels;
 }
@@ -318,32 +337,8 @@ void stroke_pass(const RenderSetup& setup, const ImageRegion& region,
     result.stats.pass_ms.emplace_back("strokes", milliseconds_since(start));
 }
 
-/// The counters of the items `region` owns: the tiles and blocks whose top-left pixel lies in
-/// it, and its pixels' rays.
-void count_region(const ImageRegion& region, const ImageRegion& window, const TileGrid& tiles,
-                  const BlockGrid& grid, const WindowPixels& pixels, RenderStats& stats) {
-    Tally tally;
-    for (int y = 0; y < tiles.tiles_y; ++y) {
-        for (int x = 0; x < tiles.tiles_x; ++x) {
-            if (owns_cell(region, k_tile_size, tiles.first_x + x, tiles.first_y + y)) {
-                tally.add(tiles.costs[index_of(x, y, tiles.tiles_x)]);
-            }
-        }
-    }
-    if (!grid.costs.empty()) {
-        for (int y = 0; y < grid.blocks_y; ++y) {
-            for (int x = 0; x < grid.blocks_x; ++x) {
-                if (owns_cell(region, grid.n, grid.first_x + x, grid.first_y + y)) {
-                    tally.add_ray(grid.costs[index_of(x, y, grid.blocks_x)]);
-                }
-            }
-        }
-    }
-    for (int j = region.y; j < region.bottom(); ++j) {
-        for (int i = region.x; i < region.right(); ++i) {
-            tally.add_ray(pixels.costs[index_of(i - window.x, j - window.y, window.width)]);
-        }
-    }
+/// Writes the tally of a region's rays, blocks and tiles into its counters.
+void write_counts(const Tally& tally, RenderStats& stats) {
     stats.rays = tally.rays;
     stats.total_steps = tally.total_steps;
     stats.max_steps = tally.max_steps;
@@ -377,14 +372,18 @@ RenderResult render_cpu(const CompileResult& model, const RenderOptions& options
     const hf::Evaluator prototype(model.program, options.params);
     const ImageRegion window = render_window(region, options);
     RenderResult result;
+    Tally tally;
 
-    const TileGrid tiles = tile_pass(setup, window, prototype, threads, result.stats);
-    const BlockGrid grid = megapixel_pass(setup, window, prototype, threads, tiles, result.stats);
-    WindowPixels pixels = pixel_pass(setup, window, prototype, threads, tiles, grid, result.stats);
+    const TileGrid tiles =
+        tile_pass(setup, window, region, prototype, threads, result.stats, tally);
+    const BlockGrid grid =
+        megapixel_pass(setup, window, region, prototype, threads, tiles, result.stats, tally);
+    WindowPixels pixels =
+        pixel_pass(setup, window, region, prototype, threads, tiles, grid, result.stats, tally);
     if (options.lines == Lines::Contour) {
         line_pass(setup, window, pixels, result.stats);
     }
-    count_region(region, window, tiles, grid, pixels, result.stats);
+    write_counts(tally, result.stats);
     result.image.width = region.width;
     result.image.height = region.height;
     result.image.pixels = crop(std::move(pixels.grey), window, region);
