@@ -360,8 +360,10 @@ RaySample trace_ray(vec2 point, bool tile_pass, inout TileBound tile, int resume
         // first inside, which a resumed search finds again at once): the evaluation that met
         // the loop limit has not been used.
         status = k_status_cut_short;
-        resume_at = k;
     }
+    // Where a search cut short goes on; after a hit of the grid, its first grid point inside
+    // (what the mega-pixel pass resumes from when the particle search is cut short).
+    resume_at = k;
     tile.intervals = result.intervals;
     if (result.hit) {
         result.silhouette = is_silhouette(result.n, result.v, u_threshold);
@@ -397,6 +399,27 @@ void main() {
     int status;
     int resume_at;
     RaySample result = trace_ray(point, tile_pass, tile, resume_from, status, resume_at);
+    MegaPixel centre_block = no_megapixel();
+    if (megapixel_pass) {
+        if (status == k_status_cut_short) {
+            // No centre yet: a resumed draw looks for it from resume_at (the Lipschitz stepping
+            // is not resumed, its block has none).
+            result.hit = false;
+        }
+        centre_block = megapixel_from_centre(result, u_right, u_up);
+        if (centre_block.has_centre && u_stroke_anchor == k_anchor_surface &&
+            u_style == k_style_strokes) {
+            select_particles(result.p, result.n, result.v, image_cell.x, image_cell.y,
+                             centre_block);
+            if (!loops_intact() && u_marching != k_marching_lipschitz) {
+                // The loop limit ended the particle search early, which would leave the block
+                // particles that depend on its neighbours in the draw: a resumed draw finds
+                // the hit again from its first grid point inside and searches afresh.
+                status = k_status_cut_short;
+                centre_block = no_megapixel();
+            }
+        }
+    }
     o_surface = vec4(0.0, 0.0, 0.0, -1.0);
     o_particles = vec4(0.0);
     if (tile_pass) {
@@ -410,17 +433,6 @@ void main() {
         atomicAdd(u_progress.advanced_rays, 1u);
     }
     if (megapixel_pass) {
-        if (status == k_status_cut_short) {
-            // No centre yet: a resumed draw looks for it from resume_at (the Lipschitz stepping
-            // is not resumed, its block has none).
-            result.hit = false;
-        }
-        MegaPixel centre_block = megapixel_from_centre(result, u_right, u_up);
-        if (centre_block.has_centre && u_stroke_anchor == k_anchor_surface &&
-            u_style == k_style_strokes) {
-            select_particles(result.p, result.n, result.v, image_cell.x, image_cell.y,
-                             centre_block);
-        }
         ivec2 counts = megapixel_counts(earlier);
         o_texel = encode_megapixel(centre_block, result.evaluations + counts.x,
                                    result.intervals + counts.y);

@@ -96,9 +96,9 @@ std::optional<TiledResult> render_tiled(const CompileResult& model, const Render
     }
     if (backend == Backend::Cpu) {
         return draw_tiles(
-            options, std::max(options.width, options.height), output,
-            [&](const ImageRegion&, std::string&) -> std::optional<RenderResult> {
-                return render_cpu(model, options);
+            options, tile_size, output,
+            [&](const ImageRegion& region, std::string&) -> std::optional<RenderResult> {
+                return render_cpu(model, options, region);
             },
             TiledResult{}, error);
     }
