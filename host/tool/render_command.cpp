@@ -255,6 +255,9 @@ int run_render(const RenderArguments& arguments) {
                           " picture (a smaller --tile-size needs less)");
         }
         if (!result || !png->finish(error)) {
+            if (error.find("GL_OUT_OF_MEMORY") != std::string::npos) {
+                error += " (not enough memory: a smaller --tile-size needs less)";
+            }
             return failed(error);
         }
         if (frame == range->first) {

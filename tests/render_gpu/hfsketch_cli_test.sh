@@ -148,9 +148,34 @@ for tile in 16 37 100; do
         test "$(counters "$work/tiled_$tile.err")" = "$(counters "$work/whole.err")"
 done
 check "--tile-size 37 draws 6 x 5 tiles" grep -q '"tiles":30,' "$work/tiled_37.err"
+"$hfsketch" render "$chair" -o "$work/cpu_whole.png" --svg "$work/cpu_whole.svg" --size 120x90 \
+    --backend cpu
+"$hfsketch" render "$chair" -o "$work/cpu_tiled.png" --svg "$work/cpu_tiled.svg" --size 120x90 \
+    --backend cpu --tile-size 37
+check "--backend cpu --tile-size 37: the PNG is the whole picture's" \
+    cmp -s "$work/cpu_tiled.png" "$work/cpu_whole.png"
+check "--backend cpu --tile-size 37: the SVG is the whole picture's" \
+    cmp -s "$work/cpu_tiled.svg" "$work/cpu_whole.svg"
+
 "$hfsketch" render "$chair" -o "$work/seed.png" --size 203x157 --tile-size 37 --seed 2
 check "another seed gives another picture (the checks above can fail)" \
     test "$(cmp -s "$work/seed.png" "$work/whole.png"; echo $?)" -eq 1
+# A tile too large for the memory there is: a plain reason, exit 1, no file. (Not under
+# AddressSanitizer, which cannot start below such a limit of address space.)
+if (ulimit -v 700000 && "$hfsketch" --version > /dev/null 2>&1); then
+    (ulimit -v 700000 && exec "$hfsketch" render "$sphere" --size 8192x8192 --tile-size 4096 \
+        -o "$work/memory.png" 2> "$work/memory.err")
+    check "a tile that cannot get its memory exits 1" test $? -eq 1
+    check "a tile that cannot get its memory says so in one line" \
+        test "$(lines "$work/memory.err")" -eq 1
+    check "a tile that cannot get its memory names the cause and the way out" grep -Eq \
+        '^hfsketch render: cannot make the 4112x4112 render targets: .*GL_OUT_OF_MEMORY \(not enough memory: a smaller --tile-size needs less\)$' \
+        "$work/memory.err"
+    check "a tile that cannot get its memory leaves no file" \
+        test -z "$(find "$work" -name 'memory.png' -o -name '.memory.png.tmp-*')"
+else
+    echo "the memory check is skipped: hfsketch does not start under ulimit -v (a sanitizer build)"
+fi
 # The largest size, which GL (llvmpipe too) must allow.
 "$hfsketch" render "$sphere" -o "$work/widest.png" --style shaded --size 16384x1 \
     2> "$work/widest.err"
