@@ -3,7 +3,7 @@
 # 1024x1024, 2048x2048 and 8192x8192 and the chair at A1 300 dpi (7016x9933) in the default style, each
 # with /usr/bin/time, and prints seconds, microseconds per pixel, peak resident memory (MiB)
 # and the per-pixel time of each picture over the 1024x1024 one's (the baseline, run first in
-# this script). With --full also the sphere at 16384x16384 (some minutes). Extra arguments go
+# this script), after a small render of each model that fills the shader cache. With --full also the sphere at 16384x16384 (some minutes). Extra arguments go
 # to every `hfsketch render` (e.g. --backend cpu, --tile-size N).
 set -euo pipefail
 # shellcheck source=scripts/common.sh
@@ -25,6 +25,10 @@ cases=("models/sphere.hf 1024x1024" "models/sphere.hf 2048x2048" "models/sphere.
 if [ "$full" -eq 1 ]; then
     cases+=("models/sphere.hf 16384x16384")
 fi
+# A small render of each model first, so that no row pays for a cold shader cache.
+for model in models/sphere.hf models/chair.hf; do
+    "$hfsketch" render "$model" --size 64x64 -o "$work/warm.png" --quiet "$@"
+done
 printf '%-18s %-12s %9s %11s %9s %6s %8s\n' model size seconds "us/pixel" "peak MiB" tiles ratio
 baseline=""
 for entry in "${cases[@]}"; do
