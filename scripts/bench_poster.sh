@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# The poster benchmark (README.md, "Posters"): builds hfsketch, then renders the sphere at
-# 1024x1024, 2048x2048 and 8192x8192 and the chair at A1 300 dpi (7016x9933) in the default style, each
-# with /usr/bin/time, and prints seconds, microseconds per pixel, peak resident memory (MiB)
-# and the per-pixel time of each picture over the 1024x1024 one's (the baseline, run first in
-# this script), after a small render of each model that fills the shader cache. With --full also the sphere at 16384x16384 (some minutes). Extra arguments go
-# to every `hfsketch render` (e.g. --backend cpu, --tile-size N).
+# The poster benchmark (README.md, "Posters"): builds hfsketch, renders each model once small
+# (so that no row pays for a cold shader cache), then the sphere at 1024x1024, 2048x2048 and
+# 8192x8192 and the chair at A1 300 dpi (7016x9933) in the default style, each under
+# /usr/bin/time, and prints seconds, microseconds per pixel, peak resident memory (MiB), tiles,
+# and the time per pixel over the 1024x1024 one's (the baseline, run first in this script).
+# With --full also the sphere at 16384x16384 (some minutes). Extra arguments go to every
+# `hfsketch render` (e.g. --backend cpu, --tile-size N).
 set -euo pipefail
 # shellcheck source=scripts/common.sh
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
