@@ -607,6 +607,9 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options, st
 
 std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options,
                                                 const ImageRegion& region, std::string& error) {
+    if (!check_image_size(options, error)) {
+        return std::nullopt;
+    }
     if (region.width < 1 || region.height < 1 || region.x < 0 || region.y < 0 ||
         region.right() > options.width || region.bottom() > options.height) {
         error = "the region " + std::to_string(region.width) + "x" + std::to_string(region.height) +
