@@ -1,7 +1,5 @@
 #include "host/render/renderer.hpp"
 
-#include <memory>
-
 #include "host/context/egl_context.hpp"
 #include "host/context/osmesa_context.hpp"
 #include "host/cpu_reference/cpu_renderer.hpp"
@@ -24,6 +22,31 @@ bool check_image_size(const RenderOptions& options, std::string& error) {
     return true;
 }
 
+GlUsed GpuSession::gl_used() const {
+    return {context->backend(), context->gl_string(GL_VENDOR), context->gl_string(GL_RENDERER),
+            context->gl_string(GL_VERSION), context->software_fallback()};
+}
+
+std::optional<GpuSession> open_gpu_session(const CompileResult& model, const GlChoice& gl,
+                                           std::string& error) {
+    GpuSession session;
+    Clock::time_point start = Clock::now();
+    session.context = gl.api == GlApi::Egl
+                          ? host::create_egl_surfaceless_context(error, {gl.egl_device})
+                          : host::create_osmesa_context(error);
+    if (!session.context) {
+        return std::nullopt;
+    }
+    session.context_ms = milliseconds_since(start);
+    start = Clock::now();
+    session.renderer = GpuRenderer::create(session.context->gl(), model, error);
+    if (!session.renderer) {
+        return std::nullopt;
+    }
+    session.shaders_ms = milliseconds_since(start);
+    return session;
+}
+
 std::optional<RenderResult> render_model(const CompileResult& model, const RenderOptions& options,
                                          Backend backend, const GlChoice& gl, std::string& error) {
     if (!model.ok) {
@@ -36,28 +59,16 @@ std::optional<RenderResult> render_model(const CompileResult& model, const Rende
     if (backend == Backend::Cpu) {
         return render_cpu(model, options);
     }
-    Clock::time_point start = Clock::now();
-    std::unique_ptr<host::GlContext> context =
-        gl.api == GlApi::Egl ? host::create_egl_surfaceless_context(error, {gl.egl_device})
-                             : host::create_osmesa_context(error);
-    if (!context) {
+    std::optional<GpuSession> session = open_gpu_session(model, gl, error);
+    if (!session) {
         return std::nullopt;
     }
-    const double context_ms = milliseconds_since(start);
-    start = Clock::now();
-    // The renderer's GL objects go before the context that owns them.
-    std::optional<GpuRenderer> renderer = GpuRenderer::create(context->gl(), model, error);
-    if (!renderer) {
-        return std::nullopt;
-    }
-    const double shaders_ms = milliseconds_since(start);
-    std::optional<RenderResult> result = renderer->render(options, error);
+    std::optional<RenderResult> result = session->renderer->render(options, error);
     if (result) {
         std::vector<std::pair<std::string, double>>& pass_ms = result->stats.pass_ms;
-        pass_ms.insert(pass_ms.begin(), {{"context", context_ms}, {"shaders", shaders_ms}});
-        result->gl = {context->backend(), context->gl_string(GL_VENDOR),
-                      context->gl_string(GL_RENDERER), context->gl_string(GL_VERSION),
-                      context->software_fallback()};
+        pass_ms.insert(pass_ms.begin(),
+                       {{"context", session->context_ms}, {"shaders", session->shaders_ms}});
+        result->gl = session->gl_used();
     }
     return result;
 }

@@ -1,15 +1,10 @@
 #include "host/render/tiled_render.hpp"
 
 #include <algorithm>
-#include <memory>
 
-#include "host/context/egl_context.hpp"
-#include "host/context/osmesa_context.hpp"
 #include "host/cpu_reference/cpu_renderer.hpp"
-#include "host/render/gpu_renderer.hpp"
 #include "host/render/image_region.hpp"
 #include "host/render/renderer.hpp"
-#include "host/render/stopwatch.hpp"
 
 namespace hf::render {
 
@@ -102,28 +97,17 @@ std::optional<TiledResult> render_tiled(const CompileResult& model, const Render
             },
             TiledResult{}, error);
     }
-    Clock::time_point start = Clock::now();
-    std::unique_ptr<host::GlContext> context =
-        gl.api == GlApi::Egl ? host::create_egl_surfaceless_context(error, {gl.egl_device})
-                             : host::create_osmesa_context(error);
-    if (!context) {
+    std::optional<GpuSession> session = open_gpu_session(model, gl, error);
+    if (!session) {
         return std::nullopt;
     }
     TiledResult result;
-    result.stats.pass_ms.emplace_back("context", milliseconds_since(start));
-    start = Clock::now();
-    // The renderer's GL objects go before the context that owns them.
-    std::optional<GpuRenderer> renderer = GpuRenderer::create(context->gl(), model, error);
-    if (!renderer) {
-        return std::nullopt;
-    }
-    result.stats.pass_ms.emplace_back("shaders", milliseconds_since(start));
-    result.gl = {context->backend(), context->gl_string(GL_VENDOR), context->gl_string(GL_RENDERER),
-                 context->gl_string(GL_VERSION), context->software_fallback()};
+    result.stats.pass_ms = {{"context", session->context_ms}, {"shaders", session->shaders_ms}};
+    result.gl = session->gl_used();
     return draw_tiles(
         options, tile_size, output,
         [&](const ImageRegion& region, std::string& region_error) {
-            return renderer->render(options, region, region_error);
+            return session->renderer->render(options, region, region_error);
         },
         std::move(result), error);
 }

@@ -4,15 +4,13 @@
 // counters, at 600x600 on the regression models and 2048x2048 on two of them.
 #include <algorithm>
 #include <functional>
-#include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
-#include "host/context/egl_context.hpp"
-#include "host/render/gpu_renderer.hpp"
+#include "host/render/renderer.hpp"
 #include "tests/render/region_checks.hpp"
 #include "tests/render_gpu/gpu_test_util.hpp"
 
@@ -85,10 +83,9 @@ TEST_P(GpuRegionTiling, EveryTileIsTheWholeRendersCropAndTheTilesAddUp) {
     std::string error;
     const std::optional<CompileResult> model = compile_project_model(row.model, error);
     ASSERT_TRUE(model) << error;
-    const std::unique_ptr<host::GlContext> context = host::create_egl_surfaceless_context(error);
-    ASSERT_TRUE(context) << error;
-    std::optional<GpuRenderer> renderer = GpuRenderer::create(context->gl(), *model, error);
-    ASSERT_TRUE(renderer) << error;
+    std::optional<GpuSession> session = open_gpu_session(*model, GlApi::Egl, error);
+    ASSERT_TRUE(session) << error;
+    GpuRenderer& renderer = *session->renderer;
 
     RenderOptions options;
     options.style = row.style;
@@ -100,7 +97,7 @@ TEST_P(GpuRegionTiling, EveryTileIsTheWholeRendersCropAndTheTilesAddUp) {
         options.bbox = *model->info.bbox;
     }
     row.change(options);
-    const std::optional<RenderResult> whole = renderer->render(options, error);
+    const std::optional<RenderResult> whole = renderer.render(options, error);
     ASSERT_TRUE(whole) << error;
     ASSERT_GT(whole->stats.hits, 1000);
     if (options.style == Style::Strokes) {
@@ -110,7 +107,7 @@ TEST_P(GpuRegionTiling, EveryTileIsTheWholeRendersCropAndTheTilesAddUp) {
         SCOPED_TRACE("tile size " + std::to_string(tile_size));
         RegionMerge merge;
         for (const ImageRegion& region : tile_regions(options.width, options.height, tile_size)) {
-            const std::optional<RenderResult> part = renderer->render(options, region, error);
+            const std::optional<RenderResult> part = renderer.render(options, region, error);
             ASSERT_TRUE(part) << error;
             EXPECT_TRUE(region_matches_whole(*whole, *part, region));
             EXPECT_TRUE(region_outlines_match(*part, region));
@@ -141,22 +138,21 @@ TEST(GpuRegion, ARegionNotInsideTheImageIsAnError) {
     std::string error;
     const std::optional<CompileResult> model = compile_project_model("sphere", error);
     ASSERT_TRUE(model) << error;
-    const std::unique_ptr<host::GlContext> context = host::create_egl_surfaceless_context(error);
-    ASSERT_TRUE(context) << error;
-    std::optional<GpuRenderer> renderer = GpuRenderer::create(context->gl(), *model, error);
-    ASSERT_TRUE(renderer) << error;
+    std::optional<GpuSession> session = open_gpu_session(*model, GlApi::Egl, error);
+    ASSERT_TRUE(session) << error;
+    GpuRenderer& renderer = *session->renderer;
     RenderOptions options;
     options.width = 64;
     options.height = 48;
     for (const ImageRegion& region : {ImageRegion{0, 0, 0, 10}, ImageRegion{-1, 0, 10, 10},
                                       ImageRegion{60, 0, 5, 10}, ImageRegion{0, 40, 10, 9}}) {
         error.clear();
-        EXPECT_FALSE(renderer->render(options, region, error));
+        EXPECT_FALSE(renderer.render(options, region, error));
         EXPECT_EQ(error, "the region " + std::to_string(region.width) + "x" +
                              std::to_string(region.height) + " at " + std::to_string(region.x) +
                              "," + std::to_string(region.y) + " is not a part of the 64x48 image");
     }
-    EXPECT_TRUE(renderer->render(options, ImageRegion{63, 47, 1, 1}, error)) << error;
+    EXPECT_TRUE(renderer.render(options, ImageRegion{63, 47, 1, 1}, error)) << error;
 }
 
 } // namespace
