@@ -44,7 +44,7 @@ enum class BuiltinGroup : std::uint8_t {
     Transformation, ///< section 4
     Blend,          ///< section 5
     Distance,       ///< section 6: distance primitives and SARDEF operations
-    Attribute,      ///< section 7: parsed and type-checked; see `cpu` below
+    Attribute,      ///< section 7: attributes in `s`; see `cpu` below
 };
 
 /// CPU implementation. `args` follow the HyperFun argument order; array arguments point at the
@@ -65,7 +65,8 @@ struct Builtin {
     std::string_view display_name;
     BuiltinGroup group;
     std::span<const ParamSpec> params;
-    /// Value on the CPU (attribute functions: evaluates to 0 and leaves `s` unchanged for now).
+    /// Value on the CPU (attribute functions: the reference's value and arrays for those that
+    /// docs/semantics-attributes.md marks computed, 0 and arrays unchanged for the others).
     CpuImpl cpu;
     /// GLSL function name; for functions with array parameters the emitted name gets the suffix
     /// described in glsl/library/README.md (one instantiation per array-length signature).

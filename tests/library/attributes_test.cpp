@@ -1,7 +1,11 @@
 // LIBRARY.md section 7: the attribute functions. Each row must have the reference's argument
-// kinds (int_global.c), mark the arrays the reference writes into, and, until colour output
-// exists, evaluate to 0 without touching its arrays, on the CPU and through the whole front end.
+// kinds (int_global.c) and mark the arrays the reference writes into. The computed functions
+// (docs/semantics-attributes.md) must give the reference's value and arrays (src/hflibrary_lib/
+// hfA_*.c, worked out by hand below, one line per case); the others still evaluate to 0 without
+// touching their arrays. Through the whole front end, every call compiles.
 
+#include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -10,42 +14,44 @@
 #include "hf2glsl/builtins.hpp"
 #include "hf2glsl/compile.hpp"
 #include "hf2glsl/evaluator.hpp"
+#include "library_case.hpp"
 
 namespace hf {
 namespace {
 
 /// One attribute function: its kinds in HyperFun order ('R' real, 'A' array, 'W' an array the
-/// reference writes into).
+/// reference writes into), and whether the CPU computes it yet.
 struct AttributeRow {
     const char* name;
     const char* display_name;
     const char* kinds;
+    bool computed;
 };
 
 const AttributeRow k_rows[] = {
-    {"hfa_wave", "hfA_Wave", "RRRR"},
-    {"hfa_checkerboard", "hfA_CheckerBoard", "AAAWAA"},
-    {"hfa_union", "hfA_Union", "RRWAAR"},
-    {"hfa_crackles", "hfA_Crackles", "AWRWA"},
-    {"hfa_circles", "hfA_Circles", "AWWA"},
-    {"hfa_noiseg", "hfA_NoiseG", "ARR"},
-    {"hfa_noisep", "hfA_NoiseP", "A"},
-    {"hfa_turbulence", "hfA_Turbulence", "AR"},
-    {"hfa_setcolor", "hfA_SetColor", "RWRRR"},
-    {"hfa_setattributes", "hfA_SetAttributes", "RWA"},
-    {"hfa_lerp", "hfA_Lerp", "WAARRR"},
-    {"hfa_cerp", "hfA_Cerp", "WAARRR"},
-    {"hfa_clamp", "hfA_Clamp", "RRR"},
-    {"hfa_floor", "hfA_Floor", "R"},
-    {"hfa_pulse", "hfA_Pulse", "RRR"},
-    {"hfa_lookuptable", "hfA_LookUpTable", "RWAA"},
-    {"hfa_smoothlookuptable", "hfA_SmoothLookUpTable", "RWAA"},
-    {"hfa_step", "hfA_Step", "RR"},
-    {"hfa_smoothstep", "hfA_SmoothStep", "RRR"},
-    {"hfa_modulo", "hfA_Modulo", "RR"},
-    {"hfa_spline", "hfA_Spline", "WARRR"},
-    {"hfa_rgbtohsv", "hfA_RGBToHSV", "AW"},
-    {"hfa_hsvtorgb", "hfA_HSVToRGB", "AW"},
+    {"hfa_wave", "hfA_Wave", "RRRR", true},
+    {"hfa_checkerboard", "hfA_CheckerBoard", "AAAWAA", true},
+    {"hfa_union", "hfA_Union", "RRWAAR", true},
+    {"hfa_crackles", "hfA_Crackles", "AWRWA", false},
+    {"hfa_circles", "hfA_Circles", "AWWA", false},
+    {"hfa_noiseg", "hfA_NoiseG", "ARR", true},
+    {"hfa_noisep", "hfA_NoiseP", "A", false},
+    {"hfa_turbulence", "hfA_Turbulence", "AR", false},
+    {"hfa_setcolor", "hfA_SetColor", "RWRRR", true},
+    {"hfa_setattributes", "hfA_SetAttributes", "RWA", true},
+    {"hfa_lerp", "hfA_Lerp", "WAARRR", true},
+    {"hfa_cerp", "hfA_Cerp", "WAARRR", true},
+    {"hfa_clamp", "hfA_Clamp", "RRR", true},
+    {"hfa_floor", "hfA_Floor", "R", true},
+    {"hfa_pulse", "hfA_Pulse", "RRR", true},
+    {"hfa_lookuptable", "hfA_LookUpTable", "RWAA", true},
+    {"hfa_smoothlookuptable", "hfA_SmoothLookUpTable", "RWAA", true},
+    {"hfa_step", "hfA_Step", "RR", true},
+    {"hfa_smoothstep", "hfA_SmoothStep", "RRR", true},
+    {"hfa_modulo", "hfA_Modulo", "RR", true},
+    {"hfa_spline", "hfA_Spline", "WARRR", true},
+    {"hfa_rgbtohsv", "hfA_RGBToHSV", "AW", true},
+    {"hfa_hsvtorgb", "hfA_HSVToRGB", "AW", true},
 };
 
 class AttributesTest : public ::testing::TestWithParam<AttributeRow> {};
@@ -70,7 +76,11 @@ TEST_P(AttributesTest, HasTheReferenceKinds) {
     }
 }
 
-TEST_P(AttributesTest, EvaluatesToZeroAndLeavesItsArrays) {
+/// The functions not computed yet.
+TEST_P(AttributesTest, EvaluatesToZeroAndLeavesItsArraysUntilComputed) {
+    if (GetParam().computed) {
+        GTEST_SKIP() << "computed: see AttributeCase below";
+    }
     const Builtin* row = find_builtin(GetParam().name);
     ASSERT_NE(row, nullptr);
     std::vector<std::vector<double>> arrays(row->params.size(), {0.25, 0.5, 0.75});
@@ -90,8 +100,8 @@ TEST_P(AttributesTest, EvaluatesToZeroAndLeavesItsArrays) {
 
 /// A model that calls the function with `s` for the arrays it writes, `q` for the others and
 /// numbers for its reals, and adds the result to a sphere: it must compile (its GLSL validated
-/// too) and keep the sphere's value.
-TEST_P(AttributesTest, CompilesAndLeavesTheModelAlone) {
+/// too) and give the sphere's value plus the call's (that of the model `my_model = d`).
+TEST_P(AttributesTest, CompilesAndAddsItsValue) {
     const AttributeRow& row = GetParam();
     const std::string kinds = row.kinds;
     std::string call = std::string(row.display_name) + "(";
@@ -116,7 +126,28 @@ TEST_P(AttributesTest, CompilesAndLeavesTheModelAlone) {
     EXPECT_NE(result.glsl.find(std::string(find_builtin(row.name)->glsl_name)), std::string::npos)
         << "the call is in the GLSL";
     Evaluator evaluator(result.program, {});
-    EXPECT_DOUBLE_EQ(evaluator.value({0.5, 0.0, 0.0}), 0.75);
+    const std::string alone = "my_model(x[3], a[1], s[3]) {\n"
+                              "    array q[3];\n"
+                              "    q = [1, 2, 3];\n"
+                              "    d = " +
+                              call +
+                              ";\n"
+                              "    my_model = d;\n"
+                              "}\n";
+    options.emit_glsl = false;
+    const CompileResult call_only = compile(SourceFile{"alone.hf", alone}, options);
+    ASSERT_TRUE(call_only.ok);
+    Evaluator call_evaluator(call_only.program, {});
+    const double d = call_evaluator.value({0.5, 0.0, 0.0});
+    if (!row.computed) {
+        EXPECT_EQ(d, 0.0);
+    }
+    if (std::isnan(d)) {
+        // hfA_Lerp and hfA_Cerp with fmin = fmax: 0/0, as in the reference.
+        EXPECT_TRUE(std::isnan(evaluator.value({0.5, 0.0, 0.0})));
+    } else {
+        EXPECT_DOUBLE_EQ(evaluator.value({0.5, 0.0, 0.0}), 0.75 + d);
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Table, AttributesTest, ::testing::ValuesIn(k_rows), row_name);
@@ -151,6 +182,434 @@ TEST(Attributes, RejectsWrongKinds) {
         EXPECT_EQ(result.diagnostics.front().message, c.message);
     }
 }
+
+/// One call of a computed attribute function: its value and, when `written` >= 0, what the array
+/// argument `written` (0-based) holds afterwards. NaN and infinite values must match exactly.
+struct AttributeCase {
+    const char* function;
+    std::vector<testing::TestArg> args;
+    double value;
+    int written = -1;
+    std::vector<double> after = {};
+};
+
+using testing::array;
+using testing::real;
+
+constexpr double k_nan_value = std::numeric_limits<double>::quiet_NaN();
+constexpr double k_inf_value = std::numeric_limits<double>::infinity();
+constexpr double k_half_pi = 1.5707963267948966;
+
+// Values worked out from the reference's C code (src/hflibrary_lib/hfA_*.c); cases marked
+// "hfsketch" are where the reference reads or writes past an array's end or never returns.
+const AttributeCase k_cases[] = {
+    // hfA_SetColor(f, s, r, g, b): s[1..3] = r, g, b where f >= 0; always 1.
+    {"hfa_setcolor",
+     {real(0.5), array({0, 0, 0}), real(0.9), real(0.1), real(0.2)},
+     1,
+     1,
+     {0.9, 0.1, 0.2}},
+    {"hfa_setcolor",
+     {real(0), array({0, 0, 0}), real(0.9), real(0.1), real(0.2)},
+     1,
+     1,
+     {0.9, 0.1, 0.2}},
+    {"hfa_setcolor",
+     {real(-0.01), array({7, 8, 9}), real(0.9), real(0.1), real(0.2)},
+     1,
+     1,
+     {7, 8, 9}},
+    {"hfa_setcolor",
+     {real(1), array({1, 1, 1, 1}), real(0.9), real(0.1), real(0.2)},
+     1,
+     1,
+     {0.9, 0.1, 0.2, 1}},
+    // hfsketch: a short s gets only its own elements.
+    {"hfa_setcolor", {real(1), array({5, 5}), real(0.9), real(0.1), real(0.2)}, 1, 1, {0.9, 0.1}},
+    // hfA_SetAttributes(f, s, s1): s = s1 over the shorter length where f >= 0.
+    {"hfa_setattributes", {real(1), array({0, 0, 0}), array({1, 2, 3})}, 1, 1, {1, 2, 3}},
+    {"hfa_setattributes", {real(-1), array({0, 0, 0}), array({1, 2, 3})}, 1, 1, {0, 0, 0}},
+    {"hfa_setattributes", {real(0), array({0, 0, 0, 0}), array({1, 2})}, 1, 1, {1, 2, 0, 0}},
+    {"hfa_setattributes", {real(0), array({0}), array({4, 5, 6})}, 1, 1, {4}},
+    // hfA_Lerp(s, s1, s2, f, fmin, fmax): t = (f - fmin) / (fmax - fmin) returned unclamped, s
+    // = s1 for t < 0, s2 for t > 1.
+    {"hfa_lerp",
+     {array({9, 9, 9}), array({0, 0, 1}), array({1, 1, 0}), real(-0.5), real(-1), real(0)},
+     0.5,
+     0,
+     {0.5, 0.5, 0.5}},
+    {"hfa_lerp",
+     {array({9, 9, 9}), array({0, 0, 1}), array({1, 1, 0}), real(-0.75), real(-1), real(0)},
+     0.25,
+     0,
+     {0.25, 0.25, 0.75}},
+    {"hfa_lerp",
+     {array({9, 9, 9}), array({0, 0, 1}), array({1, 1, 0}), real(-2), real(-1), real(0)},
+     -1,
+     0,
+     {0, 0, 1}},
+    {"hfa_lerp",
+     {array({9, 9, 9}), array({0, 0, 1}), array({1, 1, 0}), real(1), real(-1), real(0)},
+     2,
+     0,
+     {1, 1, 0}},
+    {"hfa_lerp",
+     {array({9, 9, 9}), array({0, 0, 1}), array({1, 1, 0}), real(0), real(-1), real(0)},
+     1,
+     0,
+     {1, 1, 0}},
+    // fmin = fmax: C's division, no EPS rule (+inf: s2; 0/0: NaN everywhere).
+    {"hfa_lerp",
+     {array({9, 9, 9}), array({0, 0, 1}), array({1, 1, 0}), real(2), real(1), real(1)},
+     k_inf_value,
+     0,
+     {1, 1, 0}},
+    {"hfa_lerp",
+     {array({9, 9}), array({0, 0}), array({1, 1}), real(1), real(1), real(1)},
+     k_nan_value,
+     0,
+     {k_nan_value, k_nan_value}},
+    // hfA_Cerp: t^2 (3 - 2t) replaces t before the tests.
+    {"hfa_cerp",
+     {array({9, 9, 9}), array({0, 0, 1}), array({1, 1, 0}), real(-0.5), real(-1), real(0)},
+     0.5,
+     0,
+     {0.5, 0.5, 0.5}},
+    {"hfa_cerp",
+     {array({9, 9, 9}), array({0, 0, 1}), array({1, 1, 0}), real(-0.75), real(-1), real(0)},
+     0.15625,
+     0,
+     {0.15625, 0.15625, 0.84375}},
+    // t = -1 gives 5 (s2), t = 2 gives -4 (s1), t = 1.5 gives 0 (s1): the reference's order.
+    {"hfa_cerp",
+     {array({9, 9, 9}), array({0, 0, 1}), array({1, 1, 0}), real(-2), real(-1), real(0)},
+     5,
+     0,
+     {1, 1, 0}},
+    {"hfa_cerp",
+     {array({9, 9, 9}), array({0, 0, 1}), array({1, 1, 0}), real(1), real(-1), real(0)},
+     -4,
+     0,
+     {0, 0, 1}},
+    {"hfa_cerp",
+     {array({9, 9, 9}), array({0, 0, 1}), array({1, 1, 0}), real(0.5), real(-1), real(0)},
+     0,
+     0,
+     {0, 0, 1}},
+    // hfA_HSVToRGB(input, output): h in degrees, wrapped into [0, 360].
+    {"hfa_hsvtorgb",
+     {array({0.33, 0.9, 0.8}), array({0, 0, 0})},
+     1,
+     1,
+     {0.8, (0.1 + 0.9 * 0.0055) * 0.8, 0.08}},
+    {"hfa_hsvtorgb", {array({-60, 1, 1}), array({0, 0, 0})}, 1, 1, {1, 0, 1}},
+    {"hfa_hsvtorgb", {array({420, 1, 1}), array({0, 0, 0})}, 1, 1, {1, 1, 0}},
+    {"hfa_hsvtorgb", {array({-720, 1, 1}), array({0, 0, 0})}, 1, 1, {1, 0, 0}},
+    {"hfa_hsvtorgb", {array({360, 1, 1}), array({0, 0, 0})}, 1, 1, {1, 0, 0}},
+    {"hfa_hsvtorgb", {array({120, 1, 1}), array({0, 0, 0})}, 1, 1, {0, 1, 0}},
+    {"hfa_hsvtorgb", {array({200, 0, 0.5}), array({0, 0, 0})}, 1, 1, {0.5, 0.5, 0.5}},
+    {"hfa_hsvtorgb", {array({300, 0.5, 1}), array({0, 0, 0})}, 1, 1, {1, 0.5, 1}},
+    // hfsketch: the reference's loop never ends for such h; fmod gives 280 degrees.
+    {"hfa_hsvtorgb", {array({1e12, 1, 1}), array({0, 0, 0})}, 1, 1, {40.0 / 60.0, 0, 1}},
+    // hfA_RGBToHSV(input, output)
+    {"hfa_rgbtohsv", {array({1, 0, 0}), array({9, 9, 9})}, 1, 1, {0, 1, 1}},
+    {"hfa_rgbtohsv", {array({0, 1, 0}), array({9, 9, 9})}, 1, 1, {120, 1, 1}},
+    {"hfa_rgbtohsv", {array({0, 0, 1}), array({9, 9, 9})}, 1, 1, {240, 1, 1}},
+    {"hfa_rgbtohsv", {array({1, 1, 0}), array({9, 9, 9})}, 1, 1, {60, 1, 1}},
+    // magenta: only the red test applies (max = b = r), so h = -60, not 300.
+    {"hfa_rgbtohsv", {array({1, 0, 1}), array({9, 9, 9})}, 1, 1, {-60, 1, 1}},
+    {"hfa_rgbtohsv", {array({0.2, 0.4, 0.6}), array({9, 9, 9})}, 1, 1, {210, 0.4 / 0.6, 0.6}},
+    {"hfa_rgbtohsv", {array({0.5, 0.5, 0.5}), array({9, 9, 9})}, 1, 1, {0, 0, 0.5}},
+    {"hfa_rgbtohsv", {array({0, 0, 0}), array({9, 9, 9})}, 1, 1, {0, 0, 0}},
+    // Toolbox: values only.
+    {"hfa_clamp", {real(0.5), real(0), real(1)}, 0.5},
+    {"hfa_clamp", {real(-1), real(0), real(1)}, 0},
+    {"hfa_clamp", {real(2), real(0), real(1)}, 1},
+    {"hfa_clamp", {real(0.5), real(1), real(0)}, 1},
+    {"hfa_clamp", {real(2), real(1), real(0)}, 0},
+    {"hfa_floor", {real(1.7)}, 1},
+    {"hfa_floor", {real(-1.5)}, -1},
+    {"hfa_floor", {real(-0.5)}, 0},
+    {"hfa_floor", {real(3)}, 3},
+    // (int) of a value beyond int: INT_MIN on x86-64, where the reference runs.
+    {"hfa_floor", {real(1e10)}, -2147483648.0},
+    {"hfa_pulse", {real(0.5), real(0), real(1)}, 1},
+    {"hfa_pulse", {real(0), real(0), real(1)}, 1},
+    {"hfa_pulse", {real(1), real(0), real(1)}, 1},
+    {"hfa_pulse", {real(-0.1), real(0), real(1)}, 0},
+    {"hfa_pulse", {real(1.1), real(0), real(1)}, 0},
+    {"hfa_step", {real(0.5), real(1)}, 0},
+    {"hfa_step", {real(1), real(1)}, 1},
+    {"hfa_step", {real(2), real(1)}, 1},
+    {"hfa_smoothstep", {real(0.5), real(0), real(1)}, 0.5},
+    {"hfa_smoothstep", {real(0.25), real(0), real(1)}, 0.15625},
+    {"hfa_smoothstep", {real(1), real(0), real(1)}, 1},
+    {"hfa_smoothstep", {real(2), real(0), real(1)}, 1},
+    {"hfa_smoothstep", {real(-1), real(0), real(1)}, 0},
+    {"hfa_smoothstep", {real(3), real(2), real(4)}, 0.5},
+    {"hfa_modulo", {real(5.5), real(2)}, 1.5},
+    {"hfa_modulo", {real(-5.5), real(2)}, 0.5},
+    {"hfa_modulo", {real(5.5), real(-2)}, 1.5},
+    {"hfa_modulo", {real(-5.5), real(-2)}, -3.5},
+    {"hfa_modulo", {real(4), real(2)}, 0},
+    {"hfa_modulo", {real(3), real(0)}, 3},
+    // hfA_Wave(x, borne1, borne2, freq)
+    {"hfa_wave", {real(0), real(0), real(1), real(1)}, 0.5},
+    {"hfa_wave", {real(k_half_pi), real(0), real(1), real(1)}, 1},
+    {"hfa_wave", {real(k_half_pi), real(2), real(1), real(1)}, 2},
+    {"hfa_wave", {real(1), real(2), real(1), real(-k_half_pi)}, 1},
+    // hfA_Union(f1, f2, output, input1, input2, operator): returns f1 + f2 + sqrt(f1^2 + f2^2).
+    {"hfa_union",
+     {real(1), real(-1), array({9, 9, 9}), array({1, 5, 0}), array({0, 2, 3}), real(2)},
+     std::sqrt(2.0),
+     2,
+     {1, 5, 0}},
+    {"hfa_union",
+     {real(-1), real(2), array({9, 9, 9}), array({1, 5, 0}), array({0, 2, 3}), real(2)},
+     1 + std::sqrt(5.0),
+     2,
+     {0, 2, 3}},
+    {"hfa_union",
+     {real(1), real(1), array({9, 9, 9}), array({1, 5, 0}), array({0, 2, 3}), real(0)},
+     2 + std::sqrt(2.0),
+     2,
+     {1, 5, 0}},
+    {"hfa_union",
+     {real(1), real(1), array({9, 9, 9}), array({1, 5, 0}), array({0, 2, 3}), real(1)},
+     2 + std::sqrt(2.0),
+     2,
+     {0, 2, 3}},
+    {"hfa_union",
+     {real(1), real(1), array({9, 9, 9}), array({1, 5, 0}), array({0, 2, 3}), real(2)},
+     2 + std::sqrt(2.0),
+     2,
+     {1, 7, 3}},
+    {"hfa_union",
+     {real(1), real(1), array({9, 9, 9}), array({1, 5, 0}), array({0, 2, 3}), real(3)},
+     2 + std::sqrt(2.0),
+     2,
+     {0, 2, 0}},
+    {"hfa_union",
+     {real(1), real(1), array({9, 9, 9}), array({1, 5, 0}), array({0, 2, 3}), real(4)},
+     2 + std::sqrt(2.0),
+     2,
+     {1, 5, 3}},
+    {"hfa_union",
+     {real(1), real(1), array({9, 9, 9}), array({1, 5, 0}), array({0, 2, 3}), real(7)},
+     2 + std::sqrt(2.0),
+     2,
+     {9, 9, 9}},
+    {"hfa_union",
+     {real(-1), real(-1), array({9, 9, 9}), array({1, 5, 0}), array({0, 2, 3}), real(2)},
+     std::sqrt(2.0) - 2,
+     2,
+     {9, 9, 9}},
+    {"hfa_union",
+     {real(0), real(0), array({9, 9, 9}), array({1, 5, 0}), array({0, 2, 3}), real(2)},
+     0,
+     2,
+     {1, 7, 3}},
+    {"hfa_union",
+     {real(-1), real(0), array({9, 9, 9}), array({1, 5, 0}), array({0, 2, 3}), real(2)},
+     0,
+     2,
+     {0, 2, 3}},
+    // hfA_LookUpTable(t, output, input_attr, input_map): keys 0, 1, 2; t < the first key and t >=
+    // the last give the last entry.
+    {"hfa_lookuptable",
+     {real(0.5), array({9, 9, 9}), array({1, 0, 0, 0, 1, 0, 0, 0, 1}), array({0, 1, 2})},
+     1,
+     1,
+     {1, 0, 0}},
+    {"hfa_lookuptable",
+     {real(1), array({9, 9, 9}), array({1, 0, 0, 0, 1, 0, 0, 0, 1}), array({0, 1, 2})},
+     1,
+     1,
+     {0, 1, 0}},
+    {"hfa_lookuptable",
+     {real(1.5), array({9, 9, 9}), array({1, 0, 0, 0, 1, 0, 0, 0, 1}), array({0, 1, 2})},
+     1,
+     1,
+     {0, 1, 0}},
+    {"hfa_lookuptable",
+     {real(2), array({9, 9, 9}), array({1, 0, 0, 0, 1, 0, 0, 0, 1}), array({0, 1, 2})},
+     1,
+     1,
+     {0, 0, 1}},
+    {"hfa_lookuptable",
+     {real(5), array({9, 9, 9}), array({1, 0, 0, 0, 1, 0, 0, 0, 1}), array({0, 1, 2})},
+     1,
+     1,
+     {0, 0, 1}},
+    {"hfa_lookuptable",
+     {real(-1), array({9, 9, 9}), array({1, 0, 0, 0, 1, 0, 0, 0, 1}), array({0, 1, 2})},
+     1,
+     1,
+     {0, 0, 1}},
+    {"hfa_lookuptable",
+     {real(1.2), array({9, 9}), array({1, 2, 3, 4, 5, 6}), array({0, 1, 2})},
+     1,
+     1,
+     {3, 4}},
+    {"hfa_smoothlookuptable",
+     {real(0), array({9, 9, 9}), array({1, 0, 0, 0, 1, 0, 0, 0, 1}), array({0, 1, 2})},
+     1,
+     1,
+     {1, 0, 0}},
+    {"hfa_smoothlookuptable",
+     {real(0.5), array({9, 9, 9}), array({1, 0, 0, 0, 1, 0, 0, 0, 1}), array({0, 1, 2})},
+     1,
+     1,
+     {0.5, 0.5, 0}},
+    {"hfa_smoothlookuptable",
+     {real(1.25), array({9, 9, 9}), array({1, 0, 0, 0, 1, 0, 0, 0, 1}), array({0, 1, 2})},
+     1,
+     1,
+     {0, 0.75, 0.25}},
+    {"hfa_smoothlookuptable",
+     {real(2), array({9, 9, 9}), array({1, 0, 0, 0, 1, 0, 0, 0, 1}), array({0, 1, 2})},
+     1,
+     1,
+     {0, 0, 1}},
+    {"hfa_smoothlookuptable",
+     {real(-1), array({9, 9, 9}), array({1, 0, 0, 0, 1, 0, 0, 0, 1}), array({0, 1, 2})},
+     1,
+     1,
+     {0, 0, 1}},
+    // hfA_Spline(s, knots, x, xmin, xmax): Catmull-Rom through the squares 0, 1, 4, ... (which it
+    // reproduces: u spans the inner knots 1 .. size-2).
+    {"hfa_spline",
+     {array({9}), array({0, 1, 4, 9, 16}), real(0.25), real(0), real(1)},
+     1,
+     0,
+     {2.25}},
+    {"hfa_spline",
+     {array({9}), array({0, 1, 4, 9, 16}), real(0.75), real(0), real(1)},
+     1,
+     0,
+     {6.25}},
+    {"hfa_spline", {array({9}), array({0, 1, 4, 9, 16}), real(0), real(0), real(1)}, 1, 0, {1}},
+    {"hfa_spline", {array({9}), array({0, 1, 4, 9, 16}), real(-0.5), real(0), real(1)}, 1, 0, {0}},
+    {"hfa_spline", {array({9}), array({0, 1, 4, 9, 16}), real(1.5), real(0), real(1)}, 1, 0, {16}},
+    {"hfa_spline",
+     {array({9}), array({0, 1, 4, 9, 16, 25, 36}), real(0.5), real(0), real(1)},
+     1,
+     0,
+     {9}},
+    // u = 1: the reference goes three spans back and extrapolates span 1 to x = 3: 25 = 5^2.
+    {"hfa_spline",
+     {array({9}), array({0, 1, 4, 9, 16, 25, 36}), real(1), real(0), real(1)},
+     1,
+     0,
+     {25}},
+    {"hfa_spline",
+     {array({9, 9}), array({0, 0, 1, 10, 4, 40, 9, 90, 16, 160}), real(2.5), real(2), real(4)},
+     1,
+     0,
+     {2.25, 22.5}},
+    // hfA_CheckerBoard(x, block_size, gap_size, output, input_block, input_gap): cells of 2, the
+    // block part open (0, 1) per axis.
+    {"hfa_checkerboard",
+     {array({0.5, 0.5, 0.5}), array({1, 1, 1}), array({1, 1, 1}), array({9, 9, 9}),
+      array({1, 0, 0}), array({0, 0, 1})},
+     1,
+     3,
+     {1, 0, 0}},
+    {"hfa_checkerboard",
+     {array({1.5, 0.5, 0.5}), array({1, 1, 1}), array({1, 1, 1}), array({9, 9, 9}),
+      array({1, 0, 0}), array({0, 0, 1})},
+     1,
+     3,
+     {0, 0, 1}},
+    {"hfa_checkerboard",
+     {array({2.5, 0.5, -1.5}), array({1, 1, 1}), array({1, 1, 1}), array({9, 9, 9}),
+      array({1, 0, 0}), array({0, 0, 1})},
+     1,
+     3,
+     {1, 0, 0}},
+    {"hfa_checkerboard",
+     {array({1, 0.5, 0.5}), array({1, 1, 1}), array({1, 1, 1}), array({9, 9, 9}), array({1, 0, 0}),
+      array({0, 0, 1})},
+     1,
+     3,
+     {0, 0, 1}},
+    {"hfa_checkerboard",
+     {array({0, 0.5, 0.5}), array({1, 1, 1}), array({1, 1, 1}), array({9, 9, 9}), array({1, 0, 0}),
+      array({0, 0, 1})},
+     1,
+     3,
+     {0, 0, 1}},
+    {"hfa_checkerboard",
+     {array({0.5, 0.5, 0.5}), array({1, 1, 1}), array({1, 1, 1}), array({9, 9, 9}),
+      array({1, 0, 0}), array({0, 0})},
+     1,
+     3,
+     {9, 9, 9}},
+    // hfA_NoiseG(x, freq, phase): 0 at the origin is the middle of [0, 1]; at (pi/2, pi/2, pi/2)
+    // with phase 0 each factor is 1 + sin(pi/2 / 1.35) / 1.17.
+    {"hfa_noiseg", {array({0, 0, 0}), real(1), real(1)}, 0.5},
+    {"hfa_noiseg", {array({k_half_pi, 0, 0}), real(1), real(0)}, 0.5},
+    {"hfa_noiseg",
+     {array({k_half_pi, k_half_pi, k_half_pi}), real(1), real(0)},
+     (std::pow(1 + std::sin(k_half_pi / 1.35) / 1.17, 3) + std::pow(2.17 / 1.17, 3)) /
+         (2 * std::pow(2.17 / 1.17, 3))},
+};
+
+void expect_number(double got, double want, const std::string& what) {
+    if (std::isnan(want)) {
+        EXPECT_TRUE(std::isnan(got)) << what << ": " << got;
+    } else if (std::isinf(want)) {
+        EXPECT_EQ(got, want) << what;
+    } else {
+        EXPECT_NEAR(got, want, 1e-12 * std::max(1.0, std::abs(want))) << what;
+    }
+}
+
+class AttributeCaseTest : public ::testing::TestWithParam<AttributeCase> {};
+
+std::string attribute_case_name(const ::testing::TestParamInfo<AttributeCase>& info) {
+    return std::string(info.param.function) + "_" + std::to_string(info.index);
+}
+
+TEST_P(AttributeCaseTest, ComputesAsTheReference) {
+    const AttributeCase& c = GetParam();
+    const Builtin* row = find_builtin(c.function);
+    ASSERT_NE(row, nullptr);
+    ASSERT_EQ(row->params.size(), c.args.size());
+    std::vector<testing::TestArg> args = c.args;
+    std::vector<ArgValue> values;
+    for (std::size_t k = 0; k < args.size(); ++k) {
+        ASSERT_EQ(args[k].is_array, row->params[k].kind == ArgKind::Array) << "argument " << k + 1;
+        values.push_back(args[k].is_array ? ArgValue{0.0, args[k].array.data(),
+                                                     static_cast<int>(args[k].array.size())}
+                                          : ArgValue{args[k].real, nullptr, 0});
+    }
+    EvalStatus status;
+    const double value = row->cpu(values, status);
+    EXPECT_FALSE(status.failed());
+    expect_number(value, c.value, "value");
+    for (std::size_t k = 0; k < args.size(); ++k) {
+        if (static_cast<int>(k) == c.written) {
+            ASSERT_EQ(args[k].array.size(), c.after.size());
+            for (std::size_t i = 0; i < c.after.size(); ++i) {
+                expect_number(args[k].array[i], c.after[i],
+                              "element " + std::to_string(i + 1) + " of argument " +
+                                  std::to_string(k + 1));
+            }
+        } else {
+            EXPECT_EQ(args[k].array, c.args[k].array) << "argument " << k + 1 << " is only read";
+        }
+    }
+}
+
+/// The interval form contains the point values around the same arguments (docs/interval.md).
+TEST_P(AttributeCaseTest, IntervalFormContainsPointValues) {
+    const AttributeCase& c = GetParam();
+    testing::check_interval_forms(testing::value_case(c.function, c.args, c.value));
+}
+
+INSTANTIATE_TEST_SUITE_P(Table, AttributeCaseTest, ::testing::ValuesIn(k_cases),
+                         attribute_case_name);
 
 } // namespace
 } // namespace hf
