@@ -276,6 +276,12 @@ template <class Domain> class Frames {
         return object(main);
     }
 
+    /// The main object's array in `slot` as the last run() left it.
+    std::span<const Value> main_array(int slot) const {
+        return frames_[static_cast<std::size_t>(program_.main_object)]
+            .arrays[static_cast<std::size_t>(slot)];
+    }
+
   private:
     bool failed() const { return status_->failed(); }
     void fail(const char* message) { status_->fail(message); }
@@ -542,6 +548,15 @@ double Evaluator::value(const glm::dvec3& p) {
     const double result = frames_->run({p.x, p.y, p.z}, params_, status);
     last_error_ = status.error;
     return status.failed() ? k_nan : result;
+}
+
+std::span<const double> Evaluator::attributes() const {
+    const Object& object =
+        program_->program.objects[static_cast<std::size_t>(program_->main_object)];
+    if (!object.has_s) {
+        return {};
+    }
+    return frames_->main_array(k_slot_s);
 }
 
 Interval Evaluator::interval(const glm::dvec3& box_min, const glm::dvec3& box_max) {

@@ -34,6 +34,12 @@ class Evaluator {
     /// when an evaluation fails.
     glm::dvec3 gradient(const glm::dvec3& p, double h = 1e-5);
 
+    /// s[1], s[2], ... of the object after the last call of value() (gradient() calls it six
+    /// times: its last one), zeroed before each call as the reference's s; after a failed
+    /// evaluation, what was written before the failure. Empty when the object's header has no
+    /// s (docs/semantics-attributes.md). Valid until the next call of value() or gradient().
+    std::span<const double> attributes() const;
+
     /// Message of the last failed evaluation (static text), nullptr when it succeeded.
     const char* last_error() const { return last_error_; }
 

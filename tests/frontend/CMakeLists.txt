@@ -10,6 +10,7 @@ add_executable(frontend_tests
     model_info_test.cpp
     diagnostics_test.cpp
     reference_models_test.cpp
+    attributes_model_test.cpp
     model_coverage_test.cpp
     limits_test.cpp)
 target_link_libraries(frontend_tests PRIVATE hf2glsl_core GTest::gtest_main hfsketch_warnings)
@@ -17,6 +18,7 @@ target_compile_definitions(frontend_tests PRIVATE
     HFSKETCH_MODELS_DIR="${HFSKETCH_MODELS_DIR}"
     HFSKETCH_OTHERS_MODELS_DIR="${HFSKETCH_OTHERS_MODELS_DIR}"
     HFSKETCH_REFERENCE_DIR="${HFSKETCH_REFERENCE_DIR}"
+    HFSKETCH_ATTRIBUTES_DIR="${PROJECT_SOURCE_DIR}/tests/attributes"
     HFSKETCH_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
     HFSKETCH_GLSL_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/glsl/library")
 gtest_discover_tests(frontend_tests DISCOVERY_TIMEOUT 60)
