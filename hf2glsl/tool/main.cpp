@@ -40,8 +40,8 @@ std::string format_number(double value) {
     return text;
 }
 
-// Reads "x y z" lines from stdin and prints f (and the gradient) for each; with `boxes`, reads
-// "x0 y0 z0 x1 y1 z1" lines and prints the interval "lo hi" of f over each box.
+// Reads "x y z" lines from stdin and prints f (and the gradient, then s) for each; with `boxes`,
+// reads "x0 y0 z0 x1 y1 z1" lines and prints the interval "lo hi" of f over each box.
 int evaluate_points(const hf::CompileResult& result, const std::vector<double>& params,
                     bool with_gradient, bool boxes) {
     hf::Evaluator evaluator(result.program, params);
@@ -74,11 +74,17 @@ int evaluate_points(const hf::CompileResult& result, const std::vector<double>& 
             return 2;
         }
         std::string out = format_number(evaluator.value(p));
+        // s goes last, so that f and the gradient keep their columns whether or not the object
+        // has an s; it is read before gradient() evaluates again.
+        std::string attributes;
+        for (const double v : evaluator.attributes()) {
+            attributes += " " + format_number(v);
+        }
         if (with_gradient) {
             const glm::dvec3 g = evaluator.gradient(p);
             out += " " + format_number(g.x) + " " + format_number(g.y) + " " + format_number(g.z);
         }
-        std::cout << out << "\n";
+        std::cout << out << attributes << "\n";
     }
     return 0;
 }
@@ -101,14 +107,15 @@ int main(int argc, char** argv) {
     app.add_flag("--dump-ast", opts.dump_ast, "Print the syntax tree and stop");
     app.add_flag("--eval", opts.eval,
                  "Read points 'x y z' from standard input, one per line, and print f at each "
-                 "with %.9g ('error' where the evaluation fails)");
+                 "with %.9g ('error' where the evaluation fails); an object with an s parameter "
+                 "also gets s[1] s[2] ... at the end of the line (its attributes, "
+                 "docs/semantics-attributes.md)");
     app.add_flag("--grad", opts.grad,
                  "With --eval: also print the gradient (central differences, h = 1e-5)");
     app.add_flag("--interval", opts.interval,
                  "Read boxes 'x0 y0 z0 x1 y1 z1' from standard input, one per line, and print "
                  "the interval 'lo hi' of f over each (docs/interval.md; -inf inf: unknown)");
-    app.add_flag("--no-validate", opts.no_validate,
-                 "Skip the glslang check of the generated GLSL");
+    app.add_flag("--no-validate", opts.no_validate, "Skip the glslang check of the generated GLSL");
     app.footer("Exit status: 0 on success, 1 when the model has errors (printed as "
                "file:line:col: error: ...), 2 for bad options or input.");
     app.set_version_flag("--version", hf::cli::version_line("hf2glsl"),

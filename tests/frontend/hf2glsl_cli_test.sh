@@ -43,6 +43,17 @@ check "--grad gives f and the gradient" grep -qx "11 -2 -4 -6" "$work/grad.out"
 echo "0 0 0" | "$hf2glsl" "$models/sphere.hf" -a 3 --eval > /dev/null
 check "-a is accepted" test $? -eq 0
 
+# An object with an s parameter: f, then s[1..3] (after the gradient with --grad); the
+# coloured toy's ball centre is red (0.9, 0.1, 0.1), a point below the block blue (0, 0, 1).
+attributes="$(dirname "${BASH_SOURCE[0]}")/../attributes"
+printf '0 0.8 0\n0 -5 0\n' | "$hf2glsl" "$attributes/coloured_toy.hf" --eval > "$work/s.out"
+check "--eval prints s after f" awk 'NR == 1 { ok = NF == 4 && $2 == 0.9 && $3 == 0.1 && $4 == 0.1 }
+    NR == 2 { ok = ok && NF == 4 && $2 == 0 && $3 == 0 && $4 == 1 }
+    END { exit !(ok && NR == 2) }' "$work/s.out"
+echo "0 0.8 0" | "$hf2glsl" "$attributes/coloured_toy.hf" --eval --grad > "$work/sgrad.out"
+check "--eval --grad prints s after the gradient" \
+    awk '{ exit !(NF == 7 && $5 == 0.9 && $6 == 0.1 && $7 == 0.1) }' "$work/sgrad.out"
+
 # --interval prints the bounds over each box (docs/interval.md): 25 - |p|^2 over [0, 1]^3 and
 # [3, 4] x [0, 0] x [0, 0].
 printf '0 0 0 1 1 1\n3 0 0 4 0 0\n' | "$hf2glsl" "$models/sphere.hf" --interval > "$work/interval.out"

@@ -56,7 +56,8 @@ for model in "$models"/*.hf; do
     if [[ -s $work/pts ]]; then
         awk '{ print $2, $3, $4 }' "$work/pts" > "$work/xyz"
         if "$hf2glsl" "$model" --eval < "$work/xyz" > "$work/f" 2> "$work/err"; then
-            bad=$(paste -d ' ' "$work/pts" "$work/f" | awk '
+            # f is the first field (an object with s prints its attributes after it)
+            bad=$(cut -d ' ' -f 1 "$work/f" | paste -d ' ' "$work/pts" - | awk '
                 { want = $5; f = $NF; label = ""; for (i = 6; i < NF; i++) label = label " " $i
                   inside = (f != "error" && f + 0 >= 0)
                   if ((want == "in") != inside) printf "%s (want %s, f = %s);", label, want, f }')
