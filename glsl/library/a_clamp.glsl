@@ -1,7 +1,5 @@
-// hfA_Clamp(f, a, b).
-// Placeholder until attributes are computed: evaluates to 0
-// (docs/semantics-attributes.md). Twin: eval_attribute_placeholder() in
-// hf2glsl/library/attributes.cpp.
+// hfA_Clamp(f, a, b): a where f < a, else b where f > b, else f.
+// Twin: eval_clamp() in hf2glsl/library/attributes.cpp.
 float hf_a_clampHF_SUFFIX(float f, float a, float b) {
-    return 0.0;
+    return f < a ? a : (f > b ? b : f);
 }

@@ -1,7 +1,6 @@
-// hfA_Floor(a).
-// Placeholder until attributes are computed: evaluates to 0
-// (docs/semantics-attributes.md). Twin: eval_attribute_placeholder() in
-// hf2glsl/library/attributes.cpp.
+// hfA_Floor(a): the reference's (int)a, truncation towards 0, and INT_MIN where a does not fit
+// an int (NaN included), as x86-64 gives it.
+// Twin: eval_floor() in hf2glsl/library/attributes.cpp.
 float hf_a_floorHF_SUFFIX(float a) {
-    return 0.0;
+    return (a > -2147483649.0 && a < 2147483648.0) ? trunc(a) : -2147483648.0;
 }

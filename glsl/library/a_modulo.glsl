@@ -1,7 +1,9 @@
-// hfA_Modulo(a, b).
-// Placeholder until attributes are computed: evaluates to 0
-// (docs/semantics-attributes.md). Twin: eval_attribute_placeholder() in
-// hf2glsl/library/attributes.cpp.
+// hfA_Modulo(a, b): a - n b with n = (int)(a / b) (INT_MIN where it does not fit), plus b where
+// that is negative.
+// Twin: eval_modulo() in hf2glsl/library/attributes.cpp.
 float hf_a_moduloHF_SUFFIX(float a, float b) {
-    return 0.0;
+    float q = a / b;
+    float n = (q > -2147483649.0 && q < 2147483648.0) ? trunc(q) : -2147483648.0;
+    float r = a - n * b;
+    return r < 0.0 ? r + b : r;
 }

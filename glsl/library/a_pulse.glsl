@@ -1,7 +1,5 @@
-// hfA_Pulse(f, a, b).
-// Placeholder until attributes are computed: evaluates to 0
-// (docs/semantics-attributes.md). Twin: eval_attribute_placeholder() in
-// hf2glsl/library/attributes.cpp.
+// hfA_Pulse(f, a, b): 1 where a <= f <= b, else 0.
+// Twin: eval_pulse() in hf2glsl/library/attributes.cpp.
 float hf_a_pulseHF_SUFFIX(float f, float a, float b) {
-    return 0.0;
+    return (f < a || f > b) ? 0.0 : 1.0;
 }

@@ -1,7 +1,10 @@
-// hfA_SetAttributes(f, s, s1).
-// Placeholder until attributes are computed: evaluates to 0 and leaves its arrays unchanged
-// (docs/semantics-attributes.md). Twin: eval_attribute_placeholder() in
-// hf2glsl/library/attributes.cpp.
+// hfA_SetAttributes(f, s, s1): s = s1 over the shorter length where f >= 0; 1.
+// Twin: eval_set_attributes() in hf2glsl/library/attributes.cpp.
 float hf_a_setattributesHF_SUFFIX(float f, inout float s[HF_LEN_1], float s1[HF_LEN_2]) {
-    return 0.0;
+    if (f >= 0.0) {
+        for (int i = 0; i < min(HF_LEN_1, HF_LEN_2); ++i) {
+            s[i] = s1[i];
+        }
+    }
+    return 1.0;
 }

@@ -1,7 +1,11 @@
-// hfA_SetColor(f, s, r, g, b).
-// Placeholder until attributes are computed: evaluates to 0 and leaves its arrays unchanged
-// (docs/semantics-attributes.md). Twin: eval_attribute_placeholder() in
-// hf2glsl/library/attributes.cpp.
+// hfA_SetColor(f, s, r, g, b): s[1..3] = r, g, b where f >= 0 (those of them s has); 1.
+// Twin: eval_set_color() in hf2glsl/library/attributes.cpp.
 float hf_a_setcolorHF_SUFFIX(float f, inout float s[HF_LEN_1], float r, float g, float b) {
-    return 0.0;
+    if (f >= 0.0) {
+        float rgb[3] = float[3](r, g, b);
+        for (int i = 0; i < min(HF_LEN_1, 3); ++i) {
+            s[i] = rgb[i];
+        }
+    }
+    return 1.0;
 }

@@ -1,7 +1,5 @@
-// hfA_Step(f, a).
-// Placeholder until attributes are computed: evaluates to 0
-// (docs/semantics-attributes.md). Twin: eval_attribute_placeholder() in
-// hf2glsl/library/attributes.cpp.
+// hfA_Step(f, a): 0 where f < a, else 1.
+// Twin: eval_step() in hf2glsl/library/attributes.cpp.
 float hf_a_stepHF_SUFFIX(float f, float a) {
-    return 0.0;
+    return f < a ? 0.0 : 1.0;
 }

@@ -1,7 +1,7 @@
-// hfA_Wave(x, borne1, borne2, freq).
-// Placeholder until attributes are computed: evaluates to 0
-// (docs/semantics-attributes.md). Twin: eval_attribute_placeholder() in
-// hf2glsl/library/attributes.cpp.
+// hfA_Wave(x, borne1, borne2, freq): c = (1 + sin(freq x)) / 2 mapped onto [min, max] of the
+// two bounds.
+// Twin: eval_wave() in hf2glsl/library/attributes.cpp.
 float hf_a_waveHF_SUFFIX(float x, float borne1, float borne2, float freq) {
-    return 0.0;
+    float c = (1.0 + sin(freq * x)) / 2.0;
+    return borne1 > borne2 ? c * (borne1 - borne2) + borne2 : c * (borne2 - borne1) + borne1;
 }

@@ -1,5 +1,6 @@
-// Interval form of hfA_Clamp (docs/interval.md): 0, arrays unchanged, as the point form.
-// Twin: iv_attribute_placeholder() in hf2glsl/library/attributes.cpp.
+// Interval form of hfA_Clamp: unknown (a coarse form; the point form is exact).
+// A coarse sound form; the point form is a_clamp.glsl (twin of attributes.cpp's interval forms,
+// which are exact at single numbers).
 vec2 hf_a_clamp_ivHF_SUFFIX(vec2 f, vec2 a, vec2 b) {
-    return vec2(0.0);
+    return hf_interval_unknown();
 }

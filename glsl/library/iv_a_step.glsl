@@ -1,5 +1,6 @@
-// Interval form of hfA_Step (docs/interval.md): 0, arrays unchanged, as the point form.
-// Twin: iv_attribute_placeholder() in hf2glsl/library/attributes.cpp.
+// Interval form of hfA_Step: 0 or 1.
+// A coarse sound form; the point form is a_step.glsl (twin of attributes.cpp's interval forms,
+// which are exact at single numbers).
 vec2 hf_a_step_ivHF_SUFFIX(vec2 f, vec2 a) {
-    return vec2(0.0);
+    return vec2(0.0, 1.0);
 }

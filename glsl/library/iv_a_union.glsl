@@ -1,6 +1,10 @@
-// Interval form of hfA_Union (docs/interval.md): 0, arrays unchanged, as the point form.
-// Twin: iv_attribute_placeholder() in hf2glsl/library/attributes.cpp.
+// Interval form of hfA_Union: the value and the output unknown.
+// A coarse sound form; the point form is a_union.glsl (twin of attributes.cpp's interval forms,
+// which are exact at single numbers).
 vec2 hf_a_union_ivHF_SUFFIX(vec2 f1, vec2 f2, inout vec2 attributes[HF_LEN_2],
                              vec2 input1[HF_LEN_3], vec2 input2[HF_LEN_4], vec2 op) {
-    return vec2(0.0);
+    for (int i = 0; i < HF_LEN_2; ++i) {
+        attributes[i] = hf_interval_unknown();
+    }
+    return hf_interval_unknown();
 }

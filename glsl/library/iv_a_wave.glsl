@@ -1,5 +1,6 @@
-// Interval form of hfA_Wave (docs/interval.md): 0, arrays unchanged, as the point form.
-// Twin: iv_attribute_placeholder() in hf2glsl/library/attributes.cpp.
+// Interval form of hfA_Wave: unknown (a coarse form).
+// A coarse sound form; the point form is a_wave.glsl (twin of attributes.cpp's interval forms,
+// which are exact at single numbers).
 vec2 hf_a_wave_ivHF_SUFFIX(vec2 x, vec2 borne1, vec2 borne2, vec2 freq) {
-    return vec2(0.0);
+    return hf_interval_unknown();
 }
