@@ -18,13 +18,13 @@ void add_region_stats(RenderStats& total, const RenderStats& part) {
     total.cut_short += part.cut_short;
     total.pixel_draws = std::max(total.pixel_draws, part.pixel_draws);
     total.megapixel_draws = std::max(total.megapixel_draws, part.megapixel_draws);
-    for (const auto& [pass, ms] : part.pass_ms) {
+    for (const auto& timing : part.pass_ms) {
         auto same = std::find_if(total.pass_ms.begin(), total.pass_ms.end(),
-                                 [&](const auto& entry) { return entry.first == pass; });
+                                 [&](const auto& entry) { return entry.first == timing.first; });
         if (same == total.pass_ms.end()) {
-            total.pass_ms.emplace_back(pass, ms);
+            total.pass_ms.push_back(timing);
         } else {
-            same->second += ms;
+            same->second += timing.second;
         }
     }
 }
