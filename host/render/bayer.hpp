@@ -22,8 +22,10 @@ template <int N> constexpr std::array<int, k_bayer_entries<N>> bayer_matrix() {
         d = {0, 2, 3, 1};
     } else {
         constexpr int half = N / 2;
-        constexpr auto inner = bayer_matrix<half>();
-        constexpr auto d2 = bayer_matrix<2>();
+        // Plain locals: clang 14 cannot use bayer_matrix<2> in a constexpr variable while it is
+        // instantiating bayer_matrix<N>; the static_asserts below still check the result.
+        const auto inner = bayer_matrix<half>();
+        const auto d2 = bayer_matrix<2>();
         for (int row = 0; row < N; ++row) {
             for (int col = 0; col < N; ++col) {
                 int quadrant = (row / half) * 2 + (col / half);

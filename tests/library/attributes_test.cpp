@@ -4,7 +4,9 @@
 // hfA_*.c, worked out by hand below, one line per case); the others still evaluate to 0 without
 // touching their arrays. Through the whole front end, every call compiles.
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <string>
 #include <vector>
@@ -76,11 +78,17 @@ TEST_P(AttributesTest, HasTheReferenceKinds) {
     }
 }
 
-/// The functions not computed yet.
-TEST_P(AttributesTest, EvaluatesToZeroAndLeavesItsArraysUntilComputed) {
-    if (GetParam().computed) {
-        GTEST_SKIP() << "computed: see AttributeCase below";
-    }
+/// The functions not computed yet (the computed ones: AttributeCaseTest below).
+std::vector<AttributeRow> uncomputed_rows() {
+    std::vector<AttributeRow> rows;
+    std::copy_if(std::begin(k_rows), std::end(k_rows), std::back_inserter(rows),
+                 [](const AttributeRow& row) { return !row.computed; });
+    return rows;
+}
+
+class UncomputedAttributesTest : public ::testing::TestWithParam<AttributeRow> {};
+
+TEST_P(UncomputedAttributesTest, EvaluatesToZeroAndLeavesItsArrays) {
     const Builtin* row = find_builtin(GetParam().name);
     ASSERT_NE(row, nullptr);
     std::vector<std::vector<double>> arrays(row->params.size(), {0.25, 0.5, 0.75});
@@ -151,6 +159,8 @@ TEST_P(AttributesTest, CompilesAndAddsItsValue) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Table, AttributesTest, ::testing::ValuesIn(k_rows), row_name);
+INSTANTIATE_TEST_SUITE_P(Table, UncomputedAttributesTest, ::testing::ValuesIn(uncomputed_rows()),
+                         row_name);
 
 TEST(Attributes, EveryAttributeRowIsListed) {
     std::size_t count = 0;
