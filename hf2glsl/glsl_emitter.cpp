@@ -185,7 +185,8 @@ class ObjectEmitter {
                   bool interval)
         : program_(program), object_(program.program.objects[static_cast<std::size_t>(index)]),
           layout_(program.layouts[static_cast<std::size_t>(index)]), library_(library),
-          interval_(interval), type_(interval ? "vec2" : "float"), dependence_(object_, layout_) {}
+          interval_(interval), is_main_(index == program.main_object),
+          type_(interval ? "vec2" : "float"), dependence_(object_, layout_) {}
 
     /// The object's function; its lines' source offsets are appended to `line_offsets`.
     std::string run(std::vector<std::size_t>& line_offsets) {
@@ -193,9 +194,13 @@ class ObjectEmitter {
         source_offset_ = object_.offset;
         const std::string name =
             interval_ ? object_interval_function(object_) : object_function(object_);
+        // The main object's point form hands its s back (hf_model_attributes); objects called
+        // from others get a copy, as in the reference (docs/semantics-attributes.md).
+        const bool gives_s = !interval_ && object_.has_s && is_main_;
         line(0, type_ + " " + name + "(" + type_ + " hf_x[" + std::to_string(object_.x_length) +
-                    "], " + type_ + " hf_a[" + std::to_string(object_.a_length) + "], " + type_ +
-                    " hf_s[" + std::to_string(object_.s_length) + "]) {");
+                    "], " + type_ + " hf_a[" + std::to_string(object_.a_length) + "], " +
+                    (gives_s ? "inout " : "") + type_ + " hf_s[" +
+                    std::to_string(object_.s_length) + "]) {");
         declare_locals();
         const std::size_t last = object_.body.size() - 1;
         for (std::size_t i = 0; i < last; ++i) {
@@ -804,6 +809,7 @@ class ObjectEmitter {
     const ObjectLayout& layout_;
     LibraryCollector& library_;
     const bool interval_;
+    const bool is_main_;
     const std::string type_;
     const PointDependence dependence_;
     std::ostringstream out_;
@@ -818,22 +824,42 @@ std::size_t count_lines(const std::string& text) {
     return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
 }
 
-std::string model_entry(const Object& main) {
+// The body of a point entry: the failure flag and loop budget reset, x from p, s (a local
+// unless `s_is_parameter`) zeroed, the main object's value or NaN where it failed.
+std::string point_entry_body(const Object& main, bool s_is_parameter) {
     std::ostringstream out;
-    out << "uniform float u_a[" << main.a_length << "];\n\n"
-        << "float hf_model(vec3 p) {\n"
-        << "    hf_failed = false;\n"
+    out << "    hf_failed = false;\n"
         << "    hf_loop_budget = HF_LOOP_CAP;\n"
         << "    float x[" << main.x_length << "];\n";
     const char* axes = "xyz";
     for (int i = 0; i < main.x_length; ++i) {
         out << "    x[" << i << "] = " << (i < 3 ? std::string("p.") + axes[i] : "0.0") << ";\n";
     }
-    out << "    float s[" << main.s_length << "];\n"
-        << "    for (int k = 0; k < " << main.s_length << "; ++k) { s[k] = 0.0; }\n"
+    if (!s_is_parameter) {
+        out << "    float s[" << main.s_length << "];\n";
+    }
+    out << "    for (int k = 0; k < " << main.s_length << "; ++k) { s[k] = 0.0; }\n"
         << "    float f = " << object_function(main) << "(x, u_a, s);\n"
-        << "    return hf_failed ? hf_nan() : f;\n"
-        << "}\n\n"
+        << "    return hf_failed ? hf_nan() : f;\n";
+    return out.str();
+}
+
+// hf_model_attributes, for an object with s: its value, and in `s` its s as
+// Evaluator::attributes() gives it (zeroed before the call, then what the object wrote).
+std::string attributes_entry(const Object& main) {
+    std::ostringstream out;
+    out << "\n#define HF_S_LENGTH " << main.s_length << "\n\n"
+        << "float hf_model_attributes(vec3 p, out float s[HF_S_LENGTH]) {\n"
+        << point_entry_body(main, true) << "}\n";
+    return out.str();
+}
+
+std::string model_entry(const Object& main) {
+    std::ostringstream out;
+    const char* axes = "xyz";
+    out << "uniform float u_a[" << main.a_length << "];\n\n"
+        << "float hf_model(vec3 p) {\n"
+        << point_entry_body(main, false) << "}\n\n"
         << "vec2 hf_model_interval(vec3 box_min, vec3 box_max) {\n"
         << "    hf_failed = false;\n"
         << "    hf_gave_up = false;\n"
@@ -866,6 +892,9 @@ std::string model_entry(const Object& main) {
         << "    return vec2(f.x <= -HF_IV_HUGE ? -hf_inf() : f.x, f.y >= HF_IV_HUGE ? hf_inf() : "
            "f.y);\n"
         << "}\n";
+    if (main.has_s) {
+        out << attributes_entry(main);
+    }
     return out.str();
 }
 

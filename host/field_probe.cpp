@@ -25,6 +25,7 @@ FieldProbe::FieldProbe(const GlFunctions& gl, GlProgram program, GlVertexArray v
     if (params_location_ < 0) {
         params_location_ = gl.glGetUniformLocation(program_.id(), "u_a");
     }
+    first_location_ = gl.glGetUniformLocation(program_.id(), "u_first");
 }
 
 std::optional<FieldProbe> FieldProbe::create(const GlFunctions& gl, std::string_view model_glsl,
@@ -36,6 +37,12 @@ std::optional<FieldProbe> FieldProbe::create_interval(const GlFunctions& gl,
                                                       std::string_view model_glsl,
                                                       std::string& error) {
     return build(gl, model_glsl, "render/field_probe_interval_main.glsl", error);
+}
+
+std::optional<FieldProbe> FieldProbe::create_attributes(const GlFunctions& gl,
+                                                        std::string_view model_glsl,
+                                                        std::string& error) {
+    return build(gl, model_glsl, "render/field_probe_attributes_main.glsl", error);
 }
 
 std::optional<FieldProbe> FieldProbe::build(const GlFunctions& gl, std::string_view model_glsl,
@@ -89,6 +96,38 @@ std::optional<std::vector<float>> FieldProbe::evaluate(std::span<const glm::vec3
     return values;
 }
 
+std::optional<std::vector<float>> FieldProbe::evaluate_attributes(std::span<const glm::vec3> points,
+                                                                  std::span<const float> params,
+                                                                  int s_length,
+                                                                  std::string& error) const {
+    if (first_location_ < 0) {
+        error = "attribute probe: the program has no u_first (not made by create_attributes)";
+        return std::nullopt;
+    }
+    set_params(params);
+    const std::size_t length = static_cast<std::size_t>(std::max(s_length, 0));
+    std::vector<float> attributes(points.size() * length);
+    std::vector<float> four;
+    constexpr std::size_t k_batch = std::size_t{k_batch_width} * k_batch_height;
+    for (std::size_t first = 0; first < length; first += 4) {
+        gl_->glProgramUniform1i(program_.id(), first_location_, static_cast<GLint>(first));
+        for (std::size_t start = 0; start < points.size(); start += k_batch) {
+            const std::size_t count = std::min(k_batch, points.size() - start);
+            const std::span<const glm::vec3> inputs[] = {points.subspan(start, count)};
+            four.resize(4 * count);
+            if (!evaluate_batch(inputs, 4, four.data(), error)) {
+                return std::nullopt;
+            }
+            for (std::size_t i = 0; i < count; ++i) {
+                for (std::size_t k = first; k < std::min(first + 4, length); ++k) {
+                    attributes[(start + i) * length + k] = four[4 * i + (k - first)];
+                }
+            }
+        }
+    }
+    return attributes;
+}
+
 std::optional<std::vector<glm::vec2>> FieldProbe::evaluate_boxes(std::span<const glm::vec3> lo,
                                                                  std::span<const glm::vec3> hi,
                                                                  std::span<const float> params,
@@ -128,7 +167,8 @@ bool FieldProbe::evaluate_batch(std::span<const std::span<const glm::vec3>> inpu
             texels[3 * i + 1] = points[i].y;
             texels[3 * i + 2] = points[i].z;
         }
-        std::optional<GlTexture> texture = create_float_texture(*gl_, width, height, 3, texels, error);
+        std::optional<GlTexture> texture =
+            create_float_texture(*gl_, width, height, 3, texels, error);
         if (!texture) {
             return false;
         }

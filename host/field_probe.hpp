@@ -2,7 +2,8 @@
 // Evaluating a model's GLSL on the GPU at given points: one fragment per point reads its point
 // from a float texture and writes hf_model(p) into an R32F target, which is read back. The
 // interval probe does the same with boxes (two textures, their corners) and
-// hf_model_interval into an RG32F target.
+// hf_model_interval into an RG32F target; the attribute probe writes four elements of the
+// model's s (hf_model_attributes) into an RGBA32F target, one draw per four.
 
 #include <optional>
 #include <span>
@@ -29,9 +30,13 @@ class FieldProbe {
 
     /// As create(), for evaluate_boxes(): the model must define
     /// `vec2 hf_model_interval(vec3 box_min, vec3 box_max)` (docs/interval.md).
-    static std::optional<FieldProbe> create_interval(const GlFunctions& gl,
-                                                     std::string_view model_glsl,
-                                                     std::string& error);
+    static std::optional<FieldProbe>
+    create_interval(const GlFunctions& gl, std::string_view model_glsl, std::string& error);
+
+    /// As create(), for evaluate_attributes(): the model must have s, whose GLSL defines
+    /// HF_S_LENGTH and `float hf_model_attributes(vec3 p, out float s[HF_S_LENGTH])`.
+    static std::optional<FieldProbe>
+    create_attributes(const GlFunctions& gl, std::string_view model_glsl, std::string& error);
 
     /// hf_model at each point, in order; NaN where the shader returns NaN. `params` are the
     /// values of u_a[0], u_a[1], ... (ignored when the shader does not use u_a). Returns
@@ -46,6 +51,12 @@ class FieldProbe {
                                                          std::span<const glm::vec3> hi,
                                                          std::span<const float> params,
                                                          std::string& error) const;
+
+    /// The model's s after hf_model_attributes at each point: `s_length` floats per point, in
+    /// order. Only for a probe made by create_attributes(); errors as evaluate().
+    std::optional<std::vector<float>> evaluate_attributes(std::span<const glm::vec3> points,
+                                                          std::span<const float> params,
+                                                          int s_length, std::string& error) const;
 
   private:
     FieldProbe(const GlFunctions& gl, GlProgram program, GlVertexArray vertex_array);
@@ -66,6 +77,8 @@ class FieldProbe {
     GlVertexArray vertex_array_;
     /// Location of u_a[0]; -1 when the model has no u_a or the compiler removed it.
     GLint params_location_ = -1;
+    /// Location of the attribute probe's u_first; -1 in the other probes.
+    GLint first_location_ = -1;
 };
 
 } // namespace hf::host

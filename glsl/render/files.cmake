@@ -3,6 +3,7 @@ set(HF_GLSL_RENDER_FILES
     render/fullscreen.vert
     render/field_probe_main.glsl
     render/field_probe_interval_main.glsl
+    render/field_probe_attributes_main.glsl
     render/hash.glsl
     render/bayer.glsl
     render/camera.glsl

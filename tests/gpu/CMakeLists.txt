@@ -21,6 +21,20 @@ target_compile_definitions(gpu_eval_test PRIVATE
 gtest_discover_tests(gpu_eval_test TEST_PREFIX "gpu_eval." NO_PRETTY_VALUES
                      PROPERTIES ${hfsketch_gpu_test_properties})
 
+# gpu_attributes_test: the s of the models of tests/attributes/ on the GPU against the reference
+# interpreter's and the CPU evaluator's (docs/semantics-attributes.md).
+add_executable(gpu_attributes_test gpu_attributes_test.cpp model_cases.cpp eval_agreement.cpp
+    backends.cpp)
+target_link_libraries(gpu_attributes_test
+    PRIVATE hf2glsl_core hfsketch_host GTest::gtest_main hfsketch_warnings)
+target_compile_definitions(gpu_attributes_test PRIVATE
+    HFSKETCH_MODELS_DIR="${HFSKETCH_MODELS_DIR}"
+    HFSKETCH_OTHERS_MODELS_DIR="${HFSKETCH_OTHERS_MODELS_DIR}"
+    HFSKETCH_SPEC_VALID_DIR="${PROJECT_SOURCE_DIR}/tests/spec/valid"
+    HFSKETCH_ATTRIBUTES_DIR="${PROJECT_SOURCE_DIR}/tests/attributes")
+gtest_discover_tests(gpu_attributes_test TEST_PREFIX "gpu_attributes." NO_PRETTY_VALUES
+                     PROPERTIES ${hfsketch_gpu_test_properties})
+
 # gpu_interval_test: every model's hf_model_interval on the GPU against its hf_model values and
 # against the CPU's Evaluator::interval (docs/interval.md); blend_interval_test: the SARDEF
 # operations' and stripe blends' interval forms over boxes reaching each of their branches;
