@@ -1,5 +1,6 @@
 // Interval form of hfDEllipsoid (docs/interval.md): a distance, bounded by its value at the box's
-// centre plus or minus the half-diagonal. Needs single-number centre and axes. Twin:
+// centre plus or minus the half-diagonal; unknown for a half-axis below 1. Needs single-number
+// centre and axes. Twin:
 // iv_d_ellipsoid() in hf2glsl/library/distance.cpp.
 vec2 hf_dellipsoid_ivHF_SUFFIX(vec2 x[HF_LEN_0], vec2 center[HF_LEN_1], vec2 a, vec2 b, vec2 c) {
     vec3 q;
@@ -15,6 +16,12 @@ vec2 hf_dellipsoid_ivHF_SUFFIX(vec2 x[HF_LEN_0], vec2 center[HF_LEN_1], vec2 a, 
     float centre = hf_dellipsoidHF_SUFFIX(at_x, at_center, a.x, b.x, c.x);
     bool failed = hf_failed;
     hf_failed = was_failed;
+    float h = hf_iv_box_half_diagonal(x);
+    // Below a half-axis of 1 the point form's iteration can stop far from the closest point, and
+    // its value is no distance (iv_d_ellipsoid() says why).
+    if (min(min(abs(a.x), abs(b.x)), abs(c.x)) < 1.0 && h != 0.0) {
+        return hf_interval_unknown();
+    }
     float axes = max(max(abs(a.x), abs(b.x)), abs(c.x));
-    return hf_iv_lipschitz(centre, failed, hf_iv_box_half_diagonal(x), axes);
+    return hf_iv_lipschitz(centre, failed, h, axes);
 }

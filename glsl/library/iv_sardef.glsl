@@ -79,11 +79,19 @@ vec2 hf_iv_sardef_corner_blend(vec2 x, vec2 y, float r) {
     return hf_iv_square(hf_iv_hull(from, to));
 }
 
-// The discriminant b^2 - 8c of both stripe blends: 8 r^2 - 4 (x - y)^2, widened by the rounding
-// of the point form's b * b - 8.0 * c.
+// x - y where the stripe test x - r <= y <= x + r may hold, as the point form computes it: cut
+// to [-|r|, |r|] widened by the rounding of x - r and x + r (sardef_interval.cpp says why).
+vec2 hf_iv_sardef_stripe_difference(vec2 x, vec2 y, float r, float m) {
+    vec2 reach = hf_iv_widen_by(vec2(-abs(r), abs(r)), m + abs(r));
+    return clamp(hf_iv_sub(x, y), reach.x, reach.y);
+}
+
+// The discriminant b^2 - 8c of both stripe blends inside the stripe: 8 r^2 - 4 (x - y)^2,
+// widened by the rounding of the point form's b * b - 8.0 * c.
 vec2 hf_iv_sardef_stripe_discriminant(vec2 x, vec2 y, float r) {
-    vec2 exact = hf_iv_sub(vec2(8.0 * r * r), hf_iv_mul(vec2(4.0), hf_iv_square(hf_iv_sub(x, y))));
     float m = max(max(abs(x.x), abs(x.y)), max(abs(y.x), abs(y.y)));
+    vec2 d = hf_iv_sardef_stripe_difference(x, y, r, m);
+    vec2 exact = hf_iv_sub(vec2(8.0 * r * r), hf_iv_mul(vec2(4.0), hf_iv_square(d)));
     float b = 4.0 * m + 4.0 * abs(r);
     return hf_iv_widen_by(exact, 16.0 * (b * b + 8.0 * (2.0 * m * m + r * r + 4.0 * m * abs(r))));
 }

@@ -248,9 +248,11 @@ bool centre_call(IntervalArgs args, CentreCall& call) {
 }
 
 /// The value at the box's centre plus or minus the half-diagonal, for a 1-Lipschitz point form;
-/// widened (away from the centre) by the rounding of the point form at scale `magnitude`.
+/// widened (away from the centre) by the rounding of the point form at scale `magnitude`. Where
+/// the point form is not known to be a distance (`is_distance` false), a box of more than one
+/// point is unknown.
 Interval lipschitz_form(IntervalArgs args, CpuImpl point_form, IntervalStatus& status,
-                        double magnitude) {
+                        double magnitude, bool is_distance = true) {
     CentreCall call;
     if (!centre_call(args, call)) {
         status.give_up();
@@ -264,7 +266,7 @@ Interval lipschitz_form(IntervalArgs args, CpuImpl point_form, IntervalStatus& s
         }
         return iv::point(centre);
     }
-    if (point_status.failed() || !std::isfinite(centre)) {
+    if (point_status.failed() || !std::isfinite(centre) || !is_distance) {
         return k_unknown_interval;
     }
     return iv::widen({centre - call.half_diagonal, centre + call.half_diagonal},
@@ -296,10 +298,19 @@ Interval iv_d_cylinder(IntervalArgs args, IntervalStatus& status) {
     return lipschitz_form(args, eval_d_cylinder, status, std::abs(args[3].real.lo));
 }
 
+/// The reference's Newton iteration stops once |s| < 1e-6, where s = prod (t + a_i^2)^2 g(t)
+/// and g's root gives the closest point. With every half-axis at least 1 the factors are at
+/// least 1 on the iterates outside (t >= 0), so there |g| < 1e-6 and the value is the distance
+/// within the widening. A smaller axis can stop the iteration far from the root (s scales with
+/// the 12th power of the size): the value is then no distance and the Lipschitz bound fails (a
+/// 0.25 by 0.32 ellipsoid missed 81 of 90,000 pixels of the hit-mask test, 0.35 was off in depth,
+/// 0.5 to 2 exact), so such an ellipsoid's boxes are unknown.
 Interval iv_d_ellipsoid(IntervalArgs args, IntervalStatus& status) {
-    const double axes =
-        std::max({std::abs(args[2].real.lo), std::abs(args[3].real.lo), std::abs(args[4].real.lo)});
-    return lipschitz_form(args, eval_d_ellipsoid, status, axes);
+    const double a = std::abs(args[2].real.lo);
+    const double b = std::abs(args[3].real.lo);
+    const double c = std::abs(args[4].real.lo);
+    return lipschitz_form(args, eval_d_ellipsoid, status, std::max({a, b, c}),
+                          std::min({a, b, c}) >= 1.0);
 }
 
 Interval iv_d_torus_x(IntervalArgs args, IntervalStatus&) {

@@ -86,12 +86,25 @@ Interval iv_corner_blend(Interval x, Interval y, double r) {
     return iv::square(iv::hull(from, to));
 }
 
-/// The discriminant b^2 - 8c of both stripe blends: 8 r^2 - 4 (x - y)^2, widened by the
-/// rounding of the point form's b * b - 8 * c (magnitude b^2 + 8 (x^2 + y^2 + r^2 + 2|x|r +
-/// 2|y|r)).
+/// x - y where the stripe test x - r <= y <= x + r may hold, as the point form computes it: cut
+/// to [-|r|, |r|] widened by the rounding of x - r and x + r. The stripe branch is taken only
+/// there, so its discriminant 8 r^2 - 4 (x - y)^2 stays near 4 r^2 or above: without the cut, a
+/// box whose operands differ by more than sqrt(2) r somewhere would add the "no root" 0 of the
+/// point form, which no point of the stripe reaches (the lamp of models/corpus/ was marched
+/// point by point wherever two of its parts were at similar distances).
+Interval stripe_difference(Interval x, Interval y, double r) {
+    const double m = std::max({std::abs(x.lo), std::abs(x.hi), std::abs(y.lo), std::abs(y.hi)});
+    const Interval reach = iv::widen(Interval{-std::abs(r), std::abs(r)}, m + std::abs(r));
+    const Interval d = iv::sub(x, y);
+    return {std::clamp(d.lo, reach.lo, reach.hi), std::clamp(d.hi, reach.lo, reach.hi)};
+}
+
+/// The discriminant b^2 - 8c of both stripe blends inside the stripe: 8 r^2 - 4 (x - y)^2,
+/// widened by the rounding of the point form's b * b - 8 * c (magnitude b^2 + 8 (x^2 + y^2 + r^2
+/// + 2|x|r + 2|y|r)).
 Interval stripe_discriminant(Interval x, Interval y, double r) {
-    const Interval exact =
-        iv::sub(iv::point(8.0 * r * r), iv::mul(iv::point(4.0), iv::square(iv::sub(x, y))));
+    const Interval exact = iv::sub(iv::point(8.0 * r * r),
+                                   iv::mul(iv::point(4.0), iv::square(stripe_difference(x, y, r))));
     const double m = std::max({std::abs(x.lo), std::abs(x.hi), std::abs(y.lo), std::abs(y.hi)});
     const double b = 4.0 * m + 4.0 * std::abs(r);
     return iv::widen(exact, 16.0 * (b * b + 8.0 * (2.0 * m * m + r * r + 4.0 * m * std::abs(r))));

@@ -215,5 +215,59 @@ std::string case_name(const testing::TestParamInfo<BlendCase>& info) {
 
 INSTANTIATE_TEST_SUITE_P(Sardef, BlendInterval, testing::ValuesIn(k_cases), case_name);
 
+// The union blends of two operands both well below 0 are below 0, also over boxes too wide for
+// the check above, where the operands' difference leaves the stripe |f1 - f2| <= r somewhere:
+// the stripe branch is bounded over the stripe's part of the box only. (Before, such boxes got 0
+// as their upper bound, from the point form's "no root" case, which no point of the stripe
+// reaches, and models of blended distance primitives were marched point by point.)
+class FarNegativeUnion : public testing::TestWithParam<BlendCase> {};
+
+std::vector<Box> far_negative_boxes() {
+    HashStream hash(k_seed + 3);
+    std::vector<Box> boxes = {{glm::dvec3(-3.27, -3.47, 0.0), glm::dvec3(-3.15, -3.30, 0.0)}};
+    while (boxes.size() < 200) {
+        const glm::dvec3 lo(-4.0 + 3.0 * hash.next(), -4.0 + 3.0 * hash.next(), 0.0);
+        const glm::dvec3 size(0.5 * hash.next(), 0.5 * hash.next(), 0.0);
+        boxes.push_back({lo, glm::min(lo + size, glm::dvec3(-0.5, -0.5, 0.0))});
+    }
+    return boxes;
+}
+
+TEST_P(FarNegativeUnion, is_proved_below_zero_on_cpu_and_gpu) {
+    const BlendCase& c = GetParam();
+    const CompileResult compiled = compile_blend(c);
+    ASSERT_TRUE(compiled.ok) << source_of(c);
+    Evaluator evaluator(compiled.program, {});
+    ProbeBoxes probe_boxes;
+    int cpu_unproved = 0;
+    for (const Box& box : far_negative_boxes()) {
+        probe_boxes.add(box, {box.lo});
+        const Interval bounds = evaluator.interval(box.lo, box.hi);
+        EXPECT_TRUE(bounds.hi < 0.0 || ++cpu_unproved > 5)
+            << c.call << " over [" << box.lo.x << ", " << box.hi.x << "] x [" << box.lo.y << ", "
+            << box.hi.y << "]: [" << bounds.lo << ", " << bounds.hi << "]";
+    }
+    probe_boxes.first_point.push_back(probe_boxes.points.size());
+    std::string error;
+    const std::optional<ProbeValues> probed = run_probes(compiled.glsl, probe_boxes, error);
+    ASSERT_TRUE(probed) << error;
+    int gpu_unproved = 0;
+    for (std::size_t b = 0; b < probe_boxes.lo.size(); ++b) {
+        EXPECT_TRUE(probed->intervals[b].y < 0.0f || ++gpu_unproved > 5)
+            << c.call << " on the GPU over [" << probe_boxes.lo[b].x << ", " << probe_boxes.hi[b].x
+            << "] x [" << probe_boxes.lo[b].y << ", " << probe_boxes.hi[b].y << "]: ["
+            << probed->intervals[b].x << ", " << probed->intervals[b].y << "]";
+    }
+}
+
+const BlendCase k_union_cases[] = {
+    {"hfDBlendUni(x[1], x[2], 0.05)", 0.05},
+    {"hfDBlendUni(x[1], x[2], 0.3)", 0.3},
+    {"hfDUni(x[1], x[2], 0.05, 0.5)", 0.05},
+    {"hfDUni(x[1], x[2], 0.3, 0.3)", 0.3},
+};
+
+INSTANTIATE_TEST_SUITE_P(Sardef, FarNegativeUnion, testing::ValuesIn(k_union_cases), case_name);
+
 } // namespace
 } // namespace hf::test

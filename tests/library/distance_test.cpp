@@ -9,6 +9,8 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include "hf2glsl/compile.hpp"
+#include "hf2glsl/evaluator.hpp"
 #include "hf2glsl/runtime.hpp"
 #include "library_case.hpp"
 
@@ -227,6 +229,46 @@ TEST(Sardef, CornerBlendLiesOnItsCircle) {
         EXPECT_LT(d, std::min(x, y));
         EXPECT_NEAR(call_real("hfduni", {-x, -y, r, 0.0}), -d, 1e-12);
     }
+}
+
+} // namespace
+} // namespace hf::testing
+
+namespace hf::testing {
+namespace {
+
+/// The model m = hfDEllipsoid(x, origin, a, b, c), compiled without GLSL.
+CompileResult ellipsoid_model(double a, double b, double c) {
+    CompileOptions options;
+    options.emit_glsl = false;
+    const std::string text =
+        "m(x[3], a[1])\n{\n  array c[3];\n  c = [0, 0, 0];\n  m = hfDEllipsoid(x, c, " +
+        std::to_string(a) + ", " + std::to_string(b) + ", " + std::to_string(c) + ");\n}\n";
+    return compile(SourceFile{"ellipsoid.hf", text}, options);
+}
+
+// The reference's iteration stops at an absolute residual, which a small ellipsoid's starts
+// below: its value is then no distance (0.132 where the distance is 0.107), so no Lipschitz bound
+// holds and its boxes are unknown; with every half-axis at least 1 the value is the distance and
+// boxes are bounded.
+TEST(DistanceEllipsoid, OnlyAxesOfAtLeastOneGetTheLipschitzBound) {
+    const CompileResult small = ellipsoid_model(0.25, 0.32, 0.25);
+    ASSERT_TRUE(small.ok);
+    Evaluator small_eval(small.program, {});
+    const double small_value = small_eval.value(dvec3(0.3, 0.2, 0.1));
+    const double small_distance = ellipsoid_search(dvec3(0.3, 0.2, 0.1), dvec3(0.25, 0.32, 0.25));
+    EXPECT_GT(std::abs(-small_value - small_distance), 0.05 * small_distance)
+        << "the small ellipsoid's value became a distance: its interval could be bounded again";
+    const Interval small_box = small_eval.interval(dvec3(0.3, 0.2, 0.1), dvec3(0.35, 0.25, 0.15));
+    EXPECT_TRUE(std::isinf(small_box.lo) && std::isinf(small_box.hi));
+
+    const CompileResult large = ellipsoid_model(2.5, 3.2, 2.5);
+    ASSERT_TRUE(large.ok);
+    Evaluator large_eval(large.program, {});
+    const double large_value = large_eval.value(dvec3(3.0, 2.0, 1.0));
+    EXPECT_NEAR(-large_value, ellipsoid_search(dvec3(3.0, 2.0, 1.0), dvec3(2.5, 3.2, 2.5)), 1e-4);
+    const Interval large_box = large_eval.interval(dvec3(3.0, 2.0, 1.0), dvec3(3.5, 2.5, 1.5));
+    EXPECT_LT(large_box.hi, 0.0);
 }
 
 } // namespace
