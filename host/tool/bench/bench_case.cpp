@@ -61,14 +61,14 @@ StyleRow run_style(const BenchArguments& arguments, render::GpuRenderer& rendere
     for (int k = 0; k < arguments.runs; ++k) {
         last = gpu_render(renderer, options);
         result.frames.push_back(frame_ms(last->stats));
-        for (const auto& [name, ms] : last->stats.pass_ms) {
+        for (const auto& timing : last->stats.pass_ms) {
             auto at = std::find_if(passes.begin(), passes.end(),
-                                   [&](const auto& pass) { return pass.first == name; });
+                                   [&](const auto& pass) { return pass.first == timing.first; });
             if (at == passes.end()) {
-                passes.emplace_back(name, std::vector<double>{});
+                passes.emplace_back(timing.first, std::vector<double>{});
                 at = passes.end() - 1;
             }
-            at->second.push_back(ms);
+            at->second.push_back(timing.second);
         }
     }
     for (const auto& [name, values] : passes) {
