@@ -36,7 +36,8 @@ corpus=${HFSKETCH_FUZZ_CORPUS:-$work/corpus}
 mkdir -p "$corpus"
 # Seeds: each file under a name of its own (same-named files exist in several folders).
 shopt -s globstar nullglob
-seeds=(models/**/*.hf tests/spec/**/*.hf)
+# Not models/corpus/: its generated text.hf (6,784 statements) is a benchmark, not a seed.
+seeds=(models/*.hf models/others/*.hf tests/spec/**/*.hf)
 for seed in "${seeds[@]}"; do
     cp "$seed" "$corpus/seed_${seed//\//_}"
 done

@@ -33,6 +33,9 @@ CLI::App* add_bench_command(CLI::App& app, BenchArguments& arguments) {
                       "--models-dir");
     bench->add_option("--models-dir", arguments.models_dir, "Folder of the default models")
         ->capture_default_str();
+    bench->add_flag("--corpus", arguments.corpus,
+                    "Every model of --models-dir and of its others/ and corpus/ folders (the "
+                    "speed corpus, README.md 'Benchmark') instead of the four");
     bench->add_option("--size", arguments.size, "Image size WIDTHxHEIGHT")->capture_default_str();
     bench->add_option("--styles", arguments.styles, "Comma-separated styles")
         ->capture_default_str();
@@ -90,6 +93,10 @@ int run_bench(const BenchArguments& arguments) {
     }
     if (device.device && arguments.gl != "egl") {
         std::cerr << "hfsketch bench: --gl-device needs --gl egl\n";
+        return k_exit_usage;
+    }
+    if (arguments.corpus && !arguments.models.empty()) {
+        std::cerr << "hfsketch bench: give model files or --corpus, not both\n";
         return k_exit_usage;
     }
     if (arguments.runs < 1 || arguments.warmup < 0 || arguments.command_runs < 1 ||

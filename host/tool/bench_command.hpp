@@ -18,6 +18,8 @@ struct BenchArguments {
     std::vector<std::string> models;
     /// Folder of the default models.
     std::string models_dir = "models";
+    /// Every model of models_dir, its others/ and corpus/ folders instead of the four.
+    bool corpus = false;
     std::string size = "600x600";
     std::string styles = "strokes,dither8";
     /// Timed frames per model and style, after `warmup` frames that are not timed.

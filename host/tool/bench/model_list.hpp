@@ -8,8 +8,9 @@
 
 namespace hf::tool::bench {
 
-/// The model files of the command line; without any, the paper's four test models (sphere,
-/// chair, ant and tiger) in --models-dir.
+/// The model files of the command line; with --corpus, every model of --models-dir and of its
+/// others/ and corpus/ folders; else the paper's four test models (sphere, chair, ant and tiger)
+/// in --models-dir. Throws UsageError when --corpus finds none.
 std::vector<std::string> model_list(const BenchArguments& arguments);
 
 } // namespace hf::tool::bench
