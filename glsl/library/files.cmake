@@ -90,6 +90,7 @@ set(HF_GLSL_LIBRARY_FILES
     library/a_noise_g.glsl
     library/a_noise_p.glsl
     library/a_turbulence.glsl
+    library/perlin_tables.glsl
     library/a_set_color.glsl
     library/a_set_attributes.glsl
     library/a_lerp.glsl

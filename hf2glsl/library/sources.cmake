@@ -9,4 +9,5 @@ set(HF2GLSL_LIBRARY_SOURCES
     library/distance.cpp
     library/sardef.cpp
     library/sardef_interval.cpp
-    library/attributes.cpp)
+    library/attributes.cpp
+    library/perlin.cpp)
