@@ -87,10 +87,12 @@ set(HF_GLSL_LIBRARY_FILES
     library/a_union.glsl
     library/a_crackles.glsl
     library/a_circles.glsl
+    library/a_gardner_noise.glsl
     library/a_noise_g.glsl
     library/a_noise_p.glsl
     library/a_turbulence.glsl
     library/perlin_tables.glsl
+    library/perlin.glsl
     library/a_set_color.glsl
     library/a_set_attributes.glsl
     library/a_lerp.glsl

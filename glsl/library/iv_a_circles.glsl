@@ -1,6 +1,14 @@
-// Interval form of hfA_Circles (docs/interval.md): 0, arrays unchanged, as the point form.
-// Twin: iv_attribute_placeholder() in hf2glsl/library/attributes.cpp.
+// Interval form of hfA_Circles: 1; the attributes and input_attr (written one past the
+// attributes) unknown.
+// A coarse sound form; the point form is a_circles.glsl (twin of attributes.cpp's interval forms,
+// which are exact at single numbers).
 vec2 hf_a_circles_ivHF_SUFFIX(vec2 x[HF_LEN_0], inout vec2 attributes[HF_LEN_1],
                                inout vec2 input_attr[HF_LEN_2], vec2 input_map[HF_LEN_3]) {
-    return vec2(0.0);
+    for (int i = 0; i < HF_LEN_1; ++i) {
+        attributes[i] = hf_interval_unknown();
+    }
+    for (int i = 0; i < HF_LEN_2; ++i) {
+        input_attr[i] = hf_interval_unknown();
+    }
+    return vec2(1.0);
 }

@@ -1,32 +1,29 @@
 // LIBRARY.md section 7: the attribute functions of HyperFun 2 (the `s` array). They parse and
-// type-check with the kinds of the reference's registration table (int_global.c). On the CPU the
-// functions listed in docs/semantics-attributes.md compute what the reference's
-// src/hflibrary_lib/hfA_*.c compute (values and the arrays they write); the others, and every GLSL
-// twin (glsl/library/a_*.glsl), still evaluate to 0 and leave their arrays unchanged.
+// type-check with the kinds of the reference's registration table (int_global.c). Each computes
+// what the reference's src/hflibrary_lib/hfA_*.c computes (values and the arrays it writes), with
+// the decisions of docs/semantics-attributes.md; its GLSL twin is glsl/library/a_*.glsl.
 
 #include <algorithm>
+#include <array>
 #include <climits>
 #include <cmath>
 #include <initializer_list>
+#include <limits>
+#include <numbers>
 #include <vector>
 
 #include "hf2glsl/library/groups.hpp"
 #include "hf2glsl/library/library_util.hpp"
+#include "hf2glsl/library/perlin.hpp"
 
 namespace hf {
 namespace {
 
 using library::Args;
 using library::IntervalArgs;
+using library::k_perlin_size;
 using library::k_real;
-
-/// What an attribute function not yet computed evaluates to.
-double eval_attribute_placeholder(Args, EvalStatus&) { return 0.0; }
-
-/// Its interval form: 0, arrays unchanged (docs/interval.md).
-Interval iv_attribute_placeholder(std::span<const IntervalArg>, IntervalStatus&) {
-    return iv::point(0.0);
-}
+using library::perlin_tables;
 
 // The reference reads and writes its arrays without looking at their lengths. Here a read past
 // an array's end (or before its start) gives 0 and a write there is dropped, so that a short
@@ -392,15 +389,14 @@ double eval_checker_board(Args args, EvalStatus&) {
 
 // ---- (d) noise ------------------------------------------------------------------------------
 
-/// hfA_NoiseG(x, freq, phase): Gardner's series at x[1..3], a product of three terms of
-/// magnitude at most 2.17/1.17 mapped onto [0, 1].
-double eval_noise_g(Args args, EvalStatus&) {
+/// Gardner's series at (x, y, z) (hfA_noiseg.c, and pattern.h's Noise, which has it with the
+/// arguments in the order x, y, z, phase, freq): a product of three terms of magnitude at most
+/// 2.17/1.17 mapped onto [0, 1].
+double gardner_noise(double x, double y, double z, double freq, double phase) {
     const double a1 = 1.0;
-    const double a2 = args[1].real;
-    const double phase = args[2].real;
-    const double a2x = a2 * at(args[0], 0);
-    const double a2y = a2 * at(args[0], 1);
-    const double a2z = a2 * at(args[0], 2);
+    const double a2x = freq * x;
+    const double a2y = freq * y;
+    const double a2z = freq * z;
     const double sx = std::sin(a2x);
     const double sy = std::sin(a2y);
     const double sz = std::sin(a2z);
@@ -413,6 +409,158 @@ double eval_noise_g(Args args, EvalStatus&) {
     const double c_min = std::pow(-a1 * c, 3);
     const double c_max = -c_min;
     return (product - c_min) / (c_max - c_min);
+}
+
+/// hfA_NoiseG(x, freq, phase): Gardner's series at x[1..3].
+double eval_noise_g(Args args, EvalStatus&) {
+    return gardner_noise(at(args[0], 0), at(args[0], 1), at(args[0], 2), args[1].real,
+                         args[2].real);
+}
+
+/// One coordinate's place in perlin.h's lattice (its setup_perlin): t = v + 4096, the cell
+/// (int)t & 255 and its neighbour, and r0 = t - (int)t, r1 = r0 - 1. For t < 0 the truncation
+/// makes r0 negative, and beyond int (NaN too) (int)t is INT_MIN: both as in the reference.
+struct LatticeCoordinate {
+    int cell;
+    int next;
+    double r0;
+    double r1;
+};
+
+LatticeCoordinate lattice_coordinate(double v) {
+    const double t = v + 4096.0;
+    const int whole = reference_int(t);
+    const int cell = whole & (k_perlin_size - 1);
+    const double r0 = t - whole;
+    return {cell, (cell + 1) & (k_perlin_size - 1), r0, r0 - 1.0};
+}
+
+/// perlin.h's p[k] for every k it reads (0 .. 2B - 1): its second half repeats the first.
+int permuted(int k) {
+    return perlin_tables().permutation[static_cast<std::size_t>(k & (k_perlin_size - 1))];
+}
+
+/// perlin.h's at3: the gradient of lattice point `k` dotted with (rx, ry, rz).
+double gradient_dot(int k, double rx, double ry, double rz) {
+    const std::array<float, 3>& q =
+        perlin_tables().gradient[static_cast<std::size_t>(k & (k_perlin_size - 1))];
+    return rx * q[0] + ry * q[1] + rz * q[2];
+}
+
+double s_curve(double t) { return t * t * (3.0 - 2.0 * t); }
+
+double lerp(double t, double a, double b) { return a + t * (b - a); }
+
+/// perlin.h's noise3 at (x, y, z), operation for operation.
+double perlin_noise3(double x, double y, double z) {
+    const LatticeCoordinate lx = lattice_coordinate(x);
+    const LatticeCoordinate ly = lattice_coordinate(y);
+    const LatticeCoordinate lz = lattice_coordinate(z);
+    const int i = permuted(lx.cell);
+    const int j = permuted(lx.next);
+    const int b00 = permuted(i + ly.cell);
+    const int b10 = permuted(j + ly.cell);
+    const int b01 = permuted(i + ly.next);
+    const int b11 = permuted(j + ly.next);
+    const double t = s_curve(lx.r0);
+    const double sy = s_curve(ly.r0);
+    const double sz = s_curve(lz.r0);
+    const auto face = [&](int bz, double rz) {
+        const double a = lerp(t, gradient_dot(b00 + bz, lx.r0, ly.r0, rz),
+                              gradient_dot(b10 + bz, lx.r1, ly.r0, rz));
+        const double b = lerp(t, gradient_dot(b01 + bz, lx.r0, ly.r1, rz),
+                              gradient_dot(b11 + bz, lx.r1, ly.r1, rz));
+        return lerp(sy, a, b);
+    };
+    const double c = face(lz.cell, lz.r0);
+    const double d = face(lz.next, lz.r1);
+    return lerp(sz, c, d);
+}
+
+/// hfA_NoiseP(x): noise3 at x[1..3].
+double eval_noise_p(Args args, EvalStatus&) {
+    return perlin_noise3(at(args[0], 0), at(args[0], 1), at(args[0], 2));
+}
+
+/// hfA_Turbulence(x, freq): the sum of |2 noise3(freq x) - 1| / freq while freq >= 1, halving
+/// freq each time (0 for freq < 1). The reference never returns for freq = +inf; hfsketch gives
+/// NaN there, what the sum's terms (noise3 at infinite or NaN points) would make of it.
+double eval_turbulence(Args args, EvalStatus&) {
+    double freq = args[1].real;
+    if (freq == std::numeric_limits<double>::infinity()) {
+        return std::numeric_limits<double>::quiet_NaN();
+    }
+    const double x = at(args[0], 0);
+    const double y = at(args[0], 1);
+    const double z = at(args[0], 2);
+    double t = 0.0;
+    for (; freq >= 1.0; freq /= 2) {
+        t += std::abs(2 * perlin_noise3(x * freq, y * freq, z * freq) - 1.0) / freq;
+    }
+    return t;
+}
+
+// ---- (e) patterns ----------------------------------------------------------------------------
+
+/// pattern.h's cycle: (1 + sin(2 pi i / 1000)) / 2 for i = (int)(1000 frac(value)).
+double cycle(double value) {
+    const int i = reference_int((value - std::floor(value)) * 1000.0);
+    return (1.0 + std::sin(static_cast<double>(i) * 2.0 * std::numbers::pi / 1000.0)) / 2.0;
+}
+
+/// pattern.h's Crackles: Gardner's series at three mixtures of the coordinates, cycled.
+double crackles_pattern(double x, double y, double z, double freq) {
+    const double phase = (std::sqrt(x * x) + std::sqrt(y * y) + std::sqrt(z * z)) / 3.0;
+    const double noise_x = -1 + (gardner_noise(x, x, z, freq, phase) * 2.0);
+    const double noise_y = -1 + (gardner_noise(y, y, x, freq, phase) * 2.0);
+    const double noise_z = -1 + (gardner_noise(z, z, y, freq, phase) * 2.0);
+    return cycle(noise_x + noise_y + noise_z);
+}
+
+/// pattern.h's ConcentriqueCircle: the distance to the origin modulo 1.
+double circles_pattern(double x, double y, double z) {
+    return std::fmod(std::sqrt(x * x + y * y + z * z), 1.0);
+}
+
+/// The table look-up of hfA_Crackles and hfA_Circles: first input_attr[n_keys] = 1.1 (the
+/// reference's one element past the attributes, dropped past input_attr's end), then for each
+/// i with key[i] <= noise < key[i+1] output = entry i of output's length. `first_only`: stop at
+/// the first such i (hfA_Circles); hfA_Crackles goes on, so the last one wins. The keys and
+/// entries are read at each step, as the reference does (they may be the output itself).
+void write_pattern_entry(Args args, double noise, int out_index, int entries_index, int keys_index,
+                         bool first_only) {
+    const ArgValue& out = args[static_cast<std::size_t>(out_index)];
+    const ArgValue& entries = args[static_cast<std::size_t>(entries_index)];
+    const ArgValue& keys = args[static_cast<std::size_t>(keys_index)];
+    const long width = out.length;
+    put(entries, keys.length, 1.0 + 0.1);
+    for (long i = 0; i + 1 < keys.length; ++i) {
+        if (noise >= keys.data[i] && noise < keys.data[i + 1]) {
+            for (long j = 0; j < width; ++j) {
+                out.data[j] = at(entries, width * i + j);
+            }
+            if (first_only) {
+                return;
+            }
+        }
+    }
+}
+
+/// hfA_Crackles(x, output, freq, input_attr, input_map): output = the entry of input_attr whose
+/// band of input_map holds the crackles pattern at x[1..3]; 1.
+double eval_crackles(Args args, EvalStatus&) {
+    const double noise =
+        crackles_pattern(at(args[0], 0), at(args[0], 1), at(args[0], 2), args[2].real);
+    write_pattern_entry(args, noise, 1, 3, 4, false);
+    return 1.0;
+}
+
+/// hfA_Circles(x, output, input_attr, input_map): as hfA_Crackles with the concentric circles
+/// pattern, the first band that holds it; 1.
+double eval_circles(Args args, EvalStatus&) {
+    const double noise = circles_pattern(at(args[0], 0), at(args[0], 1), at(args[0], 2));
+    write_pattern_entry(args, noise, 1, 2, 3, true);
+    return 1.0;
 }
 
 // ---- interval forms (docs/interval.md) -----------------------------------------------------
@@ -482,12 +630,12 @@ Interval plain_divide(Interval a, Interval b) {
     return iv::widen(r);
 }
 
-/// The interval form of a function that returns 1 and writes into the array `written`.
-template <CpuImpl cpu, int written> Interval iv_one(IntervalArgs args, IntervalStatus&) {
+/// The interval form of a function that returns 1 and writes into the arrays `written`.
+template <CpuImpl cpu, int... written> Interval iv_one(IntervalArgs args, IntervalStatus&) {
     if (all_points(args)) {
-        return at_points(args, cpu, {written});
+        return at_points(args, cpu, {written...});
     }
-    forget(args[written]);
+    (forget(args[written]), ...);
     return iv::point(1.0);
 }
 
@@ -584,6 +732,45 @@ Interval iv_noise_g(IntervalArgs args, IntervalStatus&) {
     return iv::widen({0.0, 1.0}, 1.0);
 }
 
+/// Whether noise3 stays within its lattice's ordinary cells at every x[1..3] allowed: t = v +
+/// 4096 >= 0 and within int, so that each r0 is in [0, 1).
+bool in_noise_cells(const IntervalArg& x) {
+    for (int i = 0; i < 3; ++i) {
+        const Interval v = i < x.length ? x.data[i] : iv::point(0.0);
+        if (!(v.lo >= -4096.0 && v.hi < 2147479552.0)) {
+            return false;
+        }
+    }
+    return true;
+}
+
+/// A bound of |noise3| there: it mixes (with weights >= 0 that sum to 1) dot products of unit
+/// gradients (float-rounded, so up to 1 + 2^-23 long) with offsets of length at most sqrt(3).
+constexpr double k_noise3_bound = 1.75;
+
+Interval iv_noise_p(IntervalArgs args, IntervalStatus&) {
+    if (all_points(args)) {
+        return at_points(args, eval_noise_p);
+    }
+    return in_noise_cells(args[0]) ? Interval{-k_noise3_bound, k_noise3_bound} : k_unknown_interval;
+}
+
+/// hfA_Turbulence: 0 where freq < 1 (or NaN); else each term is at most (2 bound + 1) / freq, and
+/// the 1 / freq over the halvings down to [1, 2) sum to less than 2.
+Interval iv_turbulence(IntervalArgs args, IntervalStatus&) {
+    if (all_points(args)) {
+        return at_points(args, eval_turbulence);
+    }
+    const Interval freq = args[1].real;
+    if (!(freq.hi >= 1.0)) {
+        return iv::point(0.0); // NaN too: NaN >= 1 is false
+    }
+    if (!(freq.hi < k_inf) || !in_noise_cells(args[0])) {
+        return k_unknown_interval;
+    }
+    return {0.0, 2.0 * (2.0 * k_noise3_bound + 1.0)};
+}
+
 /// An array argument of any length that the function only reads.
 constexpr ParamSpec k_array{ArgKind::Array, {.any = true}};
 /// An array argument of any length that the reference writes into (an output of attributes;
@@ -628,9 +815,8 @@ constexpr ParamSpec k_spline[] = {k_output, k_array, k_real, k_real, k_real};
 constexpr ParamSpec k_convert[] = {k_array, k_output};
 
 constexpr BuiltinGroup k_group = BuiltinGroup::Attribute;
-/// The functions not computed yet (docs/semantics-attributes.md).
-constexpr CpuImpl k_cpu = eval_attribute_placeholder;
-constexpr IntervalImpl k_interval = iv_attribute_placeholder;
+/// The GLSL helpers of noise3: its generated tables, then the function.
+constexpr std::string_view k_perlin_files = "perlin_tables.glsl,perlin.glsl";
 
 // hfA_SmoothStep is registered with arity 6 but only three kinds, so no call of it parses in
 // the reference; its code reads (f, a, b) as hfA_Clamp's does, which is the signature used here.
@@ -642,16 +828,17 @@ constexpr Builtin k_rows[] = {
      "iv_a_checker_board.glsl", ""},
     {"hfa_union", "hfA_Union", k_group, k_union, eval_union, "hf_a_union", "a_union.glsl", "",
      iv_union, "iv_a_union.glsl", ""},
-    {"hfa_crackles", "hfA_Crackles", k_group, k_crackles, k_cpu, "hf_a_crackles", "a_crackles.glsl",
-     "", k_interval, "iv_a_crackles.glsl", ""},
-    {"hfa_circles", "hfA_Circles", k_group, k_circles, k_cpu, "hf_a_circles", "a_circles.glsl", "",
-     k_interval, "iv_a_circles.glsl", ""},
+    {"hfa_crackles", "hfA_Crackles", k_group, k_crackles, eval_crackles, "hf_a_crackles",
+     "a_crackles.glsl", "a_gardner_noise.glsl", (iv_one<eval_crackles, 1, 3>), "iv_a_crackles.glsl",
+     ""},
+    {"hfa_circles", "hfA_Circles", k_group, k_circles, eval_circles, "hf_a_circles",
+     "a_circles.glsl", "", (iv_one<eval_circles, 1, 2>), "iv_a_circles.glsl", ""},
     {"hfa_noiseg", "hfA_NoiseG", k_group, k_noise_g, eval_noise_g, "hf_a_noiseg", "a_noise_g.glsl",
-     "", iv_noise_g, "iv_a_noise_g.glsl", ""},
-    {"hfa_noisep", "hfA_NoiseP", k_group, k_noise_p, k_cpu, "hf_a_noisep", "a_noise_p.glsl", "",
-     k_interval, "iv_a_noise_p.glsl", ""},
-    {"hfa_turbulence", "hfA_Turbulence", k_group, k_turbulence, k_cpu, "hf_a_turbulence",
-     "a_turbulence.glsl", "", k_interval, "iv_a_turbulence.glsl", ""},
+     "a_gardner_noise.glsl", iv_noise_g, "iv_a_noise_g.glsl", ""},
+    {"hfa_noisep", "hfA_NoiseP", k_group, k_noise_p, eval_noise_p, "hf_a_noisep", "a_noise_p.glsl",
+     k_perlin_files, iv_noise_p, "iv_a_noise_p.glsl", ""},
+    {"hfa_turbulence", "hfA_Turbulence", k_group, k_turbulence, eval_turbulence, "hf_a_turbulence",
+     "a_turbulence.glsl", k_perlin_files, iv_turbulence, "iv_a_turbulence.glsl", ""},
     {"hfa_setcolor", "hfA_SetColor", k_group, k_set_color, eval_set_color, "hf_a_setcolor",
      "a_set_color.glsl", "", (iv_one<eval_set_color, 1>), "iv_a_set_color.glsl", ""},
     {"hfa_setattributes", "hfA_SetAttributes", k_group, k_set_attributes, eval_set_attributes,

@@ -11,4 +11,7 @@ add_executable(library_tests
     attributes_test.cpp
     glsl_library_test.cpp)
 target_link_libraries(library_tests PRIVATE hf2glsl_core GTest::gtest_main hfsketch_warnings)
+# attributes_test.cpp rewrites perlin_tables.glsl there (scripts/update_perlin_tables.sh).
+target_compile_definitions(library_tests PRIVATE
+    HFSKETCH_GLSL_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/glsl/library")
 gtest_discover_tests(library_tests TEST_PREFIX "library." DISCOVERY_TIMEOUT 60)

@@ -1,13 +1,19 @@
 // LIBRARY.md section 7: the attribute functions. Each row must have the reference's argument
 // kinds (int_global.c) and mark the arrays the reference writes into. The computed functions
-// (docs/semantics-attributes.md) must give the reference's value and arrays (src/hflibrary_lib/
-// hfA_*.c, worked out by hand below, one line per case); the others still evaluate to 0 without
-// touching their arrays. Through the whole front end, every call compiles.
+// (docs/semantics-attributes.md; all of them now) must give the reference's value and arrays
+// (src/hflibrary_lib/hfA_*.c, worked out by hand below, one line per case); any others must
+// evaluate to 0 without touching their arrays. Through the whole front end, every call compiles.
+// The Perlin tables of hfA_NoiseP and hfA_Turbulence: the GLSL's copy is the CPU's.
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <iterator>
 #include <limits>
+#include <numeric>
+#include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -16,6 +22,8 @@
 #include "hf2glsl/builtins.hpp"
 #include "hf2glsl/compile.hpp"
 #include "hf2glsl/evaluator.hpp"
+#include "hf2glsl/glsl_sources.hpp"
+#include "hf2glsl/library/perlin.hpp"
 #include "library_case.hpp"
 
 namespace hf {
@@ -34,11 +42,11 @@ const AttributeRow k_rows[] = {
     {"hfa_wave", "hfA_Wave", "RRRR", true},
     {"hfa_checkerboard", "hfA_CheckerBoard", "AAAWAA", true},
     {"hfa_union", "hfA_Union", "RRWAAR", true},
-    {"hfa_crackles", "hfA_Crackles", "AWRWA", false},
-    {"hfa_circles", "hfA_Circles", "AWWA", false},
+    {"hfa_crackles", "hfA_Crackles", "AWRWA", true},
+    {"hfa_circles", "hfA_Circles", "AWWA", true},
     {"hfa_noiseg", "hfA_NoiseG", "ARR", true},
-    {"hfa_noisep", "hfA_NoiseP", "A", false},
-    {"hfa_turbulence", "hfA_Turbulence", "AR", false},
+    {"hfa_noisep", "hfA_NoiseP", "A", true},
+    {"hfa_turbulence", "hfA_Turbulence", "AR", true},
     {"hfa_setcolor", "hfA_SetColor", "RWRRR", true},
     {"hfa_setattributes", "hfA_SetAttributes", "RWA", true},
     {"hfa_lerp", "hfA_Lerp", "WAARRR", true},
@@ -161,6 +169,8 @@ TEST_P(AttributesTest, CompilesAndAddsItsValue) {
 INSTANTIATE_TEST_SUITE_P(Table, AttributesTest, ::testing::ValuesIn(k_rows), row_name);
 INSTANTIATE_TEST_SUITE_P(Table, UncomputedAttributesTest, ::testing::ValuesIn(uncomputed_rows()),
                          row_name);
+// Every function is computed now: the list above may be empty.
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(UncomputedAttributesTest);
 
 TEST(Attributes, EveryAttributeRowIsListed) {
     std::size_t count = 0;
@@ -194,13 +204,16 @@ TEST(Attributes, RejectsWrongKinds) {
 }
 
 /// One call of a computed attribute function: its value and, when `written` >= 0, what the array
-/// argument `written` (0-based) holds afterwards. NaN and infinite values must match exactly.
+/// argument `written` (0-based) holds afterwards, and the same for `also_written` (hfA_Crackles
+/// and hfA_Circles write two arrays). NaN and infinite values must match exactly.
 struct AttributeCase {
     const char* function;
     std::vector<testing::TestArg> args;
     double value;
     int written = -1;
     std::vector<double> after = {};
+    int also_written = -1;
+    std::vector<double> also_after = {};
 };
 
 using testing::array;
@@ -209,6 +222,35 @@ using testing::real;
 constexpr double k_nan_value = std::numeric_limits<double>::quiet_NaN();
 constexpr double k_inf_value = std::numeric_limits<double>::infinity();
 constexpr double k_half_pi = 1.5707963267948966;
+
+using library::perlin_tables;
+
+/// noise3 along one axis half way between lattice points 0 and 1 (the others at 0, so their
+/// s_curve is 0): lerp(1/2, g0 / 2, -g1 / 2) = (g0 - g1) / 4 with the two lattice points'
+/// gradient components along that axis. Along x the two points are p[p[0]] and p[p[1]]; along
+/// z, p[p[0]] and the next entry.
+double half_step_noise_x() {
+    const auto& p = perlin_tables().permutation;
+    const auto& g = perlin_tables().gradient;
+    const double g0 = g[static_cast<std::size_t>(p[static_cast<std::size_t>(p[0])])][0];
+    const double g1 = g[static_cast<std::size_t>(p[static_cast<std::size_t>(p[1])])][0];
+    return 0.25 * (g0 - g1);
+}
+
+double half_step_noise_z() {
+    const auto& p = perlin_tables().permutation;
+    const auto& g = perlin_tables().gradient;
+    const int b00 = p[static_cast<std::size_t>(p[0])];
+    const double g0 = g[static_cast<std::size_t>(b00)][2];
+    const double g1 = g[static_cast<std::size_t>((b00 + 1) % library::k_perlin_size)][2];
+    return 0.25 * (g0 - g1);
+}
+
+/// Three colours and the keys 0, 0.4, 0.6, 1 of the pattern cases: 4 keys, so the reference's
+/// write of 1.1 lands on element 5 (0-based 4), the second colour's green.
+const std::vector<double> k_colours = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+const std::vector<double> k_colours_after = {1, 0, 0, 0, 1.1, 0, 0, 0, 1};
+const std::vector<double> k_keys = {0, 0.4, 0.6, 1};
 
 // Values worked out from the reference's C code (src/hflibrary_lib/hfA_*.c); cases marked
 // "hfsketch" are where the reference reads or writes past an array's end or never returns.
@@ -563,6 +605,132 @@ const AttributeCase k_cases[] = {
      {array({k_half_pi, k_half_pi, k_half_pi}), real(1), real(0)},
      (std::pow(1 + std::sin(k_half_pi / 1.35) / 1.17, 3) + std::pow(2.17 / 1.17, 3)) /
          (2 * std::pow(2.17 / 1.17, 3))},
+    // hfA_NoiseP(x): noise3 is 0 at every lattice point (r0 = 0 on each axis: s_curve 0 picks
+    // the corner, whose offset is 0), also where t = x + 4096 < 0; half way between two it is a
+    // difference of the hfsketch table's gradients.
+    {"hfa_noisep", {array({0, 0, 0})}, 0},
+    {"hfa_noisep", {array({1, 2, 3})}, 0},
+    {"hfa_noisep", {array({-5000, 7, 100})}, 0},
+    {"hfa_noisep", {array({0.5, 0, 0})}, half_step_noise_x()},
+    {"hfa_noisep", {array({0, 0, 0.5})}, half_step_noise_z()},
+    // hfsketch: 0 past the end of a short x.
+    {"hfa_noisep", {array({0.5})}, half_step_noise_x()},
+    {"hfa_noisep", {array({0.5, 0, 0, 9})}, half_step_noise_x()},
+    // hfA_Turbulence(x, freq): sum of |2 noise3(freq x) - 1| / freq for freq, freq/2, ... >= 1;
+    // at lattice points each term is 1 / freq.
+    {"hfa_turbulence", {array({0, 0, 0}), real(1)}, 1},
+    {"hfa_turbulence", {array({1, 2, 3}), real(4)}, 0.25 + 0.5 + 1},
+    {"hfa_turbulence", {array({2, 4, 0}), real(3)}, 1.0 / 3.0 + 1.0 / 1.5},
+    {"hfa_turbulence", {array({0.5, 0, 0}), real(1)}, std::abs(2 * half_step_noise_x() - 1)},
+    {"hfa_turbulence", {array({0.5, 0, 0}), real(2)}, 0.5 + std::abs(2 * half_step_noise_x() - 1)},
+    {"hfa_turbulence", {array({0.5, 0, 0}), real(0.99)}, 0},
+    {"hfa_turbulence", {array({0.5, 0, 0}), real(-k_inf_value)}, 0},
+    {"hfa_turbulence", {array({0.5, 0, 0}), real(k_nan_value)}, 0},
+    // hfsketch: the reference's loop never ends for freq = +inf.
+    {"hfa_turbulence", {array({0.5, 0, 0}), real(k_inf_value)}, k_nan_value},
+    {"hfa_turbulence", {array({}), real(2)}, 1.5},
+    // hfA_Crackles(x, output, freq, input_attr, input_map): at the origin (or with freq 0) every
+    // sine is 0, Gardner's series 1/2, the three mixtures 0 and cycle(0) = 1/2: the band [0.4,
+    // 0.6), the second colour, whose green the write of 1.1 has just set.
+    {"hfa_crackles",
+     {array({0, 0, 0}), array({9, 9, 9}), real(3), array(k_colours), array(k_keys)},
+     1,
+     1,
+     {0, 1.1, 0},
+     3,
+     k_colours_after},
+    {"hfa_crackles",
+     {array({1, -2, 3}), array({9, 9, 9}), real(0), array(k_colours), array(k_keys)},
+     1,
+     1,
+     {0, 1.1, 0},
+     3,
+     k_colours_after},
+    // 3 keys: the write lands on element 4, the second colour's red.
+    {"hfa_crackles",
+     {array({0, 0, 0}), array({9, 9, 9}), real(1), array(k_colours), array({0, 0.5, 1})},
+     1,
+     1,
+     {1.1, 1, 0},
+     3,
+     {1, 0, 0, 1.1, 1, 0, 0, 0, 1}},
+    // No band holds 1/2: the output stays.
+    {"hfa_crackles",
+     {array({0, 0, 0}), array({9, 9, 9}), real(1), array(k_colours), array({0.6, 1})},
+     1,
+     1,
+     {9, 9, 9},
+     3,
+     {1, 0, 1.1, 0, 1, 0, 0, 0, 1}},
+    // Keys out of order: every band that holds 1/2 writes, so the last ([0, 1) the second time).
+    {"hfa_crackles",
+     {array({0, 0, 0}), array({9}), real(1), array({10, 20, 30, 40, 50}), array({0, 1, 0, 1})},
+     1,
+     1,
+     {30},
+     3,
+     {10, 20, 30, 40, 1.1}},
+    // hfsketch: the write past input_attr's end is dropped, and the entry past it reads 0.
+    {"hfa_crackles",
+     {array({0, 0, 0}), array({9, 9, 9}), real(1), array({1, 2, 3}), array(k_keys)},
+     1,
+     1,
+     {0, 0, 0},
+     3,
+     {1, 2, 3}},
+    // hfA_Circles(x, output, input_attr, input_map): |x| modulo 1 picks the band.
+    {"hfa_circles",
+     {array({1.5, 2, 0}), array({9, 9, 9}), array(k_colours), array(k_keys)},
+     1,
+     1,
+     {0, 1.1, 0},
+     2,
+     k_colours_after},
+    {"hfa_circles",
+     {array({3, 4, 12}), array({9, 9, 9}), array(k_colours), array(k_keys)},
+     1,
+     1,
+     {1, 0, 0},
+     2,
+     k_colours_after},
+    {"hfa_circles",
+     {array({0, 0, -2.75}), array({9, 9, 9}), array(k_colours), array(k_keys)},
+     1,
+     1,
+     {0, 0, 1},
+     2,
+     k_colours_after},
+    {"hfa_circles",
+     {array({0, 0.4, 0}), array({9, 9, 9}), array(k_colours), array(k_keys)},
+     1,
+     1,
+     {0, 1.1, 0},
+     2,
+     k_colours_after},
+    // Keys out of order: the first band that holds 1/2.
+    {"hfa_circles",
+     {array({0.5, 0, 0}), array({9}), array({10, 20, 30, 40, 50}), array({0, 1, 0, 1})},
+     1,
+     1,
+     {10},
+     2,
+     {10, 20, 30, 40, 1.1}},
+    // An infinite x: fmod(inf, 1) is NaN, in no band; the write still happens.
+    {"hfa_circles",
+     {array({k_inf_value, 0, 0}), array({9, 9, 9}), array(k_colours), array(k_keys)},
+     1,
+     1,
+     {9, 9, 9},
+     2,
+     k_colours_after},
+    // hfsketch: x shorter than 3 reads 0; the write past input_attr's end is dropped.
+    {"hfa_circles",
+     {array({0.25}), array({9, 9, 9}), array({1, 2, 3}), array(k_keys)},
+     1,
+     1,
+     {1, 2, 3},
+     2,
+     {1, 2, 3}},
 };
 
 void expect_number(double got, double want, const std::string& what) {
@@ -599,10 +767,12 @@ TEST_P(AttributeCaseTest, ComputesAsTheReference) {
     EXPECT_FALSE(status.failed());
     expect_number(value, c.value, "value");
     for (std::size_t k = 0; k < args.size(); ++k) {
-        if (static_cast<int>(k) == c.written) {
-            ASSERT_EQ(args[k].array.size(), c.after.size());
-            for (std::size_t i = 0; i < c.after.size(); ++i) {
-                expect_number(args[k].array[i], c.after[i],
+        const int index = static_cast<int>(k);
+        if (index == c.written || index == c.also_written) {
+            const std::vector<double>& after = index == c.written ? c.after : c.also_after;
+            ASSERT_EQ(args[k].array.size(), after.size());
+            for (std::size_t i = 0; i < after.size(); ++i) {
+                expect_number(args[k].array[i], after[i],
                               "element " + std::to_string(i + 1) + " of argument " +
                                   std::to_string(k + 1));
             }
@@ -620,6 +790,103 @@ TEST_P(AttributeCaseTest, IntervalFormContainsPointValues) {
 
 INSTANTIATE_TEST_SUITE_P(Table, AttributeCaseTest, ::testing::ValuesIn(k_cases),
                          attribute_case_name);
+
+/// A row's value at x (hfA_NoiseP) or at x and freq (hfA_Turbulence).
+double noise_value(const char* function, std::vector<double> x, double freq = 0.0) {
+    const Builtin* row = find_builtin(function);
+    std::vector<ArgValue> values = {{0.0, x.data(), static_cast<int>(x.size())}, {freq}};
+    EvalStatus status;
+    return row->cpu(std::span<const ArgValue>(values.data(), row->params.size()), status);
+}
+
+/// The tables: a permutation of 0 .. 255 and unit gradients, none of them 0 (which the
+/// reference's normalize3 would make NaN).
+TEST(PerlinTables, HoldAPermutationAndUnitGradients) {
+    const library::PerlinTables& tables = perlin_tables();
+    std::vector<int> sorted(tables.permutation.begin(), tables.permutation.end());
+    std::sort(sorted.begin(), sorted.end());
+    std::vector<int> identity(sorted.size());
+    std::iota(identity.begin(), identity.end(), 0);
+    EXPECT_EQ(sorted, identity);
+    EXPECT_NE(std::vector<int>(tables.permutation.begin(), tables.permutation.end()), identity)
+        << "shuffled";
+    for (const auto& g : tables.gradient) {
+        const double x = g[0];
+        const double y = g[1];
+        const double z = g[2];
+        EXPECT_NEAR(std::sqrt(x * x + y * y + z * z), 1.0, 1e-6);
+    }
+}
+
+/// glsl/library/perlin_tables.glsl (as built in) is the text perlin_tables_glsl() makes of the
+/// CPU's tables. HFSKETCH_UPDATE_PERLIN_TABLES=1 rewrites the file in the source tree
+/// (scripts/update_perlin_tables.sh; rebuild after).
+TEST(PerlinTables, GlslFileIsGeneratedFromTheCpuTables) {
+    const std::string expected = library::perlin_tables_glsl();
+    const char* update = std::getenv("HFSKETCH_UPDATE_PERLIN_TABLES");
+    if (update != nullptr && std::string(update) == "1") {
+        std::ofstream(std::string(HFSKETCH_GLSL_LIBRARY_DIR) + "/perlin_tables.glsl",
+                      std::ios::binary)
+            << expected;
+        return;
+    }
+    EXPECT_EQ(glsl_source("library/perlin_tables.glsl"), expected)
+        << "run scripts/update_perlin_tables.sh and rebuild";
+}
+
+/// The GLSL's numbers, read as a compiler reads a float literal (the nearest float), are the
+/// CPU's table entries bit for bit.
+TEST(PerlinTables, GlslNumbersAreTheCpuNumbers) {
+    const std::string text = glsl_source("library/perlin_tables.glsl");
+    const library::PerlinTables& tables = perlin_tables();
+    std::size_t at = text.find("int[256](");
+    ASSERT_NE(at, std::string::npos);
+    const char* cursor = text.c_str() + at + 9;
+    for (const int entry : tables.permutation) {
+        char* end = nullptr;
+        EXPECT_EQ(std::strtol(cursor, &end, 10), entry);
+        cursor = end + 1; // the comma (or the closing parenthesis)
+    }
+    at = text.find("vec3[256](");
+    ASSERT_NE(at, std::string::npos);
+    int gradients = 0;
+    for (std::size_t open = text.find("vec3(", at); open != std::string::npos;
+         open = text.find("vec3(", open + 1)) {
+        ASSERT_LT(gradients, library::k_perlin_size);
+        cursor = text.c_str() + open + 5;
+        for (const float component : tables.gradient[static_cast<std::size_t>(gradients)]) {
+            char* end = nullptr;
+            EXPECT_EQ(std::strtof(cursor, &end), component) << "gradient " << gradients;
+            cursor = end + 1;
+        }
+        ++gradients;
+    }
+    EXPECT_EQ(gradients, library::k_perlin_size);
+}
+
+/// hfA_NoiseP and hfA_Turbulence at random points: the same value each time, noise3 within
+/// [-1, 1] (for unit gradients it stays within sqrt(3)/2), turbulence within [0, 2 (2 + 1)) and
+/// continuous across the lattice's cell walls.
+TEST(PerlinNoise, IsDeterministicBoundedAndContinuous) {
+    std::mt19937 bits(20261221u);
+    const auto coordinate = [&] { return -8.0 + 16.0 * static_cast<double>(bits()) * 0x1p-32; };
+    double largest = 0.0;
+    for (int i = 0; i < 2000; ++i) {
+        const std::vector<double> x = {coordinate(), coordinate(), coordinate()};
+        const double noise = noise_value("hfa_noisep", x);
+        EXPECT_EQ(noise_value("hfa_noisep", x), noise);
+        largest = std::max(largest, std::abs(noise));
+        const double turbulence = noise_value("hfa_turbulence", x, 16.0);
+        EXPECT_EQ(noise_value("hfa_turbulence", x, 16.0), turbulence);
+        EXPECT_GE(turbulence, 0.0);
+        EXPECT_LT(turbulence, 6.0);
+        const double wall = std::floor(x[0]);
+        EXPECT_NEAR(noise_value("hfa_noisep", {wall - 1e-9, x[1], x[2]}),
+                    noise_value("hfa_noisep", {wall + 1e-9, x[1], x[2]}), 1e-8);
+    }
+    EXPECT_LE(largest, std::sqrt(3.0) / 2.0);
+    EXPECT_GT(largest, 0.2) << "not flat";
+}
 
 } // namespace
 } // namespace hf
