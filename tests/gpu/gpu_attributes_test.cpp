@@ -149,7 +149,8 @@ TEST_P(GpuAttributesMatchCpu, at_points_of_the_box) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, GpuAttributesMatchCpu,
-                         testing::Values("coloured_toy.hf", "attribute_mix.hf", "callee_copy.hf"),
+                         testing::Values("coloured_toy.hf", "attribute_mix.hf", "callee_copy.hf",
+                                         "noise_colours.hf"),
                          [](const testing::TestParamInfo<const char*>& info) {
                              return fs::path(info.param).stem().string();
                          });
