@@ -65,8 +65,8 @@ struct Builtin {
     std::string_view display_name;
     BuiltinGroup group;
     std::span<const ParamSpec> params;
-    /// Value on the CPU (attribute functions: the reference's value and arrays for those that
-    /// docs/semantics-attributes.md marks computed, 0 and arrays unchanged for the others).
+    /// Value on the CPU (attribute functions: the reference's value and arrays, with the
+    /// decisions of docs/semantics-attributes.md).
     CpuImpl cpu;
     /// GLSL function name; for functions with array parameters the emitted name gets the suffix
     /// described in glsl/library/README.md (one instantiation per array-length signature).
