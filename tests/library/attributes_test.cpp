@@ -1,8 +1,8 @@
 // LIBRARY.md section 7: the attribute functions. Each row must have the reference's argument
-// kinds (int_global.c) and mark the arrays the reference writes into. The computed functions
-// (docs/semantics-attributes.md; all of them now) must give the reference's value and arrays
-// (src/hflibrary_lib/hfA_*.c, worked out by hand below, one line per case); any others must
-// evaluate to 0 without touching their arrays. Through the whole front end, every call compiles.
+// kinds (int_global.c) and mark the arrays the reference writes into. Every function
+// (docs/semantics-attributes.md) must give the reference's value and arrays
+// (src/hflibrary_lib/hfA_*.c, worked out by hand below, one line per case). Through the whole
+// front end, every call compiles.
 // The Perlin tables of hfA_NoiseP and hfA_Turbulence: the GLSL's copy is the CPU's.
 
 #include <algorithm>
@@ -30,38 +30,37 @@ namespace hf {
 namespace {
 
 /// One attribute function: its kinds in HyperFun order ('R' real, 'A' array, 'W' an array the
-/// reference writes into), and whether the CPU computes it yet.
+/// reference writes into).
 struct AttributeRow {
     const char* name;
     const char* display_name;
     const char* kinds;
-    bool computed;
 };
 
 const AttributeRow k_rows[] = {
-    {"hfa_wave", "hfA_Wave", "RRRR", true},
-    {"hfa_checkerboard", "hfA_CheckerBoard", "AAAWAA", true},
-    {"hfa_union", "hfA_Union", "RRWAAR", true},
-    {"hfa_crackles", "hfA_Crackles", "AWRWA", true},
-    {"hfa_circles", "hfA_Circles", "AWWA", true},
-    {"hfa_noiseg", "hfA_NoiseG", "ARR", true},
-    {"hfa_noisep", "hfA_NoiseP", "A", true},
-    {"hfa_turbulence", "hfA_Turbulence", "AR", true},
-    {"hfa_setcolor", "hfA_SetColor", "RWRRR", true},
-    {"hfa_setattributes", "hfA_SetAttributes", "RWA", true},
-    {"hfa_lerp", "hfA_Lerp", "WAARRR", true},
-    {"hfa_cerp", "hfA_Cerp", "WAARRR", true},
-    {"hfa_clamp", "hfA_Clamp", "RRR", true},
-    {"hfa_floor", "hfA_Floor", "R", true},
-    {"hfa_pulse", "hfA_Pulse", "RRR", true},
-    {"hfa_lookuptable", "hfA_LookUpTable", "RWAA", true},
-    {"hfa_smoothlookuptable", "hfA_SmoothLookUpTable", "RWAA", true},
-    {"hfa_step", "hfA_Step", "RR", true},
-    {"hfa_smoothstep", "hfA_SmoothStep", "RRR", true},
-    {"hfa_modulo", "hfA_Modulo", "RR", true},
-    {"hfa_spline", "hfA_Spline", "WARRR", true},
-    {"hfa_rgbtohsv", "hfA_RGBToHSV", "AW", true},
-    {"hfa_hsvtorgb", "hfA_HSVToRGB", "AW", true},
+    {"hfa_wave", "hfA_Wave", "RRRR"},
+    {"hfa_checkerboard", "hfA_CheckerBoard", "AAAWAA"},
+    {"hfa_union", "hfA_Union", "RRWAAR"},
+    {"hfa_crackles", "hfA_Crackles", "AWRWA"},
+    {"hfa_circles", "hfA_Circles", "AWWA"},
+    {"hfa_noiseg", "hfA_NoiseG", "ARR"},
+    {"hfa_noisep", "hfA_NoiseP", "A"},
+    {"hfa_turbulence", "hfA_Turbulence", "AR"},
+    {"hfa_setcolor", "hfA_SetColor", "RWRRR"},
+    {"hfa_setattributes", "hfA_SetAttributes", "RWA"},
+    {"hfa_lerp", "hfA_Lerp", "WAARRR"},
+    {"hfa_cerp", "hfA_Cerp", "WAARRR"},
+    {"hfa_clamp", "hfA_Clamp", "RRR"},
+    {"hfa_floor", "hfA_Floor", "R"},
+    {"hfa_pulse", "hfA_Pulse", "RRR"},
+    {"hfa_lookuptable", "hfA_LookUpTable", "RWAA"},
+    {"hfa_smoothlookuptable", "hfA_SmoothLookUpTable", "RWAA"},
+    {"hfa_step", "hfA_Step", "RR"},
+    {"hfa_smoothstep", "hfA_SmoothStep", "RRR"},
+    {"hfa_modulo", "hfA_Modulo", "RR"},
+    {"hfa_spline", "hfA_Spline", "WARRR"},
+    {"hfa_rgbtohsv", "hfA_RGBToHSV", "AW"},
+    {"hfa_hsvtorgb", "hfA_HSVToRGB", "AW"},
 };
 
 class AttributesTest : public ::testing::TestWithParam<AttributeRow> {};
@@ -83,34 +82,6 @@ TEST_P(AttributesTest, HasTheReferenceKinds) {
         if (kinds[k] != 'R') {
             EXPECT_TRUE(row->params[k].length.any);
         }
-    }
-}
-
-/// The functions not computed yet (the computed ones: AttributeCaseTest below).
-std::vector<AttributeRow> uncomputed_rows() {
-    std::vector<AttributeRow> rows;
-    std::copy_if(std::begin(k_rows), std::end(k_rows), std::back_inserter(rows),
-                 [](const AttributeRow& row) { return !row.computed; });
-    return rows;
-}
-
-class UncomputedAttributesTest : public ::testing::TestWithParam<AttributeRow> {};
-
-TEST_P(UncomputedAttributesTest, EvaluatesToZeroAndLeavesItsArrays) {
-    const Builtin* row = find_builtin(GetParam().name);
-    ASSERT_NE(row, nullptr);
-    std::vector<std::vector<double>> arrays(row->params.size(), {0.25, 0.5, 0.75});
-    std::vector<ArgValue> args;
-    for (std::size_t k = 0; k < row->params.size(); ++k) {
-        args.push_back(row->params[k].kind == ArgKind::Array
-                           ? ArgValue{0.0, arrays[k].data(), static_cast<int>(arrays[k].size())}
-                           : ArgValue{0.5, nullptr, 0});
-    }
-    EvalStatus status;
-    EXPECT_EQ(row->cpu(args, status), 0.0);
-    EXPECT_FALSE(status.failed());
-    for (const std::vector<double>& array : arrays) {
-        EXPECT_EQ(array, (std::vector<double>{0.25, 0.5, 0.75}));
     }
 }
 
@@ -155,9 +126,6 @@ TEST_P(AttributesTest, CompilesAndAddsItsValue) {
     ASSERT_TRUE(call_only.ok);
     Evaluator call_evaluator(call_only.program, {});
     const double d = call_evaluator.value({0.5, 0.0, 0.0});
-    if (!row.computed) {
-        EXPECT_EQ(d, 0.0);
-    }
     if (std::isnan(d)) {
         // hfA_Lerp and hfA_Cerp with fmin = fmax: 0/0, as in the reference.
         EXPECT_TRUE(std::isnan(evaluator.value({0.5, 0.0, 0.0})));
@@ -167,10 +135,6 @@ TEST_P(AttributesTest, CompilesAndAddsItsValue) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Table, AttributesTest, ::testing::ValuesIn(k_rows), row_name);
-INSTANTIATE_TEST_SUITE_P(Table, UncomputedAttributesTest, ::testing::ValuesIn(uncomputed_rows()),
-                         row_name);
-// Every function is computed now: the list above may be empty.
-GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(UncomputedAttributesTest);
 
 TEST(Attributes, EveryAttributeRowIsListed) {
     std::size_t count = 0;
@@ -203,7 +167,7 @@ TEST(Attributes, RejectsWrongKinds) {
     }
 }
 
-/// One call of a computed attribute function: its value and, when `written` >= 0, what the array
+/// One call of an attribute function: its value and, when `written` >= 0, what the array
 /// argument `written` (0-based) holds afterwards, and the same for `also_written` (hfA_Crackles
 /// and hfA_Circles write two arrays). NaN and infinite values must match exactly.
 struct AttributeCase {
