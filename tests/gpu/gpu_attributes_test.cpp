@@ -148,12 +148,14 @@ TEST_P(GpuAttributesMatchCpu, at_points_of_the_box) {
                 points.size() * length, mismatches, nonzero);
 }
 
+std::string model_name(const testing::TestParamInfo<const char*>& param) {
+    return fs::path(param.param).stem().string();
+}
+
 INSTANTIATE_TEST_SUITE_P(Models, GpuAttributesMatchCpu,
                          testing::Values("coloured_toy.hf", "attribute_mix.hf", "callee_copy.hf",
                                          "noise_colours.hf"),
-                         [](const testing::TestParamInfo<const char*>& info) {
-                             return fs::path(info.param).stem().string();
-                         });
+                         model_name);
 
 TEST(GpuAttributes, ACalleesWritesStayInItsCopy) {
     const CompiledCase model = compile_attribute_model("callee_copy.hf");
