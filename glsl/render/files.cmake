@@ -21,6 +21,7 @@ set(HF_GLSL_RENDER_FILES
     render/stroke.frag
     render/lines.frag
     render/composite.frag
+    render/colour.frag
     render/present.frag
     render/overlay.vert
     render/overlay.frag)

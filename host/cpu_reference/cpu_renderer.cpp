@@ -17,6 +17,7 @@
 #include "host/cpu_reference/shading.hpp"
 #include "host/cpu_reference/strokes.hpp"
 #include "host/cpu_reference/styles.hpp"
+#include "host/render/colour.hpp"
 #include "host/render/stopwatch.hpp"
 
 namespace hf::render {
@@ -337,6 +338,33 @@ void stroke_pass(const RenderSetup& setup, const ImageRegion& region,
     result.stats.pass_ms.emplace_back("strokes", milliseconds_since(start));
 }
 
+/// Pass "colour", for a model with s (host/render/colour.hpp): each pixel of the region in RGB,
+/// from its grey and the colour of the surface at its hit point.
+void colour_pass(const RenderOptions& options, const ImageRegion& window,
+                 const ImageRegion& region, const WindowPixels& pixels,
+                 const hf::Evaluator& prototype, int threads, RenderResult& result) {
+    Clock::time_point start = Clock::now();
+    result.colour.assign(3 * region.pixel_count(), 0);
+    parallel_rows(region.height, threads, prototype, [&](hf::Evaluator& f, int y) {
+        for (int x = 0; x < region.width; ++x) {
+            const std::size_t k = index_of(x, y, region.width);
+            const int grey = result.image.pixels[k];
+            const Surfel& surfel =
+                pixels.surfels[index_of(region.x + x - window.x, region.y + y - window.y,
+                                        window.width)];
+            glm::dvec3 rgb(grey / 255.0);
+            if (result.hit_mask[k] != 0) {
+                f.value(surfel.p);
+                rgb = pixel_colour(options.style, grey, surface_colour(f.attributes()));
+            }
+            for (int c = 0; c < 3; ++c) {
+                result.colour[3 * k + static_cast<std::size_t>(c)] = colour_byte(rgb[c]);
+            }
+        }
+    });
+    result.stats.pass_ms.emplace_back("colour", milliseconds_since(start));
+}
+
 /// Writes the tally of a region's rays, blocks and tiles into its counters.
 void write_counts(const Tally& tally, RenderStats& stats) {
     stats.rays = tally.rays;
@@ -400,6 +428,9 @@ RenderResult render_cpu(const CompileResult& model, const RenderOptions& options
     result.stats.hits = std::count(result.hit_mask.begin(), result.hit_mask.end(), std::uint8_t{1});
     if (options.style == Style::Strokes) {
         stroke_pass(setup, region, prototype, threads, grid, result);
+    }
+    if (model_has_colour(model)) {
+        colour_pass(options, window, region, pixels, prototype, threads, result);
     }
 
     // Pass "outlines": the boundary of the region's hit mask (RenderResult::outlines).

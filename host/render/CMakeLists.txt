@@ -5,6 +5,7 @@
 # hfsketch_render_core also holds the CPU reference (../cpu_reference).
 add_library(hfsketch_render_core STATIC
     camera.cpp
+    colour.cpp
     driver_log.cpp
     image_region.cpp
     line_paths.cpp

@@ -16,6 +16,7 @@
 #include "host/cpu_reference/strokes.hpp"
 #include "host/gl/gl_errors.hpp"
 #include "host/gl/shader_program.hpp"
+#include "host/render/colour.hpp"
 #include "host/render/driver_log.hpp"
 #include "host/render/renderer.hpp"
 #include "host/render/stopwatch.hpp"
@@ -43,6 +44,9 @@ constexpr std::string_view k_composite_files[] = {"render/hash.glsl",         "r
                                                   "render/stroke_rules.glsl", "render/shading.glsl",
                                                   "render/megapixels.glsl",   "render/styles.glsl",
                                                   "render/composite.frag"};
+constexpr std::string_view k_colour_files[] = {"render/camera.glsl", "render/colour.frag"};
+// Channels of the colour target's texels (colour.frag): R, G, B, 1.
+constexpr int k_colour_channels = 4;
 
 // trace.frag's u_pass values.
 constexpr int k_pass_megapixels = 0;
@@ -278,6 +282,8 @@ std::optional<GpuRenderer> GpuRenderer::create(const host::GlFunctions& gl,
     StageText stroke_fragment;
     StageText lines;
     StageText composite;
+    StageText colour;
+    const bool has_colour = model_has_colour(model);
     try {
         fullscreen =
             StageText::whole("render/fullscreen.vert", glsl_source("render/fullscreen.vert"));
@@ -287,6 +293,10 @@ std::optional<GpuRenderer> GpuRenderer::create(const host::GlFunctions& gl,
         stroke_fragment.add_files(k_stroke_fragment_files);
         lines.add_files(k_lines_files);
         composite.add_files(k_composite_files);
+        if (has_colour) {
+            colour.add("the model", model.glsl);
+            colour.add_files(k_colour_files);
+        }
     } catch (const std::runtime_error& e) {
         error = std::string("the renderer's shaders are missing: ") + e.what();
         return std::nullopt;
@@ -311,11 +321,19 @@ std::optional<GpuRenderer> GpuRenderer::create(const host::GlFunctions& gl,
     if (!composite_program) {
         return std::nullopt;
     }
+    std::optional<host::GlProgram> colour_program;
+    if (has_colour) {
+        colour_program = build(gl, fullscreen, colour, "colour", &model, error);
+        if (!colour_program) {
+            return std::nullopt;
+        }
+    }
     GLuint vertex_array = 0;
     gl.glCreateVertexArrays(1, &vertex_array);
     GpuRenderer renderer(gl, std::move(*trace_program), std::move(*stroke_program),
                          std::move(*lines_program), std::move(*composite_program),
                          host::GlVertexArray(gl, vertex_array), model.info.param_count);
+    renderer.colour_ = std::move(colour_program);
     if (!host::check_gl_errors(gl, "creating the GPU renderer", error)) {
         return std::nullopt;
     }
@@ -332,6 +350,7 @@ void GpuRenderer::release_targets() {
     flag_tiles_.reset();
     line_mask_.reset();
     image_.reset();
+    colour_target_.reset();
 }
 
 bool GpuRenderer::ensure_targets(int width, int height, int block, std::string& error) {
@@ -374,7 +393,11 @@ bool GpuRenderer::ensure_targets(int width, int height, int block, std::string& 
     if (line_mask_) {
         image_ = host::FloatTarget::create(*gl_, width, height, 1, error);
     }
-    if (!image_ || !host::check_gl_errors(*gl_, "creating the render targets", error)) {
+    if (image_ && colour_) {
+        colour_target_ =
+            host::FloatTarget::create(*gl_, width, height, k_colour_channels, error);
+    }
+    if (!image_ || (colour_ && !colour_target_) || !host::check_gl_errors(*gl_, "creating the render targets", error)) {
         error = "cannot make the " + std::to_string(width) + "x" + std::to_string(height) +
                 " render targets: " + error;
         release_targets();
@@ -441,6 +464,15 @@ void GpuRenderer::set_uniforms(const RenderOptions& options, const ImageRegion& 
     lines.set("u_cos_crease", cos_crease(options));
 
     set_style_uniforms(Uniforms(*gl_, composite_.id()), options);
+
+    if (colour_) {
+        const Uniforms colour(*gl_, colour_->id());
+        colour.set("u_origin", window.x, window.y);
+        colour.set("u_a", params);
+        set_camera_uniforms(colour, camera);
+        colour.set("u_shaded", options.style == Style::Shaded);
+        colour.set("u_ink_shade", k_ink_shade);
+    }
 }
 
 void GpuRenderer::draw_fullscreen(GLuint program, const host::FloatTarget& target) const {
@@ -589,6 +621,13 @@ bool GpuRenderer::draw_window(const RenderOptions& options, const ImageRegion& w
     gl_->glBindTextureUnit(2, line_mask_->texture());
     draw_fullscreen(composite_.id(), *image_);
     end_pass("composite");
+    // (g) Colour, for a model with s: the grey picture over the colour of each pixel's surface.
+    if (colour_) {
+        gl_->glBindTextureUnit(0, image_->texture());
+        gl_->glBindTextureUnit(1, pixels_->texture(1));
+        draw_fullscreen(colour_->id(), *colour_target_);
+        end_pass("colour");
+    }
 
     gl_->glBindTextureUnit(0, 0);
     gl_->glBindTextureUnit(1, 0);
@@ -645,6 +684,13 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options,
     if (options.lines == Lines::Contour) {
         line_mask = line_mask_->read_back(error);
         if (!line_mask) {
+            return std::nullopt;
+        }
+    }
+    std::optional<std::vector<float>> colour;
+    if (colour_) {
+        colour = colour_target_->read_back(error);
+        if (!colour) {
             return std::nullopt;
         }
     }
@@ -725,6 +771,9 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options,
     result.hit_mask.assign(count, 0);
     result.line_ink.assign(count, 0);
     result.hit_t.resize(count);
+    if (colour) {
+        result.colour.resize(3 * count);
+    }
     for (int y = 0; y < region.height; ++y) {
         for (int x = 0; x < region.width; ++x) {
             const std::size_t k = texel_count(region.width, y) + static_cast<std::size_t>(x);
@@ -732,6 +781,9 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options,
                                    static_cast<std::size_t>(region.x - window.x + x);
             result.hit_t[k] = (*surface)[k_pixel_channels * at + 3];
             result.image.pixels[k] = static_cast<std::uint8_t>((*image)[at]);
+            for (std::size_t c = 0; colour && c < 3; ++c) {
+                result.colour[3 * k + c] = colour_byte((*colour)[k_colour_channels * at + c]);
+            }
             const float* texel = pixels->data() + k_pixel_channels * at;
             result.hit_mask[k] = texel_hit(texel) ? 1 : 0;
             // As composite.frag inks them.

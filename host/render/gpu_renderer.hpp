@@ -107,6 +107,8 @@ class GpuRenderer {
     host::GlProgram strokes_;
     host::GlProgram lines_;
     host::GlProgram composite_;
+    /// The colour pass (colour.frag), for a model with s only.
+    std::optional<host::GlProgram> colour_;
     host::GlVertexArray vertex_array_;
     /// trace.frag's RayProgress: rays of the last draw still cut short, and rays it got
     /// further.
@@ -131,6 +133,8 @@ class GpuRenderer {
     std::optional<host::FloatTarget> flag_tiles_;
     std::optional<host::FloatTarget> line_mask_;
     std::optional<host::FloatTarget> image_;
+    /// The colour pass's RGBA per pixel (with colour_ only).
+    std::optional<host::FloatTarget> colour_target_;
     /// Draws of the pixel and of the mega-pixel pass in the last draw().
     int pixel_draws_ = 0;
     int megapixel_draws_ = 0;

@@ -97,6 +97,9 @@ struct RenderResult {
     /// pass's line pixels (--lines contour), or the silhouette pixels (--lines paper); none in
     /// the shaded style. --svg draws them as pen paths (line_paths.hpp).
     std::vector<std::uint8_t> line_ink;
+    /// For a model whose object has s: the picture in colour, R, G, B per pixel (row-major, as
+    /// the image; colour.hpp); empty for the others, whose picture is `image` alone.
+    std::vector<std::uint8_t> colour;
     RenderStats stats;
     GlUsed gl;
 };

@@ -34,27 +34,28 @@ struct PngCallbacks {
 
 namespace {
 
-/// Writes the header (IHDR) of an 8-bit grey PNG; false when libpng failed.
-bool write_header(png_structp png, png_infop info, int width, int height) {
+/// Writes the header (IHDR) of an 8-bit grey (1 channel) or RGB PNG; false when libpng failed.
+bool write_header(png_structp png, png_infop info, int width, int height, int channels) {
     if (setjmp(png_jmpbuf(png))) {
         return false;
     }
     png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
-                 PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+                 channels == 3 ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                  PNG_FILTER_TYPE_DEFAULT);
     png_write_info(png, info);
     return true;
 }
 
-/// Encodes `count` rows of `width` bytes from `pixels`; false when libpng failed.
-bool write_png_rows(png_structp png, const std::uint8_t* pixels, int width, int count) {
+/// Encodes `count` rows of `row_bytes` bytes from `pixels`; false when libpng failed.
+bool write_png_rows(png_structp png, const std::uint8_t* pixels, std::size_t row_bytes,
+                    int count) {
     if (setjmp(png_jmpbuf(png))) {
         return false;
     }
     for (int row = 0; row < count; ++row) {
         // libpng does not write through the row pointer; its type is not const.
-        png_write_row(png, const_cast<png_bytep>(pixels + static_cast<std::size_t>(row) *
-                                                              static_cast<std::size_t>(width)));
+        png_write_row(png,
+                      const_cast<png_bytep>(pixels + static_cast<std::size_t>(row) * row_bytes));
     }
     return true;
 }
@@ -70,8 +71,8 @@ bool write_end(png_structp png, png_infop info) {
 
 } // namespace
 
-PngRowWriter::PngRowWriter(int width, int height, PngByteSink sink)
-    : width_(width), height_(height), sink_(std::move(sink)) {}
+PngRowWriter::PngRowWriter(int width, int height, int channels, PngByteSink sink)
+    : width_(width), height_(height), channels_(channels), sink_(std::move(sink)) {}
 
 PngRowWriter::~PngRowWriter() {
     auto* png = static_cast<png_structp>(png_);
@@ -80,12 +81,18 @@ PngRowWriter::~PngRowWriter() {
 }
 
 std::unique_ptr<PngRowWriter> PngRowWriter::start(int width, int height, PngByteSink sink,
-                                                  std::string& error) {
+                                                  std::string& error, int channels) {
     if (width < 1 || height < 1) {
         error = "cannot encode an empty image as PNG";
         return nullptr;
     }
-    std::unique_ptr<PngRowWriter> writer(new PngRowWriter(width, height, std::move(sink)));
+    if (channels != 1 && channels != 3) {
+        error = "a PNG row writer writes grey (1 channel) or RGB (3), not " +
+                std::to_string(channels) + " channels";
+        return nullptr;
+    }
+    std::unique_ptr<PngRowWriter> writer(
+        new PngRowWriter(width, height, channels, std::move(sink)));
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, writer.get(),
                                               PngCallbacks::error, PngCallbacks::warning);
     if (png == nullptr) {
@@ -100,7 +107,7 @@ std::unique_ptr<PngRowWriter> PngRowWriter::start(int width, int height, PngByte
     }
     writer->info_ = info;
     png_set_write_fn(png, writer.get(), PngCallbacks::write, PngCallbacks::flush);
-    if (!write_header(png, info, width, height)) {
+    if (!write_header(png, info, width, height, channels)) {
         error = writer->error_;
         return nullptr;
     }
@@ -108,9 +115,9 @@ std::unique_ptr<PngRowWriter> PngRowWriter::start(int width, int height, PngByte
 }
 
 bool PngRowWriter::write_rows(std::span<const std::uint8_t> pixels, std::string& error) {
-    const std::size_t row_bytes = static_cast<std::size_t>(width_);
+    const std::size_t row_bytes = static_cast<std::size_t>(width_) * channels_;
     if (pixels.size() % row_bytes != 0) {
-        error = "a PNG row is " + std::to_string(width_) + " bytes, not part of one";
+        error = "a PNG row is " + std::to_string(row_bytes) + " bytes, not part of one";
         return false;
     }
     const auto count = static_cast<int>(pixels.size() / row_bytes);
@@ -118,7 +125,7 @@ bool PngRowWriter::write_rows(std::span<const std::uint8_t> pixels, std::string&
         error = "the PNG has only " + std::to_string(height_) + " rows";
         return false;
     }
-    if (!write_png_rows(static_cast<png_structp>(png_), pixels.data(), width_, count)) {
+    if (!write_png_rows(static_cast<png_structp>(png_), pixels.data(), row_bytes, count)) {
         error = error_;
         return false;
     }

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "host/cpu_reference/cpu_renderer.hpp"
+#include "host/render/colour.hpp"
 #include "host/render/image_region.hpp"
 #include "host/render/renderer.hpp"
 
@@ -15,7 +16,7 @@ using RegionRender =
     std::function<std::optional<RenderResult>(const ImageRegion& region, std::string& error)>;
 
 /// Draws every tile with `render_region`, band by band, into `output`.
-std::optional<TiledResult> draw_tiles(const RenderOptions& options, int tile_size,
+std::optional<TiledResult> draw_tiles(const RenderOptions& options, int tile_size, int channels,
                                       const TiledOutput& output, const RegionRender& render_region,
                                       TiledResult result, std::string& error) {
     result.width = options.width;
@@ -29,8 +30,8 @@ std::optional<TiledResult> draw_tiles(const RenderOptions& options, int tile_siz
     for (std::size_t first = 0; first < tiles.size();) {
         // The tiles of one band share its rows.
         const ImageRegion& left = tiles[first];
-        band.assign(static_cast<std::size_t>(options.width) * static_cast<std::size_t>(left.height),
-                    0);
+        const std::size_t row_bytes = static_cast<std::size_t>(options.width) * channels;
+        band.assign(row_bytes * static_cast<std::size_t>(left.height), 0);
         std::size_t next = first;
         for (; next < tiles.size() && tiles[next].y == left.y; ++next) {
             const ImageRegion& tile = tiles[next];
@@ -38,11 +39,14 @@ std::optional<TiledResult> draw_tiles(const RenderOptions& options, int tile_siz
             if (!part) {
                 return std::nullopt;
             }
+            const std::vector<std::uint8_t>& picture =
+                channels == 3 ? part->colour : part->image.pixels;
+            const auto tile_row = static_cast<std::ptrdiff_t>(tile.width) * channels;
             for (int row = 0; row < tile.height; ++row) {
-                const auto from =
-                    part->image.pixels.begin() + static_cast<std::ptrdiff_t>(row) * tile.width;
-                std::copy(from, from + tile.width,
-                          band.begin() + static_cast<std::ptrdiff_t>(row) * options.width + tile.x);
+                const auto from = picture.begin() + row * tile_row;
+                std::copy(from, from + tile_row,
+                          band.begin() + static_cast<std::ptrdiff_t>(row_bytes) * row +
+                              static_cast<std::ptrdiff_t>(tile.x) * channels);
                 if (output.keep_svg_parts) {
                     const auto ink =
                         part->line_ink.begin() + static_cast<std::ptrdiff_t>(row) * tile.width;
@@ -74,6 +78,8 @@ std::optional<TiledResult> draw_tiles(const RenderOptions& options, int tile_siz
 
 } // namespace
 
+int colour_channels(const CompileResult& model) { return model_has_colour(model) ? 3 : 1; }
+
 std::optional<TiledResult> render_tiled(const CompileResult& model, const RenderOptions& options,
                                         Backend backend, const GlChoice& gl, int tile_size,
                                         const TiledOutput& output, std::string& error) {
@@ -89,9 +95,10 @@ std::optional<TiledResult> render_tiled(const CompileResult& model, const Render
                 std::to_string(k_min_tile_size) + " pixels";
         return std::nullopt;
     }
+    const int channels = colour_channels(model);
     if (backend == Backend::Cpu) {
         return draw_tiles(
-            options, tile_size, output,
+            options, tile_size, channels, output,
             [&](const ImageRegion& region, std::string&) -> std::optional<RenderResult> {
                 return render_cpu(model, options, region);
             },
@@ -105,7 +112,7 @@ std::optional<TiledResult> render_tiled(const CompileResult& model, const Render
     result.stats.pass_ms = {{"context", session->context_ms}, {"shaders", session->shaders_ms}};
     result.gl = session->gl_used();
     return draw_tiles(
-        options, tile_size, output,
+        options, tile_size, channels, output,
         [&](const ImageRegion& region, std::string& region_error) {
             return session->renderer->render(options, region, region_error);
         },

@@ -23,10 +23,14 @@ inline constexpr int k_default_tile_size = 1024;
 /// Smallest tile side render_tiled takes.
 inline constexpr int k_min_tile_size = 16;
 
+/// The channels of `model`'s pictures: 3 (RGB) for a model in colour (colour.hpp), else 1.
+int colour_channels(const CompileResult& model);
+
 /// What render_tiled hands on and keeps of the picture.
 struct TiledOutput {
-    /// Gets the picture's rows in order from the top, a band of whole rows (width bytes each)
-    /// at a time; returning false with an error stops the render.
+    /// Gets the picture's rows in order from the top, a band of whole rows at a time: width
+    /// bytes each, or for a model in colour (colour_channels) 3 width, R G B per pixel;
+    /// returning false with an error stops the render.
     std::function<bool(std::span<const std::uint8_t> rows, std::string& error)> rows;
     /// Also keep the strokes and the line ink of the whole picture (for --svg): 1 byte a pixel.
     bool keep_svg_parts = false;

@@ -3,12 +3,13 @@
 # the GpuRenderer itself; hfsketch_cli checks the command end to end.
 add_executable(render_gpu_test gpu_vs_cpu_test.cpp gpu_renderer_test.cpp lines_test.cpp
     hatching_test.cpp face_on_test.cpp swim_test.cpp resumed_blocks_test.cpp svg_lines_test.cpp
-    region_render_gpu_test.cpp)
+    region_render_gpu_test.cpp colour_test.cpp)
 target_link_libraries(render_gpu_test
     PRIVATE hfsketch_renderer render_test_support GTest::gtest_main hfsketch_warnings)
 target_compile_definitions(render_gpu_test PRIVATE
     HFSKETCH_MODELS_DIR="${HFSKETCH_MODELS_DIR}"
     HFSKETCH_OTHERS_MODELS_DIR="${HFSKETCH_OTHERS_MODELS_DIR}"
+    HFSKETCH_ATTRIBUTES_DIR="${PROJECT_SOURCE_DIR}/tests/attributes"
     HFSKETCH_RENDER_DIFF_DIR="${CMAKE_CURRENT_BINARY_DIR}/diffs")
 gtest_discover_tests(render_gpu_test TEST_PREFIX "render_gpu."
                      NO_PRETTY_VALUES

@@ -17,7 +17,10 @@ png_size() {
     echo "$(((bytes[0] << 24) | (bytes[1] << 16) | (bytes[2] << 8) | bytes[3])) $(((bytes[4] << 24) | (bytes[5] << 16) | (bytes[6] << 8) | bytes[7]))"
 }
 lines() { wc -l < "$1" | tr -d ' '; }
+# A PNG's colour type (IHDR): 0 grey, 2 RGB.
+png_colour_type() { od -An -tu1 -j25 -N1 "$1" | tr -d ' '; }
 sphere=$models/sphere.hf
+coloured=$(dirname "${BASH_SOURCE[0]}")/../attributes/coloured_toy.hf
 
 # A picture, its SVG and its counters.
 "$hfsketch" render "$sphere" -o "$work/render.png" --size 80x60 --svg "$work/render.svg" \
@@ -44,6 +47,18 @@ done
 check "--backend cpu with every option writes a PNG" test "$(png_size "$work/cpu.png")" = "32 32"
 "$hfsketch" render "$sphere" -o "$work/osmesa.png" --gl osmesa --size 32x24 2> "$work/osmesa.err"
 check "--gl osmesa writes a PNG" test "$(png_size "$work/osmesa.png")" = "32 24"
+check "a model without s gives a grey PNG" test "$(png_colour_type "$work/render.png")" = 0
+
+# A model with s (its colours): an RGB PNG, GPU and CPU, tiled or not.
+"$hfsketch" render "$coloured" -o "$work/colour.png" --size 60x50 2> "$work/colour.err"
+check "a model with s gives an RGB PNG" test "$(png_colour_type "$work/colour.png")" = 2
+check "its PNG has the size asked for" test "$(png_size "$work/colour.png")" = "60 50"
+"$hfsketch" render "$coloured" -o "$work/colour_tiles.png" --size 60x50 --tile-size 16 \
+    2> "$work/colour_tiles.err"
+check "a tiled render of it is the same PNG" cmp -s "$work/colour.png" "$work/colour_tiles.png"
+"$hfsketch" render "$coloured" -o "$work/colour_cpu.png" --size 60x50 --backend cpu \
+    2> "$work/colour_cpu.err"
+check "--backend cpu gives it an RGB PNG too" test "$(png_colour_type "$work/colour_cpu.png")" = 2
 
 # The EGL devices. On this project's test machines EGL offers Mesa's software device (llvmpipe)
 # and no hardware, so the default order (hardware devices, the surfaceless platform, the default

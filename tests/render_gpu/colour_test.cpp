@@ -1,0 +1,168 @@
+// Colour output (host/render/colour.hpp, glsl/render/colour.frag): a model whose object has s is
+// drawn in the colour of its surfaces.
+// - The GPU's colour picture matches the CPU reference's in every style, within the regression
+//   tests' tolerance per channel (at most 0.5% of the pixels off by more than 64 in any
+//   channel), and its grey picture as every model's does.
+// - A sphere that hfA_SetColor makes red is red on its lit side (hue within 10 degrees), on the
+//   GPU and the CPU.
+// - A tiled render gives the same colours as a whole one.
+// - A model without s has no colour picture.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "host/cpu_reference/cpu_renderer.hpp"
+#include "host/render/renderer.hpp"
+#include "host/render/tiled_render.hpp"
+#include "tests/render/image_diff.hpp"
+#include "tests/render/render_test_util.hpp"
+#include "tests/render_gpu/gpu_test_util.hpp"
+
+namespace hf::render::test {
+namespace {
+
+constexpr int k_size = 160;
+
+CompileResult compile_with_glsl(const std::string& path) {
+    std::string error;
+    const std::optional<SourceFile> source = read_source_file(path, error);
+    if (!source) {
+        throw std::runtime_error(error);
+    }
+    CompileResult result = compile(*source, CompileOptions{});
+    if (!result.ok) {
+        throw std::runtime_error(path + " does not compile");
+    }
+    return result;
+}
+
+CompileResult compile_text_with_glsl(const std::string& text) {
+    CompileResult result = compile(SourceFile{"colour.hf", text}, CompileOptions{});
+    if (!result.ok) {
+        throw std::runtime_error("the test model does not compile");
+    }
+    return result;
+}
+
+CompileResult coloured_toy() {
+    return compile_with_glsl(std::string(HFSKETCH_ATTRIBUTES_DIR) + "/coloured_toy.hf");
+}
+
+/// Pixels whose R, G or B differ by more than `channel` (both pictures 3 bytes a pixel).
+long long colour_differences(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b,
+                             int channel) {
+    long long count = 0;
+    for (std::size_t k = 0; k + 2 < a.size() && k + 2 < b.size(); k += 3) {
+        bool differs = false;
+        for (std::size_t c = 0; c < 3; ++c) {
+            differs = differs || std::abs(int(a[k + c]) - int(b[k + c])) > channel;
+        }
+        count += differs ? 1 : 0;
+    }
+    return count;
+}
+
+class ColourMatchesCpu : public testing::TestWithParam<Style> {};
+
+TEST_P(ColourMatchesCpu, coloured_toy) {
+    const CompileResult model = coloured_toy();
+    const RenderOptions options = options_for(model, GetParam(), k_size);
+    std::string error;
+    const std::optional<RenderResult> gpu =
+        render_model(model, options, Backend::Gpu, GlApi::Egl, error);
+    ASSERT_TRUE(gpu) << error;
+    const RenderResult cpu = render_cpu(model, options);
+    const std::size_t bytes = 3 * static_cast<std::size_t>(k_size) * k_size;
+    ASSERT_EQ(gpu->colour.size(), bytes);
+    ASSERT_EQ(cpu.colour.size(), bytes);
+    const long long off = colour_differences(gpu->colour, cpu.colour, k_gpu_cpu_tolerance.channel);
+    std::printf("%s: %lld of %d pixels off by more than %d\n", style_name(GetParam()), off,
+                k_size * k_size, k_gpu_cpu_tolerance.channel);
+    EXPECT_LE(static_cast<double>(off) / (k_size * k_size), k_gpu_cpu_tolerance.max_fraction);
+    EXPECT_TRUE(images_match(gpu->image, cpu.image, k_gpu_cpu_tolerance, diff_folder(diff_root())));
+    // Colour where the surface is: some pixel is far from grey.
+    long long coloured = 0;
+    for (std::size_t k = 0; k < bytes; k += 3) {
+        const auto [lo, hi] = std::minmax({cpu.colour[k], cpu.colour[k + 1], cpu.colour[k + 2]});
+        coloured += hi - lo > 64 ? 1 : 0;
+    }
+    EXPECT_GE(coloured, 50);
+}
+
+INSTANTIATE_TEST_SUITE_P(Styles, ColourMatchesCpu,
+                         testing::Values(Style::Shaded, Style::Silhouette, Style::Dither8,
+                                         Style::Dither4, Style::Random, Style::Strokes),
+                         [](const testing::TestParamInfo<Style>& param) {
+                             return style_name(param.param);
+                         });
+
+/// The hue (degrees, -180..180, 0 for red) of an RGB byte triple.
+double hue_of(const std::uint8_t* rgb) {
+    const double r = rgb[0] / 255.0;
+    const double g = rgb[1] / 255.0;
+    const double b = rgb[2] / 255.0;
+    return std::atan2(std::sqrt(3.0) * (g - b), 2.0 * r - g - b) * 180.0 / M_PI;
+}
+
+TEST(Colour, RedSphereIsRedOnItsLitSide) {
+    const CompileResult model = compile_text_with_glsl(
+        "-- bbox: 1.2\nred_ball(x[3], a[1], s[3])\n{\n  array c[3];\n  c = [0, 0, 0];\n"
+        "  ball = hfSphere(x, c, 1);\n  dummy = hfA_SetColor(ball, s, 0.9, 0.05, 0.1);\n"
+        "  red_ball = ball;\n}\n");
+    const RenderOptions options = options_for(model, Style::Shaded, k_size);
+    std::string error;
+    const std::optional<RenderResult> gpu =
+        render_model(model, options, Backend::Gpu, GlApi::Egl, error);
+    ASSERT_TRUE(gpu) << error;
+    const RenderResult cpu = render_cpu(model, options);
+    for (const RenderResult* result : {&*gpu, &cpu}) {
+        int lit = 0;
+        double worst = 0.0;
+        for (std::size_t k = 0; k < result->hit_mask.size(); ++k) {
+            const std::uint8_t* rgb = result->colour.data() + 3 * k;
+            if (result->hit_mask[k] != 0 && result->image.pixels[k] > 128) {
+                ++lit;
+                worst = std::max(worst, std::abs(hue_of(rgb)));
+            }
+        }
+        EXPECT_GT(lit, 1000);
+        EXPECT_LE(worst, 10.0) << (result == &cpu ? "CPU" : "GPU");
+    }
+}
+
+TEST(Colour, TilesGiveTheWholePicturesColours) {
+    const CompileResult model = coloured_toy();
+    RenderOptions options = options_for(model, Style::Strokes, 203);
+    options.height = 157;
+    std::string error;
+    const std::optional<RenderResult> whole =
+        render_model(model, options, Backend::Gpu, GlApi::Egl, error);
+    ASSERT_TRUE(whole) << error;
+    std::vector<std::uint8_t> tiled;
+    TiledOutput output;
+    output.rows = [&tiled](std::span<const std::uint8_t> rows, std::string&) {
+        tiled.insert(tiled.end(), rows.begin(), rows.end());
+        return true;
+    };
+    ASSERT_TRUE(render_tiled(model, options, Backend::Gpu, GlApi::Egl, 37, output, error)) << error;
+    EXPECT_EQ(tiled, whole->colour);
+}
+
+TEST(Colour, AModelWithoutSHasNoColourPicture) {
+    const CompileResult model = compile_with_glsl(std::string(HFSKETCH_MODELS_DIR) + "/sphere.hf");
+    std::string error;
+    const std::optional<RenderResult> gpu = render_model(
+        model, options_for(model, Style::Strokes, 64), Backend::Gpu, GlApi::Egl, error);
+    ASSERT_TRUE(gpu) << error;
+    EXPECT_TRUE(gpu->colour.empty());
+    EXPECT_TRUE(render_cpu(model, options_for(model, Style::Strokes, 64)).colour.empty());
+    EXPECT_EQ(colour_channels(model), 1);
+}
+
+} // namespace
+} // namespace hf::render::test
