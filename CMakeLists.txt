@@ -32,9 +32,18 @@ if(HFSKETCH_FUZZ)
     endif()
     target_compile_options(hfsketch_warnings INTERFACE -fsanitize=fuzzer-no-link)
 endif()
+# A sanitizer build is for finding errors, so it is compiled at -O1 (the level ASan's authors
+# recommend) with line tables only (all the reports' file:line need): the CI's ASan pass built
+# in 20 minutes at -O2 -g on 2 cores, about half of that at -O1 with clang.
 if(HFSKETCH_SANITIZE)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+        set(hfsketch_sanitize_debug -gline-tables-only)
+    else()
+        set(hfsketch_sanitize_debug -g1)
+    endif()
     target_compile_options(hfsketch_warnings INTERFACE -fsanitize=${HFSKETCH_SANITIZE} -fno-omit-frame-pointer
-                                                       -fno-sanitize-recover=all)
+                                                       -fno-sanitize-recover=all -O1
+                                                       ${hfsketch_sanitize_debug})
     target_link_options(hfsketch_warnings INTERFACE -fsanitize=${HFSKETCH_SANITIZE})
 endif()
 
