@@ -7,10 +7,10 @@
 
 #include <CLI/CLI.hpp>
 
-#include "hf2glsl/cli/docs_option.hpp"
-#include "hf2glsl/cli/version.hpp"
 #include "hf2glsl/ast.hpp"
 #include "hf2glsl/atomic_write.hpp"
+#include "hf2glsl/cli/docs_option.hpp"
+#include "hf2glsl/cli/version.hpp"
 #include "hf2glsl/compile.hpp"
 #include "hf2glsl/evaluator.hpp"
 #include "hf2glsl/lexer.hpp"

@@ -340,18 +340,17 @@ void stroke_pass(const RenderSetup& setup, const ImageRegion& region,
 
 /// Pass "colour", for a model with s (host/render/colour.hpp): each pixel of the region in RGB,
 /// from its grey and the colour of the surface at its hit point.
-void colour_pass(const RenderOptions& options, const ImageRegion& window,
-                 const ImageRegion& region, const WindowPixels& pixels,
-                 const hf::Evaluator& prototype, int threads, RenderResult& result) {
+void colour_pass(const RenderOptions& options, const ImageRegion& window, const ImageRegion& region,
+                 const WindowPixels& pixels, const hf::Evaluator& prototype, int threads,
+                 RenderResult& result) {
     Clock::time_point start = Clock::now();
     result.colour.assign(3 * region.pixel_count(), 0);
     parallel_rows(region.height, threads, prototype, [&](hf::Evaluator& f, int y) {
         for (int x = 0; x < region.width; ++x) {
             const std::size_t k = index_of(x, y, region.width);
             const int grey = result.image.pixels[k];
-            const Surfel& surfel =
-                pixels.surfels[index_of(region.x + x - window.x, region.y + y - window.y,
-                                        window.width)];
+            const Surfel& surfel = pixels.surfels[index_of(region.x + x - window.x,
+                                                           region.y + y - window.y, window.width)];
             glm::dvec3 rgb(grey / 255.0);
             if (result.hit_mask[k] != 0) {
                 f.value(surfel.p);

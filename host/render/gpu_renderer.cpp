@@ -394,10 +394,10 @@ bool GpuRenderer::ensure_targets(int width, int height, int block, std::string& 
         image_ = host::FloatTarget::create(*gl_, width, height, 1, error);
     }
     if (image_ && colour_) {
-        colour_target_ =
-            host::FloatTarget::create(*gl_, width, height, k_colour_channels, error);
+        colour_target_ = host::FloatTarget::create(*gl_, width, height, k_colour_channels, error);
     }
-    if (!image_ || (colour_ && !colour_target_) || !host::check_gl_errors(*gl_, "creating the render targets", error)) {
+    if (!image_ || (colour_ && !colour_target_) ||
+        !host::check_gl_errors(*gl_, "creating the render targets", error)) {
         error = "cannot make the " + std::to_string(width) + "x" + std::to_string(height) +
                 " render targets: " + error;
         release_targets();

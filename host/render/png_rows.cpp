@@ -40,15 +40,14 @@ bool write_header(png_structp png, png_infop info, int width, int height, int ch
         return false;
     }
     png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
-                 channels == 3 ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-                 PNG_FILTER_TYPE_DEFAULT);
+                 channels == 3 ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_write_info(png, info);
     return true;
 }
 
 /// Encodes `count` rows of `row_bytes` bytes from `pixels`; false when libpng failed.
-bool write_png_rows(png_structp png, const std::uint8_t* pixels, std::size_t row_bytes,
-                    int count) {
+bool write_png_rows(png_structp png, const std::uint8_t* pixels, std::size_t row_bytes, int count) {
     if (setjmp(png_jmpbuf(png))) {
         return false;
     }

@@ -27,8 +27,9 @@ class PngRowWriter {
     PngRowWriter& operator=(const PngRowWriter&) = delete;
     ~PngRowWriter();
 
-    /// Encodes the next rows: `pixels` holds whole rows of `width` times `channels` bytes. Returns false and
-    /// sets `error` when they are more rows than the image has, the sink fails or libpng does.
+    /// Encodes the next rows: `pixels` holds whole rows of `width` times `channels` bytes. Returns
+    /// false and sets `error` when they are more rows than the image has, the sink fails or libpng
+    /// does.
     bool write_rows(std::span<const std::uint8_t> pixels, std::string& error);
 
     /// Ends the PNG after its last row. Returns false and sets `error` when rows are missing or
