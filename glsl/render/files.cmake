@@ -21,6 +21,7 @@ set(HF_GLSL_RENDER_FILES
     render/stroke.frag
     render/lines.frag
     render/composite.frag
+    render/surface_colour.frag
     render/colour.frag
     render/present.frag
     render/overlay.vert

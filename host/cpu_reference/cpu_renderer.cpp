@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include "hf2glsl/evaluator.hpp"
@@ -338,29 +339,62 @@ void stroke_pass(const RenderSetup& setup, const ImageRegion& region,
     result.stats.pass_ms.emplace_back("strokes", milliseconds_since(start));
 }
 
-/// Pass "colour", for a model with s (host/render/colour.hpp): each pixel of the region in RGB,
-/// from its grey and the colour of the surface at its hit point.
+/// The colour of the surface every pixel of the window shows, for a picture in colour (the
+/// surface colour pass of glsl/render/surface_colour.frag).
+struct WindowColours {
+    std::vector<glm::dvec3> rgb; ///< 0 on a miss
+    std::vector<std::uint8_t> hit;
+};
+
+/// Pass "surface colour": every hit pixel's surface colour over `window`, from s (the model's
+/// attributes at the hit point) or options.colour for a model without s.
+WindowColours surface_colour_pass(const RenderOptions& options, bool model_colours,
+                                  const ImageRegion& window, const WindowPixels& pixels,
+                                  const hf::Evaluator& prototype, int threads, RenderStats& stats) {
+    Clock::time_point start = Clock::now();
+    WindowColours colours;
+    colours.rgb.assign(window.pixel_count(), glm::dvec3(0.0));
+    colours.hit = pixels.hit;
+    const glm::dvec3 uniform =
+        glm::clamp(glm::dvec3(options.colour[0], options.colour[1], options.colour[2]), 0.0, 1.0);
+    parallel_rows(window.height, threads, prototype, [&](hf::Evaluator& f, int y) {
+        for (int x = 0; x < window.width; ++x) {
+            const std::size_t k = index_of(x, y, window.width);
+            if (pixels.hit[k] == 0) {
+                continue;
+            }
+            if (model_colours) {
+                f.value(pixels.surfels[k].p);
+                colours.rgb[k] = surface_colour(f.attributes());
+            } else {
+                colours.rgb[k] = uniform;
+            }
+        }
+    });
+    stats.pass_ms.emplace_back("surface colour", milliseconds_since(start));
+    return colours;
+}
+
+/// Pass "colour", for a picture in colour (host/render/colour.hpp): each pixel of the region in
+/// RGB, from its grey and the colour of the surface it shows.
 void colour_pass(const RenderOptions& options, const ImageRegion& window, const ImageRegion& region,
-                 const WindowPixels& pixels, const hf::Evaluator& prototype, int threads,
-                 RenderResult& result) {
+                 const WindowColours& colours, RenderResult& result) {
     Clock::time_point start = Clock::now();
     result.colour.assign(3 * region.pixel_count(), 0);
-    parallel_rows(region.height, threads, prototype, [&](hf::Evaluator& f, int y) {
+    for (int y = 0; y < region.height; ++y) {
         for (int x = 0; x < region.width; ++x) {
             const std::size_t k = index_of(x, y, region.width);
+            const std::size_t at =
+                index_of(region.x + x - window.x, region.y + y - window.y, window.width);
             const int grey = result.image.pixels[k];
-            const Surfel& surfel = pixels.surfels[index_of(region.x + x - window.x,
-                                                           region.y + y - window.y, window.width)];
-            glm::dvec3 rgb(grey / 255.0);
-            if (result.hit_mask[k] != 0) {
-                f.value(surfel.p);
-                rgb = pixel_colour(options.style, grey, surface_colour(f.attributes()));
-            }
+            const glm::dvec3 rgb = colours.hit[at] != 0
+                                       ? pixel_colour(options.style, grey, colours.rgb[at])
+                                       : glm::dvec3(grey / 255.0);
             for (int c = 0; c < 3; ++c) {
                 result.colour[3 * k + static_cast<std::size_t>(c)] = colour_byte(rgb[c]);
             }
         }
-    });
+    }
     result.stats.pass_ms.emplace_back("colour", milliseconds_since(start));
 }
 
@@ -382,8 +416,10 @@ RenderResult render_cpu(const CompileResult& model, const RenderOptions& options
     return render_cpu(model, options, whole_image(options), threads);
 }
 
-RenderResult render_cpu(const CompileResult& model, const RenderOptions& options,
+RenderResult render_cpu(const CompileResult& model, const RenderOptions& picture_options,
                         const ImageRegion& region, int threads) {
+    // Every pass but the colour pass draws the grey picture of the style's grey style.
+    const RenderOptions options = grey_pass_options(picture_options);
     if (!model.ok || !model.program) {
         throw std::invalid_argument("render_cpu needs a successful compile");
     }
@@ -407,6 +443,12 @@ RenderResult render_cpu(const CompileResult& model, const RenderOptions& options
         megapixel_pass(setup, window, region, prototype, threads, tiles, result.stats, tally);
     WindowPixels pixels =
         pixel_pass(setup, window, region, prototype, threads, tiles, grid, result.stats, tally);
+    const bool in_colour = model_has_colour(model) || is_colour_style(picture_options.style);
+    WindowColours colours;
+    if (in_colour) {
+        colours = surface_colour_pass(picture_options, model_has_colour(model), window, pixels,
+                                      prototype, threads, result.stats);
+    }
     if (options.lines == Lines::Contour) {
         line_pass(setup, window, pixels, result.stats);
     }
@@ -428,8 +470,8 @@ RenderResult render_cpu(const CompileResult& model, const RenderOptions& options
     if (options.style == Style::Strokes) {
         stroke_pass(setup, region, prototype, threads, grid, result);
     }
-    if (model_has_colour(model)) {
-        colour_pass(options, window, region, pixels, prototype, threads, result);
+    if (in_colour) {
+        colour_pass(picture_options, window, region, colours, result);
     }
 
     // Pass "outlines": the boundary of the region's hit mask (RenderResult::outlines).

@@ -49,6 +49,9 @@ std::uint8_t pixel_grey(const RenderSetup& setup, const RaySample& pixel, const 
     case Style::Shaded:
     case Style::Silhouette:
     case Style::Strokes:
+    case Style::ColourPencil:
+    case Style::Watercolour:
+    case Style::Brush:
         break;
     }
     return k_white;

@@ -25,7 +25,7 @@ glm::dvec3 surface_colour(std::span<const double> s) {
 
 glm::dvec3 pixel_colour(Style style, int grey, const glm::dvec3& colour) {
     const double light = std::clamp(grey, 0, 255) / 255.0;
-    if (style == Style::Shaded) {
+    if (grey_style(style) == Style::Shaded) {
         return light * colour;
     }
     const glm::dvec3 ink = k_ink_shade * colour;

@@ -44,8 +44,11 @@ constexpr std::string_view k_composite_files[] = {"render/hash.glsl",         "r
                                                   "render/stroke_rules.glsl", "render/shading.glsl",
                                                   "render/megapixels.glsl",   "render/styles.glsl",
                                                   "render/composite.frag"};
-constexpr std::string_view k_colour_files[] = {"render/camera.glsl", "render/colour.frag"};
-// Channels of the colour target's texels (colour.frag): R, G, B, 1.
+constexpr std::string_view k_surface_colour_files[] = {"render/camera.glsl",
+                                                       "render/surface_colour.frag"};
+constexpr std::string_view k_colour_files[] = {"render/colour.frag"};
+// Channels of the colour target's texels (colour.frag): R, G, B, 1; and of the surface colour
+// target's (surface_colour.frag): R, G, B, hit.
 constexpr int k_colour_channels = 4;
 
 // trace.frag's u_pass values.
@@ -282,6 +285,7 @@ std::optional<GpuRenderer> GpuRenderer::create(const host::GlFunctions& gl,
     StageText stroke_fragment;
     StageText lines;
     StageText composite;
+    StageText surface_colour;
     StageText colour;
     const bool has_colour = model_has_colour(model);
     try {
@@ -293,10 +297,11 @@ std::optional<GpuRenderer> GpuRenderer::create(const host::GlFunctions& gl,
         stroke_fragment.add_files(k_stroke_fragment_files);
         lines.add_files(k_lines_files);
         composite.add_files(k_composite_files);
-        if (has_colour) {
-            colour.add("the model", model.glsl);
-            colour.add_files(k_colour_files);
-        }
+        // A model without s is drawn in colour only in the colour styles, in u_colour.
+        surface_colour.add(has_colour ? "the model" : "the uniform colour",
+                           has_colour ? model.glsl : std::string("#define HF_UNIFORM_COLOUR\n"));
+        surface_colour.add_files(k_surface_colour_files);
+        colour.add_files(k_colour_files);
     } catch (const std::runtime_error& e) {
         error = std::string("the renderer's shaders are missing: ") + e.what();
         return std::nullopt;
@@ -321,19 +326,24 @@ std::optional<GpuRenderer> GpuRenderer::create(const host::GlFunctions& gl,
     if (!composite_program) {
         return std::nullopt;
     }
-    std::optional<host::GlProgram> colour_program;
-    if (has_colour) {
-        colour_program = build(gl, fullscreen, colour, "colour", &model, error);
-        if (!colour_program) {
-            return std::nullopt;
-        }
+    std::optional<host::GlProgram> surface_colour_program = build(
+        gl, fullscreen, surface_colour, "surface colour", has_colour ? &model : nullptr, error);
+    if (!surface_colour_program) {
+        return std::nullopt;
+    }
+    std::optional<host::GlProgram> colour_program =
+        build(gl, fullscreen, colour, "colour", nullptr, error);
+    if (!colour_program) {
+        return std::nullopt;
     }
     GLuint vertex_array = 0;
     gl.glCreateVertexArrays(1, &vertex_array);
     GpuRenderer renderer(gl, std::move(*trace_program), std::move(*stroke_program),
                          std::move(*lines_program), std::move(*composite_program),
                          host::GlVertexArray(gl, vertex_array), model.info.param_count);
+    renderer.surface_colour_ = std::move(surface_colour_program);
     renderer.colour_ = std::move(colour_program);
+    renderer.model_has_colour_ = has_colour;
     if (!host::check_gl_errors(gl, "creating the GPU renderer", error)) {
         return std::nullopt;
     }
@@ -351,10 +361,12 @@ void GpuRenderer::release_targets() {
     line_mask_.reset();
     image_.reset();
     colour_target_.reset();
+    surface_colour_target_.reset();
 }
 
-bool GpuRenderer::ensure_targets(int width, int height, int block, std::string& error) {
-    if (width == width_ && height == height_ && block == block_) {
+bool GpuRenderer::ensure_targets(int width, int height, int block, bool colour,
+                                 std::string& error) {
+    if (width == width_ && height == height_ && block == block_ && (!colour || colour_target_)) {
         return true;
     }
     width_ = 0;
@@ -393,10 +405,14 @@ bool GpuRenderer::ensure_targets(int width, int height, int block, std::string& 
     if (line_mask_) {
         image_ = host::FloatTarget::create(*gl_, width, height, 1, error);
     }
-    if (image_ && colour_) {
+    if (image_ && colour) {
+        surface_colour_target_ =
+            host::FloatTarget::create(*gl_, width, height, k_colour_channels, error);
+    }
+    if (surface_colour_target_) {
         colour_target_ = host::FloatTarget::create(*gl_, width, height, k_colour_channels, error);
     }
-    if (!image_ || (colour_ && !colour_target_) ||
+    if (!image_ || (colour && !colour_target_) ||
         !host::check_gl_errors(*gl_, "creating the render targets", error)) {
         error = "cannot make the " + std::to_string(width) + "x" + std::to_string(height) +
                 " render targets: " + error;
@@ -409,17 +425,21 @@ bool GpuRenderer::ensure_targets(int width, int height, int block, std::string& 
     return true;
 }
 
+std::vector<float> GpuRenderer::uniform_params(const RenderOptions& options) const {
+    std::vector<float> params(static_cast<std::size_t>(std::max(param_count_, 1)), 0.0f);
+    for (std::size_t k = 0; k < params.size() && k < options.params.size(); ++k) {
+        params[k] = static_cast<float>(options.params[k]);
+    }
+    return params;
+}
+
 void GpuRenderer::set_uniforms(const RenderOptions& options, const ImageRegion& window) const {
     const RenderSetup setup(options);
     const Camera& camera = setup.camera_;
 
     const Uniforms trace(*gl_, trace_.id());
     trace.set("u_origin", window.x, window.y);
-    std::vector<float> params(static_cast<std::size_t>(std::max(param_count_, 1)), 0.0f);
-    for (std::size_t k = 0; k < params.size() && k < options.params.size(); ++k) {
-        params[k] = static_cast<float>(options.params[k]);
-    }
-    trace.set("u_a", params);
+    trace.set("u_a", uniform_params(options));
     set_camera_uniforms(trace, camera);
     // lighting.glsl: the fields of Lights.
     trace.set("u_light_main", setup.lights_.main);
@@ -464,15 +484,21 @@ void GpuRenderer::set_uniforms(const RenderOptions& options, const ImageRegion& 
     lines.set("u_cos_crease", cos_crease(options));
 
     set_style_uniforms(Uniforms(*gl_, composite_.id()), options);
+}
 
-    if (colour_) {
-        const Uniforms colour(*gl_, colour_->id());
-        colour.set("u_origin", window.x, window.y);
-        colour.set("u_a", params);
-        set_camera_uniforms(colour, camera);
-        colour.set("u_shaded", options.style == Style::Shaded);
-        colour.set("u_ink_shade", k_ink_shade);
-    }
+void GpuRenderer::set_colour_uniforms(const RenderOptions& options,
+                                      const ImageRegion& window) const {
+    const RenderSetup setup(options);
+    const Uniforms surface_colour(*gl_, surface_colour_->id());
+    surface_colour.set("u_origin", window.x, window.y);
+    surface_colour.set("u_a", uniform_params(options));
+    set_camera_uniforms(surface_colour, setup.camera_);
+    surface_colour.set("u_colour",
+                       glm::dvec3(options.colour[0], options.colour[1], options.colour[2]));
+
+    const Uniforms colour(*gl_, colour_->id());
+    colour.set("u_shaded", grey_style(options.style) == Style::Shaded);
+    colour.set("u_ink_shade", k_ink_shade);
 }
 
 void GpuRenderer::draw_fullscreen(GLuint program, const host::FloatTarget& target) const {
@@ -518,8 +544,11 @@ bool GpuRenderer::draw(const RenderOptions& options, std::string& error) {
     return draw_window(options, whole_image(options), error);
 }
 
-bool GpuRenderer::draw_window(const RenderOptions& options, const ImageRegion& window,
+bool GpuRenderer::draw_window(const RenderOptions& picture_options, const ImageRegion& window,
                               std::string& error) {
+    // Every pass but the colour pass draws the grey picture of the style's grey style.
+    const RenderOptions options = grey_pass_options(picture_options);
+    const bool in_colour = picture_in_colour(picture_options.style);
     if (!check_image_size(options, error)) {
         return false;
     }
@@ -531,10 +560,13 @@ bool GpuRenderer::draw_window(const RenderOptions& options, const ImageRegion& w
         return false;
     }
     const int block = megapixel_size(options.style);
-    if (!ensure_targets(window.width, window.height, block, error)) {
+    if (!ensure_targets(window.width, window.height, block, in_colour, error)) {
         return false;
     }
     set_uniforms(options, window);
+    if (in_colour) {
+        set_colour_uniforms(picture_options, window);
+    }
     pass_ms_.clear();
     const GLuint trace = trace_.id();
     const Uniforms trace_uniforms(*gl_, trace);
@@ -579,6 +611,12 @@ bool GpuRenderer::draw_window(const RenderOptions& options, const ImageRegion& w
     gl_->glBindTextureUnit(0, megapixels_->texture());
     pixel_draws_ = draw_resumed(options, *pixels_, k_pixel_state_attachment);
     end_pass("pixels");
+    // The colour of every pixel's surface, for the passes after it of a picture in colour.
+    if (in_colour) {
+        gl_->glBindTextureUnit(0, pixels_->texture(1));
+        draw_fullscreen(surface_colour_->id(), *surface_colour_target_);
+        end_pass("surface colour");
+    }
     // (d) Strokes: up to k_max_block_strokes quads per block, the darkest ink wins.
     const float white = 1.0f;
     gl_->glClearNamedFramebufferfv(ink_->framebuffer(), GL_COLOR, 0, &white);
@@ -621,10 +659,11 @@ bool GpuRenderer::draw_window(const RenderOptions& options, const ImageRegion& w
     gl_->glBindTextureUnit(2, line_mask_->texture());
     draw_fullscreen(composite_.id(), *image_);
     end_pass("composite");
-    // (g) Colour, for a model with s: the grey picture over the colour of each pixel's surface.
-    if (colour_) {
+    // (g) Colour, for a model with s or a colour style: the grey picture over the colour of each
+    // pixel's surface.
+    if (in_colour) {
         gl_->glBindTextureUnit(0, image_->texture());
-        gl_->glBindTextureUnit(1, pixels_->texture(1));
+        gl_->glBindTextureUnit(1, surface_colour_target_->texture());
         draw_fullscreen(colour_->id(), *colour_target_);
         end_pass("colour");
     }
@@ -661,6 +700,8 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options,
     if (!draw_window(options, window, error)) {
         return std::nullopt;
     }
+    const bool in_colour = picture_in_colour(options.style);
+    const RenderOptions grey = grey_pass_options(options);
     const Clock::time_point readback_start = Clock::now();
     std::optional<std::vector<float>> image = image_->read_back(error);
     std::optional<std::vector<float>> pixels = image ? pixels_->read_back(error) : std::nullopt;
@@ -669,7 +710,7 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options,
     std::optional<std::vector<float>> blocks;
     std::optional<std::vector<float>> particles_01;
     std::optional<std::vector<float>> particles_2;
-    if (surface && uses_megapixels(options.style)) {
+    if (surface && uses_megapixels(grey.style)) {
         blocks = megapixels_->read_back(error);
         particles_01 = blocks ? megapixels_->read_back(error, 1) : std::nullopt;
         particles_2 = particles_01 ? megapixels_->read_back(error, 2) : std::nullopt;
@@ -688,7 +729,7 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options,
         }
     }
     std::optional<std::vector<float>> colour;
-    if (colour_) {
+    if (in_colour) {
         colour = colour_target_->read_back(error);
         if (!colour) {
             return std::nullopt;
@@ -755,8 +796,8 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options,
                                      intervals * static_cast<long long>(k_megapixel_interval_unit);
             add_ray(evaluations - (block.has_centre ? k_gradient_evaluations : 0), evaluations,
                     intervals);
-            if (options.style == Style::Strokes) {
-                const BlockStrokes strokes = block_strokes(block, bx, by, options);
+            if (grey.style == Style::Strokes) {
+                const BlockStrokes strokes = block_strokes(block, bx, by, grey);
                 result.strokes.insert(result.strokes.end(), strokes.segments.begin(),
                                       strokes.segments.begin() + strokes.count);
             }
@@ -787,7 +828,7 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options,
             const float* texel = pixels->data() + k_pixel_channels * at;
             result.hit_mask[k] = texel_hit(texel) ? 1 : 0;
             // As composite.frag inks them.
-            if (options.style != Style::Shaded) {
+            if (grey.style != Style::Shaded) {
                 result.line_ink[k] = line_mask ? ((*line_mask)[at] > 0.5f ? 1 : 0)
                                                : (texel_class(texel) == k_class_silhouette ? 1 : 0);
             }

@@ -69,6 +69,16 @@ class GpuRenderer {
     /// top; 0 before the first draw.
     GLuint image_texture() const { return image_ ? image_->texture() : 0; }
 
+    /// Whether pictures in `style` are in colour (RenderResult::colour): the model's object has
+    /// s, or the style is a colour style.
+    bool picture_in_colour(Style style) const {
+        return model_has_colour_ || is_colour_style(style);
+    }
+
+    /// The colour picture of the last draw() when it was in colour: an RGBA32F W x H texture,
+    /// channels 0..1, row 0 at the top; 0 otherwise.
+    GLuint colour_texture() const { return colour_target_ ? colour_target_->texture() : 0; }
+
     /// Largest image width and height this context can render: the smallest of
     /// GL_MAX_TEXTURE_SIZE, GL_MAX_VIEWPORT_DIMS and k_max_image_size (renderer.hpp).
     int max_image_size() const { return max_image_size_; }
@@ -85,12 +95,19 @@ class GpuRenderer {
     /// targets, as draw() does.
     bool draw_window(const RenderOptions& options, const ImageRegion& window, std::string& error);
 
-    /// (Re)creates the targets for a W x H window with n x n mega-pixels when they differ.
-    bool ensure_targets(int width, int height, int block, std::string& error);
+    /// (Re)creates the targets for a W x H window with n x n mega-pixels when they differ, and
+    /// the colour target when `colour` asks for it and there is none.
+    bool ensure_targets(int width, int height, int block, bool colour, std::string& error);
 
     /// Uploads the uniforms of `options` and of the window whose top-left pixel is `origin` to
     /// every program.
     void set_uniforms(const RenderOptions& options, const ImageRegion& window) const;
+
+    /// The colour pass's uniforms for a picture of `options` (its own style, not the grey one).
+    void set_colour_uniforms(const RenderOptions& options, const ImageRegion& window) const;
+
+    /// u_a: the model's parameters of `options`, as many as the model has (at least one).
+    std::vector<float> uniform_params(const RenderOptions& options) const;
 
     /// Draws a fullscreen triangle with `program` into `target`.
     void draw_fullscreen(GLuint program, const host::FloatTarget& target) const;
@@ -107,8 +124,11 @@ class GpuRenderer {
     host::GlProgram strokes_;
     host::GlProgram lines_;
     host::GlProgram composite_;
-    /// The colour pass (colour.frag), for a model with s only.
+    /// The surface colour pass (surface_colour.frag): with the model for a model with s, else
+    /// in u_colour; and the colour pass (colour.frag).
+    std::optional<host::GlProgram> surface_colour_;
     std::optional<host::GlProgram> colour_;
+    bool model_has_colour_ = false;
     host::GlVertexArray vertex_array_;
     /// trace.frag's RayProgress: rays of the last draw still cut short, and rays it got
     /// further.
@@ -133,8 +153,10 @@ class GpuRenderer {
     std::optional<host::FloatTarget> flag_tiles_;
     std::optional<host::FloatTarget> line_mask_;
     std::optional<host::FloatTarget> image_;
-    /// The colour pass's RGBA per pixel (with colour_ only).
+    /// The colour pass's RGBA per pixel (made by the first picture in colour).
     std::optional<host::FloatTarget> colour_target_;
+    /// The surface colour pass's RGB and hit per pixel (made with colour_target_).
+    std::optional<host::FloatTarget> surface_colour_target_;
     /// Draws of the pixel and of the mega-pixel pass in the last draw().
     int pixel_draws_ = 0;
     int megapixel_draws_ = 0;

@@ -18,7 +18,7 @@ int window_margin(const RenderOptions& options) {
         // is_line_pixel reads the flags within ceil(w + 0.5), each made from its 4-neighbours.
         margin = static_cast<int>(std::ceil(options.line_width + 0.5)) + 1;
     }
-    if (options.style == Style::Strokes) {
+    if (draws_strokes(options.style)) {
         // A pixel's ink comes from the blocks whose centre lies within the stroke reach; such a
         // block reaches half a block further, and the window must hold its top-left pixel.
         const double block_reach =

@@ -12,8 +12,68 @@
 
 namespace hf::render {
 
-/// The paper's styles plus plain shading for looking at a model.
-enum class Style { Shaded, Silhouette, Dither8, Dither4, Random, Strokes };
+/// The paper's styles plus plain shading for looking at a model, and the colour styles of the
+/// paper's future work (docs/rendering.md, "Colour styles").
+enum class Style {
+    Shaded,
+    Silhouette,
+    Dither8,
+    Dither4,
+    Random,
+    Strokes,
+    ColourPencil, ///< strokes in the colour of the surface, layered, over a paper grain
+    Watercolour,  ///< washes of the surface's colour with wet edges and granulation
+    Brush,        ///< wide tapered strokes placed like the pencil's, coloured like them
+};
+
+/// The style's --style name.
+constexpr const char* style_name(Style style) {
+    switch (style) {
+    case Style::Shaded:
+        return "shaded";
+    case Style::Silhouette:
+        return "silhouette";
+    case Style::Dither8:
+        return "dither8";
+    case Style::Dither4:
+        return "dither4";
+    case Style::Random:
+        return "random";
+    case Style::Strokes:
+        return "strokes";
+    case Style::ColourPencil:
+        return "colour-pencil";
+    case Style::Watercolour:
+        return "watercolour";
+    case Style::Brush:
+        return "brush";
+    }
+    return "unknown";
+}
+
+/// Whether the style's picture is in colour whatever the model (the colour styles).
+constexpr bool is_colour_style(Style style) {
+    return style == Style::ColourPencil || style == Style::Watercolour || style == Style::Brush;
+}
+
+/// Whether the style draws strokes per mega-pixel (the pencil's, the colour pencil's, the brush's).
+constexpr bool draws_strokes(Style style) {
+    return style == Style::Strokes || style == Style::ColourPencil || style == Style::Brush;
+}
+
+/// The grey style whose passes (marching, mega-pixels, strokes, lines) a style's picture is
+/// made from: the colour styles are drawn over a grey picture, as colour models are.
+constexpr Style grey_style(Style style) {
+    switch (style) {
+    case Style::ColourPencil:
+    case Style::Brush:
+        return Style::Strokes;
+    case Style::Watercolour:
+        return Style::Shaded;
+    default:
+        return style;
+    }
+}
 
 /// How rays look for the surface (docs/rendering.md, "Marching").
 enum class Marching {
@@ -98,8 +158,20 @@ struct RenderOptions {
     StrokeAnchor stroke_anchor = StrokeAnchor::Surface;
     /// Two more strokes across the three of the darkest blocks (Table 1's 49-64 black points).
     bool crosshatch = false;
+    /// The colour (R, G, B in 0..1) of a surface whose model has no attribute array s, in the
+    /// colour styles (a model with s is drawn in the colours s gives).
+    std::array<double, 3> colour{0.72, 0.36, 0.16};
     /// a[1], a[2], ... of the model.
     std::vector<double> params;
 };
+
+/// The options the grey passes run with: the style replaced by its grey style, and for the
+/// colour pencil the cross strokes of its layered hatching.
+inline RenderOptions grey_pass_options(const RenderOptions& options) {
+    RenderOptions grey = options;
+    grey.style = grey_style(options.style);
+    grey.crosshatch = options.crosshatch || options.style == Style::ColourPencil;
+    return grey;
+}
 
 } // namespace hf::render

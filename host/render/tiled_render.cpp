@@ -78,7 +78,9 @@ std::optional<TiledResult> draw_tiles(const RenderOptions& options, int tile_siz
 
 } // namespace
 
-int colour_channels(const CompileResult& model) { return model_has_colour(model) ? 3 : 1; }
+int colour_channels(const CompileResult& model, Style style) {
+    return model_has_colour(model) || is_colour_style(style) ? 3 : 1;
+}
 
 std::optional<TiledResult> render_tiled(const CompileResult& model, const RenderOptions& options,
                                         Backend backend, const GlChoice& gl, int tile_size,
@@ -95,7 +97,7 @@ std::optional<TiledResult> render_tiled(const CompileResult& model, const Render
                 std::to_string(k_min_tile_size) + " pixels";
         return std::nullopt;
     }
-    const int channels = colour_channels(model);
+    const int channels = colour_channels(model, options.style);
     if (backend == Backend::Cpu) {
         return draw_tiles(
             options, tile_size, channels, output,

@@ -23,8 +23,9 @@ inline constexpr int k_default_tile_size = 1024;
 /// Smallest tile side render_tiled takes.
 inline constexpr int k_min_tile_size = 16;
 
-/// The channels of `model`'s pictures: 3 (RGB) for a model in colour (colour.hpp), else 1.
-int colour_channels(const CompileResult& model);
+/// The channels of `model`'s pictures in `style`: 3 (RGB) for a model in colour (colour.hpp) or
+/// a colour style, else 1.
+int colour_channels(const CompileResult& model, Style style);
 
 /// What render_tiled hands on and keeps of the picture.
 struct TiledOutput {

@@ -236,7 +236,7 @@ int run_render(const RenderArguments& arguments) {
             [&png_file](std::string_view bytes, std::string& write_error) {
                 return png_file->write(bytes, write_error);
             },
-            error, render::colour_channels(model));
+            error, render::colour_channels(model, options.style));
         if (!png) {
             return failed(error);
         }

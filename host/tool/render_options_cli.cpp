@@ -22,8 +22,15 @@ template <class T> struct Named {
 };
 
 constexpr Named<Style> k_styles[] = {
-    {"shaded", Style::Shaded},   {"silhouette", Style::Silhouette}, {"dither8", Style::Dither8},
-    {"dither4", Style::Dither4}, {"random", Style::Random},         {"strokes", Style::Strokes},
+    {"shaded", Style::Shaded},
+    {"silhouette", Style::Silhouette},
+    {"dither8", Style::Dither8},
+    {"dither4", Style::Dither4},
+    {"random", Style::Random},
+    {"strokes", Style::Strokes},
+    {"colour-pencil", Style::ColourPencil},
+    {"watercolour", Style::Watercolour},
+    {"brush", Style::Brush},
 };
 
 constexpr Named<render::Marching> k_marchings[] = {
@@ -71,6 +78,25 @@ std::vector<double> parse_numbers(const std::string& option, const std::string& 
 
 std::array<double, 3> parse_point(const std::string& option, const std::string& text) {
     const std::vector<double> numbers = parse_numbers(option, text, 3, "X,Y,Z");
+    return {numbers[0], numbers[1], numbers[2]};
+}
+
+/// "R,G,B" with each channel from 0 to 1, or "#rrggbb".
+std::array<double, 3> parse_colour(const std::string& text) {
+    if (text.size() == 7 && text[0] == '#' &&
+        text.find_first_not_of("0123456789abcdefABCDEF", 1) == std::string::npos) {
+        std::array<double, 3> colour{};
+        for (std::size_t c = 0; c < 3; ++c) {
+            colour[c] = std::stoi(text.substr(1 + 2 * c, 2), nullptr, 16) / 255.0;
+        }
+        return colour;
+    }
+    const std::vector<double> numbers = parse_numbers("--colour", text, 3, "R,G,B or #rrggbb");
+    for (const double channel : numbers) {
+        if (channel < 0 || channel > 1) {
+            throw UsageError{"bad --colour '" + text + "': each of R,G,B is from 0 to 1"};
+        }
+    }
     return {numbers[0], numbers[1], numbers[2]};
 }
 
@@ -126,10 +152,14 @@ std::optional<double> parse_positive(const std::string& option, const std::strin
 
 void add_render_options(CLI::App& command, RenderOptionArguments& arguments) {
     command
-        .add_option("--style", arguments.style,
-                    "shaded (Lambert shading), silhouette (outline only), dither8 / dither4 "
-                    "(ordered dithering over 8x8 / 4x4 mega-pixels), random (randomly "
-                    "perturbed 8x8 dithering), strokes (pencil strokes per 8x8 mega-pixel)")
+        .add_option(
+            "--style", arguments.style,
+            "shaded (Lambert shading), silhouette (outline only), dither8 / dither4 "
+            "(ordered dithering over 8x8 / 4x4 mega-pixels), random (randomly "
+            "perturbed 8x8 dithering), strokes (pencil strokes per 8x8 mega-pixel); in colour: "
+            "colour-pencil (layered strokes in the surface's colour over a paper grain), "
+            "watercolour (washes with wet edges and granulation), brush (wide tapered "
+            "strokes)")
         ->capture_default_str();
     command
         .add_option("--size", arguments.size,
@@ -166,6 +196,12 @@ void add_render_options(CLI::App& command, RenderOptionArguments& arguments) {
     command
         .add_option("--sub-light", arguments.sub_light,
                     "Sub light X,Y,Z (lifts what the main light leaves dark), or 'none'")
+        ->capture_default_str();
+    command
+        .add_option("--colour", arguments.colour,
+                    "Colour R,G,B (each 0 to 1) or #rrggbb of the surface in the colour styles "
+                    "where the model has no attribute array s (a model with s is drawn in its "
+                    "own colours)")
         ->capture_default_str();
     command
         .add_option("--variation", arguments.variation, "Random dithering range R (style random)")
@@ -251,6 +287,7 @@ render::RenderOptions make_render_options(const RenderOptionArguments& arguments
     } else {
         options.sub_light = parse_point("--sub-light", arguments.sub_light);
     }
+    options.colour = parse_colour(arguments.colour);
     if (!(arguments.variation >= 0)) {
         throw UsageError{"bad --variation: expected a number of at least 0"};
     }

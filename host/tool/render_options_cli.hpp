@@ -37,6 +37,7 @@ struct RenderOptionArguments {
     double hatch_angle = 45;
     std::string stroke_anchor = "surface";
     bool crosshatch = false;
+    std::string colour = "0.72,0.36,0.16";
 };
 
 /// A bad option value; `message` is the whole line after "hfsketch <command>: ".

@@ -13,9 +13,10 @@ namespace {
 using render::RenderOptions;
 using render::Style;
 
-/// The styles of keys 1..6, in the order of `--style`'s list.
-constexpr Style k_style_keys[] = {Style::Shaded,  Style::Silhouette, Style::Dither8,
-                                  Style::Dither4, Style::Random,     Style::Strokes};
+/// The styles of keys 1..9, in the order of `--style`'s list.
+constexpr Style k_style_keys[] = {Style::Shaded,       Style::Silhouette,  Style::Dither8,
+                                  Style::Dither4,      Style::Random,      Style::Strokes,
+                                  Style::ColourPencil, Style::Watercolour, Style::Brush};
 
 /// `value` moved by `step` up (or down with Shift) and kept in [low, high].
 double stepped(double value, double step, bool shift, double low, double high) {
@@ -46,6 +47,11 @@ KeyCommand redraw() { return KeyCommand::Redraw; }
 constexpr KeyRow k_keys[] = {
     {GLFW_KEY_1, GLFW_KEY_6, 0, true, "1-6",
      "style: shaded, silhouette, dither8, dither4, random, strokes",
+     [](int key, bool, RenderOptions& o, CameraControls&) {
+         o.style = k_style_keys[key - GLFW_KEY_1];
+         return redraw();
+     }},
+    {GLFW_KEY_7, GLFW_KEY_9, 0, true, "7-9", "colour style: colour-pencil, watercolour, brush",
      [](int key, bool, RenderOptions& o, CameraControls&) {
          o.style = k_style_keys[key - GLFW_KEY_1];
          return redraw();

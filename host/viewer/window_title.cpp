@@ -6,24 +6,6 @@ namespace hf::viewer {
 
 namespace {
 
-const char* style_name(render::Style style) {
-    switch (style) {
-    case render::Style::Shaded:
-        return "shaded";
-    case render::Style::Silhouette:
-        return "silhouette";
-    case render::Style::Dither8:
-        return "dither8";
-    case render::Style::Dither4:
-        return "dither4";
-    case render::Style::Random:
-        return "random";
-    case render::Style::Strokes:
-        return "strokes";
-    }
-    return "unknown";
-}
-
 /// `value` printed with printf format `format` (one double).
 std::string formatted(const char* format, double value) {
     char text[64];
@@ -35,7 +17,7 @@ std::string formatted(const char* format, double value) {
 
 std::string window_title(const render::RenderOptions& options, const TitleStatus& status) {
     std::string title =
-        "hfsketch view: " + status.model + " | " + style_name(options.style) + " | view " +
+        "hfsketch view: " + status.model + " | " + render::style_name(options.style) + " | view " +
         formatted("%g", options.azimuth) + "," + formatted("%g", options.elevation) +
         " | threshold " + formatted("%.2f", options.threshold) + " | variation " +
         formatted("%g", options.variation) + " | seed " + std::to_string(options.seed) +

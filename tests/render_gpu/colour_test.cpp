@@ -161,7 +161,8 @@ TEST(Colour, AModelWithoutSHasNoColourPicture) {
     ASSERT_TRUE(gpu) << error;
     EXPECT_TRUE(gpu->colour.empty());
     EXPECT_TRUE(render_cpu(model, options_for(model, Style::Strokes, 64)).colour.empty());
-    EXPECT_EQ(colour_channels(model), 1);
+    EXPECT_EQ(colour_channels(model, Style::Strokes), 1);
+    EXPECT_EQ(colour_channels(model, Style::Watercolour), 3);
 }
 
 } // namespace

@@ -47,30 +47,11 @@ inline std::optional<CompileResult> compile_project_model(const std::string& nam
     return compile_model_file(std::string(HFSKETCH_MODELS_DIR) + "/" + name + ".hf", error);
 }
 
-/// The --style name of `style`, for test names.
-inline const char* style_name(Style style) {
-    switch (style) {
-    case Style::Shaded:
-        return "shaded";
-    case Style::Silhouette:
-        return "silhouette";
-    case Style::Dither8:
-        return "dither8";
-    case Style::Dither4:
-        return "dither4";
-    case Style::Random:
-        return "random";
-    case Style::Strokes:
-        return "strokes";
-    }
-    return "unknown";
-}
-
 } // namespace hf::render::test
 
 namespace hf::render {
 
 /// Prints a style by name in gtest messages (found by argument-dependent lookup).
-inline void PrintTo(Style style, std::ostream* out) { *out << test::style_name(style); }
+inline void PrintTo(Style style, std::ostream* out) { *out << style_name(style); }
 
 } // namespace hf::render

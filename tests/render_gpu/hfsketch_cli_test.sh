@@ -224,7 +224,7 @@ expect_failure() { # description, status, message (grep -E), then the arguments 
     check "$what leaves no temporary" test -z "$(find "$work" -name '.*.tmp-*')"
 }
 expect_failure "an unknown style" 2 \
-    "^hfsketch render: unknown --style 'crayon' \(one of shaded, silhouette, dither8, dither4, random, strokes\)$" \
+    "^hfsketch render: unknown --style 'crayon' \(one of shaded, silhouette, dither8, dither4, random, strokes, colour-pencil, watercolour, brush\)$" \
     "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --style crayon
 expect_failure "an unknown marching" 2 \
     "^hfsketch render: unknown --marching 'sphere' \(one of interval, lipschitz, dense\)$" \
