@@ -25,6 +25,17 @@ struct GreyImage {
     }
 };
 
+/// 8-bit RGB image, row 0 at the top: R, G, B per pixel (a picture in colour).
+struct ColourImage {
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> rgb; ///< 3 * width * height values
+
+    std::size_t pixel_count() const {
+        return static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+    }
+};
+
 /// One pencil stroke in pixel coordinates (x right, y down from the top-left corner).
 struct StrokeSegment {
     glm::dvec2 from;

@@ -17,24 +17,32 @@ namespace hf::render {
 
 namespace {
 
-/// Encodes `image` into `sink`; false with `error` when it is empty or the sink fails.
-bool encode_into(const GreyImage& image, PngByteSink sink, std::string& error) {
-    if (image.pixels.size() != image.pixel_count()) {
+/// Encodes the `channels` x W x H bytes `pixels` into `sink`; false with `error` when they do
+/// not fill the image or the sink fails.
+bool encode_into(int width, int height, int channels, std::span<const std::uint8_t> pixels,
+                 PngByteSink sink, std::string& error) {
+    if (width <= 0 || height <= 0 ||
+        pixels.size() != static_cast<std::size_t>(channels) * static_cast<std::size_t>(width) *
+                             static_cast<std::size_t>(height)) {
         error = "cannot encode an image whose pixels do not fill it";
         return false;
     }
     std::unique_ptr<PngRowWriter> writer =
-        PngRowWriter::start(image.width, image.height, std::move(sink), error);
-    return writer && writer->write_rows(image.pixels, error) && writer->finish(error);
+        PngRowWriter::start(width, height, std::move(sink), error, channels);
+    return writer && writer->write_rows(pixels, error) && writer->finish(error);
 }
 
-} // namespace
+bool encode_into(const GreyImage& image, PngByteSink sink, std::string& error) {
+    return encode_into(image.width, image.height, 1, image.pixels, std::move(sink), error);
+}
 
-std::vector<std::uint8_t> encode_png(const GreyImage& image) {
+/// The PNG bytes of the `channels` x W x H bytes `pixels`; empty when encoding fails.
+std::vector<std::uint8_t> encode_bytes(int width, int height, int channels,
+                                       std::span<const std::uint8_t> pixels) {
     std::vector<std::uint8_t> out;
     std::string error;
     const bool encoded = encode_into(
-        image,
+        width, height, channels, pixels,
         [&out](std::string_view bytes, std::string&) {
             out.insert(out.end(), bytes.begin(), bytes.end());
             return true;
@@ -46,14 +54,60 @@ std::vector<std::uint8_t> encode_png(const GreyImage& image) {
     return out;
 }
 
+/// The bytes of the file at `path`; nullopt and `error` when it cannot be opened.
+std::optional<std::vector<std::uint8_t>> file_bytes(const std::string& path, std::string& error) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        error = "cannot open " + path;
+        return std::nullopt;
+    }
+    return std::vector<std::uint8_t>((std::istreambuf_iterator<char>(in)),
+                                     std::istreambuf_iterator<char>());
+}
+
+/// stb's decode of `bytes` into `channels` per pixel; nullptr and `error` when not a PNG.
+stbi_uc* decode_with_stb(std::span<const std::uint8_t> bytes, int channels, int& width, int& height,
+                         std::string& error) {
+    int file_channels = 0;
+    stbi_uc* data = stbi_load_from_memory(bytes.data(), static_cast<int>(bytes.size()), &width,
+                                          &height, &file_channels, channels);
+    if (data == nullptr) {
+        error = std::string("not a readable PNG (") + stbi_failure_reason() + ")";
+    }
+    return data;
+}
+
+} // namespace
+
+std::vector<std::uint8_t> encode_png(const GreyImage& image) {
+    return encode_bytes(image.width, image.height, 1, image.pixels);
+}
+
+std::vector<std::uint8_t> encode_png(const ColourImage& image) {
+    return encode_bytes(image.width, image.height, 3, image.rgb);
+}
+
+std::optional<ColourImage> decode_png_rgb(std::span<const std::uint8_t> bytes, std::string& error) {
+    ColourImage image;
+    stbi_uc* data = decode_with_stb(bytes, 3, image.width, image.height, error);
+    if (data == nullptr) {
+        return std::nullopt;
+    }
+    image.rgb.assign(data, data + 3 * image.pixel_count());
+    stbi_image_free(data);
+    return image;
+}
+
+std::optional<ColourImage> read_png_rgb(const std::string& path, std::string& error) {
+    const std::optional<std::vector<std::uint8_t>> bytes = file_bytes(path, error);
+    return bytes ? decode_png_rgb(*bytes, error) : std::nullopt;
+}
+
 std::optional<GreyImage> decode_png(std::span<const std::uint8_t> bytes, std::string& error) {
     int width = 0;
     int height = 0;
-    int channels = 0;
-    stbi_uc* data = stbi_load_from_memory(bytes.data(), static_cast<int>(bytes.size()), &width,
-                                          &height, &channels, 1);
+    stbi_uc* data = decode_with_stb(bytes, 1, width, height, error);
     if (data == nullptr) {
-        error = std::string("not a readable PNG (") + stbi_failure_reason() + ")";
         return std::nullopt;
     }
     GreyImage image;
@@ -82,14 +136,8 @@ bool write_png(const std::string& path, const GreyImage& image, std::string& err
 }
 
 std::optional<GreyImage> read_png(const std::string& path, std::string& error) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        error = "cannot open " + path;
-        return std::nullopt;
-    }
-    std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
-                                    std::istreambuf_iterator<char>());
-    return decode_png(bytes, error);
+    const std::optional<std::vector<std::uint8_t>> bytes = file_bytes(path, error);
+    return bytes ? decode_png(*bytes, error) : std::nullopt;
 }
 
 } // namespace hf::render

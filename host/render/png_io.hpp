@@ -1,5 +1,5 @@
 #pragma once
-// 8-bit greyscale PNG encoding (libpng, png_rows.hpp) and decoding (stb_image).
+// 8-bit greyscale and RGB PNG encoding (libpng, png_rows.hpp) and decoding (stb_image).
 
 #include <cstdint>
 #include <optional>
@@ -14,6 +14,17 @@ namespace hf::render {
 /// The PNG file bytes of `image` (8-bit grey, row 0 at the top). Empty when encoding fails or
 /// the image is empty.
 std::vector<std::uint8_t> encode_png(const GreyImage& image);
+
+/// The PNG file bytes of `image` (8-bit RGB, row 0 at the top). Empty when encoding fails or
+/// the image is empty.
+std::vector<std::uint8_t> encode_png(const ColourImage& image);
+
+/// Decodes PNG bytes to an 8-bit RGB image (a grey PNG's grey in all three channels). Returns
+/// nullopt and sets `error` to a plain sentence when the bytes are not a PNG.
+std::optional<ColourImage> decode_png_rgb(std::span<const std::uint8_t> bytes, std::string& error);
+
+/// Reads a PNG file as an 8-bit RGB image; nullopt and `error` set on failure.
+std::optional<ColourImage> read_png_rgb(const std::string& path, std::string& error);
 
 /// Decodes PNG bytes to an 8-bit grey image (colour images are converted to grey by stb).
 /// Returns nullopt and sets `error` to a plain sentence when the bytes are not a PNG.

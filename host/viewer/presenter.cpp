@@ -28,6 +28,8 @@ void Presenter::draw(const PresentSource& source, int height) const {
     const GLuint program = program_.id();
     gl_->glProgramUniform1i(program, gl_->glGetUniformLocation(program, "u_scale"), source.scale);
     gl_->glProgramUniform1i(program, gl_->glGetUniformLocation(program, "u_target_height"), height);
+    gl_->glProgramUniform1i(program, gl_->glGetUniformLocation(program, "u_colour"),
+                            source.colour ? 1 : 0);
     gl_->glDisable(GL_BLEND);
     gl_->glUseProgram(program);
     gl_->glBindVertexArray(vertex_array_.id());
@@ -44,10 +46,11 @@ void Presenter::draw_to_window(const PresentSource& source, int width, int heigh
     draw(source, height);
 }
 
-std::optional<render::GreyImage> Presenter::capture(const PresentSource& source, int width,
-                                                    int height, std::string& error) const {
+std::optional<std::vector<float>> Presenter::draw_offscreen(const PresentSource& source, int width,
+                                                            int height, int channels,
+                                                            std::string& error) const {
     std::optional<host::FloatTarget> target =
-        host::FloatTarget::create(*gl_, width, height, 1, error);
+        host::FloatTarget::create(*gl_, width, height, channels, error);
     if (!target) {
         return std::nullopt;
     }
@@ -58,19 +61,61 @@ std::optional<render::GreyImage> Presenter::capture(const PresentSource& source,
     if (!texels || !host::check_gl_errors(*gl_, "capturing the window", error)) {
         return std::nullopt;
     }
-    // The target's rows are bottom-up, as the window's.
+    return texels;
+}
+
+namespace {
+
+/// A channel 0..1 of the window as a byte.
+std::uint8_t window_byte(float v) {
+    return static_cast<std::uint8_t>(std::clamp(std::round(v * 255.0f), 0.0f, 255.0f));
+}
+
+} // namespace
+
+std::optional<render::GreyImage> Presenter::capture(const PresentSource& source, int width,
+                                                    int height, std::string& error) const {
+    const std::optional<std::vector<float>> texels =
+        draw_offscreen(source, width, height, 1, error);
+    if (!texels) {
+        return std::nullopt;
+    }
     render::GreyImage image;
     image.width = width;
     image.height = height;
-    image.pixels.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
+    image.pixels.resize(image.pixel_count());
     for (int y = 0; y < height; ++y) {
         const float* row = texels->data() + static_cast<std::size_t>(height - 1 - y) *
                                                 static_cast<std::size_t>(width);
         for (int x = 0; x < width; ++x) {
-            const float grey = std::round(row[x] * 255.0f);
             image.pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
-                         static_cast<std::size_t>(x)] =
-                static_cast<std::uint8_t>(std::clamp(grey, 0.0f, 255.0f));
+                         static_cast<std::size_t>(x)] = window_byte(row[x]);
+        }
+    }
+    return image;
+}
+
+std::optional<render::ColourImage> Presenter::capture_colour(const PresentSource& source, int width,
+                                                             int height, std::string& error) const {
+    const std::optional<std::vector<float>> texels =
+        draw_offscreen(source, width, height, 4, error);
+    if (!texels) {
+        return std::nullopt;
+    }
+    render::ColourImage image;
+    image.width = width;
+    image.height = height;
+    image.rgb.resize(3 * image.pixel_count());
+    for (int y = 0; y < height; ++y) {
+        const float* row = texels->data() + 4 * static_cast<std::size_t>(height - 1 - y) *
+                                                static_cast<std::size_t>(width);
+        for (int x = 0; x < width; ++x) {
+            const std::size_t at =
+                3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                     static_cast<std::size_t>(x));
+            for (std::size_t c = 0; c < 3; ++c) {
+                image.rgb[at + c] = window_byte(row[4 * static_cast<std::size_t>(x) + c]);
+            }
         }
     }
     return image;

@@ -12,10 +12,12 @@ namespace hf::viewer {
 
 /// What one present draws: a picture texture and how it maps onto the framebuffer.
 struct PresentSource {
-    /// The renderer's image_texture(): R32F grey bytes 0..255, row 0 at the top.
+    /// The renderer's image_texture(): R32F grey bytes 0..255, row 0 at the top; or with
+    /// `colour` its colour_texture(): RGBA32F channels 0..1.
     GLuint texture = 0;
     /// Framebuffer pixels per picture pixel (1 full resolution, 2 half).
     int scale = 1;
+    bool colour = false;
 };
 
 /// The blit program and its vertex array. Belongs to the context that was current at create().
@@ -35,6 +37,10 @@ class Presenter {
     std::optional<render::GreyImage> capture(const PresentSource& source, int width, int height,
                                              std::string& error) const;
 
+    /// As capture(), in colour: the RGB image the window shows.
+    std::optional<render::ColourImage> capture_colour(const PresentSource& source, int width,
+                                                      int height, std::string& error) const;
+
   private:
     Presenter(const host::GlFunctions& gl, host::GlProgram program,
               host::GlVertexArray vertex_array)
@@ -42,6 +48,12 @@ class Presenter {
 
     /// Draws into the bound draw framebuffer, which is `height` pixels high.
     void draw(const PresentSource& source, int height) const;
+
+    /// Draws `source` into an offscreen target of `channels` (1 grey, 4 RGBA) and reads it back,
+    /// rows bottom-up as the window's; nullopt and `error` on failure.
+    std::optional<std::vector<float>> draw_offscreen(const PresentSource& source, int width,
+                                                     int height, int channels,
+                                                     std::string& error) const;
 
     const host::GlFunctions* gl_;
     host::GlProgram program_;

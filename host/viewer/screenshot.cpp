@@ -18,12 +18,23 @@ std::string screenshot_path(const std::string& pattern, long long frame) {
 
 bool write_screenshot(const Presenter& presenter, const PresentSource& source, int width,
                       int height, const std::string& path, std::string& error) {
-    const std::optional<render::GreyImage> image = presenter.capture(source, width, height, error);
-    if (!image) {
+    bool captured = false;
+    std::vector<std::uint8_t> png;
+    if (source.colour) {
+        const std::optional<render::ColourImage> image =
+            presenter.capture_colour(source, width, height, error);
+        captured = image.has_value();
+        png = image ? render::encode_png(*image) : png;
+    } else {
+        const std::optional<render::GreyImage> image =
+            presenter.capture(source, width, height, error);
+        captured = image.has_value();
+        png = image ? render::encode_png(*image) : png;
+    }
+    if (!captured) {
         error = "cannot capture the window: " + error;
         return false;
     }
-    const std::vector<std::uint8_t> png = render::encode_png(*image);
     if (png.empty()) {
         error = "cannot encode the screenshot as PNG";
         return false;

@@ -1,5 +1,5 @@
 #pragma once
-// Screenshots: exactly what the window shows, as an 8-bit grey PNG.
+// Screenshots: exactly what the window shows, as an 8-bit grey PNG (RGB for a picture in colour).
 
 #include <string>
 

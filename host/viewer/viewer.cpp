@@ -188,6 +188,11 @@ class Viewer {
     void wait_for_events();
     void poll_model();
     bool draw(bool preview);
+    /// The last draw's picture, in colour when it was drawn in colour.
+    PresentSource shown_picture() const {
+        return shown_in_colour_ ? PresentSource{renderer_->colour_texture(), shown_scale_, true}
+                                : PresentSource{renderer_->image_texture(), shown_scale_, false};
+    }
     bool write_screenshots();
     void update_title();
 
@@ -205,6 +210,8 @@ class Viewer {
     long long frame_ = 0;
     /// Framebuffer pixels per picture pixel of the last draw (2: half resolution).
     int shown_scale_ = 1;
+    /// Whether the last draw was in colour (a model with s, a colour style).
+    bool shown_in_colour_ = false;
     TitleStatus title_;
     std::string shown_title_;
     /// Full-resolution draws, the first one's time (llvmpipe compiles the shaders then) and
@@ -276,6 +283,7 @@ bool Viewer::draw(bool preview) {
     }
     const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
     shown_scale_ = scale;
+    shown_in_colour_ = renderer_->picture_in_colour(drawn.style);
     title_.frame_ms = ms;
     title_.preview = preview;
     if (!preview) {
@@ -290,7 +298,7 @@ bool Viewer::draw(bool preview) {
 }
 
 bool Viewer::write_screenshots() {
-    const PresentSource source{renderer_->image_texture(), shown_scale_};
+    const PresentSource source = shown_picture();
     const std::string pattern =
         settings_.screenshot.empty() ? std::string(k_default_screenshot) : settings_.screenshot;
     const bool last = settings_.frames > 0 && frame_ >= settings_.frames;
@@ -365,8 +373,7 @@ int Viewer::run() {
             status = k_exit_failed;
             break;
         }
-        presenter_->draw_to_window({renderer_->image_texture(), shown_scale_}, size_.width,
-                                   size_.height);
+        presenter_->draw_to_window(shown_picture(), size_.width, size_.height);
         if (input_.help) {
             overlay_->draw(size_.width, size_.height);
         }

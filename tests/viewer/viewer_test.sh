@@ -52,6 +52,17 @@ sphere=$models/sphere.hf
 for style in shaded silhouette dither8 dither4 random strokes; do
     same_picture "sphere_$style" "$sphere" --style "$style" --size 160x120
 done
+# In colour: the colour styles, and a model with s in a grey style; the screenshot is RGB.
+for style in colour-pencil watercolour brush; do
+    same_picture "sphere_$style" "$sphere" --style "$style" --size 160x120
+done
+same_picture coloured_toy "$models/../tests/attributes/coloured_toy.hf" --style strokes \
+    --size 160x120
+png_colour_type() { od -An -tu1 -j25 -N1 "$1" | tr -d ' '; }
+check "a picture in colour gives an RGB screenshot" \
+    test "$(png_colour_type "$work/sphere_watercolour.view.png")" = 2
+check "a grey picture gives a grey screenshot" \
+    test "$(png_colour_type "$work/sphere_strokes.view.png")" = 0
 same_picture torus_options "$models/torus.hf" --style strokes --size 128x144 --view 30,20 \
     --perspective 40 --threshold 0.3 --seed 3 --stroke-length 6 --light 40,80,100
 same_picture blobs_random "$models/blobs.hf" --style random --size 120x120 --variation 20 \
@@ -227,7 +238,7 @@ expect_failure() { # description, status, message (grep -E), then the arguments 
     check "$what says why" grep -Eq -- "$message" "$work/err.txt"
 }
 expect_failure "an unknown style" 2 \
-    "^hfsketch view: unknown --style 'crayon' \(one of shaded, silhouette, dither8, dither4, random, strokes\)$" \
+    "^hfsketch view: unknown --style 'crayon' \(one of shaded, silhouette, dither8, dither4, random, strokes, colour-pencil, watercolour, brush\)$" \
     "$sphere" --style crayon --frames 1
 expect_failure "a missing model" 2 "^hfsketch view: cannot open model file" \
     "$work/missing.hf" --frames 1
