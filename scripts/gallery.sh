@@ -2,7 +2,9 @@
 # Renders docs/gallery/: our answers to the paper's figures (2, 4, 5, 7, 8) with the paper's
 # rules (--lines paper --stroke-direction paper --stroke-anchor screen), then before/after
 # pictures of the three problems the paper leaves open (issue 7: line width, creases, strokes on
-# flat faces) and of a face looking straight at the viewer (issue 16), each with the command
+# flat faces) and of a face looking straight at the viewer (issue 16), the colour styles of the
+# paper's future work (issue 13) on the chair, ant, tiger, sample model and the still life, each
+# with the command
 # that made it, and writes docs/gallery/README.md listing
 # them. Usage: scripts/gallery.sh
 set -euo pipefail
@@ -92,6 +94,20 @@ figure "4 after: the block face-on, every stroke at the hatch angle (45 degrees)
     beyond4_block_face_on_after.png models/block.hf
 figure "4 after, turned by 5 degrees: the face keeps one direction, the thin side faces follow s" \
     beyond4_block_tilted_after.png models/block.hf --view 5,2.5
+echo "## Colour: the paper's future work (colour pencil, watercolour, brush)" >> "$index"
+echo "The still life's colours are its own (its attribute array s); the others have none and are" >> "$index"
+echo "drawn in one \`--colour\`." >> "$index"
+for style in colour-pencil watercolour brush; do
+    figure "$style: the still life (models/still_life.hf)" "colour_${style}_still_life.png" \
+        models/still_life.hf --style "$style" --view 25,20
+    figure "$style: chair" "colour_${style}_chair.png" models/chair.hf --style "$style" \
+        --colour '#a0522d'
+    figure "$style: ant" "colour_${style}_ant.png" models/ant.hf --style "$style" --colour '#8b4a22'
+    figure "$style: tiger" "colour_${style}_tiger.png" models/tiger.hf --style "$style" \
+        --colour '#e0872c'
+    figure "$style: sample HyperFun model" "colour_${style}_sample.png" models/sample.hf \
+        --style "$style" --colour '#4a78b5'
+done
 # The ant's turntable: 12 frames, 30 degrees apart (strokes on surface particles).
 mkdir -p "$out/turntable"
 "$hfsketch" render models/ant.hf --turntable 12 --size 300x300 -o "$out/turntable/ant.png"
