@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 
 #include <glm/geometric.hpp>
 
@@ -374,9 +375,9 @@ double eval_conv_arc(Args args, EvalStatus&) {
 // for segments, from the box's intervals of the coordinates along and across the line. Twins:
 // glsl/library/iv_conv_*.glsl, shared pieces in iv_conv.glsl.
 
+using library::interval_point;
 using library::IntervalArgs;
 using library::IntervalVec3;
-using library::interval_point;
 
 /// The box of an interval point: its centre and half-diagonal.
 struct BoxExtent {
@@ -421,6 +422,22 @@ double kernel_slope(double r_lo, double r_hi, double s) {
     const double r = std::clamp(1.0 / (std::abs(s) * std::sqrt(5.0)), r_lo, r_hi);
     const double q = 1.0 + s * s * r * r;
     return 4.0 * s * s * r / (q * q * q);
+}
+
+/// The integral of k(|p - q|) over a whole plane at distance d >= 0 from p: an upper bound of
+/// a triangle's kernel integral (of any size) in that plane, pi / (S^2 (1 + S^2 d^2)).
+double plane_kernel_integral(double d, double s) {
+    return std::numbers::pi / (s * s * (1.0 + s * s * d * d));
+}
+
+/// The integral of |k'(|p - q|)| over a whole plane at distance d >= 0 from p, which bounds the
+/// gradient of a triangle's kernel integral in that plane: with b = |S| d,
+/// 2 pi int_d^inf |k'(r)| r dr = (pi / |S|) (pi / 2 - atan b - b (b^2 - 1) / (1 + b^2)^2).
+double plane_kernel_slope(double d, double s) {
+    const double b = std::abs(s) * d;
+    const double q = 1.0 + b * b;
+    return std::numbers::pi / std::abs(s) *
+           (0.5 * std::numbers::pi - std::atan(b) - b * (b * b - 1.0) / (q * q));
 }
 
 /// The common part of `a` and the value at the box's centre plus or minus slope times the
@@ -589,17 +606,28 @@ Interval iv_triangle_kernel(const IntervalVec3& p, dvec3 a1, dvec3 a2, dvec3 a3,
     const dvec3 centroid = (a1 + a2 + a3) / 3.0;
     const double radius = std::max(
         {glm::length(a1 - centroid), glm::length(a2 - centroid), glm::length(a3 - centroid)});
-    const double r_min = std::max({0.0, plane - box.half_diagonal,
-                                   glm::length(box.centre - centroid) - radius - box.half_diagonal});
+    const double r_min =
+        std::max({0.0, plane - box.half_diagonal,
+                  glm::length(box.centre - centroid) - radius - box.half_diagonal});
     const double r_max = std::max({glm::length(box.centre - a1), glm::length(box.centre - a2),
                                    glm::length(box.centre - a3)}) +
                          box.half_diagonal;
     const double scale = s * s * s * area;
+    // The kernel's integral over the triangle: between area k(r_max) and area k(r_min), and at
+    // most its integral over the whole plane at the box's least distance to the plane; its
+    // slope at most area max |k'| and the plane's integral of |k'| (the plane's bounds do not
+    // grow with the triangle: several times tighter for a large one near the box).
+    const double plane_min = std::max(0.0, plane - box.half_diagonal);
+    const Interval kernel = cauchy_kernel(r_min, r_max, s);
+    const Interval integral{area * kernel.lo,
+                            std::min(area * kernel.hi, plane_kernel_integral(plane_min, s))};
+    const double slope =
+        std::min(area * kernel_slope(r_min, r_max, s), plane_kernel_slope(plane_min, s));
+    const double cube = s * s * s;
     bool unused = false;
-    const Interval r = with_slope(iv::mul(iv::point(scale), cauchy_kernel(r_min, r_max, s)),
+    const Interval r = with_slope(iv::mul(iv::point(cube), integral),
                                   triangle_kernel(box.centre, a1, a2, a3, s, unused),
-                                  std::abs(scale) * kernel_slope(r_min, r_max, s),
-                                  box.half_diagonal);
+                                  std::abs(cube) * slope, box.half_diagonal);
     // The point form's rounding at other points than the centre (none for a point box).
     return box.half_diagonal > 0.0 ? iv::widen(r, 1024.0 * std::abs(scale)) : r;
 }
@@ -724,11 +752,11 @@ Interval iv_conv_arc(IntervalArgs args, IntervalStatus& status) {
         const double far = std::sqrt((rho + ring) * (rho + ring) + local.z * local.z);
         const double r_min = std::max(0.0, near - box.half_diagonal);
         const double r_max = far + box.half_diagonal;
-        const Interval bound = with_slope(iv::mul(iv::point(sweep), cauchy_kernel(r_min, r_max, sn)),
-                                          centre_value,
-                                          std::abs(sweep) * kernel_slope(r_min, r_max, sn),
-                                          box.half_diagonal);
-        f = iv::add(f, box.half_diagonal > 0.0 ? iv::widen(bound, 1024.0 * std::abs(sweep)) : bound);
+        const Interval bound =
+            with_slope(iv::mul(iv::point(sweep), cauchy_kernel(r_min, r_max, sn)), centre_value,
+                       std::abs(sweep) * kernel_slope(r_min, r_max, sn), box.half_diagonal);
+        f = iv::add(f,
+                    box.half_diagonal > 0.0 ? iv::widen(bound, 1024.0 * std::abs(sweep)) : bound);
     }
     return iv::sub(f, args[7].real);
 }
@@ -778,7 +806,8 @@ constexpr Builtin k_rows[] = {
     {"hfconvliner", "hfConvLineR", k_group, k_conv_line_r, eval_conv_line_r, "hf_convliner",
      "conv_line_r.glsl", k_segment, iv_conv_line_r, "iv_conv_line_r.glsl", "iv_conv.glsl"},
     {"hfconvtriangle", "hfConvTriangle", k_group, k_conv_triangle, eval_conv_triangle,
-     "hf_convtriangle", "conv_triangle.glsl", k_triangle, iv_conv_triangle, "iv_conv_triangle.glsl", k_iv_triangle},
+     "hf_convtriangle", "conv_triangle.glsl", k_triangle, iv_conv_triangle, "iv_conv_triangle.glsl",
+     k_iv_triangle},
     {"hfconvmesh", "hfConvMesh", k_group, k_conv_mesh, eval_conv_mesh, "hf_convmesh",
      "conv_mesh.glsl", k_triangle, iv_conv_mesh, "iv_conv_mesh.glsl", k_iv_triangle},
     {"hfconvarc", "hfConvArc", k_group, k_conv_arc, eval_conv_arc, "hf_convarc", "conv_arc.glsl",

@@ -4,7 +4,7 @@
 add_library(hfsketch_test_boxes STATIC boxes.cpp)
 target_link_libraries(hfsketch_test_boxes PUBLIC hf2glsl_core PRIVATE hfsketch_warnings)
 
-add_executable(interval_tests interface_test.cpp containment_test.cpp
+add_executable(interval_tests interface_test.cpp containment_test.cpp tightness_test.cpp
     ${PROJECT_SOURCE_DIR}/tests/gpu/model_cases.cpp)
 target_link_libraries(interval_tests
     PRIVATE hf2glsl_core hfsketch_test_boxes GTest::gtest_main hfsketch_warnings)
