@@ -2,6 +2,7 @@
 // shared pieces in glsl/library/point.glsl, axis_shapes.glsl and bernstein.glsl.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <glm/common.hpp>
@@ -320,9 +321,9 @@ double eval_bezier_volume(Args args, EvalStatus& status) {
 // Interval forms (docs/interval.md). Twins: glsl/library/iv_<family>.glsl. Squares of the
 // box's coordinates are tight (one variable each), so the quadrics are exact up to rounding.
 
+using library::interval_point;
 using library::IntervalArgs;
 using library::IntervalVec3;
-using library::interval_point;
 using library::relative_position;
 using library::sum_of_squares;
 
@@ -469,8 +470,8 @@ Interval iv_torus(Interval axial, Interval u, Interval v, Interval ring, Interva
     IntervalStatus unused;
     const Interval rho2 = iv::add(iv::square(u), iv::square(v));
     const Interval rho = iv::sqrt(rho2, unused);
-    const Interval r = iv::sub(iv::sub(iv::square(tube), iv::square(axial)),
-                               iv::square(iv::sub(rho, ring)));
+    const Interval r =
+        iv::sub(iv::sub(iv::square(tube), iv::square(axial)), iv::square(iv::sub(rho, ring)));
     const double ring_max = std::max(std::abs(ring.lo), std::abs(ring.hi));
     const double magnitude = std::max(std::abs(tube.lo), std::abs(tube.hi)) *
                                  std::max(std::abs(tube.lo), std::abs(tube.hi)) +
@@ -539,9 +540,9 @@ Interval iv_superell(IntervalArgs args, IntervalStatus& status) {
     const Interval s1 = args[5].real;
     const Interval s2 = args[6].real;
     Interval out{};
-    if (sentinel_decided(any_sentinel({below_eps(a), below_eps(b), below_eps(c), below_eps(s1),
-                                       below_eps(s2)}),
-                         out, status)) {
+    if (sentinel_decided(
+            any_sentinel({below_eps(a), below_eps(b), below_eps(c), below_eps(s1), below_eps(s2)}),
+            out, status)) {
         return out;
     }
     if (!iv::is_point(s1) || !iv::is_point(s2)) {
@@ -600,7 +601,8 @@ Interval iv_metaball(IntervalArgs args, IntervalStatus& status) {
         const Interval r =
             iv::sqrt(sum_of_squares(library::sub(p, interval_element_center(args, i))), unused);
         // The kernel decreases with r (it is continuous at d/3 and d).
-        const Interval kernel = iv::widen({metaball_term(r.hi, 1.0, d), metaball_term(r.lo, 1.0, d)});
+        const Interval kernel =
+            iv::widen({metaball_term(r.hi, 1.0, d), metaball_term(r.lo, 1.0, d)});
         sum = iv::add(sum, iv::mul(args[4].data[i], kernel));
     }
     return iv::sub(sum, args[6].real);
@@ -622,7 +624,8 @@ Interval iv_soft(IntervalArgs args, IntervalStatus& status) {
         const Interval r2 = sum_of_squares(library::sub(p, interval_element_center(args, i)));
         // 1 - 22q/9 + 17q^2/9 - 4q^3/9 decreases on [0, 1] (its derivative is 0 only at q = 1
         // and 11/6) and is 0 at q = 1, where the cut-off is.
-        sum = iv::add(sum, iv::widen({soft_term(r2.hi, d), soft_term(std::max(r2.lo, 0.0), d)}, 4.0));
+        sum =
+            iv::add(sum, iv::widen({soft_term(r2.hi, d), soft_term(std::max(r2.lo, 0.0), d)}, 4.0));
     }
     return iv::sub(sum, args[5].real);
 }
@@ -637,8 +640,8 @@ Interval iv_noise_g(IntervalArgs args, IntervalStatus& status) {
     const Interval sz = iv::sin(iv::mul(freq, p.z));
     const Interval amp2 = iv::divide(amp, iv::point(1.17), status);
     auto g = [&](Interval s, Interval coord, Interval other) {
-        const Interval angle =
-            iv::add(iv::divide(iv::mul(freq, coord), iv::point(1.35), status), iv::mul(phase, other));
+        const Interval angle = iv::add(iv::divide(iv::mul(freq, coord), iv::point(1.35), status),
+                                       iv::mul(phase, other));
         return iv::add(iv::mul(amp, s), iv::mul(amp2, iv::sin(angle)));
     };
     const Interval gx = g(sx, p.x, sz);
@@ -669,6 +672,92 @@ Interval iv_bernstein(int i, int deg, Interval t) {
     const Interval r = iv::mul(iv::mul(iv::point(coefficient), iv_whole_power(t, i)),
                                iv_whole_power(iv::sub(iv::point(1.0), t), deg - i));
     return iv::widen(r, 8.0 * (deg + 1) * iv::abs(r).hi);
+}
+
+/// The most control values along one axis for which hfBezierVolume's interval form keeps the
+/// Bernstein bases and adds the mean-value form (iv_bezier_volume.glsl's arrays).
+constexpr int k_bezier_cached_size = 16;
+
+/// B_i^{size - 1}(t) for i < size (size <= k_bezier_cached_size).
+std::array<Interval, k_bezier_cached_size> iv_bernstein_bases(int size, Interval t) {
+    std::array<Interval, k_bezier_cached_size> bases{};
+    for (int i = 0; i < size; ++i) {
+        bases[static_cast<std::size_t>(i)] = iv_bernstein(i, size - 1, t);
+    }
+    return bases;
+}
+
+/// sum_i bu_i sum_j bt_j sum_k bv_k c(i, j, k) over the counts of the bases given.
+template <typename Coefficient>
+Interval iv_nested_bernstein_sum(const std::array<Interval, k_bezier_cached_size>& bu, int count_l,
+                                 const std::array<Interval, k_bezier_cached_size>& bt, int count_m,
+                                 const std::array<Interval, k_bezier_cached_size>& bv, int count_n,
+                                 Coefficient c) {
+    Interval sum = iv::point(0.0);
+    for (int i = 0; i < count_l; ++i) {
+        Interval over_j = iv::point(0.0);
+        for (int j = 0; j < count_m; ++j) {
+            Interval over_k = iv::point(0.0);
+            for (int k = 0; k < count_n; ++k) {
+                over_k = iv::add(over_k, iv::mul(bv[static_cast<std::size_t>(k)], c(i, j, k)));
+            }
+            over_j = iv::add(over_j, iv::mul(bt[static_cast<std::size_t>(j)], over_k));
+        }
+        sum = iv::add(sum, iv::mul(bu[static_cast<std::size_t>(i)], over_j));
+    }
+    return sum;
+}
+
+/// hfBezierVolume over the box of parameters u (along i), t (j), v (k) with at most
+/// k_bezier_cached_size control values per axis: the nested Bernstein sums over intervals met
+/// with the mean-value form, the sums at the box's centre plus the derivative's sums (the
+/// degree times the sums of the differences of neighbouring weights) times the half-widths,
+/// whose width shrinks with the box's square where the plain sums, which lose the cancellation
+/// of weights of both signs, shrink with its side.
+Interval iv_bezier_sums(int size_l, int size_m, int size_n, Interval u, Interval t, Interval v,
+                        const Interval* w) {
+    auto weight = [&](int i, int j, int k) { return w[(i * size_m + j) * size_n + k]; };
+    const auto bu = iv_bernstein_bases(size_l, u);
+    const auto bt = iv_bernstein_bases(size_m, t);
+    const auto bv = iv_bernstein_bases(size_n, v);
+    const Interval value = iv_nested_bernstein_sum(bu, size_l, bt, size_m, bv, size_n, weight);
+    if (iv::is_point(u) && iv::is_point(t) && iv::is_point(v)) {
+        return value;
+    }
+    auto centre = [](Interval a) { return iv::point(0.5 * (a.lo + a.hi)); };
+    Interval mean = iv_nested_bernstein_sum(iv_bernstein_bases(size_l, centre(u)), size_l,
+                                            iv_bernstein_bases(size_m, centre(t)), size_m,
+                                            iv_bernstein_bases(size_n, centre(v)), size_n, weight);
+    // Each derivative's sum times its degree and the half-width of its parameter.
+    auto add_along = [&mean](int size, Interval parameter, Interval derivative_sum) {
+        const double half = 0.5 * (parameter.hi - parameter.lo);
+        mean =
+            iv::add(mean, iv::mul(iv::mul(iv::point(static_cast<double>(size - 1)), derivative_sum),
+                                  Interval{-half, half}));
+    };
+    if (size_l > 1) {
+        add_along(size_l, u,
+                  iv_nested_bernstein_sum(iv_bernstein_bases(size_l - 1, u), size_l - 1, bt, size_m,
+                                          bv, size_n, [&](int i, int j, int k) {
+                                              return iv::sub(weight(i + 1, j, k), weight(i, j, k));
+                                          }));
+    }
+    if (size_m > 1) {
+        add_along(size_m, t,
+                  iv_nested_bernstein_sum(bu, size_l, iv_bernstein_bases(size_m - 1, t), size_m - 1,
+                                          bv, size_n, [&](int i, int j, int k) {
+                                              return iv::sub(weight(i, j + 1, k), weight(i, j, k));
+                                          }));
+    }
+    if (size_n > 1) {
+        add_along(size_n, v,
+                  iv_nested_bernstein_sum(bu, size_l, bt, size_m, iv_bernstein_bases(size_n - 1, v),
+                                          size_n - 1, [&](int i, int j, int k) {
+                                              return iv::sub(weight(i, j, k + 1), weight(i, j, k));
+                                          }));
+    }
+    const Interval both{std::max(value.lo, mean.lo), std::min(value.hi, mean.hi)};
+    return std::isfinite(mean.lo) && std::isfinite(mean.hi) && both.lo <= both.hi ? both : value;
 }
 
 Interval iv_bezier_volume(IntervalArgs args, IntervalStatus& status) {
@@ -704,15 +793,20 @@ Interval iv_bezier_volume(IntervalArgs args, IntervalStatus& status) {
     const Interval t = iv::divide(iv::sub(p.z, bbox[2]), iv::sub(bbox[5], bbox[2]), status);
     const Interval* w = args[5].data;
     Interval value = iv::point(0.0);
-    for (int i = 0; i < size_l; ++i) {
-        const Interval bu = iv_bernstein(i, size_l - 1, u);
-        for (int j = 0; j < size_m; ++j) {
-            const Interval bt = iv_bernstein(j, size_m - 1, t);
-            const int row = (i * size_m + j) * size_n;
-            for (int k = 0; k < size_n; ++k) {
-                value = iv::add(value, iv::mul(iv::mul(iv::mul(bu, bt),
-                                                       iv_bernstein(k, size_n - 1, v)),
-                                               w[row + k]));
+    if (size_l <= k_bezier_cached_size && size_m <= k_bezier_cached_size &&
+        size_n <= k_bezier_cached_size) {
+        value = iv_bezier_sums(size_l, size_m, size_n, u, t, v, w);
+    } else {
+        for (int i = 0; i < size_l; ++i) {
+            const Interval bu = iv_bernstein(i, size_l - 1, u);
+            for (int j = 0; j < size_m; ++j) {
+                const Interval bt = iv_bernstein(j, size_m - 1, t);
+                const int row = (i * size_m + j) * size_n;
+                for (int k = 0; k < size_n; ++k) {
+                    value = iv::add(
+                        value, iv::mul(iv::mul(iv::mul(bu, bt), iv_bernstein(k, size_n - 1, v)),
+                                       w[row + k]));
+                }
             }
         }
     }
@@ -759,9 +853,12 @@ constexpr Builtin k_rows[] = {
      k_axis, iv_ell_cyl_y, "iv_ell_cyl_y.glsl", "iv_shapes.glsl"},
     {"hfellcylz", "hfEllCylZ", k_group, k_center_rr, eval_ell_cyl_z, "hf_ellcylz", "ell_cyl_z.glsl",
      k_axis, iv_ell_cyl_z, "iv_ell_cyl_z.glsl", "iv_shapes.glsl"},
-    {"hfconex", "hfConeX", k_group, k_center_r, eval_cone_x, "hf_conex", "cone_x.glsl", k_axis, iv_cone_x, "iv_cone_x.glsl", "iv_shapes.glsl"},
-    {"hfconey", "hfConeY", k_group, k_center_r, eval_cone_y, "hf_coney", "cone_y.glsl", k_axis, iv_cone_y, "iv_cone_y.glsl", "iv_shapes.glsl"},
-    {"hfconez", "hfConeZ", k_group, k_center_r, eval_cone_z, "hf_conez", "cone_z.glsl", k_axis, iv_cone_z, "iv_cone_z.glsl", "iv_shapes.glsl"},
+    {"hfconex", "hfConeX", k_group, k_center_r, eval_cone_x, "hf_conex", "cone_x.glsl", k_axis,
+     iv_cone_x, "iv_cone_x.glsl", "iv_shapes.glsl"},
+    {"hfconey", "hfConeY", k_group, k_center_r, eval_cone_y, "hf_coney", "cone_y.glsl", k_axis,
+     iv_cone_y, "iv_cone_y.glsl", "iv_shapes.glsl"},
+    {"hfconez", "hfConeZ", k_group, k_center_r, eval_cone_z, "hf_conez", "cone_z.glsl", k_axis,
+     iv_cone_z, "iv_cone_z.glsl", "iv_shapes.glsl"},
     {"hfellconex", "hfEllConeX", k_group, k_center_rr, eval_ell_cone_x, "hf_ellconex",
      "ell_cone_x.glsl", k_axis, iv_ell_cone_x, "iv_ell_cone_x.glsl", "iv_shapes.glsl"},
     {"hfellconey", "hfEllConeY", k_group, k_center_rr, eval_ell_cone_y, "hf_ellconey",
@@ -783,11 +880,13 @@ constexpr Builtin k_rows[] = {
      "point.glsl", iv_blobby, "iv_blobby.glsl", "iv_shapes.glsl"},
     {"hfmetaball", "hfMetaball", k_group, k_elements_5, eval_metaball, "hf_metaball",
      "metaball.glsl", "point.glsl", iv_metaball, "iv_metaball.glsl", "iv_shapes.glsl"},
-    {"hfsoft", "hfSoft", k_group, k_elements_4, eval_soft, "hf_soft", "soft.glsl", "point.glsl", iv_soft, "iv_soft.glsl", "iv_shapes.glsl"},
+    {"hfsoft", "hfSoft", k_group, k_elements_4, eval_soft, "hf_soft", "soft.glsl", "point.glsl",
+     iv_soft, "iv_soft.glsl", "iv_shapes.glsl"},
     {"hfnoiseg", "hfNoiseG", k_group, k_noise, eval_noise_g, "hf_noiseg", "noise_g.glsl",
      "point.glsl", iv_noise_g, "iv_noise_g.glsl", "iv_shapes.glsl"},
     {"hfbeziervolume", "hfBezierVolume", k_group, k_bezier, eval_bezier_volume, "hf_beziervolume",
-     "bezier_volume.glsl", "point.glsl,bernstein.glsl", iv_bezier_volume, "iv_bezier_volume.glsl", "iv_shapes.glsl"},
+     "bezier_volume.glsl", "point.glsl,bernstein.glsl", iv_bezier_volume, "iv_bezier_volume.glsl",
+     "iv_shapes.glsl"},
 };
 
 } // namespace

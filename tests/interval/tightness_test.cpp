@@ -1,12 +1,17 @@
 // How tight interval forms are where it decides the marching's cost (docs/interval.md). Each
 // bound here fails on the looser form it replaced.
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <random>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
+#include "hf2glsl/compile.hpp"
 #include "hf2glsl/evaluator.hpp"
 #include "tests/frontend/test_util.hpp"
 
@@ -51,6 +56,46 @@ TEST(IntervalTightness, ConvTriangleBoundsDoNotGrowWithTheTriangle) {
         // 8,100 for legs of 200).
         EXPECT_LE(bounds.hi - bounds.lo, 2.0 * 29.45 * half_diagonal + 1e-5);
     }
+}
+
+// 30 boxes 0.05 on a side over models/bezier.hf's box: the interval's width against the range
+// of the values at 27 points of the box (its corners, edge and face centres, centre). The
+// Bernstein sums over intervals alone were 5.7 times that range for the median box and 261 times
+// at worst (the weights of both signs do not cancel over intervals); met with the mean-value
+// form, 1.69 and 9.67.
+TEST(IntervalTightness, BezierVolumeIsNearTheRangeOverSmallBoxes) {
+    std::string error;
+    const std::optional<SourceFile> source =
+        read_source_file(std::string(HFSKETCH_MODELS_DIR) + "/bezier.hf", error);
+    ASSERT_TRUE(source) << error;
+    const CompileResult result = compile(*source, CompileOptions{});
+    ASSERT_TRUE(result.ok);
+    Evaluator evaluator(result.program, {});
+    std::mt19937 random(3);
+    std::uniform_real_distribution<double> coordinate(-3.0, 3.0);
+    std::vector<double> ratios;
+    for (int n = 0; n < 30; ++n) {
+        const glm::dvec3 centre(coordinate(random), coordinate(random), coordinate(random));
+        const glm::dvec3 low = centre - 0.025;
+        const glm::dvec3 high = centre + 0.025;
+        const Interval bounds = evaluator.interval(low, high);
+        double lo = INFINITY;
+        double hi = -INFINITY;
+        for (int k = 0; k < 27; ++k) {
+            const glm::dvec3 at(k % 3, k / 3 % 3, k / 9);
+            const double value = evaluator.value(low + 0.5 * at * (high - low));
+            lo = std::min(lo, value);
+            hi = std::max(hi, value);
+        }
+        ASSERT_LE(bounds.lo, lo);
+        ASSERT_GE(bounds.hi, hi);
+        ratios.push_back((bounds.hi - bounds.lo) / std::max(hi - lo, 1e-9));
+    }
+    std::sort(ratios.begin(), ratios.end());
+    std::printf("interval width / range of values: median %.2f, worst %.2f\n",
+                ratios[ratios.size() / 2], ratios.back());
+    EXPECT_LE(ratios[ratios.size() / 2], 2.5);
+    EXPECT_LE(ratios.back(), 20.0);
 }
 
 } // namespace
