@@ -22,6 +22,7 @@ set(HF_GLSL_RENDER_FILES
     render/lines.frag
     render/composite.frag
     render/surface_colour.frag
+    render/watercolour.glsl
     render/colour.frag
     render/present.frag
     render/overlay.vert

@@ -20,6 +20,7 @@
 #include "host/cpu_reference/styles.hpp"
 #include "host/render/colour.hpp"
 #include "host/render/stopwatch.hpp"
+#include "host/render/watercolour.hpp"
 
 namespace hf::render {
 
@@ -375,10 +376,45 @@ WindowColours surface_colour_pass(const RenderOptions& options, bool model_colou
     return colours;
 }
 
+/// Style::Watercolour (host/render/watercolour.hpp): the RGB of window pixel (x, y), whose
+/// grey is `grey`: paper where it shows no surface, else its wash (glsl/render/watercolour.glsl's
+/// watercolour_texel).
+glm::dvec3 watercolour_at(const RenderSetup& setup, const ImageRegion& window,
+                          const WindowColours& colours, const WindowPixels& pixels, int x, int y,
+                          int grey) {
+    const int i = window.x + x;
+    const int j = window.y + y;
+    const std::uint32_t seed = setup.options_.seed;
+    const std::size_t at = index_of(x, y, window.width);
+    if (colours.hit[at] == 0) {
+        return paper_colour(paper_texture(i, j, seed));
+    }
+    WashPixel pixel;
+    pixel.light = std::clamp(grey, 0, 255) / 255.0;
+    pixel.colour = colours.rgb[at];
+    pixel.p = pixels.surfels[at].p;
+    pixel.i = i;
+    pixel.j = j;
+    pixel.boundary =
+        wash_boundary_distance(pixel.colour, [&](int dx, int dy) -> std::optional<glm::dvec4> {
+            const int qx = x + dx;
+            const int qy = y + dy;
+            if (qx < 0 || qy < 0 || qx >= window.width || qy >= window.height) {
+                return std::nullopt;
+            }
+            const std::size_t q = index_of(qx, qy, window.width);
+            return glm::dvec4(colours.rgb[q], colours.hit[q] != 0 ? 1.0 : 0.0);
+        });
+    return watercolour_pixel(pixel, wash_unit(setup.camera_, setup.options_.zoom),
+                             setup.camera_.diagonal_, seed);
+}
+
 /// Pass "colour", for a picture in colour (host/render/colour.hpp): each pixel of the region in
-/// RGB, from its grey and the colour of the surface it shows.
-void colour_pass(const RenderOptions& options, const ImageRegion& window, const ImageRegion& region,
-                 const WindowColours& colours, RenderResult& result) {
+/// RGB, from its grey and the colour of the surface it shows (for Style::Watercolour its wash,
+/// which reads the surface colours around it).
+void colour_pass(const RenderSetup& setup, const RenderOptions& options, const ImageRegion& window,
+                 const ImageRegion& region, const WindowColours& colours,
+                 const WindowPixels& pixels, RenderResult& result) {
     Clock::time_point start = Clock::now();
     result.colour.assign(3 * region.pixel_count(), 0);
     for (int y = 0; y < region.height; ++y) {
@@ -387,8 +423,11 @@ void colour_pass(const RenderOptions& options, const ImageRegion& window, const 
             const std::size_t at =
                 index_of(region.x + x - window.x, region.y + y - window.y, window.width);
             const int grey = result.image.pixels[k];
-            const glm::dvec3 rgb = colours.hit[at] != 0
-                                       ? pixel_colour(options.style, grey, colours.rgb[at])
+            const glm::dvec3 rgb =
+                options.style == Style::Watercolour
+                    ? watercolour_at(setup, window, colours, pixels, region.x + x - window.x,
+                                     region.y + y - window.y, grey)
+                : colours.hit[at] != 0 ? pixel_colour(options.style, grey, colours.rgb[at])
                                        : glm::dvec3(grey / 255.0);
             for (int c = 0; c < 3; ++c) {
                 result.colour[3 * k + static_cast<std::size_t>(c)] = colour_byte(rgb[c]);
@@ -433,7 +472,8 @@ RenderResult render_cpu(const CompileResult& model, const RenderOptions& picture
     }
     const RenderSetup setup(options);
     const hf::Evaluator prototype(model.program, options.params);
-    const ImageRegion window = render_window(region, options);
+    // The window of the picture's own style (watercolour reads around its pixels).
+    const ImageRegion window = render_window(region, picture_options);
     RenderResult result;
     Tally tally;
 
@@ -471,7 +511,7 @@ RenderResult render_cpu(const CompileResult& model, const RenderOptions& picture
         stroke_pass(setup, region, prototype, threads, grid, result);
     }
     if (in_colour) {
-        colour_pass(picture_options, window, region, colours, result);
+        colour_pass(setup, picture_options, window, region, colours, pixels, result);
     }
 
     // Pass "outlines": the boundary of the region's hit mask (RenderResult::outlines).

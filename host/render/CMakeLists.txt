@@ -12,7 +12,8 @@ add_library(hfsketch_render_core STATIC
     path_order.cpp
     png_io.cpp
     png_rows.cpp
-    render_stats.cpp)
+    render_stats.cpp
+    watercolour.cpp)
 target_compile_features(hfsketch_render_core PUBLIC cxx_std_20)
 target_include_directories(hfsketch_render_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hfsketch_render_core

@@ -21,6 +21,7 @@
 #include "host/render/renderer.hpp"
 #include "host/render/stopwatch.hpp"
 #include "host/render/stroke_rules.hpp"
+#include "host/render/watercolour.hpp"
 
 namespace hf::render {
 
@@ -46,7 +47,8 @@ constexpr std::string_view k_composite_files[] = {"render/hash.glsl",         "r
                                                   "render/composite.frag"};
 constexpr std::string_view k_surface_colour_files[] = {"render/camera.glsl",
                                                        "render/surface_colour.frag"};
-constexpr std::string_view k_colour_files[] = {"render/colour.frag"};
+constexpr std::string_view k_colour_files[] = {"render/hash.glsl", "render/camera.glsl",
+                                               "render/watercolour.glsl", "render/colour.frag"};
 // Channels of the colour target's texels (colour.frag): R, G, B, 1; and of the surface colour
 // target's (surface_colour.frag): R, G, B, hit.
 constexpr int k_colour_channels = 4;
@@ -499,6 +501,11 @@ void GpuRenderer::set_colour_uniforms(const RenderOptions& options,
     const Uniforms colour(*gl_, colour_->id());
     colour.set("u_shaded", grey_style(options.style) == Style::Shaded);
     colour.set("u_ink_shade", k_ink_shade);
+    colour.set("u_watercolour", options.style == Style::Watercolour);
+    colour.set("u_origin", window.x, window.y);
+    set_camera_uniforms(colour, setup.camera_);
+    colour.set("u_wash_unit", wash_unit(setup.camera_, options.zoom));
+    colour.set("u_seed", options.seed);
 }
 
 void GpuRenderer::draw_fullscreen(GLuint program, const host::FloatTarget& target) const {
@@ -664,6 +671,7 @@ bool GpuRenderer::draw_window(const RenderOptions& picture_options, const ImageR
     if (in_colour) {
         gl_->glBindTextureUnit(0, image_->texture());
         gl_->glBindTextureUnit(1, surface_colour_target_->texture());
+        gl_->glBindTextureUnit(2, pixels_->texture(1));
         draw_fullscreen(colour_->id(), *colour_target_);
         end_pass("colour");
     }

@@ -5,6 +5,7 @@
 
 #include "host/cpu_reference/megapixels.hpp"
 #include "host/render/stroke_rules.hpp"
+#include "host/render/watercolour.hpp"
 
 namespace hf::render {
 
@@ -24,6 +25,10 @@ int window_margin(const RenderOptions& options) {
         const double block_reach =
             stroke_reach(options.stroke_length) + 0.5 * megapixel_size(options.style) + 1.0;
         margin = std::max(margin, static_cast<int>(std::ceil(block_reach)));
+    }
+    if (options.style == Style::Watercolour) {
+        // A pixel's wash reads the surface colours within k_wash_radius for its boundary.
+        margin = std::max(margin, k_wash_radius);
     }
     return margin;
 }
