@@ -1,10 +1,13 @@
 #include "host/render/svg.hpp"
 
 #include <cstdio>
+#include <memory>
+#include <string_view>
 
 #include "host/cpu_reference/styles.hpp"
 #include "host/render/line_paths.hpp"
 #include "host/render/path_order.hpp"
+#include "host/render/png_rows.hpp"
 
 namespace hf::render {
 
@@ -22,14 +25,59 @@ std::string number(double value) {
     return out == "-0" ? "0" : out;
 }
 
+/// `bytes` in base64 (RFC 4648, padded with '=').
+std::string base64(std::string_view bytes) {
+    static constexpr char k_digits[] =
+        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    out.reserve((bytes.size() + 2) / 3 * 4);
+    for (std::size_t k = 0; k < bytes.size(); k += 3) {
+        const std::size_t left = bytes.size() - k;
+        std::uint32_t word = static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[k])) << 16;
+        if (left > 1) {
+            word |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[k + 1])) << 8;
+        }
+        if (left > 2) {
+            word |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[k + 2]));
+        }
+        out += k_digits[(word >> 18) & 63u];
+        out += k_digits[(word >> 12) & 63u];
+        out += left > 1 ? k_digits[(word >> 6) & 63u] : '=';
+        out += left > 2 ? k_digits[word & 63u] : '=';
+    }
+    return out;
+}
+
+/// The picture (RGB rows) as an SVG <image> of an embedded PNG; empty when encoding fails.
+std::string picture_image(int width, int height, std::span<const std::uint8_t> picture) {
+    std::string png;
+    std::string error;
+    std::unique_ptr<PngRowWriter> writer = PngRowWriter::start(
+        width, height,
+        [&png](std::string_view bytes, std::string&) {
+            png += bytes;
+            return true;
+        },
+        error, 3);
+    if (!writer || !writer->write_rows(picture, error) || !writer->finish(error)) {
+        return "";
+    }
+    return "<image xmlns:xlink=\"http://www.w3.org/1999/xlink\" width=\"" + std::to_string(width) +
+           "\" height=\"" + std::to_string(height) + "\" xlink:href=\"data:image/png;base64," +
+           base64(png) + "\"/>\n";
+}
+
 } // namespace
 
-std::string render_svg(const RenderResult& result) {
-    return render_svg(result.image.width, result.image.height, result.strokes, result.line_ink);
+std::string render_svg(const RenderResult& result, bool watercolour) {
+    return render_svg(result.image.width, result.image.height, result.strokes, result.line_ink,
+                      watercolour ? std::span<const std::uint8_t>(result.colour)
+                                  : std::span<const std::uint8_t>());
 }
 
 std::string render_svg(int image_width, int image_height, const std::vector<StrokeSegment>& strokes,
-                       const std::vector<std::uint8_t>& line_ink) {
+                       const std::vector<std::uint8_t>& line_ink,
+                       std::span<const std::uint8_t> picture) {
     const std::string width = std::to_string(image_width);
     const std::string height = std::to_string(image_height);
     std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
@@ -37,6 +85,9 @@ std::string render_svg(int image_width, int image_height, const std::vector<Stro
                       width + "\" height=\"" + height + "\" viewBox=\"0 0 " + width + " " + height +
                       "\">\n";
     svg += "<rect width=\"" + width + "\" height=\"" + height + "\" fill=\"white\"/>\n";
+    if (!picture.empty()) {
+        svg += picture_image(image_width, image_height, picture);
+    }
     svg += "<g stroke-width=\"1\" fill=\"none\">\n";
     for (const StrokeSegment& stroke : strokes) {
         const std::string grey = std::to_string(grey_byte(stroke.grey));

@@ -3,6 +3,7 @@
 // elements and every line of the picture as <polyline> pen paths (docs/rendering.md, "Output").
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -11,15 +12,20 @@
 namespace hf::render {
 
 /// An SVG document of `result` in pixel coordinates (viewBox 0 0 W H, y down): a white
-/// background, every stroke as a 1 px <line> in its grey (255 * grey rounded), in the order of
-/// result.strokes (block rows, top to bottom), then the line ink (result.line_ink) as black
-/// <polyline> pen paths with round caps and joins at their widths (trace_line_paths), in
-/// order_paths' nearest-endpoint order.
-std::string render_svg(const RenderResult& result);
+/// background, for Style::Watercolour (`watercolour`) the colour picture (result.colour) as an
+/// embedded RGB PNG <image> over it (a plotter cannot draw washes; an illustrator gets the
+/// picture as a layer under the pen paths), every stroke as a 1 px <line> in its grey (255 * grey
+/// rounded), in the order of result.strokes (block rows, top to bottom), then the line ink
+/// (result.line_ink) as black <polyline> pen paths with round caps and joins at their widths
+/// (trace_line_paths), in order_paths' nearest-endpoint order.
+std::string render_svg(const RenderResult& result, bool watercolour = false);
 
 /// The same document made from its parts: a width x height picture's strokes and line ink
-/// (row-major, non-zero = inked), as a tiled render keeps them (tiled_render.hpp).
+/// (row-major, non-zero = inked), as a tiled render keeps them (tiled_render.hpp), and the
+/// picture to embed (RGB, 3 bytes a pixel, row-major) or none (empty: no <image>, the grey
+/// styles' document).
 std::string render_svg(int width, int height, const std::vector<StrokeSegment>& strokes,
-                       const std::vector<std::uint8_t>& line_ink);
+                       const std::vector<std::uint8_t>& line_ink,
+                       std::span<const std::uint8_t> picture = {});
 
 } // namespace hf::render

@@ -62,6 +62,9 @@ std::optional<TiledResult> draw_tiles(const RenderOptions& options, int tile_siz
             }
             add_region_stats(result.stats, part->stats);
         }
+        if (output.keep_svg_parts && options.style == Style::Watercolour) {
+            result.picture.insert(result.picture.end(), band.begin(), band.end());
+        }
         if (!output.rows(band, error)) {
             return std::nullopt;
         }

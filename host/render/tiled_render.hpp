@@ -33,13 +33,14 @@ struct TiledOutput {
     /// bytes each, or for a model in colour (colour_channels) 3 width, R G B per pixel;
     /// returning false with an error stops the render.
     std::function<bool(std::span<const std::uint8_t> rows, std::string& error)> rows;
-    /// Also keep the strokes and the line ink of the whole picture (for --svg): 1 byte a pixel.
+    /// Also keep the strokes and the line ink of the whole picture (for --svg): 1 byte a pixel;
+    /// in Style::Watercolour also the picture's RGB (the SVG embeds it): 3 bytes a pixel more.
     bool keep_svg_parts = false;
 };
 
 /// A tiled render: its counters (the whole picture's, add_region_stats), the GL it ran on, and
-/// with keep_svg_parts the picture's strokes (in the order a whole render lists them) and line
-/// ink (RenderResult::line_ink).
+/// with keep_svg_parts the picture's strokes (in the order a whole render lists them), line
+/// ink (RenderResult::line_ink) and, in watercolour, its RGB.
 struct TiledResult {
     int width = 0;
     int height = 0;
@@ -48,6 +49,8 @@ struct TiledResult {
     GlUsed gl;
     std::vector<StrokeSegment> strokes;
     std::vector<std::uint8_t> line_ink;
+    /// With keep_svg_parts in Style::Watercolour: the picture's RGB rows (render_svg's picture).
+    std::vector<std::uint8_t> picture;
 };
 
 /// Renders `model` (a successful compile) with `options` in tile_size x tile_size tiles

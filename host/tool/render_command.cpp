@@ -90,8 +90,10 @@ CLI::App* add_render_command(CLI::App& app, RenderArguments& arguments) {
                      "driver) or osmesa (Mesa's software rasteriser)")
         ->capture_default_str();
     add_gl_device_option(*render, arguments.gl_device);
-    render->add_option("--svg", arguments.svg,
-                       "Also write the strokes and the silhouette outline as SVG to this file");
+    render->add_option(
+        "--svg", arguments.svg,
+        "Also write the strokes and the silhouette outline as SVG to this file (style "
+        "watercolour: the picture embedded as a PNG under them)");
     render->add_option("--turntable", arguments.turntable,
                        "Render N frames instead of one, the camera's azimuth turned by 360/N "
                        "degrees from each frame to the next starting at --view, written as "
@@ -265,11 +267,11 @@ int run_render(const RenderArguments& arguments) {
         }
         // The SVG first: when the PNG then fails, the SVG is removed again if it is new.
         const bool svg_existed = !svg.empty() && std::filesystem::exists(svg);
-        if (!svg.empty() &&
-            !write_file_atomically(svg,
-                                   render::render_svg(result->width, result->height,
-                                                      result->strokes, result->line_ink),
-                                   error)) {
+        if (!svg.empty() && !write_file_atomically(
+                                svg,
+                                render::render_svg(result->width, result->height, result->strokes,
+                                                   result->line_ink, result->picture),
+                                error)) {
             return failed(error);
         }
         if (!png_file->commit(error)) {

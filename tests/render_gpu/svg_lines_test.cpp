@@ -11,6 +11,7 @@
 // side of grey 128, which costs coverage and adds spill alike (a few percent each on these
 // models, see the printed measures); a line left out costs its whole length.
 
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -85,6 +86,43 @@ void expect_svg_holds_the_lines(const std::string& name) {
 TEST(SvgLines, Chair) { expect_svg_holds_the_lines("chair"); }
 
 TEST(SvgLines, Cube) { expect_svg_holds_the_lines("cube"); }
+
+// Style::Watercolour: a plotter cannot draw washes, so the SVG embeds the colour picture as a PNG
+// <image> under the pen paths; rasterised, it is the PNG (compared in stb's grey, that read_png
+// gives: (77 R + 150 G + 29 B) >> 8, within 2 levels), and the same render's SVG without the
+// picture (the grey styles' document) has no <image>.
+TEST(SvgLines, WatercolourEmbedsThePicture) {
+    std::string error;
+    const std::optional<CompileResult> model = compile_project_model("sphere", error);
+    ASSERT_TRUE(model) << error;
+    RenderOptions options = options_for(*model, Style::Watercolour, 96);
+    options.height = 80;
+    const std::optional<RenderResult> result =
+        render_model(*model, options, Backend::Gpu, GlApi::Egl, error);
+    ASSERT_TRUE(result) << error;
+    EXPECT_EQ(render_svg(*result).find("<image"), std::string::npos);
+
+    const std::filesystem::path folder =
+        std::filesystem::path(HFSKETCH_RENDER_DIFF_DIR) / "svg_watercolour";
+    std::filesystem::create_directories(folder);
+    const std::filesystem::path svg = folder / "drawing.svg";
+    const std::filesystem::path raster = folder / "drawing.png";
+    std::ofstream(svg) << render_svg(*result, true);
+    const std::string command =
+        "rsvg-convert -b white -f png -o '" + raster.string() + "' '" + svg.string() + "'";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command << " (Debian: librsvg2-bin)";
+    const std::optional<GreyImage> drawn = read_png(raster.string(), error);
+    ASSERT_TRUE(drawn) << error;
+    ASSERT_EQ(drawn->width, options.width);
+    ASSERT_EQ(drawn->height, options.height);
+    long long off = 0;
+    for (std::size_t k = 0; k < drawn->pixels.size(); ++k) {
+        const std::uint8_t* rgb = result->colour.data() + 3 * k;
+        const int grey = (77 * rgb[0] + 150 * rgb[1] + 29 * rgb[2]) >> 8;
+        off += std::abs(grey - int(drawn->pixels[k])) > 2 ? 1 : 0;
+    }
+    EXPECT_EQ(off, 0) << "pixels of the rasterised SVG unlike the picture (" << svg << ")";
+}
 
 } // namespace
 } // namespace hf::render::test

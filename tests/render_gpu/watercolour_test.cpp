@@ -7,7 +7,8 @@
 // - granulation: the wash's density varies from pixel to pixel (the std of a pixel's density
 //   minus its 3x3 mean), and that variation is attached to the surface: panned by whole pixels,
 //   the pattern moves with the object;
-// - deterministic: the same render twice gives the same bytes, and tiles give the whole.
+// - deterministic: the same render twice gives the same bytes, and tiles give the whole (and
+//   keep the whole picture for --svg).
 
 #include <algorithm>
 #include <cmath>
@@ -364,8 +365,13 @@ TEST(Watercolour, SameBytesTwiceAndTilesGiveTheWhole) {
             tiled.insert(tiled.end(), rows.begin(), rows.end());
             return true;
         };
-        ASSERT_TRUE(render_tiled(model, options, backend, GlApi::Egl, 37, output, error)) << error;
+        output.keep_svg_parts = true;
+        const std::optional<TiledResult> parts =
+            render_tiled(model, options, backend, GlApi::Egl, 37, output, error);
+        ASSERT_TRUE(parts) << error;
         EXPECT_EQ(tiled, whole->colour) << (backend == Backend::Cpu ? "CPU" : "GPU");
+        // What --svg embeds.
+        EXPECT_EQ(parts->picture, whole->colour);
     }
 }
 
