@@ -60,6 +60,27 @@ check "a tiled render of it is the same PNG" cmp -s "$work/colour.png" "$work/co
     2> "$work/colour_cpu.err"
 check "--backend cpu gives it an RGB PNG too" test "$(png_colour_type "$work/colour_cpu.png")" = 2
 
+# --style watercolour: an RGB PNG on the GPU and the CPU, a turntable of them, and an SVG that
+# embeds the picture.
+for backend in gpu cpu; do
+    "$hfsketch" render "$sphere" -o "$work/wash_$backend.png" --style watercolour --size 40x30 \
+        --backend "$backend" 2> "$work/wash_$backend.err"
+    check "--style watercolour --backend $backend writes an RGB PNG" \
+        test "$(png_colour_type "$work/wash_$backend.png")" = 2
+    check "its PNG has the size asked for ($backend)" \
+        test "$(png_size "$work/wash_$backend.png")" = "40 30"
+done
+"$hfsketch" render "$sphere" -o "$work/wash_turn.png" --style watercolour --size 40x30 \
+    --turntable 2 --svg "$work/wash_turn.svg" 2> "$work/wash_turn.err"
+check "--style watercolour --turntable 2 exits 0" test $? -eq 0
+for frame in 00 01; do
+    check "turntable frame $frame is an RGB PNG" \
+        test "$(png_colour_type "$work/wash_turn_$frame.png")" = 2
+    check "turntable frame $frame has an SVG with the picture embedded" \
+        grep -q '<image xmlns:xlink="http://www.w3.org/1999/xlink" width="40" height="30" xlink:href="data:image/png;base64,' \
+        "$work/wash_turn_$frame.svg"
+done
+
 # The EGL devices. On this project's test machines EGL offers Mesa's software device (llvmpipe)
 # and no hardware, so the default order (hardware devices, the surfaceless platform, the default
 # display, software devices) falls through to llvmpipe without a warning.
