@@ -19,7 +19,8 @@ add_executable(render_tests
     render_paths_test.cpp
     determinism_test.cpp
     region_render_test.cpp
-    driver_log_test.cpp)
+    driver_log_test.cpp
+    watercolour_test.cpp)
 target_link_libraries(render_tests
     PRIVATE render_test_support hfsketch_render_core GTest::gtest_main hfsketch_warnings)
 target_compile_definitions(render_tests PRIVATE
