@@ -39,6 +39,30 @@ struct InkMatch {
     long long spill = 0;
 };
 
+/// Writes `svg` to HFSKETCH_RENDER_DIFF_DIR/svg_<name>/drawing.svg and rasterises it with
+/// rsvg-convert on white into drawing.png beside it; the raster read back as grey (read_png),
+/// nullopt when either fails (the test has failed then).
+std::optional<GreyImage> rasterise(const std::string& svg, const std::string& name) {
+    const std::filesystem::path folder =
+        std::filesystem::path(HFSKETCH_RENDER_DIFF_DIR) / ("svg_" + name);
+    std::filesystem::create_directories(folder);
+    const std::filesystem::path svg_path = folder / "drawing.svg";
+    const std::filesystem::path raster = folder / "drawing.png";
+    std::ofstream(svg_path) << svg;
+    const std::string command =
+        "rsvg-convert -b white -f png -o '" + raster.string() + "' '" + svg_path.string() + "'";
+    if (std::system(command.c_str()) != 0) {
+        ADD_FAILURE() << command << " failed (Debian: librsvg2-bin)";
+        return std::nullopt;
+    }
+    std::string error;
+    std::optional<GreyImage> drawn = read_png(raster.string(), error);
+    if (!drawn) {
+        ADD_FAILURE() << error;
+    }
+    return drawn;
+}
+
 void expect_svg_holds_the_lines(const std::string& name) {
     std::string error;
     const std::optional<CompileResult> model = compile_project_model(name, error);
@@ -51,17 +75,8 @@ void expect_svg_holds_the_lines(const std::string& name) {
         render_model(*model, options, Backend::Gpu, GlApi::Egl, error);
     ASSERT_TRUE(result) << error;
 
-    const std::filesystem::path folder =
-        std::filesystem::path(HFSKETCH_RENDER_DIFF_DIR) / ("svg_" + name);
-    std::filesystem::create_directories(folder);
-    const std::filesystem::path svg = folder / "drawing.svg";
-    const std::filesystem::path raster = folder / "drawing.png";
-    std::ofstream(svg) << render_svg(*result);
-    const std::string command =
-        "rsvg-convert -b white -f png -o '" + raster.string() + "' '" + svg.string() + "'";
-    ASSERT_EQ(std::system(command.c_str()), 0) << command << " (Debian: librsvg2-bin)";
-    const std::optional<GreyImage> drawn = read_png(raster.string(), error);
-    ASSERT_TRUE(drawn) << error;
+    const std::optional<GreyImage> drawn = rasterise(render_svg(*result), name);
+    ASSERT_TRUE(drawn);
     ASSERT_EQ(drawn->width, options.width);
     ASSERT_EQ(drawn->height, options.height);
 
@@ -79,8 +94,8 @@ void expect_svg_holds_the_lines(const std::string& name) {
     std::cout << name << ": PNG ink " << match.png_ink << " pixels, covered by the SVG "
               << coverage * 100 << "%, SVG ink where the PNG has none " << spill * 100
               << "% of it\n";
-    EXPECT_GE(coverage, k_min_coverage) << "the SVG lacks lines of the PNG (" << svg << ")";
-    EXPECT_LE(spill, k_max_spill) << "the SVG inks where the PNG has no lines (" << svg << ")";
+    EXPECT_GE(coverage, k_min_coverage) << "the SVG lacks lines of the PNG (svg_" << name << ")";
+    EXPECT_LE(spill, k_max_spill) << "the SVG inks where the PNG has no lines (svg_" << name << ")";
 }
 
 TEST(SvgLines, Chair) { expect_svg_holds_the_lines("chair"); }
@@ -102,17 +117,8 @@ TEST(SvgLines, WatercolourEmbedsThePicture) {
     ASSERT_TRUE(result) << error;
     EXPECT_EQ(render_svg(*result).find("<image"), std::string::npos);
 
-    const std::filesystem::path folder =
-        std::filesystem::path(HFSKETCH_RENDER_DIFF_DIR) / "svg_watercolour";
-    std::filesystem::create_directories(folder);
-    const std::filesystem::path svg = folder / "drawing.svg";
-    const std::filesystem::path raster = folder / "drawing.png";
-    std::ofstream(svg) << render_svg(*result, true);
-    const std::string command =
-        "rsvg-convert -b white -f png -o '" + raster.string() + "' '" + svg.string() + "'";
-    ASSERT_EQ(std::system(command.c_str()), 0) << command << " (Debian: librsvg2-bin)";
-    const std::optional<GreyImage> drawn = read_png(raster.string(), error);
-    ASSERT_TRUE(drawn) << error;
+    const std::optional<GreyImage> drawn = rasterise(render_svg(*result, true), "watercolour");
+    ASSERT_TRUE(drawn);
     ASSERT_EQ(drawn->width, options.width);
     ASSERT_EQ(drawn->height, options.height);
     long long off = 0;
@@ -121,7 +127,7 @@ TEST(SvgLines, WatercolourEmbedsThePicture) {
         const int grey = (77 * rgb[0] + 150 * rgb[1] + 29 * rgb[2]) >> 8;
         off += std::abs(grey - int(drawn->pixels[k])) > 2 ? 1 : 0;
     }
-    EXPECT_EQ(off, 0) << "pixels of the rasterised SVG unlike the picture (" << svg << ")";
+    EXPECT_EQ(off, 0) << "pixels of the rasterised SVG unlike the picture (svg_watercolour)";
 }
 
 } // namespace

@@ -24,6 +24,7 @@
 #include "host/render/tiled_render.hpp"
 #include "host/render/watercolour.hpp"
 #include "tests/render/render_test_util.hpp"
+#include "tests/render_gpu/colour_checks.hpp"
 #include "tests/render_gpu/gpu_test_util.hpp"
 
 namespace hf::render::test {
@@ -65,20 +66,6 @@ RenderResult gpu_render(const CompileResult& model, const RenderOptions& options
     return std::move(*result);
 }
 
-/// Pixels whose R, G or B differ by more than `channel` (both pictures 3 bytes a pixel).
-long long colour_differences(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b,
-                             int channel) {
-    long long count = 0;
-    for (std::size_t k = 0; k + 2 < a.size() && k + 2 < b.size(); k += 3) {
-        bool differs = false;
-        for (std::size_t c = 0; c < 3; ++c) {
-            differs = differs || std::abs(int(a[k + c]) - int(b[k + c])) > channel;
-        }
-        count += differs ? 1 : 0;
-    }
-    return count;
-}
-
 struct ModelCase {
     const char* name;
     bool attributes; ///< in tests/attributes/, else models/
@@ -118,14 +105,6 @@ INSTANTIATE_TEST_SUITE_P(
                     ModelCase{"callee_copy", true}),
     [](const testing::TestParamInfo<ModelCase>& param) { return std::string(param.param.name); });
 
-/// The hue (degrees, -180..180, 0 for red) of an RGB byte triple.
-double hue_of(const std::uint8_t* rgb) {
-    const double r = rgb[0] / 255.0;
-    const double g = rgb[1] / 255.0;
-    const double b = rgb[2] / 255.0;
-    return std::atan2(std::sqrt(3.0) * (g - b), 2.0 * r - g - b) * 180.0 / M_PI;
-}
-
 TEST(Watercolour, RedSphereIsRedOnItsLitSide) {
     const CompileResult model =
         text_model("-- bbox: 1.2\nred_ball(x[3], a[1], s[3])\n{\n  array c[3];\n  c = [0, 0, 0];\n"
@@ -163,6 +142,19 @@ RenderOptions box_options(const CompileResult& model) {
     options.light = {0, 0, 100};
     options.sub_light.reset();
     return options;
+}
+
+/// The pictures of the box: its options, the GPU's and the CPU's.
+struct BoxPictures {
+    RenderOptions options;
+    RenderResult gpu;
+    RenderResult cpu;
+};
+
+BoxPictures box_pictures() {
+    const CompileResult model = text_model(k_box_text);
+    const RenderOptions options = box_options(model);
+    return BoxPictures{options, gpu_render(model, options), render_cpu(model, options)};
 }
 
 /// The pigment's density of every pixel of a picture of the uniform colour options.colour
@@ -228,90 +220,84 @@ double mean_within(const std::vector<double>& values, const std::vector<double>&
 }
 
 TEST(Watercolour, WetEdgesAreDarker) {
-    const CompileResult model = text_model(k_box_text);
-    const RenderOptions options = box_options(model);
-    const RenderResult gpu = gpu_render(model, options);
-    const RenderResult cpu = render_cpu(model, options);
-    for (const RenderResult* result : {&gpu, &cpu}) {
-        const std::vector<double> density = densities(*result, options);
+    const BoxPictures box = box_pictures();
+    for (const RenderResult* result : {&box.gpu, &box.cpu}) {
+        const std::vector<double> density = densities(*result, box.options);
         const std::vector<double> distance = miss_distances(*result);
         const double edge = mean_within(density, distance, 0.0, 2.0);
         const double inside = mean_within(density, distance, 6.0, 10.0);
         std::printf("%s: mean density within 2 px of the boundary %.3f, 6-10 px inside %.3f "
                     "(ratio %.3f)\n",
-                    result == &cpu ? "CPU" : "GPU", edge, inside, edge / inside);
-        EXPECT_GE(edge / inside, 1.25) << (result == &cpu ? "CPU" : "GPU");
+                    result == &box.cpu ? "CPU" : "GPU", edge, inside, edge / inside);
+        EXPECT_GE(edge / inside, 1.25) << (result == &box.cpu ? "CPU" : "GPU");
     }
 }
 
-/// The std of the density of the pixels more than 8 pixels inside the wash over its 3x3 mean,
-/// less 1 (the relative variation from pixel to pixel).
+/// A pixel's density over the mean of the 3x3 pixels around it, less 1 (its relative variation
+/// from its neighbours); (x, y) must not lie on the edge of the width x width picture.
+double relative_detail(const std::vector<double>& density, int width, int x, int y) {
+    double mean = 0.0;
+    for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+            mean += density[static_cast<std::size_t>((y + dy) * width + x + dx)];
+        }
+    }
+    return density[static_cast<std::size_t>(y * width + x)] / (mean / 9.0) - 1.0;
+}
+
+/// Whether pixel (x, y) of a width x width picture lies off its edge and more than 8 pixels
+/// inside the wash.
+bool deep_inside(const std::vector<double>& distance, int width, int x, int y) {
+    return x >= 1 && y >= 1 && x + 1 < width && y + 1 < width &&
+           distance[static_cast<std::size_t>(y * width + x)] > 8.0;
+}
+
+/// The std of relative_detail over the pixels deep_inside the wash.
 double high_frequency_std(const std::vector<double>& density, const std::vector<double>& distance,
                           int width) {
     double sum = 0.0;
     double squares = 0.0;
     int count = 0;
-    for (std::size_t k = 0; k < density.size(); ++k) {
-        const int x = static_cast<int>(k) % width;
-        const int y = static_cast<int>(k) / width;
-        if (distance[k] <= 8.0 || x < 1 || y < 1 || x + 1 >= width) {
-            continue;
-        }
-        double mean = 0.0;
-        for (int dy = -1; dy <= 1; ++dy) {
-            for (int dx = -1; dx <= 1; ++dx) {
-                mean += density[static_cast<std::size_t>((y + dy) * width + x + dx)];
+    for (int y = 0; y < width; ++y) {
+        for (int x = 0; x < width; ++x) {
+            if (deep_inside(distance, width, x, y)) {
+                const double high = relative_detail(density, width, x, y);
+                sum += high;
+                squares += high * high;
+                ++count;
             }
         }
-        const double high = density[k] / (mean / 9.0) - 1.0;
-        sum += high;
-        squares += high * high;
-        ++count;
     }
     const double mean = sum / count;
     return std::sqrt(squares / count - mean * mean);
 }
 
 TEST(Watercolour, GranulationVariesTheWashPixelByPixel) {
-    const CompileResult model = text_model(k_box_text);
-    const RenderOptions options = box_options(model);
-    const RenderResult gpu = gpu_render(model, options);
-    const RenderResult cpu = render_cpu(model, options);
-    for (const RenderResult* result : {&gpu, &cpu}) {
-        const double spread = high_frequency_std(densities(*result, options),
+    const BoxPictures box = box_pictures();
+    for (const RenderResult* result : {&box.gpu, &box.cpu}) {
+        const double spread = high_frequency_std(densities(*result, box.options),
                                                  miss_distances(*result), result->image.width);
         std::printf("%s: std of density over its 3x3 mean, less 1, inside the wash %.4f\n",
-                    result == &cpu ? "CPU" : "GPU", spread);
-        EXPECT_GE(spread, 0.04) << (result == &cpu ? "CPU" : "GPU");
+                    result == &box.cpu ? "CPU" : "GPU", spread);
+        EXPECT_GE(spread, 0.04) << (result == &box.cpu ? "CPU" : "GPU");
     }
 }
 
-/// The correlation of a's pixel (x + shift, y) with b's (x, y) over the pixels more than 8
-/// pixels inside both washes, of their densities minus their 3x3 means.
+/// The correlation of relative_detail of a's pixel (x + shift, y) with b's (x, y) over the
+/// pixels deep_inside both washes.
 double shifted_correlation(const std::vector<double>& a, const std::vector<double>& b,
                            const std::vector<double>& distance_a,
                            const std::vector<double>& distance_b, int width, int shift) {
-    auto high = [width](const std::vector<double>& d, int x, int y) {
-        double mean = 0.0;
-        for (int dy = -1; dy <= 1; ++dy) {
-            for (int dx = -1; dx <= 1; ++dx) {
-                mean += d[static_cast<std::size_t>((y + dy) * width + x + dx)];
-            }
-        }
-        return d[static_cast<std::size_t>(y * width + x)] - mean / 9.0;
-    };
     double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
     int count = 0;
-    for (int y = 1; y + 1 < width; ++y) {
-        for (int x = 1; x + 1 < width; ++x) {
-            const int xa = x + shift;
-            if (xa < 1 || xa + 1 >= width ||
-                distance_a[static_cast<std::size_t>(y * width + xa)] <= 8.0 ||
-                distance_b[static_cast<std::size_t>(y * width + x)] <= 8.0) {
+    for (int y = 0; y < width; ++y) {
+        for (int x = 0; x < width; ++x) {
+            if (!deep_inside(distance_a, width, x + shift, y) ||
+                !deep_inside(distance_b, width, x, y)) {
                 continue;
             }
-            const double va = high(a, xa, y);
-            const double vb = high(b, x, y);
+            const double va = relative_detail(a, width, x + shift, y);
+            const double vb = relative_detail(b, width, x, y);
             sa += va;
             sb += vb;
             saa += va * va;
