@@ -20,7 +20,7 @@ void main() {
     ivec2 texel = ivec2(gl_FragCoord.xy);
     float light = clamp(texelFetch(u_image, texel, 0).x, 0.0, 255.0) / 255.0;
     if (u_watercolour) {
-        o_colour = vec4(watercolour_texel(texel, light), 1.0);
+        o_colour = vec4(watercolour_texel(u_image, texel), 1.0);
         return;
     }
     vec4 surface = texelFetch(u_surface_colour, texel, 0);

@@ -7,6 +7,7 @@
 const vec3 k_paper_rgb = vec3(0.98, 0.965, 0.93);
 const int k_wash_radius = 6;
 const float k_wash_tolerance = 0.2;
+const float k_wash_light_step = 0.2;
 const float k_wet_edge = 1.0;
 const float k_wet_edge_width = 1.5;
 const float k_wobble_pixels = 2.5;
@@ -71,41 +72,67 @@ vec3 pigment_colour(vec3 colour, float density, vec3 paper) {
     return paper * exp(-density * absorbance);
 }
 
-bool ends_wash(vec4 texel, vec3 colour) {
-    if (texel.a < 0.5) {
-        return true;
-    }
-    vec3 change = abs(texel.rgb - colour);
-    return max(change.x, max(change.y, change.z)) > k_wash_tolerance;
+// A pixel of the neighbourhood a wash's boundary is looked for in: its surface colour target's
+// texel (rgb, a = hit) and its light (grey / 255).
+struct WashTexel {
+    vec4 surface;
+    float light;
+};
+
+// The WashTexel of target texel q; `image` is the composite's grey picture.
+WashTexel wash_texel(sampler2D image, ivec2 q) {
+    return WashTexel(texelFetch(u_surface_colour, q, 0),
+                     clamp(texelFetch(image, q, 0).x, 0.0, 255.0) / 255.0);
 }
 
-// The distance from texel `texel` (of colour `colour`) to the nearest texel within
-// k_wash_radius that ends its wash; k_wash_radius + 1 when there is none. Texels outside the
-// target (the image) end no wash.
-float wash_boundary_distance(vec3 colour, ivec2 texel) {
+// How a texel ends a wash (host/render/watercolour.hpp's WashEnding).
+const int k_wash_goes_on = 0;
+const int k_wash_edge = 1;
+const int k_wash_step = 2;
+
+int wash_ending(WashTexel texel, WashTexel centre) {
+    if (texel.surface.a < 0.5) {
+        return k_wash_edge;
+    }
+    vec3 change = abs(texel.surface.rgb - centre.surface.rgb);
+    if (max(change.x, max(change.y, change.z)) > k_wash_tolerance) {
+        return k_wash_edge;
+    }
+    return abs(texel.light - centre.light) > k_wash_light_step ? k_wash_step : k_wash_goes_on;
+}
+
+// The distances from target texel `texel` (a hit, WashTexel `centre`) to the nearest texel
+// within k_wash_radius that ends its wash with an edge (x) and with a step (y);
+// k_wash_radius + 1 where there is none. Texels outside the target (the image) end no wash.
+vec2 wash_boundary_distances(sampler2D image, WashTexel centre, ivec2 texel) {
     ivec2 size = textureSize(u_surface_colour, 0);
-    int best = (k_wash_radius + 1) * (k_wash_radius + 1);
+    int none = (k_wash_radius + 1) * (k_wash_radius + 1);
+    int edge = none;
+    int light_step = none;
     for (int dy = -k_wash_radius; dy <= k_wash_radius; ++dy) {
         for (int dx = -k_wash_radius; dx <= k_wash_radius; ++dx) {
             int r2 = dx * dx + dy * dy;
             ivec2 q = texel + ivec2(dx, dy);
-            if (r2 == 0 || r2 >= best || r2 > k_wash_radius * k_wash_radius || q.x < 0 ||
-                q.y < 0 || q.x >= size.x || q.y >= size.y) {
+            if (r2 == 0 || r2 > k_wash_radius * k_wash_radius || (r2 >= edge && r2 >= light_step) ||
+                q.x < 0 || q.y < 0 || q.x >= size.x || q.y >= size.y) {
                 continue;
             }
-            if (ends_wash(texelFetch(u_surface_colour, q, 0), colour)) {
-                best = r2;
+            int ending = wash_ending(wash_texel(image, q), centre);
+            if (ending == k_wash_edge && r2 < edge) {
+                edge = r2;
+            } else if (ending == k_wash_step && r2 < light_step) {
+                light_step = r2;
             }
         }
     }
-    return sqrt(float(best));
+    return vec2(sqrt(float(edge)), sqrt(float(light_step)));
 }
 
-vec3 watercolour_pixel(float light, vec3 colour, vec3 p, int i, int j, float boundary) {
+vec3 watercolour_pixel(float light, vec3 colour, vec3 p, int i, int j, vec2 boundary) {
     float paper = paper_texture(i, j, u_seed);
     float wobble = k_wobble_pixels * value_noise(p / (k_wobble_cell * u_wash_unit),
                                                  u_seed + k_wobble_salt);
-    float inside = boundary - wobble;
+    float inside = boundary.x - wobble;
     if (inside <= 0.0) {
         return paper_colour(paper);
     }
@@ -113,21 +140,21 @@ vec3 watercolour_pixel(float light, vec3 colour, vec3 p, int i, int j, float bou
         value_noise(p / (k_granulation_cell * u_wash_unit), u_seed + k_granulation_salt);
     float blotch = value_noise(p / (k_blotch_cell * u_diagonal), u_seed + k_blotch_salt);
     float density = wash_density(light, granulation, blotch, paper) *
-                    (1.0 + k_wet_edge * exp(-inside / k_wet_edge_width));
+                    (1.0 + k_wet_edge * exp(-min(inside, boundary.y) / k_wet_edge_width));
     return pigment_colour(colour, density, paper_colour(paper));
 }
 
-// The watercolour RGB of target texel `texel` whose light is `light`: paper where it shows no
-// surface, else its wash.
-vec3 watercolour_texel(ivec2 texel, float light) {
+// The watercolour RGB of target texel `texel`, `image` the composite's grey picture: paper
+// where it shows no surface, else its wash.
+vec3 watercolour_texel(sampler2D image, ivec2 texel) {
     ivec2 pixel = texel + u_origin;
-    vec4 surface = texelFetch(u_surface_colour, texel, 0);
-    if (surface.a < 0.5) {
+    WashTexel centre = wash_texel(image, texel);
+    if (centre.surface.a < 0.5) {
         return paper_colour(paper_texture(pixel.x, pixel.y, u_seed));
     }
     float t = texelFetch(u_surface, texel, 0).w;
     Ray ray = ray_at(float(pixel.x) + 0.5, float(pixel.y) + 0.5);
     vec3 p = ray.origin + ray.direction * max(t, 0.0);
-    return watercolour_pixel(light, surface.rgb, p, pixel.x, pixel.y,
-                             wash_boundary_distance(surface.rgb, texel));
+    return watercolour_pixel(centre.light, centre.surface.rgb, p, pixel.x, pixel.y,
+                             wash_boundary_distances(image, centre, texel));
 }

@@ -380,8 +380,7 @@ WindowColours surface_colour_pass(const RenderOptions& options, bool model_colou
 /// grey is `grey`: paper where it shows no surface, else its wash (glsl/render/watercolour.glsl's
 /// watercolour_texel).
 glm::dvec3 watercolour_at(const RenderSetup& setup, const ImageRegion& window,
-                          const WindowColours& colours, const WindowPixels& pixels, int x, int y,
-                          int grey) {
+                          const WindowColours& colours, const WindowPixels& pixels, int x, int y) {
     const int i = window.x + x;
     const int j = window.y + y;
     const std::uint32_t seed = setup.options_.seed;
@@ -389,21 +388,25 @@ glm::dvec3 watercolour_at(const RenderSetup& setup, const ImageRegion& window,
     if (colours.hit[at] == 0) {
         return paper_colour(paper_texture(i, j, seed));
     }
+    auto texel = [&](std::size_t k) {
+        return WashTexel{glm::dvec4(colours.rgb[k], colours.hit[k] != 0 ? 1.0 : 0.0),
+                         pixels.grey[k] / 255.0};
+    };
+    const WashTexel centre = texel(at);
     WashPixel pixel;
-    pixel.light = std::clamp(grey, 0, 255) / 255.0;
+    pixel.light = centre.light;
     pixel.colour = colours.rgb[at];
     pixel.p = pixels.surfels[at].p;
     pixel.i = i;
     pixel.j = j;
     pixel.boundary =
-        wash_boundary_distance(pixel.colour, [&](int dx, int dy) -> std::optional<glm::dvec4> {
+        wash_boundary_distances(centre, [&](int dx, int dy) -> std::optional<WashTexel> {
             const int qx = x + dx;
             const int qy = y + dy;
             if (qx < 0 || qy < 0 || qx >= window.width || qy >= window.height) {
                 return std::nullopt;
             }
-            const std::size_t q = index_of(qx, qy, window.width);
-            return glm::dvec4(colours.rgb[q], colours.hit[q] != 0 ? 1.0 : 0.0);
+            return texel(index_of(qx, qy, window.width));
         });
     return watercolour_pixel(pixel, wash_unit(setup.camera_, setup.options_.zoom),
                              setup.camera_.diagonal_, seed);
@@ -426,7 +429,7 @@ void colour_pass(const RenderSetup& setup, const RenderOptions& options, const I
             const glm::dvec3 rgb =
                 options.style == Style::Watercolour
                     ? watercolour_at(setup, window, colours, pixels, region.x + x - window.x,
-                                     region.y + y - window.y, grey)
+                                     region.y + y - window.y)
                 : colours.hit[at] != 0 ? pixel_colour(options.style, grey, colours.rgb[at])
                                        : glm::dvec3(grey / 255.0);
             for (int c = 0; c < 3; ++c) {
@@ -495,7 +498,8 @@ RenderResult render_cpu(const CompileResult& model, const RenderOptions& picture
     write_counts(tally, result.stats);
     result.image.width = region.width;
     result.image.height = region.height;
-    result.image.pixels = crop(std::move(pixels.grey), window, region);
+    // A copy: the colour pass of watercolour reads the window's grey.
+    result.image.pixels = crop(std::vector<std::uint8_t>(pixels.grey), window, region);
     result.hit_mask = crop(std::move(pixels.hit), window, region);
     result.line_ink = crop(std::move(pixels.ink), window, region);
     result.hit_t.reserve(region.pixel_count());

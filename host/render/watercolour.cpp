@@ -72,12 +72,16 @@ glm::dvec3 pigment_colour(const glm::dvec3& colour, double density, const glm::d
     return paper * glm::exp(-density * absorbance);
 }
 
-bool ends_wash(const glm::dvec4& texel, const glm::dvec3& colour) {
-    if (texel.a < 0.5) {
-        return true;
+WashEnding wash_ending(const WashTexel& texel, const WashTexel& centre) {
+    if (texel.surface.a < 0.5) {
+        return WashEnding::Edge;
     }
-    const glm::dvec3 change = glm::abs(glm::dvec3(texel) - colour);
-    return std::max({change.x, change.y, change.z}) > k_wash_tolerance;
+    const glm::dvec3 change = glm::abs(glm::dvec3(texel.surface) - glm::dvec3(centre.surface));
+    if (std::max({change.x, change.y, change.z}) > k_wash_tolerance) {
+        return WashEnding::Edge;
+    }
+    return std::abs(texel.light - centre.light) > k_wash_light_step ? WashEnding::Step
+                                                                    : WashEnding::None;
 }
 
 glm::dvec3 watercolour_pixel(const WashPixel& pixel, double unit, double diagonal,
@@ -85,15 +89,16 @@ glm::dvec3 watercolour_pixel(const WashPixel& pixel, double unit, double diagona
     const double paper = paper_texture(pixel.i, pixel.j, seed);
     const double wobble =
         k_wobble_pixels * value_noise(pixel.p / (k_wobble_cell * unit), seed + k_wobble_salt);
-    const double inside = pixel.boundary - wobble;
+    const double inside = pixel.boundary.x - wobble;
     if (inside <= 0.0) {
         return paper_colour(paper);
     }
     const double granulation =
         value_noise(pixel.p / (k_granulation_cell * unit), seed + k_granulation_salt);
     const double blotch = value_noise(pixel.p / (k_blotch_cell * diagonal), seed + k_blotch_salt);
-    const double density = wash_density(pixel.light, granulation, blotch, paper) *
-                           (1.0 + k_wet_edge * std::exp(-inside / k_wet_edge_width));
+    const double density =
+        wash_density(pixel.light, granulation, blotch, paper) *
+        (1.0 + k_wet_edge * std::exp(-std::min(inside, pixel.boundary.y) / k_wet_edge_width));
     return pigment_colour(pixel.colour, density, paper_colour(paper));
 }
 

@@ -24,6 +24,8 @@ inline constexpr double k_paper_rgb[3] = {0.98, 0.965, 0.93};
 inline constexpr int k_wash_radius = 6;
 /// Two surface colours belong to one wash when no channel differs by more than this.
 inline constexpr double k_wash_tolerance = 0.2;
+/// A step in the light (0..1) of more than this lays a second wash over the first.
+inline constexpr double k_wash_light_step = 0.2;
 /// Wet edge: density times 1 + k_wet_edge exp(-d / k_wet_edge_width) at d pixels inside.
 inline constexpr double k_wet_edge = 1.0;
 inline constexpr double k_wet_edge_width = 1.5;
@@ -65,30 +67,51 @@ double wash_density(double light, double granulation, double blotch, double pape
 /// like absorbance a = -log(max(0.9 colour, 0.02)), paper exp(-density a).
 glm::dvec3 pigment_colour(const glm::dvec3& colour, double density, const glm::dvec3& paper);
 
-/// Whether a texel of the surface colour target (rgb, a = hit) ends the wash of `colour`: a miss
-/// or another colour (a channel off by more than k_wash_tolerance).
-bool ends_wash(const glm::dvec4& texel, const glm::dvec3& colour);
+/// A pixel of the neighbourhood a wash's boundary is looked for in: its surface colour target's
+/// texel (rgb, a = hit) and its light (grey / 255).
+struct WashTexel {
+    glm::dvec4 surface{0.0};
+    double light = 0;
+};
 
-/// The distance (pixels, between centres) from a pixel of surface colour `colour` to the nearest
-/// texel within k_wash_radius that ends its wash; k_wash_radius + 1 when there is none.
-/// `surface(dx, dy)` gives the texel at that offset, nullopt outside the image (which ends no
-/// wash).
+/// How a texel of a wash's neighbourhood ends the wash (wash_ending).
+enum class WashEnding {
+    None,
+    Edge, ///< the wash ends there, at its wobbling edge
+    Step, ///< a second wash lies over the first: its wet edge darkens it, it leaves no paper
+};
+
+/// How `texel` ends the wash of the pixel `centre` (a hit): Edge for a miss or another colour
+/// (a channel off by more than k_wash_tolerance); Step for a step in the light of more than
+/// k_wash_light_step (a crease or an occluding contour within one colour); else None.
+WashEnding wash_ending(const WashTexel& texel, const WashTexel& centre);
+
+/// The distances (pixels, between centres) from a hit pixel `centre` to the nearest texel
+/// within k_wash_radius that ends its wash with an Edge (x) and with a Step (y); k_wash_radius
+/// + 1 where there is none. `surface(dx, dy)` gives the WashTexel at that offset, nullopt
+/// outside the image (which ends no wash).
 template <class Surface>
-double wash_boundary_distance(const glm::dvec3& colour, Surface&& surface) {
-    int best = (k_wash_radius + 1) * (k_wash_radius + 1);
+glm::dvec2 wash_boundary_distances(const WashTexel& centre, Surface&& surface) {
+    const int none = (k_wash_radius + 1) * (k_wash_radius + 1);
+    int edge = none;
+    int light_step = none;
     for (int dy = -k_wash_radius; dy <= k_wash_radius; ++dy) {
         for (int dx = -k_wash_radius; dx <= k_wash_radius; ++dx) {
             const int r2 = dx * dx + dy * dy;
-            if (r2 == 0 || r2 >= best || r2 > k_wash_radius * k_wash_radius) {
+            if (r2 == 0 || r2 > k_wash_radius * k_wash_radius || (r2 >= edge && r2 >= light_step)) {
                 continue;
             }
-            const std::optional<glm::dvec4> texel = surface(dx, dy);
-            if (texel && ends_wash(*texel, colour)) {
-                best = r2;
+            const std::optional<WashTexel> texel = surface(dx, dy);
+            const WashEnding ending = texel ? wash_ending(*texel, centre) : WashEnding::None;
+            if (ending == WashEnding::Edge && r2 < edge) {
+                edge = r2;
+            } else if (ending == WashEnding::Step && r2 < light_step) {
+                light_step = r2;
             }
         }
     }
-    return std::sqrt(static_cast<double>(best));
+    return glm::dvec2(std::sqrt(static_cast<double>(edge)),
+                      std::sqrt(static_cast<double>(light_step)));
 }
 
 /// What the wash of one hit pixel is made from.
@@ -101,13 +124,14 @@ struct WashPixel {
     /// Its pixel in the image.
     int i = 0;
     int j = 0;
-    /// wash_boundary_distance.
-    double boundary = 0;
+    /// wash_boundary_distances: to the wash's edge (x) and to a step in its light (y).
+    glm::dvec2 boundary{0.0};
 };
 
-/// The RGB (0..1) of a hit pixel in watercolour: paper where the boundary, pulled in by up to
+/// The RGB (0..1) of a hit pixel in watercolour: paper where the wash's edge, pulled in by up to
 /// k_wobble_pixels, lies within the pixel's distance; else the pigment of wash_density with the
-/// wet edge at the pulled boundary. `unit` is wash_unit, `diagonal` the bbox's.
+/// wet edge at the nearer of the pulled edge and the step. `unit` is wash_unit, `diagonal` the
+/// bbox's.
 glm::dvec3 watercolour_pixel(const WashPixel& pixel, double unit, double diagonal,
                              std::uint32_t seed);
 

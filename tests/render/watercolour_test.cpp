@@ -1,7 +1,8 @@
 // The watercolour twin functions (host/render/watercolour.hpp) on their own: the value noise is
 // continuous, in [0, 1) and hits its lattice values; the pigment keeps a colour's hue and only
 // deepens it with density; the wash is lighter where the light is strong; the boundary search
-// finds the nearest texel that ends a wash and ignores what lies outside the image.
+// finds the nearest texel that ends a wash (a miss or another colour: its edge) and the nearest
+// step in its light (a second wash over it), and ignores what lies outside the image.
 
 #include <gtest/gtest.h>
 
@@ -80,33 +81,55 @@ TEST(WatercolourDensity, LighterWhereTheLightIsStrong) {
     EXPECT_GT(deep_spread, light_spread);
 }
 
-/// A 21 x 21 surface colour target of one colour whose column 15 and beyond miss.
+/// A 21 x 21 neighbourhood of one colour and light 0.6 whose column 15 and beyond miss and whose
+/// rows 16 and below are darker by 1.5 k_wash_light_step (another face).
 struct Target {
-    std::optional<glm::dvec4> operator()(int x, int y) const {
+    std::optional<WashTexel> operator()(int x, int y) const {
         if (x < 0 || y < 0 || x > 20 || y > 20) {
             return std::nullopt;
         }
-        return x >= 15 ? glm::dvec4(0.0) : glm::dvec4(0.5, 0.4, 0.3, 1.0);
+        if (x >= 15) {
+            return WashTexel{};
+        }
+        return WashTexel{glm::dvec4(0.5, 0.4, 0.3, 1.0),
+                         y >= 16 ? 0.6 - 1.5 * k_wash_light_step : 0.6};
     }
 };
 
-TEST(WatercolourBoundary, DistanceToTheNearestTexelThatEndsTheWash) {
-    const glm::dvec3 colour(0.5, 0.4, 0.3);
+TEST(WatercolourBoundary, DistancesToTheWashsEdgeAndToAStepInItsLight) {
     const Target target;
     auto at = [&](int x, int y) {
-        return wash_boundary_distance(colour,
-                                      [&](int dx, int dy) { return target(x + dx, y + dy); });
+        return wash_boundary_distances(*target(x, y),
+                                       [&](int dx, int dy) { return target(x + dx, y + dy); });
     };
-    EXPECT_DOUBLE_EQ(at(12, 10), 3.0);
-    EXPECT_DOUBLE_EQ(at(14, 10), 1.0);
+    constexpr double none = k_wash_radius + 1.0;
+    EXPECT_EQ(at(12, 5), glm::dvec2(3.0, none));
+    EXPECT_EQ(at(14, 5), glm::dvec2(1.0, none));
     // Beyond the radius: none found.
-    EXPECT_DOUBLE_EQ(at(5, 10), k_wash_radius + 1.0);
+    EXPECT_EQ(at(5, 5), glm::dvec2(none, none));
     // The image's edge (x < 0) ends no wash.
-    EXPECT_DOUBLE_EQ(at(0, 10), k_wash_radius + 1.0);
-    // Another colour ends it; one within the tolerance does not.
-    EXPECT_TRUE(ends_wash(glm::dvec4(0.5 + 1.5 * k_wash_tolerance, 0.4, 0.3, 1.0), colour));
-    EXPECT_FALSE(ends_wash(glm::dvec4(0.5 + 0.5 * k_wash_tolerance, 0.4, 0.3, 1.0), colour));
-    EXPECT_TRUE(ends_wash(glm::dvec4(0.5, 0.4, 0.3, 0.0), colour));
+    EXPECT_EQ(at(0, 5), glm::dvec2(none, none));
+    // The step in the light, from either side; the miss beyond it is an edge.
+    EXPECT_EQ(at(5, 13), glm::dvec2(none, 3.0));
+    EXPECT_EQ(at(5, 18), glm::dvec2(none, 3.0));
+    EXPECT_EQ(at(13, 15), glm::dvec2(2.0, 1.0));
+}
+
+TEST(WatercolourBoundary, WhatEndsAWash) {
+    const WashTexel centre{glm::dvec4(0.5, 0.4, 0.3, 1.0), 0.6};
+    auto texel = [](double red, double hit, double light) {
+        return WashTexel{glm::dvec4(red, 0.4, 0.3, hit), light};
+    };
+    // Another colour is an edge; one within the tolerance is not.
+    EXPECT_EQ(wash_ending(texel(0.5 + 1.5 * k_wash_tolerance, 1.0, 0.6), centre), WashEnding::Edge);
+    EXPECT_EQ(wash_ending(texel(0.5 + 0.5 * k_wash_tolerance, 1.0, 0.6), centre), WashEnding::None);
+    // A miss is an edge, whatever its light.
+    EXPECT_EQ(wash_ending(texel(0.5, 0.0, 1.0), centre), WashEnding::Edge);
+    // A step in the light is a step; a gentle change (a curved surface's shading) is not.
+    EXPECT_EQ(wash_ending(texel(0.5, 1.0, 0.6 + 1.5 * k_wash_light_step), centre),
+              WashEnding::Step);
+    EXPECT_EQ(wash_ending(texel(0.5, 1.0, 0.6 - 0.5 * k_wash_light_step), centre),
+              WashEnding::None);
 }
 
 TEST(WatercolourPixel, PaperAtTheBoundaryAndPigmentInside) {
@@ -116,16 +139,21 @@ TEST(WatercolourPixel, PaperAtTheBoundaryAndPigmentInside) {
     pixel.p = glm::dvec3(0.3, -0.2, 0.1);
     pixel.i = 4;
     pixel.j = 9;
-    // At distance 0 the pulled-in boundary always covers the pixel: paper.
-    pixel.boundary = 0.0;
+    constexpr double none = k_wash_radius + 1.0;
+    // At the edge (distance 0) the pulled-in edge always covers the pixel: paper.
+    pixel.boundary = glm::dvec2(0.0, none);
     EXPECT_EQ(watercolour_pixel(pixel, 0.01, 3.0, 1u), paper_colour(paper_texture(4, 9, 1u)));
-    // Far inside: a blue wash, darker nearer the boundary (the wet edge).
-    pixel.boundary = k_wash_radius + 1.0;
+    // Far inside: a blue wash, darker nearer the edge (the wet edge) and nearer a step in the
+    // light (the wet edge of the wash over it), which leaves no paper even at 1 pixel.
+    pixel.boundary = glm::dvec2(none, none);
     const glm::dvec3 inside = watercolour_pixel(pixel, 0.01, 3.0, 1u);
     EXPECT_GT(inside.b, inside.r);
-    pixel.boundary = k_wobble_pixels + 0.5;
+    pixel.boundary = glm::dvec2(k_wobble_pixels + 0.5, none);
     const glm::dvec3 edge = watercolour_pixel(pixel, 0.01, 3.0, 1u);
     EXPECT_LT(edge.r, inside.r);
+    pixel.boundary = glm::dvec2(none, 1.0);
+    const glm::dvec3 step = watercolour_pixel(pixel, 0.01, 3.0, 1u);
+    EXPECT_LT(step.r, edge.r);
 }
 
 } // namespace

@@ -233,6 +233,33 @@ TEST(Watercolour, WetEdgesAreDarker) {
     }
 }
 
+TEST(Watercolour, PaperOnlyAtTheWashsEdgeAndCreasesDarkened) {
+    // The cube (three faces of one colour, lit differently): the paper of the wobbling edge
+    // lies within k_wobble_pixels of the silhouette, not at the creases between the faces,
+    // which are steps in the light and darken the wash instead.
+    const CompileResult model = project_model("cube");
+    RenderOptions options = options_for(model, Style::Watercolour, k_size);
+    options.colour = {0.72, 0.36, 0.16};
+    const RenderResult gpu = gpu_render(model, options);
+    const RenderResult cpu = render_cpu(model, options);
+    for (const RenderResult* result : {&gpu, &cpu}) {
+        const std::vector<double> density = densities(*result, options);
+        const std::vector<double> distance = miss_distances(*result);
+        long long paper = 0;
+        long long inner_paper = 0;
+        for (std::size_t k = 0; k < density.size(); ++k) {
+            if (!std::isnan(density[k]) && density[k] < 0.05) {
+                ++paper;
+                inner_paper += distance[k] > k_wobble_pixels ? 1 : 0;
+            }
+        }
+        std::printf("%s: %lld paper pixels on the cube, %lld of them more than %.1f px inside\n",
+                    result == &cpu ? "CPU" : "GPU", paper, inner_paper, k_wobble_pixels);
+        EXPECT_GT(paper, 20);
+        EXPECT_EQ(inner_paper, 0);
+    }
+}
+
 /// A pixel's density over the mean of the 3x3 pixels around it, less 1 (its relative variation
 /// from its neighbours); (x, y) must not lie on the edge of the width x width picture.
 double relative_detail(const std::vector<double>& density, int width, int x, int y) {
