@@ -376,9 +376,9 @@ WindowColours surface_colour_pass(const RenderOptions& options, bool model_colou
     return colours;
 }
 
-/// Style::Watercolour (host/render/watercolour.hpp): the RGB of window pixel (x, y), whose
-/// grey is `grey`: paper where it shows no surface, else its wash (glsl/render/watercolour.glsl's
-/// watercolour_texel).
+/// Style::Watercolour (host/render/watercolour.hpp): the RGB of window pixel (x, y): paper where
+/// it shows no surface, else its wash, from the surface colours and greys of the window around
+/// it (glsl/render/watercolour.glsl's watercolour_texel).
 glm::dvec3 watercolour_at(const RenderSetup& setup, const ImageRegion& window,
                           const WindowColours& colours, const WindowPixels& pixels, int x, int y) {
     const int i = window.x + x;

@@ -27,7 +27,7 @@ int window_margin(const RenderOptions& options) {
         margin = std::max(margin, static_cast<int>(std::ceil(block_reach)));
     }
     if (options.style == Style::Watercolour) {
-        // A pixel's wash reads the surface colours within k_wash_radius for its boundary.
+        // A pixel's wash reads the surface colours and greys within k_wash_radius for its edges.
         margin = std::max(margin, k_wash_radius);
     }
     return margin;
