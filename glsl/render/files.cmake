@@ -15,10 +15,14 @@ set(HF_GLSL_RENDER_FILES
     render/particles.glsl
     render/styles.glsl
     render/strokes.glsl
+    render/pencil_colour.glsl
+    render/brush.glsl
+    render/colour_strokes.glsl
     render/edges.glsl
     render/trace.frag
     render/stroke.vert
     render/stroke.frag
+    render/colour_stroke.frag
     render/lines.frag
     render/composite.frag
     render/surface_colour.frag

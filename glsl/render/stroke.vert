@@ -1,5 +1,7 @@
-// Pass (c) of the GPU renderer: the pencil strokes, drawn as one quad per possible stroke.
-// Compiled after "#version 450" and hash, stroke_rules, shading, megapixels and strokes.glsl.
+// Pass (c) of the GPU renderer: the pencil strokes, drawn as one quad per possible stroke, and
+// with u_colour_strokes the colour stroke pass of colour-pencil and brush (colour_stroke.frag).
+// Compiled after "#version 450" and hash, stroke_rules, shading, megapixels, strokes,
+// pencil_colour, brush and colour_strokes.glsl.
 // Drawn with glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, blocks * k_max_block_strokes) and
 // an empty vertex array: instance b * k_max_block_strokes + k is stroke k of block b (row-major). A
 // stroke the block does not have is moved outside the clip volume, so nothing is drawn for it.
@@ -14,11 +16,22 @@ uniform vec2 u_target_size;
 uniform ivec2 u_origin;
 uniform float u_stroke_length;
 uniform uint u_seed;
+// The colour stroke pass: each stroke's pencil from the surface colour target (the image pixel
+// u_origin at its texel (0, 0)) of the u_image_size image, u_colour where it has none; with
+// u_brush the brush's shapes.
+uniform bool u_colour_strokes;
+uniform bool u_brush;
+uniform ivec2 u_image_size;
+uniform vec3 u_colour;
+layout(binding = 3) uniform sampler2D u_surface_colour;
 
 // The segment and its grey, for stroke.frag.
 layout(location = 0) flat out vec2 v_from;
 layout(location = 1) flat out vec2 v_to;
 layout(location = 2) flat out float v_grey;
+// The colour stroke pass: the stroke's pencil, and the brush's shape (width, rise, taper).
+layout(location = 3) flat out vec3 v_pencil;
+layout(location = 4) flat out vec3 v_shape;
 
 // How far the quad reaches beyond the inked band on every side (pixels), so that every pixel
 // whose centre is within k_stroke_half_width of the segment is rasterised.
@@ -43,10 +56,24 @@ void main() {
     v_from = segment.from;
     v_to = segment.to;
     v_grey = segment.grey;
+    v_pencil = vec3(1.0);
+    v_shape = vec3(0.0);
+    float half_width = k_stroke_half_width;
+    if (u_colour_strokes) {
+        vec3 local = stroke_local_colour(u_surface_colour, u_origin, u_image_size,
+                                         0.5 * (segment.from + segment.to), image_block.x,
+                                         image_block.y, u_colour);
+        v_pencil = pencil_colour(local, k);
+        if (u_brush) {
+            BrushShape shape = brush_shape(uint(image_block.x), uint(image_block.y), k, u_seed);
+            v_shape = vec3(shape.width, shape.rise, shape.taper);
+            half_width = shape.width;
+        }
+    }
 
     // Corner (gl_VertexID & 1, gl_VertexID >> 1) of the segment's rectangle, widened by the
-    // half width and the margin along and across the stroke.
-    float reach = k_stroke_half_width + k_quad_margin;
+    // half width (the brush's widest) and the margin along and across the stroke.
+    float reach = half_width + k_quad_margin;
     vec2 direction = normalize(segment.to - segment.from);
     vec2 along = direction * reach;
     vec2 across = vec2(-direction.y, direction.x) * reach;

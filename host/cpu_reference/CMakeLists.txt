@@ -6,6 +6,7 @@ target_sources(hfsketch_render_core PRIVATE
     megapixels.cpp
     styles.cpp
     strokes.cpp
+    colour_strokes.cpp
     edges.cpp
     outline.cpp
     parallel_rows.cpp

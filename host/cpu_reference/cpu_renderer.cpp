@@ -11,6 +11,7 @@
 #include <glm/geometric.hpp>
 
 #include "hf2glsl/evaluator.hpp"
+#include "host/cpu_reference/colour_strokes.hpp"
 #include "host/cpu_reference/edges.hpp"
 #include "host/cpu_reference/megapixels.hpp"
 #include "host/cpu_reference/outline.hpp"
@@ -18,6 +19,7 @@
 #include "host/cpu_reference/shading.hpp"
 #include "host/cpu_reference/strokes.hpp"
 #include "host/cpu_reference/styles.hpp"
+#include "host/render/brush.hpp"
 #include "host/render/colour.hpp"
 #include "host/render/stopwatch.hpp"
 
@@ -398,6 +400,84 @@ void colour_pass(const RenderOptions& options, const ImageRegion& window, const 
     result.stats.pass_ms.emplace_back("colour", milliseconds_since(start));
 }
 
+/// The window's surface colours in the GPU target's form (RGB, a = hit).
+ColourWindow colour_window(const RenderOptions& options, const ImageRegion& window,
+                           const WindowColours& colours) {
+    ColourWindow surface{window, glm::ivec2(options.width, options.height), {}};
+    surface.texels.reserve(colours.rgb.size());
+    for (std::size_t k = 0; k < colours.rgb.size(); ++k) {
+        surface.texels.emplace_back(colours.rgb[k], colours.hit[k] != 0 ? 1.0 : 0.0);
+    }
+    return surface;
+}
+
+/// Pass "colour strokes", for a colour stroke style (colour_strokes.hpp): the colour strokes of
+/// each block of the window (they replace result.strokes of the blocks `region` owns), then
+/// their ink on every pixel of the region that is not background (1 elsewhere).
+std::vector<glm::dvec3> colour_stroke_pass(const RenderOptions& options, const ImageRegion& window,
+                                           const ImageRegion& region,
+                                           const hf::Evaluator& prototype, int threads,
+                                           const BlockGrid& grid, const WindowColours& colours,
+                                           RenderResult& result) {
+    Clock::time_point start = Clock::now();
+    const ColourWindow surface = colour_window(options, window, colours);
+    StrokeGrid strokes{grid.first_x, grid.first_y, grid.blocks_x, grid.blocks_y,
+                       std::vector<BlockStrokes>(grid.blocks.size())};
+    result.strokes.clear();
+    for (int y = 0; y < grid.blocks_y; ++y) {
+        const int by = grid.first_y + y;
+        for (int x = 0; x < grid.blocks_x; ++x) {
+            const int bx = grid.first_x + x;
+            const std::size_t k = index_of(x, y, grid.blocks_x);
+            BlockStrokes& block = strokes.blocks[k];
+            block = colour_block_strokes(grid.blocks[k], bx, by, options, surface);
+            if (owns_cell(region, grid.n, bx, by)) {
+                result.strokes.insert(result.strokes.end(), block.segments.begin(),
+                                      block.segments.begin() + block.count);
+            }
+        }
+    }
+    const double reach = options.style == Style::Brush ? brush_reach(options.stroke_length)
+                                                       : stroke_reach(options.stroke_length);
+    std::vector<glm::dvec3> ink(region.pixel_count(), glm::dvec3(1.0));
+    parallel_rows(region.height, threads, prototype, [&](hf::Evaluator&, int y) {
+        for (int x = 0; x < region.width; ++x) {
+            const std::size_t k = index_of(x, y, region.width);
+            if (result.hit_mask[k] != 0) {
+                ink[k] = colour_stroke_ink(region.x + x, region.y + y, strokes, reach);
+            }
+        }
+    });
+    result.stats.pass_ms.emplace_back("colour strokes", milliseconds_since(start));
+    return ink;
+}
+
+/// Pass "colour" of a colour stroke style (colour_strokes_pixel): each pixel of the region in
+/// RGB from the colour strokes' ink, the line ink and the surface colours.
+void colour_strokes_colour_pass(const RenderOptions& options, const ImageRegion& window,
+                                const ImageRegion& region, const WindowColours& colours,
+                                const std::vector<glm::dvec3>& ink, RenderResult& result) {
+    Clock::time_point start = Clock::now();
+    const ColourWindow surface = colour_window(options, window, colours);
+    const glm::dvec3 fallback = uniform_colour(options);
+    result.colour.assign(3 * region.pixel_count(), 0);
+    for (int y = 0; y < region.height; ++y) {
+        for (int x = 0; x < region.width; ++x) {
+            const std::size_t k = index_of(x, y, region.width);
+            const glm::ivec2 pixel(region.x + x, region.y + y);
+            const bool line = result.line_ink[k] != 0;
+            const glm::dvec3 rgb = colour_strokes_pixel(
+                options.style == Style::Brush, result.hit_mask[k] != 0, line, ink[k],
+                line ? line_local_colour(surface, pixel, fallback) : glm::dvec3(0.0), pixel,
+                options.seed);
+            for (int c = 0; c < 3; ++c) {
+                result.colour[3 * k + static_cast<std::size_t>(c)] = colour_byte(rgb[c]);
+            }
+        }
+    }
+    result.stats.pass_ms.emplace_back("colour", milliseconds_since(start));
+}
+
 /// Writes the tally of a region's rays, blocks and tiles into its counters.
 void write_counts(const Tally& tally, RenderStats& stats) {
     stats.rays = tally.rays;
@@ -433,7 +513,8 @@ RenderResult render_cpu(const CompileResult& model, const RenderOptions& picture
     }
     const RenderSetup setup(options);
     const hf::Evaluator prototype(model.program, options.params);
-    const ImageRegion window = render_window(region, options);
+    // The picture's style decides the margin (the brush reaches further than the pencil).
+    const ImageRegion window = render_window(region, picture_options);
     RenderResult result;
     Tally tally;
 
@@ -470,7 +551,11 @@ RenderResult render_cpu(const CompileResult& model, const RenderOptions& picture
     if (options.style == Style::Strokes) {
         stroke_pass(setup, region, prototype, threads, grid, result);
     }
-    if (in_colour) {
+    if (draws_colour_strokes(picture_options.style)) {
+        const std::vector<glm::dvec3> ink = colour_stroke_pass(
+            picture_options, window, region, prototype, threads, grid, colours, result);
+        colour_strokes_colour_pass(picture_options, window, region, colours, ink, result);
+    } else if (in_colour) {
         colour_pass(picture_options, window, region, colours, result);
     }
 

@@ -8,6 +8,7 @@
 #include <glm/vec3.hpp>
 
 #include "hf2glsl/glsl_sources.hpp"
+#include "host/cpu_reference/colour_strokes.hpp"
 #include "host/cpu_reference/edges.hpp"
 #include "host/cpu_reference/marching.hpp"
 #include "host/cpu_reference/megapixels.hpp"
@@ -16,6 +17,7 @@
 #include "host/cpu_reference/strokes.hpp"
 #include "host/gl/gl_errors.hpp"
 #include "host/gl/shader_program.hpp"
+#include "host/render/brush.hpp"
 #include "host/render/colour.hpp"
 #include "host/render/driver_log.hpp"
 #include "host/render/renderer.hpp"
@@ -34,10 +36,14 @@ constexpr std::string_view k_trace_files[] = {
     "render/shading.glsl",   "render/megapixels.glsl",   "render/styles.glsl",
     "render/particles.glsl", "render/trace.frag"};
 constexpr std::string_view k_stroke_vertex_files[] = {
-    "render/hash.glsl",       "render/stroke_rules.glsl", "render/shading.glsl",
-    "render/megapixels.glsl", "render/strokes.glsl",      "render/stroke.vert"};
+    "render/hash.glsl",       "render/stroke_rules.glsl",   "render/shading.glsl",
+    "render/megapixels.glsl", "render/strokes.glsl",        "render/pencil_colour.glsl",
+    "render/brush.glsl",      "render/colour_strokes.glsl", "render/stroke.vert"};
 constexpr std::string_view k_stroke_fragment_files[] = {
     "render/hash.glsl", "render/stroke_rules.glsl", "render/stroke.frag"};
+constexpr std::string_view k_colour_stroke_fragment_files[] = {
+    "render/hash.glsl", "render/stroke_rules.glsl", "render/pencil_colour.glsl",
+    "render/brush.glsl", "render/colour_stroke.frag"};
 constexpr std::string_view k_lines_files[] = {"render/camera.glsl", "render/edges.glsl",
                                               "render/lines.frag"};
 constexpr std::string_view k_composite_files[] = {"render/hash.glsl",         "render/bayer.glsl",
@@ -46,7 +52,9 @@ constexpr std::string_view k_composite_files[] = {"render/hash.glsl",         "r
                                                   "render/composite.frag"};
 constexpr std::string_view k_surface_colour_files[] = {"render/camera.glsl",
                                                        "render/surface_colour.frag"};
-constexpr std::string_view k_colour_files[] = {"render/colour.frag"};
+constexpr std::string_view k_colour_files[] = {"render/hash.glsl", "render/stroke_rules.glsl",
+                                               "render/pencil_colour.glsl",
+                                               "render/colour_strokes.glsl", "render/colour.frag"};
 // Channels of the colour target's texels (colour.frag): R, G, B, 1; and of the surface colour
 // target's (surface_colour.frag): R, G, B, hit.
 constexpr int k_colour_channels = 4;
@@ -283,6 +291,7 @@ std::optional<GpuRenderer> GpuRenderer::create(const host::GlFunctions& gl,
     StageText trace;
     StageText stroke_vertex;
     StageText stroke_fragment;
+    StageText colour_stroke_fragment;
     StageText lines;
     StageText composite;
     StageText surface_colour;
@@ -295,6 +304,7 @@ std::optional<GpuRenderer> GpuRenderer::create(const host::GlFunctions& gl,
         trace.add_files(k_trace_files);
         stroke_vertex.add_files(k_stroke_vertex_files);
         stroke_fragment.add_files(k_stroke_fragment_files);
+        colour_stroke_fragment.add_files(k_colour_stroke_fragment_files);
         lines.add_files(k_lines_files);
         composite.add_files(k_composite_files);
         // A model without s is drawn in colour only in the colour styles, in u_colour.
@@ -336,6 +346,11 @@ std::optional<GpuRenderer> GpuRenderer::create(const host::GlFunctions& gl,
     if (!colour_program) {
         return std::nullopt;
     }
+    std::optional<host::GlProgram> colour_stroke_program =
+        build(gl, stroke_vertex, colour_stroke_fragment, "colour stroke", nullptr, error);
+    if (!colour_stroke_program) {
+        return std::nullopt;
+    }
     GLuint vertex_array = 0;
     gl.glCreateVertexArrays(1, &vertex_array);
     GpuRenderer renderer(gl, std::move(*trace_program), std::move(*stroke_program),
@@ -343,6 +358,7 @@ std::optional<GpuRenderer> GpuRenderer::create(const host::GlFunctions& gl,
                          host::GlVertexArray(gl, vertex_array), model.info.param_count);
     renderer.surface_colour_ = std::move(surface_colour_program);
     renderer.colour_ = std::move(colour_program);
+    renderer.colour_strokes_ = std::move(colour_stroke_program);
     renderer.model_has_colour_ = has_colour;
     if (!host::check_gl_errors(gl, "creating the GPU renderer", error)) {
         return std::nullopt;
@@ -362,6 +378,7 @@ void GpuRenderer::release_targets() {
     image_.reset();
     colour_target_.reset();
     surface_colour_target_.reset();
+    colour_ink_.reset();
 }
 
 bool GpuRenderer::ensure_targets(int width, int height, int block, bool colour,
@@ -410,6 +427,9 @@ bool GpuRenderer::ensure_targets(int width, int height, int block, bool colour,
             host::FloatTarget::create(*gl_, width, height, k_colour_channels, error);
     }
     if (surface_colour_target_) {
+        colour_ink_ = host::FloatTarget::create(*gl_, width, height, k_colour_channels, error);
+    }
+    if (colour_ink_) {
         colour_target_ = host::FloatTarget::create(*gl_, width, height, k_colour_channels, error);
     }
     if (!image_ || (colour && !colour_target_) ||
@@ -499,6 +519,26 @@ void GpuRenderer::set_colour_uniforms(const RenderOptions& options,
     const Uniforms colour(*gl_, colour_->id());
     colour.set("u_shaded", grey_style(options.style) == Style::Shaded);
     colour.set("u_ink_shade", k_ink_shade);
+    // The colour stroke styles (colour_strokes.hpp).
+    const bool brush = options.style == Style::Brush;
+    const glm::dvec3 fallback = uniform_colour(options);
+    colour.set("u_colour_strokes", draws_colour_strokes(options.style));
+    colour.set("u_brush", brush);
+    colour.set("u_lines_contour", options.lines == Lines::Contour);
+    colour.set("u_origin", window.x, window.y);
+    colour.set("u_seed", options.seed);
+    colour.set("u_colour", fallback);
+    const Uniforms strokes(*gl_, colour_strokes_->id());
+    strokes.set("u_origin", window.x, window.y);
+    strokes.set("u_target_size", static_cast<double>(window.width),
+                static_cast<double>(window.height));
+    strokes.set("u_stroke_length", options.stroke_length * (brush ? k_brush_length : 1.0));
+    strokes.set("u_seed", options.seed);
+    strokes.set("u_crosshatch", grey_pass_options(options).crosshatch);
+    strokes.set("u_colour_strokes", true);
+    strokes.set("u_brush", brush);
+    strokes.set("u_image_size", options.width, options.height);
+    strokes.set("u_colour", fallback);
 }
 
 void GpuRenderer::draw_fullscreen(GLuint program, const host::FloatTarget& target) const {
@@ -634,6 +674,25 @@ bool GpuRenderer::draw_window(const RenderOptions& picture_options, const ImageR
         gl_->glDisable(GL_BLEND);
         end_pass("strokes");
     }
+    // (d') The colour strokes of colour-pencil and brush, each in its pencil's colour: the
+    // per-channel minimum of their ink (colour_stroke.frag).
+    if (draws_colour_strokes(picture_options.style)) {
+        const float paper[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+        gl_->glClearNamedFramebufferfv(colour_ink_->framebuffer(), GL_COLOR, 0, paper);
+        colour_ink_->bind();
+        gl_->glEnable(GL_BLEND);
+        gl_->glBlendEquation(GL_MIN);
+        gl_->glUseProgram(colour_strokes_->id());
+        gl_->glBindTextureUnit(0, megapixels_->texture());
+        gl_->glBindTextureUnit(1, megapixels_->texture(1));
+        gl_->glBindTextureUnit(2, megapixels_->texture(2));
+        gl_->glBindTextureUnit(3, surface_colour_target_->texture());
+        gl_->glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4,
+                                   megapixels_->width() * megapixels_->height() *
+                                       k_max_block_strokes);
+        gl_->glDisable(GL_BLEND);
+        end_pass("colour strokes");
+    }
     // (e) Lines (--lines contour), from the pixel pass's surface texels.
     // Three draws with R32F textures on units 1 and 2 (one llvmpipe shader variant): each
     // pixel's edge flags, then which 8x8 tiles hold any (lines.frag), then the line mask, whose
@@ -664,6 +723,9 @@ bool GpuRenderer::draw_window(const RenderOptions& picture_options, const ImageR
     if (in_colour) {
         gl_->glBindTextureUnit(0, image_->texture());
         gl_->glBindTextureUnit(1, surface_colour_target_->texture());
+        gl_->glBindTextureUnit(2, colour_ink_->texture());
+        gl_->glBindTextureUnit(3, line_mask_->texture());
+        gl_->glBindTextureUnit(4, pixels_->texture());
         draw_fullscreen(colour_->id(), *colour_target_);
         end_pass("colour");
     }
@@ -672,6 +734,7 @@ bool GpuRenderer::draw_window(const RenderOptions& picture_options, const ImageR
     gl_->glBindTextureUnit(1, 0);
     gl_->glBindTextureUnit(2, 0);
     gl_->glBindTextureUnit(3, 0);
+    gl_->glBindTextureUnit(4, 0);
     gl_->glBindBufferBase(GL_SHADER_STORAGE_BUFFER, k_ray_progress_binding, 0);
     gl_->glUseProgram(0);
     gl_->glBindVertexArray(0);
@@ -733,6 +796,20 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options,
         colour = colour_target_->read_back(error);
         if (!colour) {
             return std::nullopt;
+        }
+    }
+    // The colour strokes' pencils come from the surface colours, as stroke.vert takes them.
+    const bool colour_strokes = draws_colour_strokes(options.style);
+    ColourWindow surface_colours{window, glm::ivec2(options.width, options.height), {}};
+    if (colour_strokes) {
+        std::optional<std::vector<float>> texels = surface_colour_target_->read_back(error);
+        if (!texels) {
+            return std::nullopt;
+        }
+        surface_colours.texels.reserve(window.pixel_count());
+        for (std::size_t k = 0; k < window.pixel_count(); ++k) {
+            const float* texel = texels->data() + k_colour_channels * k;
+            surface_colours.texels.emplace_back(texel[0], texel[1], texel[2], texel[3]);
         }
     }
     std::optional<std::vector<float>> tiles;
@@ -797,7 +874,9 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options,
             add_ray(evaluations - (block.has_centre ? k_gradient_evaluations : 0), evaluations,
                     intervals);
             if (grey.style == Style::Strokes) {
-                const BlockStrokes strokes = block_strokes(block, bx, by, grey);
+                const BlockStrokes strokes =
+                    colour_strokes ? colour_block_strokes(block, bx, by, options, surface_colours)
+                                   : block_strokes(block, bx, by, grey);
                 result.strokes.insert(result.strokes.end(), strokes.segments.begin(),
                                       strokes.segments.begin() + strokes.count);
             }

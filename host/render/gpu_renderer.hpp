@@ -128,6 +128,8 @@ class GpuRenderer {
     /// in u_colour; and the colour pass (colour.frag).
     std::optional<host::GlProgram> surface_colour_;
     std::optional<host::GlProgram> colour_;
+    /// The colour stroke pass of colour-pencil and brush (stroke.vert, colour_stroke.frag).
+    std::optional<host::GlProgram> colour_strokes_;
     bool model_has_colour_ = false;
     host::GlVertexArray vertex_array_;
     /// trace.frag's RayProgress: rays of the last draw still cut short, and rays it got
@@ -157,6 +159,9 @@ class GpuRenderer {
     std::optional<host::FloatTarget> colour_target_;
     /// The surface colour pass's RGB and hit per pixel (made with colour_target_).
     std::optional<host::FloatTarget> surface_colour_target_;
+    /// The colour stroke pass's RGB ink per pixel, 1 where no stroke passed (made with
+    /// colour_target_).
+    std::optional<host::FloatTarget> colour_ink_;
     /// Draws of the pixel and of the mega-pixel pass in the last draw().
     int pixel_draws_ = 0;
     int megapixel_draws_ = 0;

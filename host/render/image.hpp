@@ -2,10 +2,14 @@
 // A rendered picture and what it cost.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "host/render/brush.hpp"
 
 namespace hf::render {
 
@@ -33,6 +37,11 @@ struct StrokeSegment {
     /// The mega-pixel (bx, by) the stroke belongs to.
     int block_x = 0;
     int block_y = 0;
+    /// The colour stroke styles (colour-pencil, brush): the pencil it is drawn with (RGB 0..1,
+    /// pencil_colour.hpp), pressed with 1 - grey; unset in the grey styles.
+    std::optional<glm::dvec3> pencil;
+    /// The brush: the stroke's shape (brush.hpp); unset for a pencil.
+    std::optional<BrushShape> brush;
 };
 
 /// Counters of one render (--stats).

@@ -2,9 +2,14 @@
 
 #include <cstdio>
 
+#include <glm/geometric.hpp>
+
 #include "host/cpu_reference/styles.hpp"
+#include "host/render/brush.hpp"
+#include "host/render/colour.hpp"
 #include "host/render/line_paths.hpp"
 #include "host/render/path_order.hpp"
+#include "host/render/pencil_colour.hpp"
 
 namespace hf::render {
 
@@ -20,6 +25,52 @@ std::string number(double value) {
         out.pop_back();
     }
     return out == "-0" ? "0" : out;
+}
+
+/// Points per side of a brush stroke's outline.
+constexpr int k_brush_outline_points = 16;
+
+/// "rgb(r,g,b)" of an RGB colour 0..1.
+std::string rgb_text(const glm::dvec3& rgb) {
+    return "rgb(" + std::to_string(colour_byte(rgb.r)) + "," + std::to_string(colour_byte(rgb.g)) +
+           "," + std::to_string(colour_byte(rgb.b)) + ")";
+}
+
+/// The element of one stroke: a grey or coloured 1 px <line>, or a brush's tapered <polygon>
+/// (its outline at W p(u) on both sides of the axis, k_brush_outline_points + 1 points a side,
+/// filled in the ink of its full pressure).
+std::string stroke_element(const StrokeSegment& stroke) {
+    if (stroke.brush) {
+        const glm::dvec2 axis = stroke.to - stroke.from;
+        const double length = glm::length(axis);
+        const glm::dvec2 across =
+            length > 0.0 ? glm::dvec2(-axis.y, axis.x) / length : glm::dvec2(0.0);
+        std::string points;
+        for (int side = 1; side >= -1; side -= 2) {
+            for (int n = 0; n <= k_brush_outline_points; ++n) {
+                const int step = side > 0 ? n : k_brush_outline_points - n;
+                const double u = static_cast<double>(step) / k_brush_outline_points;
+                const glm::dvec2 point =
+                    stroke.from + axis * u +
+                    across * (side * stroke.brush->width * brush_profile(*stroke.brush, u));
+                points += (points.empty() ? "" : " ") + number(point.x) + "," + number(point.y);
+            }
+        }
+        return "<polygon stroke=\"none\" fill=\"" +
+               rgb_text(stroke_rgb(stroke.pencil.value_or(glm::dvec3(0.0)),
+                                   stroke_pressure(stroke.grey))) +
+               "\" points=\"" + points + "\"/>\n";
+    }
+    std::string colour;
+    if (stroke.pencil) {
+        colour = rgb_text(stroke_rgb(*stroke.pencil, stroke_pressure(stroke.grey)));
+    } else {
+        const std::string grey = std::to_string(grey_byte(stroke.grey));
+        colour = "rgb(" + grey + "," + grey + "," + grey + ")";
+    }
+    return "<line x1=\"" + number(stroke.from.x) + "\" y1=\"" + number(stroke.from.y) + "\" x2=\"" +
+           number(stroke.to.x) + "\" y2=\"" + number(stroke.to.y) + "\" stroke=\"" + colour +
+           "\"/>\n";
 }
 
 } // namespace
@@ -39,10 +90,7 @@ std::string render_svg(int image_width, int image_height, const std::vector<Stro
     svg += "<rect width=\"" + width + "\" height=\"" + height + "\" fill=\"white\"/>\n";
     svg += "<g stroke-width=\"1\" fill=\"none\">\n";
     for (const StrokeSegment& stroke : strokes) {
-        const std::string grey = std::to_string(grey_byte(stroke.grey));
-        svg += "<line x1=\"" + number(stroke.from.x) + "\" y1=\"" + number(stroke.from.y) +
-               "\" x2=\"" + number(stroke.to.x) + "\" y2=\"" + number(stroke.to.y) +
-               "\" stroke=\"rgb(" + grey + "," + grey + "," + grey + ")\"/>\n";
+        svg += stroke_element(stroke);
     }
     svg += "</g>\n";
     std::vector<LinePath> paths = trace_line_paths(line_ink, image_width, image_height);

@@ -3,7 +3,7 @@
 # the GpuRenderer itself; hfsketch_cli checks the command end to end.
 add_executable(render_gpu_test gpu_vs_cpu_test.cpp gpu_renderer_test.cpp lines_test.cpp
     hatching_test.cpp face_on_test.cpp swim_test.cpp resumed_blocks_test.cpp svg_lines_test.cpp
-    region_render_gpu_test.cpp colour_test.cpp)
+    region_render_gpu_test.cpp colour_test.cpp colour_strokes_test.cpp)
 target_link_libraries(render_gpu_test
     PRIVATE hfsketch_renderer render_test_support GTest::gtest_main hfsketch_warnings)
 target_compile_definitions(render_gpu_test PRIVATE
