@@ -11,6 +11,7 @@ add_executable(render_tests
     hash_test.cpp
     bayer_test.cpp
     stroke_rules_test.cpp
+    colour_strokes_rules_test.cpp
     lighting_test.cpp
     png_io_test.cpp
     outline_test.cpp

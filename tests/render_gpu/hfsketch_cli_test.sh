@@ -59,6 +59,27 @@ check "a tiled render of it is the same PNG" cmp -s "$work/colour.png" "$work/co
 "$hfsketch" render "$coloured" -o "$work/colour_cpu.png" --size 60x50 --backend cpu \
     2> "$work/colour_cpu.err"
 check "--backend cpu gives it an RGB PNG too" test "$(png_colour_type "$work/colour_cpu.png")" = 2
+# The colour stroke styles: an RGB PNG on both back ends and in a turntable, their SVG strokes in
+# colour (a brush's as filled polygons).
+for style in colour-pencil brush; do
+    for backend in gpu cpu; do
+        "$hfsketch" render "$sphere" -o "$work/$style-$backend.png" --style "$style" \
+            --backend "$backend" --size 40x40 --svg "$work/$style-$backend.svg" \
+            2> "$work/$style-$backend.err"
+        check "--style $style --backend $backend writes a 40x40 RGB PNG" \
+            test "$(png_size "$work/$style-$backend.png") $(png_colour_type "$work/$style-$backend.png")" = "40 40 2"
+    done
+    "$hfsketch" render "$sphere" -o "$work/$style-turn.png" --style "$style" --size 24x24 \
+        --turntable 2 2> "$work/$style-turn.err"
+    for frame in 00 01; do
+        check "--style $style --turntable 2 writes RGB frame $frame" \
+            test "$(png_colour_type "$work/$style-turn_$frame.png")" = 2
+    done
+done
+check "colour-pencil's SVG strokes are coloured lines" \
+    grep -Eq '<line x1=[^>]+ stroke="rgb\(([0-9]+),([0-9]+),([0-9]+)\)"' "$work/colour-pencil-gpu.svg"
+check "brush's SVG strokes are filled polygons" \
+    grep -Eq '<polygon stroke="none" fill="rgb\([0-9]+,[0-9]+,[0-9]+\)" points=' "$work/brush-cpu.svg"
 
 # The EGL devices. On this project's test machines EGL offers Mesa's software device (llvmpipe)
 # and no hardware, so the default order (hardware devices, the surfaceless platform, the default
