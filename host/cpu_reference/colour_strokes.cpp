@@ -83,21 +83,11 @@ BlockStrokes colour_block_strokes(const MegaPixel& block, int bx, int by,
 
 glm::dvec3 colour_stroke_ink(int i, int j, const StrokeGrid& grid, double reach) {
     const glm::dvec2 q(static_cast<double>(i) + 0.5, static_cast<double>(j) + 0.5);
-    // Blocks whose centre (8 b + 4) lies within `reach` of the pixel centre (as stroke_ink).
-    const int bx0 =
-        std::max(grid.first_x, static_cast<int>(std::floor((q.x - reach - 4.0) / k_block)));
-    const int bx1 = std::min(grid.first_x + grid.blocks_x - 1,
-                             static_cast<int>(std::floor((q.x + reach - 4.0) / k_block)) + 1);
-    const int by0 =
-        std::max(grid.first_y, static_cast<int>(std::floor((q.y - reach - 4.0) / k_block)));
-    const int by1 = std::min(grid.first_y + grid.blocks_y - 1,
-                             static_cast<int>(std::floor((q.y + reach - 4.0) / k_block)) + 1);
+    const BlockSpan span = blocks_near(grid, q, reach);
     glm::dvec3 ink(1.0);
-    for (int by = by0; by <= by1; ++by) {
-        for (int bx = bx0; bx <= bx1; ++bx) {
-            const BlockStrokes& strokes = grid.blocks[static_cast<std::size_t>(by - grid.first_y) *
-                                                          static_cast<std::size_t>(grid.blocks_x) +
-                                                      static_cast<std::size_t>(bx - grid.first_x)];
+    for (int by = span.y0; by <= span.y1; ++by) {
+        for (int bx = span.x0; bx <= span.x1; ++bx) {
+            const BlockStrokes& strokes = grid.at(bx, by);
             for (int k = 0; k < strokes.count; ++k) {
                 const StrokeSegment& segment = strokes.segments[static_cast<std::size_t>(k)];
                 double pressure = stroke_pressure(segment.grey);

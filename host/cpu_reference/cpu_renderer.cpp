@@ -302,14 +302,11 @@ std::vector<T> crop(std::vector<T>&& window_values, const ImageRegion& window,
     return values;
 }
 
-/// Pass "strokes": the segments of each block of the window (result.strokes keeps those of the
-/// blocks `region` owns, in block order), then their ink on every pixel of the region that is
-/// not background.
-void stroke_pass(const RenderSetup& setup, const ImageRegion& region,
-                 const hf::Evaluator& prototype, int threads, const BlockGrid& grid,
-                 RenderResult& result) {
-    Clock::time_point start = Clock::now();
-    const RenderOptions& options = setup.options_;
+/// The strokes `make(block, bx, by)` of each block of the window's grid; those of the blocks
+/// `region` owns are appended to `owned`, in block order.
+template <class Make>
+StrokeGrid window_strokes(const BlockGrid& grid, const ImageRegion& region,
+                          std::vector<StrokeSegment>& owned, Make&& make) {
     StrokeGrid strokes{grid.first_x, grid.first_y, grid.blocks_x, grid.blocks_y,
                        std::vector<BlockStrokes>(grid.blocks.size())};
     for (int y = 0; y < grid.blocks_y; ++y) {
@@ -318,15 +315,28 @@ void stroke_pass(const RenderSetup& setup, const ImageRegion& region,
             const int bx = grid.first_x + x;
             const std::size_t k = index_of(x, y, grid.blocks_x);
             BlockStrokes& block = strokes.blocks[k];
-            block = block_strokes(grid.blocks[k], bx, by, options);
-            if (!owns_cell(region, grid.n, bx, by)) {
-                continue;
-            }
-            for (int s = 0; s < block.count; ++s) {
-                result.strokes.push_back(block.segments[static_cast<std::size_t>(s)]);
+            block = make(grid.blocks[k], bx, by);
+            if (owns_cell(region, grid.n, bx, by)) {
+                owned.insert(owned.end(), block.segments.begin(),
+                             block.segments.begin() + block.count);
             }
         }
     }
+    return strokes;
+}
+
+/// Pass "strokes": the segments of each block of the window (result.strokes keeps those of the
+/// blocks `region` owns, in block order), then their ink on every pixel of the region that is
+/// not background.
+void stroke_pass(const RenderSetup& setup, const ImageRegion& region,
+                 const hf::Evaluator& prototype, int threads, const BlockGrid& grid,
+                 RenderResult& result) {
+    Clock::time_point start = Clock::now();
+    const RenderOptions& options = setup.options_;
+    const StrokeGrid strokes =
+        window_strokes(grid, region, result.strokes, [&](const MegaPixel& block, int bx, int by) {
+            return block_strokes(block, bx, by, options);
+        });
     parallel_rows(region.height, threads, prototype, [&](hf::Evaluator&, int y) {
         for (int x = 0; x < region.width; ++x) {
             const std::size_t k = index_of(x, y, region.width);
@@ -421,24 +431,12 @@ std::vector<glm::dvec3> colour_stroke_pass(const RenderOptions& options, const I
                                            RenderResult& result) {
     Clock::time_point start = Clock::now();
     const ColourWindow surface = colour_window(options, window, colours);
-    StrokeGrid strokes{grid.first_x, grid.first_y, grid.blocks_x, grid.blocks_y,
-                       std::vector<BlockStrokes>(grid.blocks.size())};
     result.strokes.clear();
-    for (int y = 0; y < grid.blocks_y; ++y) {
-        const int by = grid.first_y + y;
-        for (int x = 0; x < grid.blocks_x; ++x) {
-            const int bx = grid.first_x + x;
-            const std::size_t k = index_of(x, y, grid.blocks_x);
-            BlockStrokes& block = strokes.blocks[k];
-            block = colour_block_strokes(grid.blocks[k], bx, by, options, surface);
-            if (owns_cell(region, grid.n, bx, by)) {
-                result.strokes.insert(result.strokes.end(), block.segments.begin(),
-                                      block.segments.begin() + block.count);
-            }
-        }
-    }
-    const double reach = options.style == Style::Brush ? brush_reach(options.stroke_length)
-                                                       : stroke_reach(options.stroke_length);
+    const StrokeGrid strokes =
+        window_strokes(grid, region, result.strokes, [&](const MegaPixel& block, int bx, int by) {
+            return colour_block_strokes(block, bx, by, options, surface);
+        });
+    const double reach = style_stroke_reach(options.style, options.stroke_length);
     std::vector<glm::dvec3> ink(region.pixel_count(), glm::dvec3(1.0));
     parallel_rows(region.height, threads, prototype, [&](hf::Evaluator&, int y) {
         for (int x = 0; x < region.width; ++x) {

@@ -51,22 +51,24 @@ BlockStrokes block_strokes(const MegaPixel& block, int bx, int by, const RenderO
     return strokes;
 }
 
+BlockSpan blocks_near(const StrokeGrid& grid, glm::dvec2 q, double reach) {
+    BlockSpan span;
+    span.x0 = std::max(grid.first_x, static_cast<int>(std::floor((q.x - reach - 4.0) / k_block)));
+    span.x1 = std::min(grid.first_x + grid.blocks_x - 1,
+                       static_cast<int>(std::floor((q.x + reach - 4.0) / k_block)) + 1);
+    span.y0 = std::max(grid.first_y, static_cast<int>(std::floor((q.y - reach - 4.0) / k_block)));
+    span.y1 = std::min(grid.first_y + grid.blocks_y - 1,
+                       static_cast<int>(std::floor((q.y + reach - 4.0) / k_block)) + 1);
+    return span;
+}
+
 double stroke_ink(int i, int j, const StrokeGrid& grid, double stroke_length) {
     glm::dvec2 q(static_cast<double>(i) + 0.5, static_cast<double>(j) + 0.5);
-    double reach = stroke_reach(stroke_length);
-    // Blocks whose centre (8 b + 4) lies within `reach` of the pixel centre.
-    int bx0 = std::max(grid.first_x, static_cast<int>(std::floor((q.x - reach - 4.0) / k_block)));
-    int bx1 = std::min(grid.first_x + grid.blocks_x - 1,
-                       static_cast<int>(std::floor((q.x + reach - 4.0) / k_block)) + 1);
-    int by0 = std::max(grid.first_y, static_cast<int>(std::floor((q.y - reach - 4.0) / k_block)));
-    int by1 = std::min(grid.first_y + grid.blocks_y - 1,
-                       static_cast<int>(std::floor((q.y + reach - 4.0) / k_block)) + 1);
+    const BlockSpan span = blocks_near(grid, q, stroke_reach(stroke_length));
     double ink = 1.0;
-    for (int by = by0; by <= by1; ++by) {
-        for (int bx = bx0; bx <= bx1; ++bx) {
-            const BlockStrokes& strokes = grid.blocks[static_cast<std::size_t>(by - grid.first_y) *
-                                                          static_cast<std::size_t>(grid.blocks_x) +
-                                                      static_cast<std::size_t>(bx - grid.first_x)];
+    for (int by = span.y0; by <= span.y1; ++by) {
+        for (int bx = span.x0; bx <= span.x1; ++bx) {
+            const BlockStrokes& strokes = grid.at(bx, by);
             for (int k = 0; k < strokes.count; ++k) {
                 const StrokeSegment& segment = strokes.segments[static_cast<std::size_t>(k)];
                 if (segment_distance(q, segment.from, segment.to) < k_stroke_half_width) {

@@ -36,7 +36,25 @@ struct StrokeGrid {
     int blocks_x = 0;
     int blocks_y = 0;
     std::vector<BlockStrokes> blocks;
+
+    /// The strokes of block (bx, by), which lies in the grid.
+    const BlockStrokes& at(int bx, int by) const {
+        return blocks[static_cast<std::size_t>(by - first_y) * static_cast<std::size_t>(blocks_x) +
+                      static_cast<std::size_t>(bx - first_x)];
+    }
 };
+
+/// The blocks bx in [x0, x1], by in [y0, y1] of a StrokeGrid whose centre (8 b + 4) may lie
+/// within some reach of a point (empty when x1 < x0 or y1 < y0).
+struct BlockSpan {
+    int x0 = 0;
+    int x1 = -1;
+    int y0 = 0;
+    int y1 = -1;
+};
+
+/// The blocks of `grid` whose centre lies within `reach` of `q` (pixels), and a few more.
+BlockSpan blocks_near(const StrokeGrid& grid, glm::dvec2 q, double reach);
 
 /// Darkest grey (0..1) of the strokes of the blocks around pixel (i, j) of the image whose
 /// segment passes within 0.5 of the pixel centre; 1 (white) when none does. Blocks outside

@@ -11,6 +11,7 @@
 #include <glm/vec2.hpp>
 
 #include "host/render/hash.hpp"
+#include "host/render/render_options.hpp"
 #include "host/render/stroke_rules.hpp"
 
 namespace hf::render {
@@ -62,6 +63,12 @@ inline double brush_profile(const BrushShape& shape, double u) {
 inline double brush_reach(double stroke_length) {
     return k_particle_reach + 0.5 * k_brush_length * stroke_length + k_brush_width +
            k_brush_width_range;
+}
+
+/// How far the strokes of `style` reach from their block's centre: brush_reach for the brush,
+/// else stroke_reach.
+inline double style_stroke_reach(Style style, double stroke_length) {
+    return style == Style::Brush ? brush_reach(stroke_length) : stroke_reach(stroke_length);
 }
 
 /// Whether the stroke [a, b] of `shape` covers point `q`: q projects to u in [0, 1] on the axis

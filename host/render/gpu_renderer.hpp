@@ -25,7 +25,9 @@ namespace hf::render {
 /// (styles dither8, dither4, random, strokes); (c) pixels: one ray per pixel into a W x H
 /// RGBA32F target of two attachments (grey and class, steps, field and interval evaluations;
 /// the surface texel: normal and t); (d) strokes: instanced quads, up to 3 per block, inked
-/// with GL_MIN blending into an R32F target (style strokes); (e) lines (--lines contour): the
+/// with GL_MIN blending into an R32F target (style strokes), and for colour-pencil and brush the
+/// same quads again in each stroke's colour, GL_MIN per channel into an RGBA32F target
+/// (docs/rendering.md, "Colour styles"); (e) lines (--lines contour): the
 /// line mask from the surface texels into an R32F target; (f) composite: the final grey into
 /// an R32F target. Every target stores the image's top row first; the targets of (a), (b) and
 /// (c) have two RGBA32F attachments each. Passes (a), (b) and (c) are one program

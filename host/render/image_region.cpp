@@ -23,9 +23,8 @@ int window_margin(const RenderOptions& options) {
         // A pixel's ink comes from the blocks whose centre lies within the stroke reach; such a
         // block reaches half a block further, and the window must hold its top-left pixel. The
         // brush's strokes are longer and wider.
-        const double reach = options.style == Style::Brush ? brush_reach(options.stroke_length)
-                                                           : stroke_reach(options.stroke_length);
-        const double block_reach = reach + 0.5 * megapixel_size(options.style) + 1.0;
+        const double block_reach = style_stroke_reach(options.style, options.stroke_length) +
+                                   0.5 * megapixel_size(options.style) + 1.0;
         margin = std::max(margin, static_cast<int>(std::ceil(block_reach)));
     }
     return margin;

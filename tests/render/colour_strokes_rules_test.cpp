@@ -35,6 +35,8 @@ int covered_width(const BrushShape& shape, int x) {
 }
 
 TEST(BrushProfile, TapersAtBothEndsAndIsWiderThanThePencil) {
+    int narrowest_widest = 1000;
+    int widest_widest = 0;
     for (std::uint32_t b = 0; b < 40; ++b) {
         for (int k = 0; k < k_max_block_strokes; ++k) {
             const BrushShape shape = brush_shape(b, 3u * b + 1u, k, 1u);
@@ -51,10 +53,14 @@ TEST(BrushProfile, TapersAtBothEndsAndIsWiderThanThePencil) {
             EXPECT_LT(start, middle) << b << " " << k;
             EXPECT_LT(end, middle) << b << " " << k;
             EXPECT_GE(widest, 3) << b << " " << k;
+            narrowest_widest = std::min(narrowest_widest, widest);
+            widest_widest = std::max(widest_widest, widest);
             EXPECT_EQ(covered_width(shape, 9), 0);
             EXPECT_EQ(covered_width(shape, 70), 0);
         }
     }
+    std::printf("the widest column of a brush stroke covers %d to %d pixels\n", narrowest_widest,
+                widest_widest);
     // The pencil inks one pixel of a column across a horizontal stroke.
     int pencil = 0;
     for (int y = 20; y < 60; ++y) {

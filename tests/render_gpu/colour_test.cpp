@@ -21,6 +21,7 @@
 #include "host/render/tiled_render.hpp"
 #include "tests/render/image_diff.hpp"
 #include "tests/render/render_test_util.hpp"
+#include "tests/render_gpu/colour_compare.hpp"
 #include "tests/render_gpu/gpu_test_util.hpp"
 
 namespace hf::render::test {
@@ -51,20 +52,6 @@ CompileResult compile_text_with_glsl(const std::string& text) {
 
 CompileResult coloured_toy() {
     return compile_with_glsl(std::string(HFSKETCH_ATTRIBUTES_DIR) + "/coloured_toy.hf");
-}
-
-/// Pixels whose R, G or B differ by more than `channel` (both pictures 3 bytes a pixel).
-long long colour_differences(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b,
-                             int channel) {
-    long long count = 0;
-    for (std::size_t k = 0; k + 2 < a.size() && k + 2 < b.size(); k += 3) {
-        bool differs = false;
-        for (std::size_t c = 0; c < 3; ++c) {
-            differs = differs || std::abs(int(a[k + c]) - int(b[k + c])) > channel;
-        }
-        count += differs ? 1 : 0;
-    }
-    return count;
 }
 
 class ColourMatchesCpu : public testing::TestWithParam<Style> {};
@@ -101,19 +88,8 @@ INSTANTIATE_TEST_SUITE_P(Styles, ColourMatchesCpu,
                              return style_name(param.param);
                          });
 
-/// The hue (degrees, -180..180, 0 for red) of an RGB byte triple.
-double hue_of(const std::uint8_t* rgb) {
-    const double r = rgb[0] / 255.0;
-    const double g = rgb[1] / 255.0;
-    const double b = rgb[2] / 255.0;
-    return std::atan2(std::sqrt(3.0) * (g - b), 2.0 * r - g - b) * 180.0 / M_PI;
-}
-
 TEST(Colour, RedSphereIsRedOnItsLitSide) {
-    const CompileResult model = compile_text_with_glsl(
-        "-- bbox: 1.2\nred_ball(x[3], a[1], s[3])\n{\n  array c[3];\n  c = [0, 0, 0];\n"
-        "  ball = hfSphere(x, c, 1);\n  dummy = hfA_SetColor(ball, s, 0.9, 0.05, 0.1);\n"
-        "  red_ball = ball;\n}\n");
+    const CompileResult model = compile_text_with_glsl(k_red_ball_source);
     const RenderOptions options = options_for(model, Style::Shaded, k_size);
     std::string error;
     const std::optional<RenderResult> gpu =
