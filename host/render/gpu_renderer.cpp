@@ -541,6 +541,19 @@ void GpuRenderer::set_colour_uniforms(const RenderOptions& options,
     strokes.set("u_colour", fallback);
 }
 
+void GpuRenderer::draw_strokes(GLuint program, const host::FloatTarget& target) const {
+    target.bind();
+    gl_->glEnable(GL_BLEND);
+    gl_->glBlendEquation(GL_MIN);
+    gl_->glUseProgram(program);
+    gl_->glBindTextureUnit(0, megapixels_->texture());
+    gl_->glBindTextureUnit(1, megapixels_->texture(1));
+    gl_->glBindTextureUnit(2, megapixels_->texture(2));
+    gl_->glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4,
+                               megapixels_->width() * megapixels_->height() * k_max_block_strokes);
+    gl_->glDisable(GL_BLEND);
+}
+
 void GpuRenderer::draw_fullscreen(GLuint program, const host::FloatTarget& target) const {
     target.bind();
     gl_->glUseProgram(program);
@@ -661,17 +674,7 @@ bool GpuRenderer::draw_window(const RenderOptions& picture_options, const ImageR
     const float white = 1.0f;
     gl_->glClearNamedFramebufferfv(ink_->framebuffer(), GL_COLOR, 0, &white);
     if (options.style == Style::Strokes) {
-        ink_->bind();
-        gl_->glEnable(GL_BLEND);
-        gl_->glBlendEquation(GL_MIN);
-        gl_->glUseProgram(strokes_.id());
-        gl_->glBindTextureUnit(0, megapixels_->texture());
-        gl_->glBindTextureUnit(1, megapixels_->texture(1));
-        gl_->glBindTextureUnit(2, megapixels_->texture(2));
-        gl_->glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4,
-                                   megapixels_->width() * megapixels_->height() *
-                                       k_max_block_strokes);
-        gl_->glDisable(GL_BLEND);
+        draw_strokes(strokes_.id(), *ink_);
         end_pass("strokes");
     }
     // (d') The colour strokes of colour-pencil and brush, each in its pencil's colour: the
@@ -679,18 +682,8 @@ bool GpuRenderer::draw_window(const RenderOptions& picture_options, const ImageR
     if (draws_colour_strokes(picture_options.style)) {
         const float paper[4] = {1.0f, 1.0f, 1.0f, 1.0f};
         gl_->glClearNamedFramebufferfv(colour_ink_->framebuffer(), GL_COLOR, 0, paper);
-        colour_ink_->bind();
-        gl_->glEnable(GL_BLEND);
-        gl_->glBlendEquation(GL_MIN);
-        gl_->glUseProgram(colour_strokes_->id());
-        gl_->glBindTextureUnit(0, megapixels_->texture());
-        gl_->glBindTextureUnit(1, megapixels_->texture(1));
-        gl_->glBindTextureUnit(2, megapixels_->texture(2));
         gl_->glBindTextureUnit(3, surface_colour_target_->texture());
-        gl_->glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4,
-                                   megapixels_->width() * megapixels_->height() *
-                                       k_max_block_strokes);
-        gl_->glDisable(GL_BLEND);
+        draw_strokes(colour_strokes_->id(), *colour_ink_);
         end_pass("colour strokes");
     }
     // (e) Lines (--lines contour), from the pixel pass's surface texels.

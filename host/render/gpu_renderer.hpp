@@ -111,6 +111,10 @@ class GpuRenderer {
     /// u_a: the model's parameters of `options`, as many as the model has (at least one).
     std::vector<float> uniform_params(const RenderOptions& options) const;
 
+    /// Draws up to k_max_block_strokes stroke quads per block (stroke.vert) with `program` into
+    /// `target`, blended with GL_MIN, reading the mega-pixel target on units 0 to 2.
+    void draw_strokes(GLuint program, const host::FloatTarget& target) const;
+
     /// Draws a fullscreen triangle with `program` into `target`.
     void draw_fullscreen(GLuint program, const host::FloatTarget& target) const;
 
