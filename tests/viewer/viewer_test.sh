@@ -227,7 +227,7 @@ expect_failure() { # description, status, message (grep -E), then the arguments 
     check "$what says why" grep -Eq -- "$message" "$work/err.txt"
 }
 expect_failure "an unknown style" 2 \
-    "^hfsketch view: unknown --style 'crayon' \(one of shaded, silhouette, dither8, dither4, random, strokes\)$" \
+    "^hfsketch view: unknown --style 'crayon' \(one of shaded, silhouette, dither8, dither4, random, strokes, colour-pencil, watercolour, brush\)$" \
     "$sphere" --style crayon --frames 1
 expect_failure "a missing model" 2 "^hfsketch view: cannot open model file" \
     "$work/missing.hf" --frames 1
