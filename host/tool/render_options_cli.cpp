@@ -231,8 +231,10 @@ void add_render_options(CLI::App& command, RenderOptionArguments& arguments) {
                        "Perspective camera with this vertical field of view in degrees (0..180); "
                        "default: orthographic, as the paper");
     command
-        .add_option("--stroke-length", arguments.stroke_length,
-                    "Length of a pencil stroke in pixels (style strokes)")
+        .add_option(
+            "--stroke-length", arguments.stroke_length,
+            "Length of a pencil stroke in pixels (styles strokes and colour-pencil; a brush "
+            "stroke is 1.5 times as long)")
         ->capture_default_str();
     command
         .add_option("--stroke-direction", arguments.stroke_direction,
@@ -250,8 +252,10 @@ void add_render_options(CLI::App& command, RenderOptionArguments& arguments) {
                     "or surface (strokes on particles fixed in object space, owned by the block "
                     "they land in, so they move with the model; style strokes)")
         ->capture_default_str();
-    command.add_flag("--crosshatch", arguments.crosshatch,
-                     "Two strokes across the three of the darkest blocks (style strokes)");
+    command.add_flag(
+        "--crosshatch", arguments.crosshatch,
+        "Two strokes across the three of the darkest blocks (styles strokes and brush; "
+        "colour-pencil always has them)");
 }
 
 render::RenderOptions make_render_options(const RenderOptionArguments& arguments,
