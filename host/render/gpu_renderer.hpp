@@ -25,7 +25,9 @@ namespace hf::render {
 /// (styles dither8, dither4, random, strokes); (c) pixels: one ray per pixel into a W x H
 /// RGBA32F target of two attachments (grey and class, steps, field and interval evaluations;
 /// the surface texel: normal and t); (d) strokes: instanced quads, up to 3 per block, inked
-/// with GL_MIN blending into an R32F target (style strokes); (e) lines (--lines contour): the
+/// with GL_MIN blending into an R32F target (style strokes), and for colour-pencil and brush the
+/// same quads again in each stroke's colour, GL_MIN per channel into an RGBA32F target
+/// (docs/rendering.md, "Colour styles"); (e) lines (--lines contour): the
 /// line mask from the surface texels into an R32F target; (f) composite: the final grey into
 /// an R32F target. Every target stores the image's top row first; the targets of (a), (b) and
 /// (c) have two RGBA32F attachments each. Passes (a), (b) and (c) are one program
@@ -109,6 +111,10 @@ class GpuRenderer {
     /// u_a: the model's parameters of `options`, as many as the model has (at least one).
     std::vector<float> uniform_params(const RenderOptions& options) const;
 
+    /// Draws up to k_max_block_strokes stroke quads per block (stroke.vert) with `program` into
+    /// `target`, blended with GL_MIN, reading the mega-pixel target on units 0 to 2.
+    void draw_strokes(GLuint program, const host::FloatTarget& target) const;
+
     /// Draws a fullscreen triangle with `program` into `target`.
     void draw_fullscreen(GLuint program, const host::FloatTarget& target) const;
 
@@ -128,6 +134,8 @@ class GpuRenderer {
     /// in u_colour; and the colour pass (colour.frag).
     std::optional<host::GlProgram> surface_colour_;
     std::optional<host::GlProgram> colour_;
+    /// The colour stroke pass of colour-pencil and brush (stroke.vert, colour_stroke.frag).
+    std::optional<host::GlProgram> colour_strokes_;
     bool model_has_colour_ = false;
     host::GlVertexArray vertex_array_;
     /// trace.frag's RayProgress: rays of the last draw still cut short, and rays it got
@@ -157,6 +165,9 @@ class GpuRenderer {
     std::optional<host::FloatTarget> colour_target_;
     /// The surface colour pass's RGB and hit per pixel (made with colour_target_).
     std::optional<host::FloatTarget> surface_colour_target_;
+    /// The colour stroke pass's RGB ink per pixel, 1 where no stroke passed (made with
+    /// colour_target_).
+    std::optional<host::FloatTarget> colour_ink_;
     /// Draws of the pixel and of the mega-pixel pass in the last draw().
     int pixel_draws_ = 0;
     int megapixel_draws_ = 0;

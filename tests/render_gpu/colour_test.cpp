@@ -21,7 +21,7 @@
 #include "host/render/tiled_render.hpp"
 #include "tests/render/image_diff.hpp"
 #include "tests/render/render_test_util.hpp"
-#include "tests/render_gpu/colour_checks.hpp"
+#include "tests/render_gpu/colour_compare.hpp"
 #include "tests/render_gpu/gpu_test_util.hpp"
 
 namespace hf::render::test {
@@ -89,10 +89,7 @@ INSTANTIATE_TEST_SUITE_P(Styles, ColourMatchesCpu,
                          });
 
 TEST(Colour, RedSphereIsRedOnItsLitSide) {
-    const CompileResult model = compile_text_with_glsl(
-        "-- bbox: 1.2\nred_ball(x[3], a[1], s[3])\n{\n  array c[3];\n  c = [0, 0, 0];\n"
-        "  ball = hfSphere(x, c, 1);\n  dummy = hfA_SetColor(ball, s, 0.9, 0.05, 0.1);\n"
-        "  red_ball = ball;\n}\n");
+    const CompileResult model = compile_text_with_glsl(k_red_ball_source);
     const RenderOptions options = options_for(model, Style::Shaded, k_size);
     std::string error;
     const std::optional<RenderResult> gpu =

@@ -24,7 +24,7 @@
 #include "host/render/tiled_render.hpp"
 #include "host/render/watercolour.hpp"
 #include "tests/render/render_test_util.hpp"
-#include "tests/render_gpu/colour_checks.hpp"
+#include "tests/render_gpu/colour_compare.hpp"
 #include "tests/render_gpu/gpu_test_util.hpp"
 
 namespace hf::render::test {
@@ -107,9 +107,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(Watercolour, RedSphereIsRedOnItsLitSide) {
     const CompileResult model =
-        text_model("-- bbox: 1.2\nred_ball(x[3], a[1], s[3])\n{\n  array c[3];\n  c = [0, 0, 0];\n"
-                   "  ball = hfSphere(x, c, 1);\n  dummy = hfA_SetColor(ball, s, 0.9, 0.05, 0.1);\n"
-                   "  red_ball = ball;\n}\n");
+        text_model(k_red_ball_source);
     const RenderOptions options = options_for(model, Style::Watercolour, k_size);
     const RenderResult gpu = gpu_render(model, options);
     const RenderResult cpu = render_cpu(model, options);

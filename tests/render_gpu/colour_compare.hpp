@@ -1,5 +1,6 @@
 #pragma once
-// Measures of RGB pictures (RenderResult::colour, 3 bytes a pixel) for the colour tests.
+// Helpers of the colour render tests: a red model, per-channel differences of RGB pictures and
+// hues.
 
 #include <cmath>
 #include <cstdint>
@@ -7,6 +8,12 @@
 #include <vector>
 
 namespace hf::render::test {
+
+/// A sphere that hfA_SetColor makes red (0.9, 0.05, 0.1), bbox 1.2.
+inline constexpr const char* k_red_ball_source =
+    "-- bbox: 1.2\nred_ball(x[3], a[1], s[3])\n{\n  array c[3];\n  c = [0, 0, 0];\n"
+    "  ball = hfSphere(x, c, 1);\n  dummy = hfA_SetColor(ball, s, 0.9, 0.05, 0.1);\n"
+    "  red_ball = ball;\n}\n";
 
 /// Pixels whose R, G or B differ by more than `channel` (both pictures 3 bytes a pixel).
 inline long long colour_differences(const std::vector<std::uint8_t>& a,
