@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "host/render/brush.hpp"
+#include "host/render/colour.hpp"
 #include "host/render/pencil_colour.hpp"
 
 namespace hf::render {
@@ -57,6 +58,18 @@ glm::dvec3 line_local_colour(const ColourWindow& colours, glm::ivec2 pixel,
         }
     }
     return fallback;
+}
+
+BlockStrokes tinted_block_strokes(const MegaPixel& block, int bx, int by,
+                                  const RenderOptions& options, const ColourWindow& colours) {
+    BlockStrokes strokes = block_strokes(block, bx, by, options);
+    for (int k = 0; k < strokes.count; ++k) {
+        StrokeSegment& segment = strokes.segments[static_cast<std::size_t>(k)];
+        segment.pencil =
+            k_ink_shade * stroke_local_colour(colours, 0.5 * (segment.from + segment.to), bx, by,
+                                              uniform_colour(options));
+    }
+    return strokes;
 }
 
 BlockStrokes colour_block_strokes(const MegaPixel& block, int bx, int by,

@@ -51,6 +51,12 @@ glm::dvec3 stroke_local_colour(const ColourWindow& colours, glm::dvec2 mid, int 
 glm::dvec3 line_local_colour(const ColourWindow& colours, glm::ivec2 pixel,
                              const glm::dvec3& fallback);
 
+/// The strokes style's strokes of block (bx, by) of a model in colour, for --svg: block_strokes,
+/// each with the pencil its pixels are inked in (colour.hpp's k_ink_shade times
+/// stroke_local_colour, so that its stroke_rgb is the PNG's pixel_colour of its grey).
+BlockStrokes tinted_block_strokes(const MegaPixel& block, int bx, int by,
+                                  const RenderOptions& options, const ColourWindow& colours);
+
 /// The colour strokes of block (bx, by) of a picture of `options` (a colour stroke style):
 /// block_strokes of the grey pass's options, k_brush_length times as long for the brush, each
 /// with its pencil (pencil_colour of stroke_local_colour) and for the brush its shape.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -329,14 +330,17 @@ StrokeGrid window_strokes(const BlockGrid& grid, const ImageRegion& region,
 /// Pass "strokes": the segments of each block of the window (result.strokes keeps those of the
 /// blocks `region` owns, in block order), then their ink on every pixel of the region that is
 /// not background.
+/// With `tint` (a model in colour) the kept strokes carry the colour their ink is drawn in
+/// (tinted_block_strokes), for --svg.
 void stroke_pass(const RenderSetup& setup, const ImageRegion& region,
                  const hf::Evaluator& prototype, int threads, const BlockGrid& grid,
-                 RenderResult& result) {
+                 const ColourWindow* tint, RenderResult& result) {
     Clock::time_point start = Clock::now();
     const RenderOptions& options = setup.options_;
     const StrokeGrid strokes =
         window_strokes(grid, region, result.strokes, [&](const MegaPixel& block, int bx, int by) {
-            return block_strokes(block, bx, by, options);
+            return tint != nullptr ? tinted_block_strokes(block, bx, by, options, *tint)
+                                   : block_strokes(block, bx, by, options);
         });
     parallel_rows(region.height, threads, prototype, [&](hf::Evaluator&, int y) {
         for (int x = 0; x < region.width; ++x) {
@@ -591,7 +595,11 @@ RenderResult render_cpu(const CompileResult& model, const RenderOptions& picture
     result.stats.pixels = static_cast<long long>(region.pixel_count());
     result.stats.hits = std::count(result.hit_mask.begin(), result.hit_mask.end(), std::uint8_t{1});
     if (options.style == Style::Strokes) {
-        stroke_pass(setup, region, prototype, threads, grid, result);
+        std::optional<ColourWindow> tint;
+        if (in_colour && !draws_colour_strokes(picture_options.style)) {
+            tint = colour_window(picture_options, window, colours);
+        }
+        stroke_pass(setup, region, prototype, threads, grid, tint ? &*tint : nullptr, result);
     }
     if (draws_colour_strokes(picture_options.style)) {
         const std::vector<glm::dvec3> ink = colour_stroke_pass(

@@ -799,10 +799,12 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options,
             return std::nullopt;
         }
     }
-    // The colour strokes' pencils come from the surface colours, as stroke.vert takes them.
+    // The colour strokes' pencils come from the surface colours, as stroke.vert takes them; so
+    // do the --svg colours of the strokes style's strokes of a model in colour.
     const bool colour_strokes = draws_colour_strokes(options.style);
+    const bool tinted_strokes = in_colour && !colour_strokes && grey.style == Style::Strokes;
     ColourWindow surface_colours{window, glm::ivec2(options.width, options.height), {}};
-    if (colour_strokes) {
+    if (colour_strokes || tinted_strokes) {
         std::optional<std::vector<float>> texels = surface_colour_target_->read_back(error);
         if (!texels) {
             return std::nullopt;
@@ -876,8 +878,9 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options,
                     intervals);
             if (grey.style == Style::Strokes) {
                 const BlockStrokes strokes =
-                    colour_strokes ? colour_block_strokes(block, bx, by, options, surface_colours)
-                                   : block_strokes(block, bx, by, grey);
+                    colour_strokes   ? colour_block_strokes(block, bx, by, options, surface_colours)
+                    : tinted_strokes ? tinted_block_strokes(block, bx, by, grey, surface_colours)
+                                     : block_strokes(block, bx, by, grey);
                 result.strokes.insert(result.strokes.end(), strokes.segments.begin(),
                                       strokes.segments.begin() + strokes.count);
             }

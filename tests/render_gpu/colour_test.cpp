@@ -16,7 +16,10 @@
 
 #include <gtest/gtest.h>
 
+#include <glm/geometric.hpp>
+
 #include "host/cpu_reference/cpu_renderer.hpp"
+#include "host/render/colour.hpp"
 #include "host/render/renderer.hpp"
 #include "host/render/tiled_render.hpp"
 #include "tests/render/image_diff.hpp"
@@ -127,6 +130,39 @@ TEST(Colour, TilesGiveTheWholePicturesColours) {
     };
     ASSERT_TRUE(render_tiled(model, options, Backend::Gpu, GlApi::Egl, 37, output, error)) << error;
     EXPECT_EQ(tiled, whole->colour);
+}
+
+// The strokes style's strokes of a model with s carry the colour their ink is drawn in, so the
+// SVG's lines are the PNG's colours: every stroke of the red sphere has a pencil, at least 95%
+// of them the ink of its red, on the GPU and the CPU; a model without s keeps grey strokes.
+TEST(Colour, SvgStrokesOfAModelWithSAreInItsColours) {
+    const CompileResult model = compile_text_with_glsl(k_red_ball_source);
+    const RenderOptions options = options_for(model, Style::Strokes, k_size);
+    std::string error;
+    const std::optional<RenderResult> gpu =
+        render_model(model, options, Backend::Gpu, GlApi::Egl, error);
+    ASSERT_TRUE(gpu) << error;
+    const RenderResult cpu = render_cpu(model, options);
+    for (const RenderResult* result : {&*gpu, &cpu}) {
+        SCOPED_TRACE(result == &cpu ? "CPU" : "GPU");
+        ASSERT_GT(result->strokes.size(), 100u);
+        std::size_t red = 0;
+        for (const StrokeSegment& stroke : result->strokes) {
+            ASSERT_TRUE(stroke.pencil.has_value());
+            // The ink of the sphere's red, k_ink_shade (0.9, 0.05, 0.1); a stroke whose middle
+            // and block centre miss the sphere takes --colour's.
+            red += glm::distance(*stroke.pencil, k_ink_shade * glm::dvec3(0.9, 0.05, 0.1)) < 1e-6;
+        }
+        EXPECT_GE(static_cast<double>(red), 0.95 * static_cast<double>(result->strokes.size()));
+    }
+    const CompileResult grey = compile_with_glsl(std::string(HFSKETCH_MODELS_DIR) + "/sphere.hf");
+    const std::optional<RenderResult> plain =
+        render_model(grey, options_for(grey, Style::Strokes, 64), Backend::Gpu, GlApi::Egl, error);
+    ASSERT_TRUE(plain) << error;
+    ASSERT_FALSE(plain->strokes.empty());
+    for (const StrokeSegment& stroke : plain->strokes) {
+        EXPECT_FALSE(stroke.pencil.has_value());
+    }
 }
 
 TEST(Colour, AModelWithoutSHasNoColourPicture) {
