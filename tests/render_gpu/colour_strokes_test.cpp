@@ -46,9 +46,9 @@ void PrintTo(const ModelSize& model, std::ostream* out) {
 
 const ModelSize k_cases[] = {
     {HFSKETCH_MODELS_DIR "/sphere.hf", 160},
-    {HFSKETCH_MODELS_DIR "/chair.hf", 128},
-    {HFSKETCH_MODELS_DIR "/ant.hf", 72},
-    {HFSKETCH_MODELS_DIR "/tiger.hf", 56},
+    {HFSKETCH_MODELS_DIR "/chair.hf", 160},
+    {HFSKETCH_MODELS_DIR "/ant.hf", 160},
+    {HFSKETCH_MODELS_DIR "/tiger.hf", 160},
     {HFSKETCH_ATTRIBUTES_DIR "/coloured_toy.hf", 160},
     {HFSKETCH_ATTRIBUTES_DIR "/attribute_mix.hf", 96},
     {HFSKETCH_ATTRIBUTES_DIR "/callee_copy.hf", 96},
