@@ -101,12 +101,13 @@ for style in colour-pencil watercolour brush; do
     figure "$style: the still life (models/still_life.hf)" "colour_${style}_still_life.png" \
         models/still_life.hf --style "$style" --view 25,20
     figure "$style: chair" "colour_${style}_chair.png" models/chair.hf --style "$style" \
-        --colour '#a0522d'
-    figure "$style: ant" "colour_${style}_ant.png" models/ant.hf --style "$style" --colour '#8b4a22'
+        --colour 0.63,0.32,0.18
+    figure "$style: ant" "colour_${style}_ant.png" models/ant.hf --style "$style" \
+        --colour 0.55,0.29,0.13
     figure "$style: tiger" "colour_${style}_tiger.png" models/tiger.hf --style "$style" \
-        --colour '#e0872c'
+        --colour 0.88,0.53,0.17
     figure "$style: sample HyperFun model" "colour_${style}_sample.png" models/sample.hf \
-        --style "$style" --colour '#4a78b5'
+        --style "$style" --colour 0.29,0.47,0.71
 done
 # The ant's turntable: 12 frames, 30 degrees apart (strokes on surface particles).
 mkdir -p "$out/turntable"
