@@ -1,5 +1,7 @@
 #include "host/render/svg.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string_view>
@@ -118,17 +120,36 @@ std::string stroke_element(const StrokeSegment& stroke) {
            "\"/>\n";
 }
 
+/// The pen colour of `path` over a picture in colour: the mean RGB of the picture at the line
+/// pixels under its points (the colour the PNG draws that line in), black where none is inked.
+std::string path_colour(const LinePath& path, int width, int height,
+                        const std::vector<std::uint8_t>& line_ink,
+                        std::span<const std::uint8_t> picture) {
+    glm::dvec3 sum(0.0);
+    int count = 0;
+    for (const glm::dvec2& point : path.points) {
+        const int x = std::clamp(static_cast<int>(std::floor(point.x)), 0, width - 1);
+        const int y = std::clamp(static_cast<int>(std::floor(point.y)), 0, height - 1);
+        const std::size_t at = static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                               static_cast<std::size_t>(x);
+        if (at < line_ink.size() && line_ink[at] != 0 && 3 * at + 2 < picture.size()) {
+            sum += glm::dvec3(picture[3 * at], picture[3 * at + 1], picture[3 * at + 2]) / 255.0;
+            ++count;
+        }
+    }
+    return count > 0 ? rgb_text(sum / static_cast<double>(count)) : std::string("black");
+}
+
 } // namespace
 
-std::string render_svg(const RenderResult& result, bool watercolour) {
+std::string render_svg(const RenderResult& result, bool embed_picture) {
     return render_svg(result.image.width, result.image.height, result.strokes, result.line_ink,
-                      watercolour ? std::span<const std::uint8_t>(result.colour)
-                                  : std::span<const std::uint8_t>());
+                      result.colour, embed_picture);
 }
 
 std::string render_svg(int image_width, int image_height, const std::vector<StrokeSegment>& strokes,
                        const std::vector<std::uint8_t>& line_ink,
-                       std::span<const std::uint8_t> picture) {
+                       std::span<const std::uint8_t> picture, bool embed_picture) {
     const std::string width = std::to_string(image_width);
     const std::string height = std::to_string(image_height);
     std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
@@ -136,7 +157,7 @@ std::string render_svg(int image_width, int image_height, const std::vector<Stro
                       width + "\" height=\"" + height + "\" viewBox=\"0 0 " + width + " " + height +
                       "\">\n";
     svg += "<rect width=\"" + width + "\" height=\"" + height + "\" fill=\"white\"/>\n";
-    if (!picture.empty()) {
+    if (embed_picture && !picture.empty()) {
         svg += picture_image(image_width, image_height, picture);
     }
     svg += "<g stroke-width=\"1\" fill=\"none\">\n";
@@ -149,7 +170,12 @@ std::string render_svg(int image_width, int image_height, const std::vector<Stro
     svg += "<g stroke=\"black\" fill=\"none\" stroke-linecap=\"round\" "
            "stroke-linejoin=\"round\">\n";
     for (const LinePath& path : paths) {
-        svg += "<polyline stroke-width=\"" + number(path.width) + "\" points=\"";
+        svg += "<polyline ";
+        if (!picture.empty()) {
+            svg += "stroke=\"" + path_colour(path, image_width, image_height, line_ink, picture) +
+                   "\" ";
+        }
+        svg += "stroke-width=\"" + number(path.width) + "\" points=\"";
         for (std::size_t k = 0; k < path.points.size(); ++k) {
             svg += (k == 0 ? "" : " ") + number(path.points[k].x) + "," + number(path.points[k].y);
         }

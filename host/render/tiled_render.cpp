@@ -62,7 +62,7 @@ std::optional<TiledResult> draw_tiles(const RenderOptions& options, int tile_siz
             }
             add_region_stats(result.stats, part->stats);
         }
-        if (output.keep_svg_parts && options.style == Style::Watercolour) {
+        if (output.keep_svg_parts && channels == 3) {
             result.picture.insert(result.picture.end(), band.begin(), band.end());
         }
         if (!output.rows(band, error)) {

@@ -34,7 +34,8 @@ struct TiledOutput {
     /// returning false with an error stops the render.
     std::function<bool(std::span<const std::uint8_t> rows, std::string& error)> rows;
     /// Also keep the strokes and the line ink of the whole picture (for --svg): 1 byte a pixel;
-    /// in Style::Watercolour also the picture's RGB (the SVG embeds it): 3 bytes a pixel more.
+    /// for a picture in colour also its RGB (the pen paths' colours; watercolour's SVG embeds
+    /// it): 3 bytes a pixel more.
     bool keep_svg_parts = false;
 };
 
@@ -49,7 +50,7 @@ struct TiledResult {
     GlUsed gl;
     std::vector<StrokeSegment> strokes;
     std::vector<std::uint8_t> line_ink;
-    /// With keep_svg_parts in Style::Watercolour: the picture's RGB rows (render_svg's picture).
+    /// With keep_svg_parts for a picture in colour: its RGB rows (render_svg's picture).
     std::vector<std::uint8_t> picture;
 };
 

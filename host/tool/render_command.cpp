@@ -267,11 +267,12 @@ int run_render(const RenderArguments& arguments) {
         }
         // The SVG first: when the PNG then fails, the SVG is removed again if it is new.
         const bool svg_existed = !svg.empty() && std::filesystem::exists(svg);
-        if (!svg.empty() && !write_file_atomically(
-                                svg,
-                                render::render_svg(result->width, result->height, result->strokes,
-                                                   result->line_ink, result->picture),
-                                error)) {
+        if (!svg.empty() &&
+            !write_file_atomically(
+                svg,
+                render::render_svg(result->width, result->height, result->strokes, result->line_ink,
+                                   result->picture, options.style == render::Style::Watercolour),
+                error)) {
             return failed(error);
         }
         if (!png_file->commit(error)) {

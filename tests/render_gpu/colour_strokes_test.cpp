@@ -201,7 +201,8 @@ TEST(ColourStrokes, SameBytesTwiceAndTilesGiveTheWhole) {
                 render_tiled(model, options, backend, GlApi::Egl, 37, output, error);
             ASSERT_TRUE(result) << error;
             EXPECT_EQ(tiled, whole->colour) << style_name(style);
-            EXPECT_EQ(render_svg(result->width, result->height, result->strokes, result->line_ink),
+            EXPECT_EQ(render_svg(result->width, result->height, result->strokes, result->line_ink,
+                                 result->picture),
                       render_svg(*whole))
                 << style_name(style);
         }
@@ -259,8 +260,10 @@ TEST(ColourStrokes, SvgStrokesCarryTheirColours) {
     EXPECT_EQ(pencil_svg.find("<polygon"), std::string::npos);
     // The toy's red ball, green ring and blue-to-yellow block: strokes of unequal channels.
     int coloured = 0;
-    for (std::size_t at = pencil_svg.find("stroke=\"rgb("); at != std::string::npos;
-         at = pencil_svg.find("stroke=\"rgb(", at + 1)) {
+    for (std::size_t line = pencil_svg.find("<line "); line != std::string::npos;
+         line = pencil_svg.find("<line ", line + 1)) {
+        const std::size_t at = pencil_svg.find("stroke=\"rgb(", line);
+        ASSERT_NE(at, std::string::npos);
         int r = 0;
         int g = 0;
         int b = 0;

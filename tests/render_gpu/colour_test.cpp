@@ -21,6 +21,7 @@
 #include "host/cpu_reference/cpu_renderer.hpp"
 #include "host/render/colour.hpp"
 #include "host/render/renderer.hpp"
+#include "host/render/svg.hpp"
 #include "host/render/tiled_render.hpp"
 #include "tests/render/image_diff.hpp"
 #include "tests/render/render_test_util.hpp"
@@ -134,8 +135,10 @@ TEST(Colour, TilesGiveTheWholePicturesColours) {
 
 // The strokes style's strokes of a model with s carry the colour their ink is drawn in, so the
 // SVG's lines are the PNG's colours: every stroke of the red sphere has a pencil, at least 95%
-// of them the ink of its red, on the GPU and the CPU; a model without s keeps grey strokes.
-TEST(Colour, SvgStrokesOfAModelWithSAreInItsColours) {
+// of them the ink of its red, on the GPU and the CPU, and its pen paths are drawn in the colour
+// of the PNG's line pixels under them (red); a model without s keeps grey strokes and black
+// paths.
+TEST(Colour, SvgStrokesAndLinesOfAModelWithSAreInItsColours) {
     const CompileResult model = compile_text_with_glsl(k_red_ball_source);
     const RenderOptions options = options_for(model, Style::Strokes, k_size);
     std::string error;
@@ -154,6 +157,21 @@ TEST(Colour, SvgStrokesOfAModelWithSAreInItsColours) {
             red += glm::distance(*stroke.pencil, k_ink_shade * glm::dvec3(0.9, 0.05, 0.1)) < 1e-6;
         }
         EXPECT_GE(static_cast<double>(red), 0.95 * static_cast<double>(result->strokes.size()));
+        const std::string svg = render_svg(*result);
+        int paths = 0;
+        for (std::size_t at = svg.find("<polyline stroke=\"rgb("); at != std::string::npos;
+             at = svg.find("<polyline stroke=\"rgb(", at + 1)) {
+            int r = 0;
+            int g = 0;
+            int b = 0;
+            ASSERT_EQ(std::sscanf(svg.c_str() + at, "<polyline stroke=\"rgb(%d,%d,%d)", &r, &g, &b),
+                      3);
+            EXPECT_GT(r, g + 40);
+            EXPECT_GT(r, b + 40);
+            ++paths;
+        }
+        EXPECT_GE(paths, 1);
+        EXPECT_EQ(svg.find("<polyline stroke-width"), std::string::npos);
     }
     const CompileResult grey = compile_with_glsl(std::string(HFSKETCH_MODELS_DIR) + "/sphere.hf");
     const std::optional<RenderResult> plain =
@@ -163,6 +181,7 @@ TEST(Colour, SvgStrokesOfAModelWithSAreInItsColours) {
     for (const StrokeSegment& stroke : plain->strokes) {
         EXPECT_FALSE(stroke.pencil.has_value());
     }
+    EXPECT_EQ(render_svg(*plain).find("<polyline stroke=\""), std::string::npos);
 }
 
 TEST(Colour, AModelWithoutSHasNoColourPicture) {
