@@ -22,6 +22,8 @@ add_library(hf2glsl_core STATIC
     atomic_write.cpp
     builtins.cpp
     runtime.cpp
+    tape/tape.cpp
+    tape/point_evaluator.cpp
     ${HF2GLSL_LIBRARY_SOURCES})
 add_dependencies(hf2glsl_core hfsketch_glsl_embedded)
 target_compile_features(hf2glsl_core PUBLIC cxx_std_20)

@@ -1,0 +1,43 @@
+#pragma once
+// A tape's value at a point, in double, with the reference's run-time rules: the CPU twin of the
+// interpreter shader's point form (docs/tape.md).
+
+#include <span>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "hf2glsl/tape/tape.hpp"
+
+namespace hf::tape {
+
+/// Evaluates one tape at points. Keeps a register file: give each thread its own.
+class PointEvaluator {
+  public:
+    /// `tape` must outlive the evaluator.
+    explicit PointEvaluator(const Tape& tape);
+
+    /// The field at `p`; NaN when the evaluation fails (`last_error()` then says why).
+    double value(const glm::dvec3& p);
+
+    /// s[1], s[2], ... after the last value() call (empty when the tape has none).
+    std::span<const double> attributes() const { return attributes_; }
+
+    /// Message of the last failed evaluation (static text), nullptr when it succeeded.
+    const char* last_error() const { return last_error_; }
+
+    /// Every register after the last value() call (tests, the pruning's checks).
+    std::span<const double> registers() const { return registers_; }
+
+  private:
+    const Tape& tape_;
+    std::vector<double> registers_;
+    std::vector<double> attributes_;
+    const char* last_error_ = nullptr;
+};
+
+/// The value of one operation on `a`, `b`, `c` (unused operands ignored) as the point
+/// evaluator computes it; `error` receives its run-time error (static text), if any.
+double apply(Op op, double constant, double a, double b, double c, const char*& error);
+
+} // namespace hf::tape
