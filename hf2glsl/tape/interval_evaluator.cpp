@@ -1,0 +1,218 @@
+#include "hf2glsl/tape/interval_evaluator.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "hf2glsl/runtime.hpp"
+#include "hf2glsl/tape/builtin_ops.hpp"
+
+namespace hf::tape {
+
+namespace {
+
+constexpr Interval k_no_value{-k_inf, -k_inf};
+
+/// `op`'s bounds over operands a, b (their values' bounds); `status` as the interval forms
+/// report it (fail: the error hits every point, give_up: nothing known).
+Interval bound(const Instruction& in, Interval a, Interval b, IntervalStatus& status) {
+    switch (in.op) {
+    case Op::Constant:
+        return std::isnan(in.constant) ? k_unknown_interval : iv::point(in.constant);
+    case Op::Neg:
+        return iv::neg(a);
+    case Op::Not: {
+        const int truth = iv::truth(a);
+        return iv::truth_value(truth < 0 ? -1 : 1 - truth);
+    }
+    case Op::Square:
+        return iv::square(a);
+    case Op::RoundHalfUp:
+        return iv::round_half_up(a);
+    case Op::Add:
+        return iv::add(a, b);
+    case Op::Sub:
+        return iv::sub(a, b);
+    case Op::Mul:
+        return iv::mul(a, b);
+    case Op::Div:
+        return iv::divide(a, b, status);
+    case Op::Pow:
+        return iv::power(a, b, status);
+    case Op::Union:
+        return iv::set_union(a, b);
+    case Op::Intersection:
+        return iv::set_intersection(a, b);
+    case Op::Subtraction:
+        return iv::set_subtraction(a, b);
+    case Op::Less:
+        return iv::less(a, b);
+    case Op::LessEqual:
+        return iv::less_equal(a, b);
+    case Op::Equal:
+        return iv::equal(a, b);
+    case Op::NotEqual:
+        return iv::not_equal(a, b);
+    case Op::And:
+    case Op::Or: {
+        // As the tree evaluator: a side that decides alone (false for and, true for or) decides
+        // even when the other differs within the box.
+        const int l = iv::truth(a);
+        const int r = iv::truth(b);
+        const int deciding = in.op == Op::And ? 0 : 1;
+        if (l == deciding || r == deciding) {
+            return iv::truth_value(deciding);
+        }
+        return iv::truth_value(l < 0 || r < 0 ? -1 : 1 - deciding);
+    }
+    case Op::FailIf:
+        if (iv::truth(a) == 1) {
+            status.fail("a variable was read before it was assigned");
+        }
+        return iv::point(0.0);
+    default:
+        break;
+    }
+    const Builtin& builtin = *builtin_of(in.op);
+    const std::array<IntervalArg, 2> args{IntervalArg{a, nullptr, 0}, IntervalArg{b, nullptr, 0}};
+    return builtin.interval(std::span<const IntervalArg>(args.data(), builtin.params.size()),
+                            status);
+}
+
+/// Whether |v| < EPS is possible for some value of `v`.
+bool may_be_zero(Interval v) { return iv::truth(v) != 1; }
+
+/// ops::power's errors (a zero base to a power <= EPS, a negative whole power that underflows
+/// to 0, a negative base to a real power) are possible for some a, b of the intervals.
+bool power_may_fail(Interval a, Interval b) {
+    if (may_be_zero(a) && b.lo <= k_eps) {
+        return true;
+    }
+    if (!iv::is_point(b)) {
+        return !(a.lo >= k_eps && b.lo >= 0.0);
+    }
+    const double e = b.lo;
+    if (e - std::floor(e) >= k_eps) {
+        return a.lo < 0.0;
+    }
+    if (e >= 0.0) {
+        return false;
+    }
+    // |a| >= EPS here (else the first test held): the smallest |a| to the whole power |e| is the
+    // smallest magnitude of the power; far from 0 no rounding takes it there.
+    const double smallest = std::min(std::abs(a.lo), std::abs(a.hi));
+    return !(std::pow(smallest, ops::round_half_up(-e)) > 1e-290);
+}
+
+/// Whether `in`'s run-time error is possible for some operand values of the intervals.
+bool error_possible(const Instruction& in, Interval a, Interval b) {
+    switch (in.op) {
+    case Op::Sqrt:
+        return a.lo < 0.0;
+    case Op::Log:
+    case Op::Logd:
+        return !(a.lo > 0.0);
+    case Op::Tan:
+        return may_be_zero(iv::cos(a));
+    case Op::Asin:
+    case Op::Acos:
+        return a.lo < -1.0 || a.hi > 1.0;
+    case Op::Div:
+        return may_be_zero(b);
+    case Op::Pow:
+        return power_may_fail(a, b);
+    case Op::Mod: {
+        const Interval rounded = iv::round_half_up(b);
+        return rounded.lo <= 0.0 && rounded.hi >= 0.0;
+    }
+    case Op::FailIf:
+        return iv::truth(a) != 0;
+    default:
+        return false;
+    }
+}
+
+} // namespace
+
+int guard_truth(std::span<const RegisterBounds> registers, std::uint32_t guard) {
+    if (guard == k_none) {
+        return 1;
+    }
+    const RegisterBounds& g = registers[guard];
+    return g.no_value ? -1 : iv::truth(g.value);
+}
+
+IntervalEvaluator::IntervalEvaluator(const Tape& tape)
+    : tape_(tape), registers_(tape.instructions.size()) {}
+
+Interval IntervalEvaluator::interval(const glm::dvec3& lo, const glm::dvec3& hi) {
+    all_failed_ = false;
+    const RegisterBounds k_zero{iv::point(0.0), false, false, false};
+    const auto reg = [&](std::uint32_t r) { return r == k_none ? k_zero : registers_[r]; };
+    for (std::size_t i = 0; i < tape_.instructions.size(); ++i) {
+        const Instruction& in = tape_.instructions[i];
+        RegisterBounds out;
+        const RegisterBounds a = reg(in.a);
+        const RegisterBounds b = reg(in.b);
+        switch (in.op) {
+        case Op::X:
+            out.value = {lo.x, hi.x};
+            break;
+        case Op::Y:
+            out.value = {lo.y, hi.y};
+            break;
+        case Op::Z:
+            out.value = {lo.z, hi.z};
+            break;
+        case Op::Select: {
+            const RegisterBounds c = reg(in.c);
+            const int truth = a.no_value ? -1 : iv::truth(a.value);
+            if (a.no_value) {
+                out.no_value = true;
+            } else if (truth == 1 || c.no_value) {
+                out = b;
+            } else if (truth == 0 || b.no_value) {
+                out = c;
+            } else {
+                out.value = iv::hull(b.value, c.value);
+            }
+            out.may_fail = false;
+            out.surely_fails = false;
+            break;
+        }
+        default: {
+            const int operands = operand_count(in.op);
+            const bool reads_no_value =
+                (operands >= 1 && a.no_value) || (operands >= 2 && b.no_value);
+            IntervalStatus status;
+            if (!reads_no_value) {
+                out.value = bound(in, a.value, b.value, status);
+            }
+            out.no_value = reads_no_value || status.all_failed;
+            if (status.gave_up) {
+                out.value = k_unknown_interval;
+            }
+            if (can_fail(in.op)) {
+                const int guard = guard_truth(registers_, in.guard);
+                out.may_fail = guard != 0 && (reads_no_value || status.all_failed ||
+                                              error_possible(in, a.value, b.value));
+                out.surely_fails = guard == 1 && !reads_no_value && status.all_failed;
+            }
+        }
+        }
+        if (out.no_value) {
+            out.value = k_no_value;
+        } else if (std::isnan(out.value.lo) || std::isnan(out.value.hi)) {
+            out.value = k_unknown_interval;
+        }
+        all_failed_ = all_failed_ || out.surely_fails;
+        registers_[i] = out;
+    }
+    if (all_failed_ || registers_[tape_.field].no_value) {
+        all_failed_ = true;
+        return k_no_value;
+    }
+    return registers_[tape_.field].value;
+}
+
+} // namespace hf::tape

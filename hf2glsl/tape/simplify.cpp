@@ -1,0 +1,218 @@
+#include "hf2glsl/tape/simplify.hpp"
+
+namespace hf::tape {
+
+namespace {
+
+// Replacements that are no register of the original: the constants the result starts with.
+constexpr std::uint32_t k_minus_one = 0xFFFFFFF0u;
+constexpr std::uint32_t k_plus_one = 0xFFFFFFF1u;
+
+bool is_constant(std::uint32_t r) { return r == k_minus_one || r == k_plus_one; }
+
+} // namespace
+
+Simplifier::Simplifier(const Tape& tape)
+    : tape_(tape), evaluator_(tape), uses_(tape.instructions.size()),
+      replacement_(tape.instructions.size()), stays_(tape.instructions.size()),
+      renumbered_(tape.instructions.size()) {}
+
+void Simplifier::use(std::uint32_t r, Use how) {
+    Use& u = uses_[r];
+    u = u == Use::None || u == how ? how : Use::Value;
+}
+
+void Simplifier::decide(std::uint32_t i) {
+    const Instruction& in = tape_.instructions[i];
+    const std::span<const RegisterBounds> regs = evaluator_.registers();
+    const Use how = uses_[i];
+    const bool sign = how == Use::Sign || how == Use::SignPositive;
+    // In a sign use: the value is surely outside (< 0; <= 0 for SignPositive) or inside.
+    const auto negative = [](Interval v, Use h) {
+        return h == Use::Sign ? v.hi < 0.0 : v.hi <= 0.0;
+    };
+    const auto positive = [](Interval v, Use h) {
+        return h == Use::Sign ? v.lo >= 0.0 : v.lo > 0.0;
+    };
+    const Use flipped = how == Use::Sign ? Use::SignPositive : Use::Sign;
+    const Interval a = in.a == k_none ? Interval{} : regs[in.a].value;
+    const Interval b = in.b == k_none ? Interval{} : regs[in.b].value;
+    const auto replace = [&](std::uint32_t r) {
+        replacement_[i] = r;
+        if (!is_constant(r)) {
+            use(r, how);
+        }
+    };
+
+    replacement_[i] = i;
+    if (sign && negative(regs[i].value, how)) {
+        replace(k_minus_one);
+    } else if (sign && positive(regs[i].value, how)) {
+        replace(k_plus_one);
+    } else if (in.op == Op::Select) {
+        const int truth = regs[in.a].no_value ? -1 : iv::truth(regs[in.a].value);
+        if (truth == 1 || regs[in.c].no_value) {
+            replace(in.b);
+        } else if (truth == 0 || regs[in.b].no_value) {
+            replace(in.c);
+        }
+    } else if (sign && (in.op == Op::Union || in.op == Op::Max)) {
+        if (negative(b, how)) {
+            replace(in.a);
+        } else if (negative(a, how)) {
+            replace(in.b);
+        } else if (positive(a, how) || positive(b, how)) {
+            replace(k_plus_one);
+        }
+    } else if (sign && (in.op == Op::Intersection || in.op == Op::Min)) {
+        if (positive(b, how)) {
+            replace(in.a);
+        } else if (positive(a, how)) {
+            replace(in.b);
+        } else if (negative(a, how) || negative(b, how)) {
+            replace(k_minus_one);
+        }
+    } else if (sign && in.op == Op::Subtraction) {
+        // a \ b has the sign of min(a, -b); -b >= 0 is b <= 0, -b > 0 is b < 0.
+        if (negative(b, flipped)) {
+            replace(in.a);
+        } else if (negative(a, how) || positive(b, flipped)) {
+            replace(k_minus_one);
+        }
+    } else if (in.op == Op::Max && !sign) {
+        if (a.lo > b.hi) {
+            replace(in.a);
+        } else if (b.lo > a.hi) {
+            replace(in.b);
+        }
+    } else if (in.op == Op::Min && !sign) {
+        if (a.hi < b.lo) {
+            replace(in.a);
+        } else if (b.hi < a.lo) {
+            replace(in.b);
+        }
+    }
+
+    stays_[i] = replacement_[i] == i || regs[i].may_fail;
+    if (!stays_[i]) {
+        return;
+    }
+    // Only the operations whose sign is their operands' signs pass a sign use on; an
+    // instruction that stays for its failure only reads values.
+    const bool passes_sign = sign && replacement_[i] == i;
+    const auto read = [&](std::uint32_t r, Use h) { use(r, passes_sign ? h : Use::Value); };
+    switch (in.op) {
+    case Op::Union:
+    case Op::Intersection:
+    case Op::Max:
+    case Op::Min:
+        read(in.a, how);
+        read(in.b, how);
+        break;
+    case Op::Subtraction:
+        read(in.a, how);
+        read(in.b, flipped);
+        break;
+    case Op::Neg:
+        read(in.a, flipped);
+        break;
+    case Op::Select:
+        use(in.a, Use::Value);
+        read(in.b, how);
+        read(in.c, how);
+        break;
+    default: {
+        const std::uint32_t operands[3] = {in.a, in.b, in.c};
+        for (int k = 0; k < operand_count(in.op); ++k) {
+            use(operands[k], Use::Value);
+        }
+    }
+    }
+    if (regs[i].may_fail && guard_truth(regs, in.guard) < 0) {
+        use(in.guard, Use::Value);
+    }
+}
+
+const Tape& Simplifier::simplify(const glm::dvec3& lo, const glm::dvec3& hi) {
+    evaluator_.interval(lo, hi);
+    result_.instructions.clear();
+    result_.attributes.clear();
+    kept_ = 0;
+    if (evaluator_.all_failed()) {
+        result_.instructions.push_back({Op::Constant, k_none, k_none, k_none, k_none, -1.0});
+        result_.field = 0;
+        return result_;
+    }
+    const std::span<const RegisterBounds> regs = evaluator_.registers();
+    const std::size_t n = tape_.instructions.size();
+    std::fill(uses_.begin(), uses_.end(), Use::None);
+    use(tape_.field, Use::Sign);
+    for (std::size_t k = n; k-- > 0;) {
+        const auto i = static_cast<std::uint32_t>(k);
+        replacement_[i] = i;
+        stays_[i] = 0;
+        if (uses_[i] != Use::None || regs[i].may_fail) {
+            decide(i);
+        }
+    }
+    // Each replacement reads a register decided after it (a smaller one): resolve in order.
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const std::uint32_t r = replacement_[i];
+        if (r != i && !is_constant(r)) {
+            replacement_[i] = replacement_[r];
+        }
+    }
+
+    const auto resolved = [&](std::uint32_t r) { return r == k_none ? k_none : replacement_[r]; };
+    bool minus_one = resolved(tape_.field) == k_minus_one;
+    bool plus_one = resolved(tape_.field) == k_plus_one;
+    for (std::uint32_t i = 0; i < n; ++i) {
+        if (stays_[i]) {
+            const Instruction& in = tape_.instructions[i];
+            for (const std::uint32_t r : {in.a, in.b, in.c}) {
+                minus_one = minus_one || resolved(r) == k_minus_one;
+                plus_one = plus_one || resolved(r) == k_plus_one;
+            }
+        }
+    }
+    std::uint32_t next = 0;
+    const std::uint32_t minus_index = minus_one ? next++ : k_none;
+    const std::uint32_t plus_index = plus_one ? next++ : k_none;
+    if (minus_one) {
+        result_.instructions.push_back({Op::Constant, k_none, k_none, k_none, k_none, -1.0});
+    }
+    if (plus_one) {
+        result_.instructions.push_back({Op::Constant, k_none, k_none, k_none, k_none, 1.0});
+    }
+    const auto renumber = [&](std::uint32_t r) {
+        const std::uint32_t to = resolved(r);
+        return to == k_none        ? k_none
+               : to == k_minus_one ? minus_index
+               : to == k_plus_one  ? plus_index
+                                   : renumbered_[to];
+    };
+    for (std::uint32_t i = 0; i < n; ++i) {
+        if (!stays_[i]) {
+            continue;
+        }
+        Instruction in = tape_.instructions[i];
+        const int operands = operand_count(in.op);
+        in.a = operands >= 1 ? renumber(in.a) : k_none;
+        in.b = operands >= 2 ? renumber(in.b) : k_none;
+        in.c = operands >= 3 ? renumber(in.c) : k_none;
+        in.guard =
+            regs[i].may_fail && guard_truth(regs, in.guard) < 0 ? renumber(in.guard) : k_none;
+        renumbered_[i] = next++;
+        result_.instructions.push_back(in);
+        ++kept_;
+    }
+    result_.field = renumber(tape_.field);
+    return result_;
+}
+
+Tape simplify(const Tape& tape, const glm::dvec3& lo, const glm::dvec3& hi) {
+    Simplifier simplifier(tape);
+    return simplifier.simplify(lo, hi);
+}
+
+} // namespace hf::tape
