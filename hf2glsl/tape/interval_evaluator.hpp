@@ -29,8 +29,8 @@ struct RegisterBounds {
     /// The instruction can fail, its run-time error is possible at some point of the box and
     /// its guard is not surely false there: its failure may count (the pruning keeps it).
     bool may_fail = false;
-    /// Every point of the box fails here: the guard is surely true and the error hits every
-    /// point.
+    /// Every point of the box fails: the guard is surely true and the error hits every point
+    /// where the operands have values (the others fail where those are computed).
     bool surely_fails = false;
     /// No point of the box gives the register a value.
     bool no_value = false;
