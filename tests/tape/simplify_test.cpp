@@ -110,7 +110,10 @@ std::vector<SignCase> sign_cases() {
         // if (x > 0) u = 0.5 - sqrt(x - 0.5) else u = -1: fails for 0 < x < 0.5.
         TapeBuilder t;
         Spheres s(t);
-        const std::uint32_t spheres = s.chain(Op::Union, 30);
+        // The sphere of radius 0.9 holds boxes where the sqrt fails at some points only.
+        const std::uint32_t p[3] = {s.x(), s.y(), s.z()};
+        const std::uint32_t spheres =
+            t.op(Op::Union, s.chain(Op::Union, 30), t.sphere(p, glm::dvec3(0.0), 0.9));
         const std::uint32_t guard = t.op(Op::Less, t.constant(0.0), s.x());
         const std::uint32_t root =
             t.op(Op::Sqrt, t.op(Op::Sub, s.x(), t.constant(0.5)), k_none, k_none, guard);
@@ -128,14 +131,30 @@ std::vector<SignCase> sign_cases() {
         cases.push_back({"shared divisor", t.finish(t.op(Op::Union, spheres, quotient))});
     }
     {
-        // The coordinates themselves as operands: zeros on the boxes' faces (zero_boxes).
+        // y < 0 ? (x + 0.3) ^ 0.5 : sphere: the power is >= 0 where it has a value, a 1 in a
+        // sign use, that still fails for x < -0.3.
         TapeBuilder t;
-        Spheres s(t);
-        const std::uint32_t big = s.one(4.0);
-        const std::uint32_t minus = t.op(Op::Subtraction, big, s.x());
-        const std::uint32_t plus = t.op(Op::Union, s.one(), s.y());
-        const std::uint32_t both = t.op(Op::Intersection, t.op(Op::Max, minus, s.z()), big);
-        cases.push_back({"zeros", t.finish(t.op(Op::Union, t.op(Op::Min, both, plus), minus))});
+        const std::uint32_t p[3] = {t.x(), t.y(), t.z()};
+        const std::uint32_t root =
+            t.op(Op::Pow, t.op(Op::Add, p[0], t.constant(0.3)), t.constant(0.5));
+        const std::uint32_t sphere = t.sphere(p, glm::dvec3(0.0), 0.9);
+        const std::uint32_t condition = t.op(Op::Less, p[1], t.constant(0.0));
+        cases.push_back(
+            {"a power read for its sign", t.finish(t.op(Op::Select, condition, root, sphere))});
+    }
+    // A coordinate as an operand, 0 on the faces of the boxes of sign_boxes(): the sign of
+    // a \ x at x = 0 is a's (-0 >= 0), of a | x a's or 0's.
+    for (const Op op : {Op::Union, Op::Intersection, Op::Subtraction, Op::Max, Op::Min}) {
+        for (const double radius : {0.3, 3.0}) {
+            for (int axis = 0; axis < 3; ++axis) {
+                TapeBuilder t;
+                const std::uint32_t p[3] = {t.x(), t.y(), t.z()};
+                const std::uint32_t sphere = t.sphere(p, glm::dvec3(0.2, -0.1, 0.1), radius);
+                cases.push_back({std::string("zeros: ") + op_name(op) + " of a sphere of radius " +
+                                     std::to_string(radius) + " and axis " + std::to_string(axis),
+                                 t.finish(t.op(op, sphere, p[axis]))});
+            }
+        }
     }
     return cases;
 }
