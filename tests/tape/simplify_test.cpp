@@ -205,6 +205,7 @@ TEST(TapeSimplify, KeepsTheSignAtPointsAndOverSubBoxes) {
         SCOPED_TRACE(c.name);
         Simplifier simplifier(c.tape);
         PointEvaluator original(c.tape);
+        IntervalEvaluator whole(c.tape);
         test::HashStream hash(11);
         int sign_errors = 0;
         int interval_errors = 0;
@@ -227,6 +228,15 @@ TEST(TapeSimplify, KeepsTheSignAtPointsAndOverSubBoxes) {
             }
             for (const Box& sub : sub_boxes(box, hash)) {
                 const Interval r = intervals.interval(sub.lo, sub.hi);
+                const Interval o = whole.interval(sub.lo, sub.hi);
+                if (!whole.all_failed() &&
+                    ((r.hi < 0.0 && o.lo >= 0.0) || (r.lo >= 0.0 && o.hi < 0.0))) {
+                    if (interval_errors++ == 0 && first.empty()) {
+                        first = "sub-box interval [" + std::to_string(r.lo) + ", " +
+                                std::to_string(r.hi) + "] against the original's [" +
+                                std::to_string(o.lo) + ", " + std::to_string(o.hi) + "]";
+                    }
+                }
                 for (const glm::dvec3& p : test::box_samples(sub, 4, hash)) {
                     const double v = original.value(p);
                     const bool failed = original.last_error() != nullptr || std::isnan(v);
@@ -322,17 +332,31 @@ TEST(TapeSimplify, TimePerBoxOnAUnionOf100Spheres) {
         sum += evaluator.interval(box.lo, box.hi).hi;
     }
     const auto t1 = std::chrono::steady_clock::now();
+    double sub_seconds = 0.0;
     for (const Box& box : boxes) {
-        kept += simplifier.simplify(box.lo, box.hi).instructions.size();
+        const Tape& simplified = simplifier.simplify(box.lo, box.hi);
+        kept += simplified.instructions.size();
+        // The simplified tape over the box's eight octants, as a tile's sub-boxes would be.
+        IntervalEvaluator short_evaluator(simplified);
+        const glm::dvec3 half = 0.5 * (box.hi - box.lo);
+        const auto s0 = std::chrono::steady_clock::now();
+        for (int k = 0; k < 8; ++k) {
+            const glm::dvec3 lo = box.lo + glm::dvec3(k & 1, k >> 1 & 1, k >> 2 & 1) * half;
+            sum += short_evaluator.interval(lo, lo + half).hi;
+        }
+        sub_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
     }
     const auto t2 = std::chrono::steady_clock::now();
     const auto us = [&](auto d) {
         return std::chrono::duration<double, std::micro>(d).count() / boxes.size();
     };
     std::printf("100-sphere union (%zu instructions), boxes 0.2 wide: interval() %.2f us, "
-                "simplify() %.2f us a box, %.1f instructions kept on average\n",
-                tape.instructions.size(), us(t1 - t0), us(t2 - t1),
-                static_cast<double>(kept) / boxes.size());
+                "simplify() %.2f us a box (%.2f us with 8 octants' intervals of the result), "
+                "%.1f instructions kept on average; an octant's interval() on the result "
+                "%.3f us\n",
+                tape.instructions.size(), us(t1 - t0),
+                us(t2 - t1) - 1e6 * sub_seconds / boxes.size(), us(t2 - t1),
+                static_cast<double>(kept) / boxes.size(), 1e6 * sub_seconds / (8.0 * boxes.size()));
     EXPECT_FALSE(std::isnan(sum));
 }
 
