@@ -176,6 +176,7 @@ Interval IntervalEvaluator::interval(const glm::dvec3& lo, const glm::dvec3& hi)
             } else {
                 out.value = iv::hull(b.value, c.value);
             }
+            out.may_err = false;
             out.may_fail = false;
             out.surely_fails = false;
             break;
@@ -194,8 +195,9 @@ Interval IntervalEvaluator::interval(const glm::dvec3& lo, const glm::dvec3& hi)
             }
             if (can_fail(in.op)) {
                 const int guard = guard_truth(registers_, in.guard);
-                out.may_fail = guard != 0 && (reads_no_value || status.all_failed ||
-                                              error_possible(in, a.value, b.value));
+                out.may_err =
+                    reads_no_value || status.all_failed || error_possible(in, a.value, b.value);
+                out.may_fail = out.may_err && guard != 0;
                 out.surely_fails = guard == 1 && !reads_no_value && status.all_failed;
             }
         }

@@ -26,8 +26,11 @@ struct RegisterBounds {
     /// Holds the register's value at every point of the box where it has one; unknown
     /// (-inf, inf) when nothing is known, (-inf, -inf) when `no_value`.
     Interval value = k_unknown_interval;
-    /// The instruction can fail, its run-time error is possible at some point of the box and
-    /// its guard is not surely false there: its failure may count (the pruning keeps it).
+    /// The instruction can fail and its run-time error is possible at some point of the box
+    /// (whatever its guard).
+    bool may_err = false;
+    /// `may_err` and the guard is not surely false: its failure may count (the pruning keeps
+    /// the instruction).
     bool may_fail = false;
     /// Every point of the box fails: the guard is surely true and the error hits every point
     /// where the operands have values (the others fail where those are computed).

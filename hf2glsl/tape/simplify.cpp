@@ -10,6 +10,12 @@ constexpr std::uint32_t k_plus_one = 0xFFFFFFF1u;
 
 bool is_constant(std::uint32_t r) { return r == k_minus_one || r == k_plus_one; }
 
+// An instruction whose error is possible keeps a guard that is not surely true, even a surely
+// false one (it may stay for its value: without the guard its error would count).
+bool keeps_guard(std::span<const RegisterBounds> regs, std::uint32_t i, std::uint32_t guard) {
+    return regs[i].may_err && guard != k_none && guard_truth(regs, guard) != 1;
+}
+
 } // namespace
 
 Simplifier::Simplifier(const Tape& tape)
@@ -128,7 +134,7 @@ void Simplifier::decide(std::uint32_t i) {
         }
     }
     }
-    if (regs[i].may_fail && guard_truth(regs, in.guard) < 0) {
+    if (keeps_guard(regs, i, in.guard)) {
         use(in.guard, Use::Value);
     }
 }
@@ -200,8 +206,7 @@ const Tape& Simplifier::simplify(const glm::dvec3& lo, const glm::dvec3& hi) {
         in.a = operands >= 1 ? renumber(in.a) : k_none;
         in.b = operands >= 2 ? renumber(in.b) : k_none;
         in.c = operands >= 3 ? renumber(in.c) : k_none;
-        in.guard =
-            regs[i].may_fail && guard_truth(regs, in.guard) < 0 ? renumber(in.guard) : k_none;
+        in.guard = keeps_guard(regs, i, in.guard) ? renumber(in.guard) : k_none;
         renumbered_[i] = next++;
         result_.instructions.push_back(in);
         ++kept_;

@@ -311,6 +311,31 @@ TEST(TapeSimplify, KeepsAFailureThatMayCountAndDropsAGuardThatIsDecided) {
     }
 }
 
+TEST(TapeSimplify, AnErrorThatIsPossibleKeepsItsFalseGuard) {
+    // sphere - 0 * sqrt(y) under the guard x < -5, false in the box, where y < 0 at some points:
+    // the sqrt stays for its value and keeps its guard (without it, it would fail for y < 0). The
+    // lowering gives no such tape (its guarded values reach the field only through the Select
+    // of their condition, which is decided here); the guard is kept all the same.
+    TapeBuilder t;
+    const std::uint32_t p[3] = {t.x(), t.y(), t.z()};
+    const std::uint32_t guard = t.op(Op::Less, p[0], t.constant(-5.0));
+    const std::uint32_t root = t.op(Op::Sqrt, p[1], k_none, k_none, guard);
+    const std::uint32_t sphere = t.sphere(p, glm::dvec3(0.0), 0.9);
+    const Tape tape = t.finish(t.op(Op::Sub, sphere, t.op(Op::Mul, t.constant(0.0), root)));
+    const Tape simplified = simplify(tape, glm::dvec3(-1.0), glm::dvec3(1.0));
+    bool guarded = false;
+    for (const Instruction& in : simplified.instructions) {
+        guarded = guarded || (in.op == Op::Sqrt && in.guard != k_none);
+    }
+    EXPECT_TRUE(guarded) << dump(simplified);
+    PointEvaluator original(tape);
+    PointEvaluator points(simplified);
+    test::HashStream hash(4);
+    for (const glm::dvec3& q : test::box_samples({glm::dvec3(-1.0), glm::dvec3(1.0)}, 32, hash)) {
+        EXPECT_EQ(inside(original, q), inside(points, q)) << q.x << " " << q.y << " " << q.z;
+    }
+}
+
 TEST(TapeSimplify, TimePerBoxOnAUnionOf100Spheres) {
     const Tape tape = grid_union(nullptr);
     Bbox region;
