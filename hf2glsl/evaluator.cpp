@@ -122,10 +122,8 @@ struct IntervalDomain {
         case UnaryOp::Minus:
         case UnaryOp::Negate:
             return iv::neg(value);
-        case UnaryOp::Not: {
-            const int truth = iv::truth(value);
-            return iv::truth_value(truth < 0 ? -1 : 1 - truth);
-        }
+        case UnaryOp::Not:
+            return iv::logical_not(value);
         }
         return value;
     }
@@ -162,18 +160,9 @@ struct IntervalDomain {
         case BinaryOp::NotEqual:
             return iv::not_equal(left, right);
         case BinaryOp::And:
-        case BinaryOp::Or: {
-            const int l = iv::truth(left);
-            const int r = iv::truth(right);
-            const bool is_and = op == BinaryOp::And;
-            // A side that decides alone (false for and, true for or) decides even when the
-            // other side differs within the box.
-            const int deciding = is_and ? 0 : 1;
-            if (l == deciding || r == deciding) {
-                return iv::truth_value(deciding);
-            }
-            return iv::truth_value(l < 0 || r < 0 ? -1 : 1 - deciding);
-        }
+            return iv::logical_and(left, right);
+        case BinaryOp::Or:
+            return iv::logical_or(left, right);
         }
         return k_unknown_interval;
     }

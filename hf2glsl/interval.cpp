@@ -1,4 +1,5 @@
-// Interval twins of the run-time rules (hf2glsl/runtime.cpp). Twin: glsl/library/interval_core.glsl.
+// Interval twins of the run-time rules (hf2glsl/runtime.cpp). Twin:
+// glsl/library/interval_core.glsl.
 
 #include "hf2glsl/interval.hpp"
 
@@ -262,6 +263,29 @@ int truth(Interval v) {
 Interval truth_value(int truth) {
     return truth < 0 ? Interval{0.0, 1.0} : point(truth > 0 ? 1.0 : 0.0);
 }
+
+Interval logical_not(Interval a) {
+    const int t = truth(a);
+    return truth_value(t < 0 ? -1 : 1 - t);
+}
+
+namespace {
+
+/// And (deciding 0) or or (deciding 1).
+Interval logical(Interval a, Interval b, int deciding) {
+    const int l = truth(a);
+    const int r = truth(b);
+    if (l == deciding || r == deciding) {
+        return truth_value(deciding);
+    }
+    return truth_value(l < 0 || r < 0 ? -1 : 1 - deciding);
+}
+
+} // namespace
+
+Interval logical_and(Interval a, Interval b) { return logical(a, b, 0); }
+
+Interval logical_or(Interval a, Interval b) { return logical(a, b, 1); }
 
 Interval less(Interval a, Interval b) {
     return truth_value(a.hi < b.lo ? 1 : (a.lo >= b.hi ? 0 : -1));

@@ -91,6 +91,12 @@ Interval round_half_up(Interval a);
 int truth(Interval v);
 /// A relational or logical result: [1, 1], [0, 0] or [0, 1].
 Interval truth_value(int truth);
+/// HyperFun's ~ (1 where a is false): [1, 1], [0, 0] or [0, 1].
+Interval logical_not(Interval a);
+/// HyperFun's && and || (1 or 0): a side that decides alone (false for and, true for or)
+/// decides even when the other differs within the box.
+Interval logical_and(Interval a, Interval b);
+Interval logical_or(Interval a, Interval b);
 Interval less(Interval a, Interval b);
 Interval less_equal(Interval a, Interval b);
 Interval equal(Interval a, Interval b);

@@ -21,10 +21,8 @@ Interval bound(const Instruction& in, Interval a, Interval b, IntervalStatus& st
         return std::isnan(in.constant) ? k_unknown_interval : iv::point(in.constant);
     case Op::Neg:
         return iv::neg(a);
-    case Op::Not: {
-        const int truth = iv::truth(a);
-        return iv::truth_value(truth < 0 ? -1 : 1 - truth);
-    }
+    case Op::Not:
+        return iv::logical_not(a);
     case Op::Square:
         return iv::square(a);
     case Op::RoundHalfUp:
@@ -54,17 +52,9 @@ Interval bound(const Instruction& in, Interval a, Interval b, IntervalStatus& st
     case Op::NotEqual:
         return iv::not_equal(a, b);
     case Op::And:
-    case Op::Or: {
-        // As the tree evaluator: a side that decides alone (false for and, true for or) decides
-        // even when the other differs within the box.
-        const int l = iv::truth(a);
-        const int r = iv::truth(b);
-        const int deciding = in.op == Op::And ? 0 : 1;
-        if (l == deciding || r == deciding) {
-            return iv::truth_value(deciding);
-        }
-        return iv::truth_value(l < 0 || r < 0 ? -1 : 1 - deciding);
-    }
+        return iv::logical_and(a, b);
+    case Op::Or:
+        return iv::logical_or(a, b);
     case Op::FailIf:
         if (iv::truth(a) == 1) {
             status.fail("a variable was read before it was assigned");
