@@ -12,12 +12,12 @@
 #include "hf2glsl/tape/interval_evaluator.hpp"
 #include "hf2glsl/tape/point_evaluator.hpp"
 #include "tests/interval/boxes.hpp"
-#include "tests/tape/tape_builder.hpp"
+#include "tests/tape/hand_tape.hpp"
 
 namespace hf::tape {
 namespace {
 
-using test::TapeBuilder;
+using test::HandTape;
 
 struct OpCase {
     std::string name;
@@ -33,8 +33,7 @@ constexpr Op k_ops[] = {
 };
 
 /// `op` reading the first of `args` it needs.
-std::uint32_t operation(TapeBuilder& t, Op op, const std::uint32_t (&args)[3],
-                        std::uint32_t guard) {
+std::uint32_t operation(HandTape& t, Op op, const std::uint32_t (&args)[3], std::uint32_t guard) {
     const int n = operand_count(op);
     return t.op(op, n >= 1 ? args[0] : k_none, n >= 2 ? args[1] : k_none, n >= 3 ? args[2] : k_none,
                 guard);
@@ -44,7 +43,7 @@ std::uint32_t operation(TapeBuilder& t, Op op, const std::uint32_t (&args)[3],
 enum class Operands { Coordinates, Difference, ConstantSecond };
 
 Tape unguarded(Op op, Operands operands, double constant) {
-    TapeBuilder t;
+    HandTape t;
     const std::uint32_t p[3] = {t.x(), t.y(), t.z()};
     std::uint32_t args[3] = {p[0], p[1], p[2]};
     if (operands == Operands::Difference) {
@@ -60,7 +59,7 @@ Tape unguarded(Op op, Operands operands, double constant) {
 
 /// `op` under the path condition z > 0 (and y < 1 nested), joined with 0.5 by a Select.
 Tape guarded(Op op, bool nested) {
-    TapeBuilder t;
+    HandTape t;
     const std::uint32_t p[3] = {t.x(), t.y(), t.z()};
     std::uint32_t guard = t.op(Op::Less, t.constant(0.0), p[2]);
     if (nested) {
@@ -183,7 +182,7 @@ TEST(TapeInterval, EveryOperationHasACase) {
 }
 
 TEST(TapeInterval, AGiveUpIsUnknownForItsRegisterOnly) {
-    TapeBuilder t;
+    HandTape t;
     const std::uint32_t x = t.x();
     const std::uint32_t y = t.y();
     const std::uint32_t power = t.op(Op::Pow, x, y); // a varying exponent: the form gives up
@@ -202,7 +201,7 @@ TEST(TapeInterval, AGiveUpIsUnknownForItsRegisterOnly) {
 }
 
 TEST(TapeInterval, ABoxWhereEveryPointFails) {
-    TapeBuilder t;
+    HandTape t;
     const std::uint32_t x = t.x();
     const std::uint32_t root = t.op(Op::Sqrt, t.op(Op::Sub, x, t.constant(10.0)));
     const Tape tape = t.finish(t.op(Op::Add, root, t.constant(1.0)));
@@ -221,7 +220,7 @@ TEST(TapeInterval, ABoxWhereEveryPointFails) {
 
 TEST(TapeInterval, AGuardedFailureCountsOnlyWhereItsGuardMayHold) {
     // if (x > 2) v = sqrt(x - 5) else v = -1: over x in [0, 1] the guard is false.
-    TapeBuilder t;
+    HandTape t;
     const std::uint32_t x = t.x();
     const std::uint32_t guard = t.op(Op::Less, t.constant(2.0), x);
     const std::uint32_t root =
@@ -244,7 +243,7 @@ TEST(TapeInterval, AGuardedFailureCountsOnlyWhereItsGuardMayHold) {
 }
 
 TEST(TapeInterval, ASelectTakesTheDecidedOperandElseTheHull) {
-    TapeBuilder t;
+    HandTape t;
     const std::uint32_t x = t.x();
     const std::uint32_t condition = t.op(Op::Less, x, t.constant(0.0));
     const Tape tape =

@@ -15,18 +15,18 @@
 #include "hf2glsl/tape/point_evaluator.hpp"
 #include "hf2glsl/tape/simplify.hpp"
 #include "tests/interval/boxes.hpp"
-#include "tests/tape/tape_builder.hpp"
+#include "tests/tape/hand_tape.hpp"
 
 namespace hf::tape {
 namespace {
 
 using test::Box;
-using test::TapeBuilder;
+using test::HandTape;
 
 /// Spheres of a tape under construction: hashed centres in [-1, 1]^3, radii in [0.1, 0.3].
 class Spheres {
   public:
-    explicit Spheres(TapeBuilder& t) : t_(t), p_{t.x(), t.y(), t.z()}, hash_(3) {}
+    explicit Spheres(HandTape& t) : t_(t), p_{t.x(), t.y(), t.z()}, hash_(3) {}
     std::uint32_t one(double radius_scale = 1.0) {
         const glm::dvec3 c(2.0 * hash_.next() - 1.0, 2.0 * hash_.next() - 1.0,
                            2.0 * hash_.next() - 1.0);
@@ -45,7 +45,7 @@ class Spheres {
     std::uint32_t z() const { return p_[2]; }
 
   private:
-    TapeBuilder& t_;
+    HandTape& t_;
     std::uint32_t p_[3];
     test::HashStream hash_;
 };
@@ -53,7 +53,7 @@ class Spheres {
 /// The union of 100 spheres of radius 0.15 to 0.23 on a 5 x 5 x 4 grid 0.5 apart (none meet);
 /// `centres` receives their centres.
 Tape grid_union(std::vector<glm::dvec3>* centres) {
-    TapeBuilder t;
+    HandTape t;
     const std::uint32_t p[3] = {t.x(), t.y(), t.z()};
     test::HashStream hash(5);
     std::vector<std::uint32_t> parts;
@@ -76,13 +76,13 @@ std::vector<SignCase> sign_cases() {
     std::vector<SignCase> cases;
     cases.push_back({"grid union", grid_union(nullptr)});
     {
-        TapeBuilder t;
+        HandTape t;
         Spheres s(t);
         cases.push_back({"random union", t.finish(s.chain(Op::Union, 100))});
     }
     {
         // ((A | ...) \ (B | ...)) & C, max'd with a min of two.
-        TapeBuilder t;
+        HandTape t;
         Spheres s(t);
         const std::uint32_t a = s.chain(Op::Union, 20, 2.0);
         const std::uint32_t b = s.chain(Op::Union, 10);
@@ -91,7 +91,7 @@ std::vector<SignCase> sign_cases() {
         cases.push_back({"nested", t.finish(t.op(Op::Max, cut, pair))});
     }
     {
-        TapeBuilder t;
+        HandTape t;
         Spheres s(t);
         const std::uint32_t left = s.chain(Op::Union, 30);
         const std::uint32_t right = s.chain(Op::Intersection, 5, 6.0);
@@ -100,7 +100,7 @@ std::vector<SignCase> sign_cases() {
     }
     {
         // a \ (-b) is a & b: the subtrahend's negation flips its sign use back.
-        TapeBuilder t;
+        HandTape t;
         Spheres s(t);
         const std::uint32_t a = s.chain(Op::Union, 20, 2.0);
         const std::uint32_t b = t.op(Op::Neg, s.chain(Op::Union, 20, 2.0));
@@ -108,7 +108,7 @@ std::vector<SignCase> sign_cases() {
     }
     {
         // if (x > 0) u = 0.5 - sqrt(x - 0.5) else u = -1: fails for 0 < x < 0.5.
-        TapeBuilder t;
+        HandTape t;
         Spheres s(t);
         // The sphere of radius 0.9 holds boxes where the sqrt fails at some points only.
         const std::uint32_t p[3] = {s.x(), s.y(), s.z()};
@@ -123,7 +123,7 @@ std::vector<SignCase> sign_cases() {
     }
     {
         // A sphere read by a union and as a divisor (fails within EPS of its surface).
-        TapeBuilder t;
+        HandTape t;
         Spheres s(t);
         const std::uint32_t shared = s.one(3.0);
         const std::uint32_t spheres = t.op(Op::Union, s.chain(Op::Union, 20), shared);
@@ -133,7 +133,7 @@ std::vector<SignCase> sign_cases() {
     {
         // y < 0 ? (x + 0.3) ^ 0.5 : sphere: the power is >= 0 where it has a value, a 1 in a
         // sign use, that still fails for x < -0.3.
-        TapeBuilder t;
+        HandTape t;
         const std::uint32_t p[3] = {t.x(), t.y(), t.z()};
         const std::uint32_t root =
             t.op(Op::Pow, t.op(Op::Add, p[0], t.constant(0.3)), t.constant(0.5));
@@ -147,7 +147,7 @@ std::vector<SignCase> sign_cases() {
     for (const Op op : {Op::Union, Op::Intersection, Op::Subtraction, Op::Max, Op::Min}) {
         for (const double radius : {0.3, 3.0}) {
             for (int axis = 0; axis < 3; ++axis) {
-                TapeBuilder t;
+                HandTape t;
                 const std::uint32_t p[3] = {t.x(), t.y(), t.z()};
                 const std::uint32_t sphere = t.sphere(p, glm::dvec3(0.2, -0.1, 0.1), radius);
                 cases.push_back({std::string("zeros: ") + op_name(op) + " of a sphere of radius " +
@@ -282,7 +282,7 @@ TEST(TapeSimplify, KeepsAFailureThatMayCountAndDropsAGuardThatIsDecided) {
     // union(sphere, if (x > 0) sqrt(x - 0.5) - 2 else -1): over x in [0.1, 0.3] the guard is
     // true and sqrt fails everywhere; over x in [-1, -0.5] it is false; over [0.6, 0.9] the
     // sqrt cannot fail, the branch is below 0 and the sphere alone is left.
-    TapeBuilder t;
+    HandTape t;
     Spheres s(t);
     const std::uint32_t sphere = s.one(10.0);
     const std::uint32_t guard = t.op(Op::Less, t.constant(0.0), s.x());
@@ -316,7 +316,7 @@ TEST(TapeSimplify, AnErrorThatIsPossibleKeepsItsFalseGuard) {
     // the sqrt stays for its value and keeps its guard (without it, it would fail for y < 0). The
     // lowering gives no such tape (its guarded values reach the field only through the Select
     // of their condition, which is decided here); the guard is kept all the same.
-    TapeBuilder t;
+    HandTape t;
     const std::uint32_t p[3] = {t.x(), t.y(), t.z()};
     const std::uint32_t guard = t.op(Op::Less, p[0], t.constant(-5.0));
     const std::uint32_t root = t.op(Op::Sqrt, p[1], k_none, k_none, guard);

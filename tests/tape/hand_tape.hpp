@@ -11,8 +11,9 @@
 
 namespace hf::test {
 
-/// Appends instructions to one tape; each call returns the new register.
-class TapeBuilder {
+/// Appends instructions to one tape as written (no folding, no sharing); each call returns the
+/// new register.
+class HandTape {
   public:
     std::uint32_t constant(double v) {
         tape::Instruction in;
