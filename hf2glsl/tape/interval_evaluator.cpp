@@ -15,7 +15,8 @@ constexpr Interval k_no_value{-k_inf, -k_inf};
 
 /// `op`'s bounds over operands a, b (their values' bounds); `status` as the interval forms
 /// report it (fail: the error hits every point, give_up: nothing known).
-Interval bound(const Instruction& in, Interval a, Interval b, IntervalStatus& status) {
+Interval bound(const Instruction& in, const Builtin* builtin, Interval a, Interval b,
+               IntervalStatus& status) {
     switch (in.op) {
     case Op::Constant:
         return std::isnan(in.constant) ? k_unknown_interval : iv::point(in.constant);
@@ -63,10 +64,9 @@ Interval bound(const Instruction& in, Interval a, Interval b, IntervalStatus& st
     default:
         break;
     }
-    const Builtin& builtin = *builtin_of(in.op);
     const std::array<IntervalArg, 2> args{IntervalArg{a, nullptr, 0}, IntervalArg{b, nullptr, 0}};
-    return builtin.interval(std::span<const IntervalArg>(args.data(), builtin.params.size()),
-                            status);
+    return builtin->interval(std::span<const IntervalArg>(args.data(), builtin->params.size()),
+                             status);
 }
 
 /// Whether |v| < EPS is possible for some value of `v`.
@@ -133,17 +133,27 @@ int guard_truth(std::span<const RegisterBounds> registers, std::uint32_t guard) 
 }
 
 IntervalEvaluator::IntervalEvaluator(const Tape& tape)
-    : tape_(tape), registers_(tape.instructions.size()) {}
+    : tape_(tape), registers_(tape.instructions.size()) {
+    // The operations' table rows once, not per box (8% of the instructions executed on the
+    // 100-sphere union, callgrind).
+    for (const Instruction& in : tape.instructions) {
+        steps_.push_back(
+            {builtin_of(in.op), static_cast<std::uint8_t>(operand_count(in.op)), can_fail(in.op)});
+    }
+}
 
 Interval IntervalEvaluator::interval(const glm::dvec3& lo, const glm::dvec3& hi) {
     all_failed_ = false;
-    const RegisterBounds k_zero{iv::point(0.0), false, false, false};
-    const auto reg = [&](std::uint32_t r) { return r == k_none ? k_zero : registers_[r]; };
+    static const RegisterBounds k_zero{iv::point(0.0)};
+    const auto reg = [&](std::uint32_t r) -> const RegisterBounds& {
+        return r == k_none ? k_zero : registers_[r];
+    };
     for (std::size_t i = 0; i < tape_.instructions.size(); ++i) {
         const Instruction& in = tape_.instructions[i];
+        const Step& step = steps_[i];
         RegisterBounds out;
-        const RegisterBounds a = reg(in.a);
-        const RegisterBounds b = reg(in.b);
+        const RegisterBounds& a = reg(in.a);
+        const RegisterBounds& b = reg(in.b);
         switch (in.op) {
         case Op::X:
             out.value = {lo.x, hi.x};
@@ -155,7 +165,7 @@ Interval IntervalEvaluator::interval(const glm::dvec3& lo, const glm::dvec3& hi)
             out.value = {lo.z, hi.z};
             break;
         case Op::Select: {
-            const RegisterBounds c = reg(in.c);
+            const RegisterBounds& c = reg(in.c);
             const int truth = a.no_value ? -1 : iv::truth(a.value);
             if (a.no_value) {
                 out.no_value = true;
@@ -172,18 +182,18 @@ Interval IntervalEvaluator::interval(const glm::dvec3& lo, const glm::dvec3& hi)
             break;
         }
         default: {
-            const int operands = operand_count(in.op);
+            const int operands = step.operands;
             const bool reads_no_value =
                 (operands >= 1 && a.no_value) || (operands >= 2 && b.no_value);
             IntervalStatus status;
             if (!reads_no_value) {
-                out.value = bound(in, a.value, b.value, status);
+                out.value = bound(in, step.builtin, a.value, b.value, status);
             }
             out.no_value = reads_no_value || status.all_failed;
             if (status.gave_up) {
                 out.value = k_unknown_interval;
             }
-            if (can_fail(in.op)) {
+            if (step.can_fail) {
                 const int guard = guard_truth(registers_, in.guard);
                 out.may_err =
                     reads_no_value || status.all_failed || error_possible(in, a.value, b.value);

@@ -16,6 +16,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "hf2glsl/builtins.hpp"
 #include "hf2glsl/interval.hpp"
 #include "hf2glsl/tape/tape.hpp"
 
@@ -57,7 +58,15 @@ class IntervalEvaluator {
     bool all_failed() const { return all_failed_; }
 
   private:
+    /// What the evaluation needs of each instruction's row of the operation tables.
+    struct Step {
+        const Builtin* builtin;
+        std::uint8_t operands;
+        bool can_fail;
+    };
+
     const Tape& tape_;
+    std::vector<Step> steps_;
     std::vector<RegisterBounds> registers_;
     bool all_failed_ = false;
 };
