@@ -1,7 +1,29 @@
-// Interval form of hfDEllipsoid (docs/interval.md): a distance, bounded by its value at the box's
-// centre plus or minus the half-diagonal; unknown for a half-axis below 1. Needs single-number
-// centre and axes. Twin:
-// iv_d_ellipsoid() in hf2glsl/library/distance.cpp.
+// Interval form of hfDEllipsoid (docs/interval.md): the bounds from where the box is (inside:
+// [0, min axis]; outside: [-|d|, -(|d| - max axis)]), and for half-axes of at least 1 also the
+// centre's value plus or minus the half-diagonal (a distance there). Needs single-number centre
+// and axes. Twin: iv_d_ellipsoid() and ellipsoid_reach_bound() in hf2glsl/library/distance.cpp,
+// which say why the bounds hold.
+vec2 hf_iv_d_ellipsoid_reach(vec2 dx, vec2 dy, vec2 dz, float a, float b, float c) {
+    vec2 ratio = hf_iv_add(hf_iv_add(hf_iv_mul(hf_iv_square(dx), hf_iv_exact(1.0 / (a * a))),
+                                     hf_iv_mul(hf_iv_square(dy), hf_iv_exact(1.0 / (b * b)))),
+                           hf_iv_mul(hf_iv_square(dz), hf_iv_exact(1.0 / (c * c))));
+    vec2 reach = hf_iv_sqrt(
+        hf_iv_add(hf_iv_add(hf_iv_square(dx), hf_iv_square(dy)), hf_iv_square(dz)));
+    float largest = max(max(a, b), c);
+    float smallest = min(min(a, b), c);
+    // The iterates may step past the root by rounding: a margin of 2^-10 |d|.
+    float margin = reach.y / 1024.0 + 1e-6;
+    vec2 outside = vec2(-reach.y, min(0.0, largest - reach.x + margin));
+    vec2 inside = vec2(0.0, smallest);
+    if (ratio.x >= 1.0) {
+        return hf_iv_widen(outside);
+    }
+    if (ratio.y < 1.0) {
+        return hf_iv_widen(inside);
+    }
+    return hf_iv_widen(hf_iv_hull(outside, inside));
+}
+
 vec2 hf_dellipsoid_ivHF_SUFFIX(vec2 x[HF_LEN_0], vec2 center[HF_LEN_1], vec2 a, vec2 b, vec2 c) {
     vec3 q;
     if (!hf_iv_point3(center[0], center[1], center[2], q) || !hf_iv_is_point(a) ||
@@ -17,11 +39,20 @@ vec2 hf_dellipsoid_ivHF_SUFFIX(vec2 x[HF_LEN_0], vec2 center[HF_LEN_1], vec2 a, 
     bool failed = hf_failed;
     hf_failed = was_failed;
     float h = hf_iv_box_half_diagonal(x);
-    // Below a half-axis of 1 the point form's iteration can stop far from the closest point, and
-    // its value is no distance (iv_d_ellipsoid() says why).
-    if (min(min(abs(a.x), abs(b.x)), abs(c.x)) < 1.0 && h != 0.0) {
-        return hf_interval_unknown();
+    vec3 axes = abs(vec3(a.x, b.x, c.x));
+    float smallest = min(min(axes.x, axes.y), axes.z);
+    float largest = max(max(axes.x, axes.y), axes.z);
+    if (h == 0.0 || smallest < HF_EPS) {
+        return smallest >= 1.0 || h == 0.0 ? hf_iv_lipschitz(centre, failed, h, largest)
+                                           : hf_interval_unknown();
     }
-    float axes = max(max(abs(a.x), abs(b.x)), abs(c.x));
-    return hf_iv_lipschitz(centre, failed, h, axes);
+    vec2 reach = hf_iv_d_ellipsoid_reach(hf_iv_sub(x[0], hf_iv_exact(q.x)),
+                                         hf_iv_sub(x[1], hf_iv_exact(q.y)),
+                                         hf_iv_sub(x[2], hf_iv_exact(q.z)), axes.x, axes.y, axes.z);
+    if (smallest < 1.0) {
+        return reach;
+    }
+    vec2 lipschitz = hf_iv_lipschitz(centre, failed, h, largest);
+    vec2 both = vec2(max(lipschitz.x, reach.x), min(lipschitz.y, reach.y));
+    return both.x <= both.y ? both : reach;
 }

@@ -301,16 +301,65 @@ Interval iv_d_cylinder(IntervalArgs args, IntervalStatus& status) {
 /// The reference's Newton iteration stops once |s| < 1e-6, where s = prod (t + a_i^2)^2 g(t)
 /// and g's root gives the closest point. With every half-axis at least 1 the factors are at
 /// least 1 on the iterates outside (t >= 0), so there |g| < 1e-6 and the value is the distance
-/// within the widening. A smaller axis can stop the iteration far from the root (s scales with
-/// the 12th power of the size): the value is then no distance and the Lipschitz bound fails (a
-/// 0.25 by 0.32 ellipsoid missed 81 of 90,000 pixels of the hit-mask test, 0.35 was off in depth,
-/// 0.5 to 2 exact), so such an ellipsoid's boxes are unknown.
+/// within the widening: the Lipschitz form holds. A smaller axis can stop the iteration far from
+/// the root (s scales with the 12th power of the size; a 0.25 by 0.32 ellipsoid's Lipschitz
+/// bound missed 81 of 90,000 pixels of the hit-mask test), but never on the wrong side of it,
+/// which bounds the value by where the point is (ellipsoid_reach_bound), for any size.
+///
+/// Outside (sum (d_i / a_i)^2 >= 1) the iteration starts at t0 = max(a) |d|, where g >= 0, so
+/// t0 >= t*, g's root. With u_i = t + a_i^2 > 0 and v_i = w_i / u_i^2 (sum v_i <= 1 for t >= t*),
+/// s''/prod u_i^2 = (4 (sum 1/u)^2 - 2 sum 1/u^2)(1 - sum v) + 8 (sum 1/u)(sum v/u) - 6 sum v/u^2,
+/// each part >= 0, and s' > 0: s is increasing and convex on [t*, inf), so every Newton iterate
+/// stays in [t*, t0] whenever the iteration stops. The value is -|q(t) - p| with
+/// (q(t) - p)_i = -d_i t / (t + a_i^2), whose magnitude grows with t, so it lies in
+/// [-|d|, -dist(p, E)], and dist(p, E) >= |d| - max(a). Inside, the iteration runs from 0 down
+/// to t* in (-min(a)^2, 0] on the same convex stretch, and the value lies in [0, dist(p, E)],
+/// at most min(a).
+Interval ellipsoid_reach_bound(const IntervalVec3& d, double a, double b, double c) {
+    IntervalStatus unused;
+    const Interval ratio = iv::add(iv::add(iv::mul(iv::square(d.x), iv::point(1.0 / (a * a))),
+                                           iv::mul(iv::square(d.y), iv::point(1.0 / (b * b)))),
+                                   iv::mul(iv::square(d.z), iv::point(1.0 / (c * c))));
+    const Interval reach = iv::sqrt(library::sum_of_squares(d), unused);
+    const double largest = std::max({a, b, c});
+    const double smallest = std::min({a, b, c});
+    // The float twin's iterates may step past t* by rounding: a margin of 2^-10 |d|.
+    const double margin = 0x1p-10 * reach.hi + 1e-6;
+    const Interval outside{-reach.hi, std::min(0.0, -(reach.lo - largest) + margin)};
+    const Interval inside{0.0, smallest};
+    if (ratio.lo >= 1.0) {
+        return iv::widen(outside);
+    }
+    if (ratio.hi < 1.0) {
+        return iv::widen(inside);
+    }
+    return iv::widen(iv::hull(outside, inside));
+}
+
 Interval iv_d_ellipsoid(IntervalArgs args, IntervalStatus& status) {
     const double a = std::abs(args[2].real.lo);
     const double b = std::abs(args[3].real.lo);
     const double c = std::abs(args[4].real.lo);
-    return lipschitz_form(args, eval_d_ellipsoid, status, std::max({a, b, c}),
-                          std::min({a, b, c}) >= 1.0);
+    const IntervalVec3 centre = interval_point(args[1]);
+    const bool single_numbers = iv::is_point(args[2].real) && iv::is_point(args[3].real) &&
+                                iv::is_point(args[4].real) && iv::is_point(centre.x) &&
+                                iv::is_point(centre.y) && iv::is_point(centre.z);
+    if (!single_numbers || std::min({a, b, c}) < k_eps) {
+        return lipschitz_form(args, eval_d_ellipsoid, status, std::max({a, b, c}),
+                              std::min({a, b, c}) >= 1.0);
+    }
+    const IntervalVec3 d = relative_position(args);
+    const bool at_a_point = iv::is_point(d.x) && iv::is_point(d.y) && iv::is_point(d.z);
+    if (at_a_point) {
+        return lipschitz_form(args, eval_d_ellipsoid, status, std::max({a, b, c}));
+    }
+    const Interval reach = ellipsoid_reach_bound(d, a, b, c);
+    if (std::min({a, b, c}) < 1.0) {
+        return reach;
+    }
+    const Interval lipschitz = lipschitz_form(args, eval_d_ellipsoid, status, std::max({a, b, c}));
+    const Interval both{std::max(lipschitz.lo, reach.lo), std::min(lipschitz.hi, reach.hi)};
+    return both.lo <= both.hi ? both : reach;
 }
 
 Interval iv_d_torus_x(IntervalArgs args, IntervalStatus&) {

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include "hf2glsl/compile.hpp"
@@ -103,6 +105,44 @@ TEST(IntervalTightness, BezierVolumeIsNearTheRangeOverSmallBoxes) {
                 median, ninetieth, ratios.back());
     EXPECT_LE(median, 2.5);
     EXPECT_LE(ninetieth, 4.0);
+}
+
+// hfDEllipsoid with half-axes below 1: its interval used to be unknown (the reference's iteration
+// stops far from the closest point there), so every ray near one was marched point by point.
+// Now boxes are bounded by where they are: a box 0.1 or more outside the ellipsoid's bounding
+// sphere has an upper bound below 0, and every box holds the values at its grid points.
+TEST(IntervalTightness, SmallDistanceEllipsoidsBoundBoxesAwayFromThem) {
+    const CompileResult result =
+        compile_text("m(x[3], a[1])\n{\n  array c[3];\n  c = [0.1, -0.2, 0.05];\n"
+                     "  m = hfDEllipsoid(x, c, 0.25, 0.32, 0.12);\n}\n");
+    ASSERT_TRUE(result.ok);
+    Evaluator evaluator(result.program, {});
+    const glm::dvec3 centre(0.1, -0.2, 0.05);
+    std::mt19937 random(11);
+    std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
+    std::uniform_real_distribution<double> size(0.001, 0.3);
+    int far_boxes = 0;
+    for (int box = 0; box < 400; ++box) {
+        glm::dvec3 low;
+        low.x = centre.x + coordinate(random);
+        low.y = centre.y + coordinate(random);
+        low.z = centre.z + coordinate(random);
+        const glm::dvec3 high = low + glm::dvec3(size(random));
+        const Interval bounds = evaluator.interval(low, high);
+        for (int k = 0; k < 27; ++k) {
+            const glm::dvec3 t(k % 3 * 0.5, k / 3 % 3 * 0.5, k / 9 * 0.5);
+            const glm::dvec3 p = low + t * (high - low);
+            const double value = evaluator.value(p);
+            EXPECT_LE(bounds.lo, value);
+            EXPECT_GE(bounds.hi, value);
+        }
+        const glm::dvec3 nearest = glm::clamp(centre, low, high);
+        if (glm::length(nearest - centre) >= 0.32 + 0.1) {
+            ++far_boxes;
+            EXPECT_LT(bounds.hi, 0.0);
+        }
+    }
+    EXPECT_GT(far_boxes, 100);
 }
 
 } // namespace
