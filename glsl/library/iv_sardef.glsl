@@ -87,13 +87,17 @@ vec2 hf_iv_sardef_stripe_difference(vec2 x, vec2 y, float r, float m) {
 }
 
 // The discriminant b^2 - 8c of both stripe blends inside the stripe: 8 r^2 - 4 (x - y)^2,
-// widened by the rounding of the point form's b * b - 8.0 * c.
+// widened by the rounding of hf_sardef_stripe_discriminant, which computes it in this form (its
+// magnitude 8 r^2 + 4 (x - y)^2, plus m |r| for the subtraction). The C++ twin widens by the
+// magnitude of b * b - 8 * c, the reference's form that its point form keeps: in float that
+// widening (about 16 x^2 ulps) reached below 0 for operands of -3 and r = 0.03, and the bound
+// took the "no root" 0: a lamp's boxes far from it got 0 as upper bound.
 vec2 hf_iv_sardef_stripe_discriminant(vec2 x, vec2 y, float r) {
     float m = max(max(abs(x.x), abs(x.y)), max(abs(y.x), abs(y.y)));
     vec2 d = hf_iv_sardef_stripe_difference(x, y, r, m);
     vec2 exact = hf_iv_sub(vec2(8.0 * r * r), hf_iv_mul(vec2(4.0), hf_iv_square(d)));
-    float b = 4.0 * m + 4.0 * abs(r);
-    return hf_iv_widen_by(exact, 16.0 * (b * b + 8.0 * (2.0 * m * m + r * r + 4.0 * m * abs(r))));
+    float dm = max(abs(d.x), abs(d.y));
+    return hf_iv_widen_by(exact, 16.0 * (8.0 * r * r + 4.0 * dm * dm + m * abs(r)));
 }
 
 // hf_sardef_stripe_intersection over the box; 0 where the discriminant may be negative.
