@@ -24,6 +24,11 @@ add_library(hf2glsl_core STATIC
     runtime.cpp
     tape/tape.cpp
     tape/point_evaluator.cpp
+    tape/tape_builder.cpp
+    tape/lower.cpp
+    tape/expand_primitives.cpp
+    tape/expand_transformations.cpp
+    tape/expand_blends.cpp
     ${HF2GLSL_LIBRARY_SOURCES})
 add_dependencies(hf2glsl_core hfsketch_glsl_embedded)
 target_compile_features(hf2glsl_core PUBLIC cxx_std_20)

@@ -15,6 +15,8 @@
 #include "hf2glsl/evaluator.hpp"
 #include "hf2glsl/lexer.hpp"
 #include "hf2glsl/parser.hpp"
+#include "hf2glsl/tape/lower.hpp"
+#include "hf2glsl/tape/tape.hpp"
 
 namespace {
 
@@ -25,6 +27,7 @@ struct ToolOptions {
     std::string params;
     bool dump_tokens = false;
     bool dump_ast = false;
+    bool dump_tape = false;
     bool eval = false;
     bool grad = false;
     bool interval = false;
@@ -105,6 +108,9 @@ int main(int argc, char** argv) {
                    "default: the model's '-- params:' comment, else all 0");
     app.add_flag("--dump-tokens", opts.dump_tokens, "Print the tokens, one per line, and stop");
     app.add_flag("--dump-ast", opts.dump_ast, "Print the syntax tree and stop");
+    app.add_flag("--dump-tape", opts.dump_tape,
+                 "Print the model's tape (docs/tape.md) at the parameters, one instruction a "
+                 "line, and stop; exit status 1 with the reason when it has none");
     app.add_flag("--eval", opts.eval,
                  "Read points 'x y z' from standard input, one per line, and print f at each "
                  "with %.9g ('error' where the evaluation fails); an object with an s parameter "
@@ -148,7 +154,7 @@ int main(int argc, char** argv) {
 
     hf::CompileOptions compile_options;
     compile_options.object = opts.object;
-    compile_options.emit_glsl = !opts.eval && !opts.interval;
+    compile_options.emit_glsl = !opts.eval && !opts.interval && !opts.dump_tape;
     compile_options.validate_glsl = !opts.no_validate;
     const hf::CompileResult result = hf::compile(*source, compile_options);
     std::cerr << hf::format_diagnostics(*source, result.diagnostics);
@@ -168,6 +174,15 @@ int main(int argc, char** argv) {
     if (opts.grad && !opts.eval) {
         std::cerr << "hf2glsl: --grad needs --eval\n";
         return 2;
+    }
+    if (opts.dump_tape) {
+        const hf::tape::LowerResult lowered = hf::tape::lower(*result.program, params);
+        if (!lowered.tape) {
+            std::cerr << "hf2glsl: " << opts.model << " has no tape: " << lowered.reason << "\n";
+            return 1;
+        }
+        std::cout << hf::tape::dump(*lowered.tape);
+        return 0;
     }
     if (opts.eval || opts.interval) {
         return evaluate_points(result, params, opts.grad && opts.eval, opts.interval);

@@ -1,0 +1,216 @@
+// Tape forms of LIBRARY.md section 2 (hf2glsl/library/primitives.cpp, line for line).
+
+#include "hf2glsl/tape/expand.hpp"
+
+namespace hf::tape {
+
+namespace {
+
+struct V3 {
+    V x, y, z;
+};
+
+V3 point(const Call& call, std::size_t k) {
+    return {element(call, k, 0), element(call, k, 1), element(call, k, 2)};
+}
+
+V3 operator-(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+
+// point(args[0]) - point(args[1]).
+V3 relative(const Call& call) { return point(call, 0) - point(call, 1); }
+
+V tiny(V a) { return less(abs(a), a.k(k_eps)); }
+
+// `formula`, or the sentinel where `degenerate` holds (folded when it is a constant).
+V unless_degenerate(V degenerate, V formula) {
+    return select(degenerate, formula.k(k_sentinel), formula);
+}
+
+V cylinder_value(V u, V v, V r) { return square(r) - square(u) - square(v); }
+
+V ell_cyl_value(V u, V v, V a, V b) {
+    const V su = plain_divide(u, a);
+    const V sv = plain_divide(v, b);
+    return unless_degenerate(logical_or(tiny(a), tiny(b)), 1.0 - square(su) - square(sv));
+}
+
+V ell_cone_value(V axial, V u, V v, V a, V b) {
+    const V su = divide(u, a);
+    const V sv = divide(v, b);
+    return square(axial) - square(su) - square(sv);
+}
+
+V torus_value(V axial, V u, V v, V ring, V tube) {
+    return square(tube) - square(axial) - square(u) - square(v) - square(ring) +
+           2.0 * ring * sqrt_nonnegative(square(u) + square(v));
+}
+
+Reg sphere(Call& call) {
+    const V3 d = relative(call);
+    const V r = real(call, 2);
+    return (square(r) - dot3(d.x, d.y, d.z)).r;
+}
+
+Reg ellipsoid(Call& call) {
+    const V a = real(call, 2);
+    const V b = real(call, 3);
+    const V c = real(call, 4);
+    const V3 d = relative(call);
+    const V3 s{plain_divide(d.x, a), plain_divide(d.y, b), plain_divide(d.z, c)};
+    return unless_degenerate(logical_or(logical_or(tiny(a), tiny(b)), tiny(c)),
+                             1.0 - dot3(s.x, s.y, s.z))
+        .r;
+}
+
+template <int Axis> Reg cylinder(Call& call) {
+    const V3 d = relative(call);
+    const V r = real(call, 2);
+    return (Axis == 0   ? cylinder_value(d.y, d.z, r)
+            : Axis == 1 ? cylinder_value(d.x, d.z, r)
+                        : cylinder_value(d.x, d.y, r))
+        .r;
+}
+
+template <int Axis> Reg ell_cyl(Call& call) {
+    const V3 d = relative(call);
+    const V a = real(call, 2);
+    const V b = real(call, 3);
+    return (Axis == 0   ? ell_cyl_value(d.y, d.z, a, b)
+            : Axis == 1 ? ell_cyl_value(d.x, d.z, a, b)
+                        : ell_cyl_value(d.x, d.y, a, b))
+        .r;
+}
+
+// The cones and elliptic cones: (axial, u, v) = (x, y, z), (y, x, z), (z, x, y).
+template <int Axis> V axis_cone(const Call& call, V a, V b) {
+    const V3 d = relative(call);
+    return Axis == 0   ? ell_cone_value(d.x, d.y, d.z, a, b)
+           : Axis == 1 ? ell_cone_value(d.y, d.x, d.z, a, b)
+                       : ell_cone_value(d.z, d.x, d.y, a, b);
+}
+
+template <int Axis> Reg cone(Call& call) {
+    return axis_cone<Axis>(call, real(call, 2), real(call, 2)).r;
+}
+
+template <int Axis> Reg ell_cone(Call& call) {
+    return axis_cone<Axis>(call, real(call, 2), real(call, 3)).r;
+}
+
+template <int Axis> Reg torus(Call& call) {
+    const V3 d = relative(call);
+    const V ring = real(call, 2);
+    const V tube = real(call, 3);
+    return (Axis == 0   ? torus_value(d.x, d.y, d.z, ring, tube)
+            : Axis == 1 ? torus_value(d.y, d.x, d.z, ring, tube)
+                        : torus_value(d.z, d.x, d.y, ring, tube))
+        .r;
+}
+
+Reg block(Call& call) {
+    const V3 e{real(call, 2), real(call, 3), real(call, 4)};
+    const V zero = e.x.k(0.0);
+    const V3 p = point(call, 0);
+    const V3 vertex = point(call, 1);
+    const V3 t{(p.x - vertex.x) * (vertex.x + e.x - p.x), (p.y - vertex.y) * (vertex.y + e.y - p.y),
+               (p.z - vertex.z) * (vertex.z + e.z - p.z)};
+    const V negative = logical_or(logical_or(less(e.x, zero), less(e.y, zero)), less(e.z, zero));
+    return unless_degenerate(negative, set_intersection(set_intersection(t.x, t.y), t.z)).r;
+}
+
+// Centre i of an N-element primitive: (x0[i], y0[i], z0[i]).
+V3 element_center(const Call& call, std::size_t i) {
+    return {element(call, 1, i), element(call, 2, i), element(call, 3, i)};
+}
+
+std::size_t element_count(const Call& call) { return call.args[1].array->size(); }
+
+Reg blobby(Call& call) {
+    const V3 p = point(call, 0);
+    V sum = p.x.k(0.0);
+    for (std::size_t i = 0; i < element_count(call); ++i) {
+        const V3 d = p - element_center(call, i);
+        sum = sum + element(call, 5, i) * exp(-element(call, 4, i) * dot3(d.x, d.y, d.z));
+    }
+    return (sum - real(call, 6)).r;
+}
+
+// The element radii of hfMetaball and hfSoft decide, per element, whether it counts and how it
+// is divided by: they must be constants, and at least EPS where they divide.
+bool constant_radius(Call& call, V d) {
+    if (!d.constant()) {
+        call.reason = "with element radii that depend on the point has no tape form yet";
+        return false;
+    }
+    return true;
+}
+
+Reg metaball(Call& call) {
+    const V3 p = point(call, 0);
+    V sum = p.x.k(0.0);
+    for (std::size_t i = 0; i < element_count(call); ++i) {
+        const V d = element(call, 5, i);
+        if (!constant_radius(call, d)) {
+            return k_none;
+        }
+        if (!(d.value() > 0.0)) {
+            continue;
+        }
+        if (d.value() < k_eps) {
+            call.reason = "with an element radius below 1e-6 has no tape form yet";
+            return k_none;
+        }
+        const V3 delta = p - element_center(call, i);
+        const V r = sqrt_nonnegative(dot3(delta.x, delta.y, delta.z));
+        const V b = element(call, 4, i);
+        const V rd = plain_divide(r, d);
+        const V inner = b * (1.0 - 3.0 * rd * rd);
+        const V outer = 1.5 * b * (1.0 - rd) * (1.0 - rd);
+        const V term =
+            select(less_equal(r, plain_divide(d, 3.0)), inner, select(less(r, d), outer, r.k(0.0)));
+        sum = sum + term;
+    }
+    return (sum - real(call, 6)).r;
+}
+
+Reg soft(Call& call) {
+    const V3 p = point(call, 0);
+    V sum = p.x.k(0.0);
+    for (std::size_t i = 0; i < element_count(call); ++i) {
+        const V d = element(call, 4, i);
+        if (!constant_radius(call, d)) {
+            return k_none;
+        }
+        if (!(d.value() > 0.0)) {
+            continue;
+        }
+        const V d2 = d * d;
+        if (d2.value() < k_eps) {
+            call.reason = "with an element radius below 1e-3 has no tape form yet";
+            return k_none;
+        }
+        const V3 delta = p - element_center(call, i);
+        const V r2 = dot3(delta.x, delta.y, delta.z);
+        const V q = plain_divide(r2, d2);
+        const V value = 1.0 - plain_divide(22.0 * q, 9.0) + plain_divide(17.0 * q * q, 9.0) -
+                        plain_divide(4.0 * q * q * q, 9.0);
+        sum = sum + select(less_equal(sqrt_nonnegative(r2), d), value, r2.k(0.0));
+    }
+    return (sum - real(call, 5)).r;
+}
+
+constexpr ExpansionRow k_rows[] = {
+    {"hfsphere", sphere},         {"hfellipsoid", ellipsoid},   {"hfcylinderx", cylinder<0>},
+    {"hfcylindery", cylinder<1>}, {"hfcylinderz", cylinder<2>}, {"hfellcylx", ell_cyl<0>},
+    {"hfellcyly", ell_cyl<1>},    {"hfellcylz", ell_cyl<2>},    {"hfconex", cone<0>},
+    {"hfconey", cone<1>},         {"hfconez", cone<2>},         {"hfellconex", ell_cone<0>},
+    {"hfellconey", ell_cone<1>},  {"hfellconez", ell_cone<2>},  {"hftorusx", torus<0>},
+    {"hftorusy", torus<1>},       {"hftorusz", torus<2>},       {"hfblock", block},
+    {"hfblobby", blobby},         {"hfmetaball", metaball},     {"hfsoft", soft},
+};
+
+} // namespace
+
+std::span<const ExpansionRow> primitive_expansions() { return k_rows; }
+
+} // namespace hf::tape
