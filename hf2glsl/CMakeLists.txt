@@ -29,6 +29,8 @@ add_library(hf2glsl_core STATIC
     tape/expand_primitives.cpp
     tape/expand_transformations.cpp
     tape/expand_blends.cpp
+    tape/expand_convolution.cpp
+    tape/expand_attributes.cpp
     ${HF2GLSL_LIBRARY_SOURCES})
 add_dependencies(hf2glsl_core hfsketch_glsl_embedded)
 target_compile_features(hf2glsl_core PUBLIC cxx_std_20)

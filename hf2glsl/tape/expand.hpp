@@ -43,6 +43,8 @@ Expansion find_expansion(std::string_view name);
 std::span<const ExpansionRow> primitive_expansions();
 std::span<const ExpansionRow> transformation_expansions();
 std::span<const ExpansionRow> blend_expansions();
+std::span<const ExpansionRow> convolution_expansions();
+std::span<const ExpansionRow> attribute_expansions();
 
 /// A register with the arithmetic of the CPU code, for writing expansions line for line as the
 /// CPU functions they mirror.
@@ -81,6 +83,7 @@ inline V exp(V a) { return a.op(Op::Exp); }
 inline V sin(V a) { return a.op(Op::Sin); }
 inline V cos(V a) { return a.op(Op::Cos); }
 inline V abs(V a) { return a.op(Op::Abs); }
+inline V atan(V a) { return a.op(Op::Atan); }
 inline V less(V a, V b) { return a.op(Op::Less, b); }
 inline V less_equal(V a, V b) { return a.op(Op::LessEqual, b); }
 inline V logical_or(V a, V b) { return a.op(Op::Or, b); }

@@ -1,5 +1,8 @@
 // Tape forms of LIBRARY.md section 2 (hf2glsl/library/primitives.cpp, line for line).
 
+#include <cmath>
+#include <limits>
+
 #include "hf2glsl/tape/expand.hpp"
 
 namespace hf::tape {
@@ -118,6 +121,52 @@ Reg block(Call& call) {
     return unless_degenerate(negative, set_intersection(set_intersection(t.x, t.y), t.z)).r;
 }
 
+// std::pow(x, y) for x >= 0 and a constant y, which the tape has no operation for: a whole
+// y >= 1 by the power operation (by squaring, within rounding of pow), else exp(y log x) (within
+// |y log x| units in the last place), and pow's value at x = 0.
+V pow_nonnegative(V x, double y) {
+    TapeBuilder& tape = *x.t;
+    if (y >= 1.0 && y == std::floor(y)) {
+        return {&tape, tape.emit_unchecked(Op::Pow, x.r, tape.constant(y))};
+    }
+    const V at_zero = x.k(y > 0.0 ? 0.0 : y < 0.0 ? std::numeric_limits<double>::infinity() : 1.0);
+    const V log_x{&tape, tape.emit_unchecked(Op::Log, x.r)};
+    return select(less_equal(x, x.k(0.0)), at_zero, exp(x.k(y) * log_x));
+}
+
+// superell_value of primitives.cpp with constant s1, s2.
+V superell_value(V3 s, double s1, double s2) {
+    const V big = s.x.op(Op::Max, s.y);
+    const V small = s.x.op(Op::Min, s.y);
+    const V xy = select(
+        less_equal(big, big.k(0.0)), big.k(0.0),
+        pow_nonnegative(big, 2.0 / s1) *
+            pow_nonnegative(1.0 + pow_nonnegative(plain_divide(small, big), 2.0 / s2), s2 / s1));
+    const V w = pow_nonnegative(s.z, 2.0 / s1);
+    return 1.0 - xy - w;
+}
+
+Reg superell(Call& call) {
+    const V a = real(call, 2);
+    const V b = real(call, 3);
+    const V c = real(call, 4);
+    const V s1 = real(call, 5);
+    const V s2 = real(call, 6);
+    if (!s1.constant() || !s2.constant()) {
+        call.reason = "with s1 or s2 that depend on the point has no tape form yet";
+        return k_none;
+    }
+    if (std::abs(s1.value()) < k_eps || std::abs(s2.value()) < k_eps) {
+        return s1.k(k_sentinel).r;
+    }
+    const V3 d = relative(call);
+    const V3 scaled{abs(plain_divide(d.x, a)), abs(plain_divide(d.y, b)),
+                    abs(plain_divide(d.z, c))};
+    return unless_degenerate(logical_or(logical_or(tiny(a), tiny(b)), tiny(c)),
+                             superell_value(scaled, s1.value(), s2.value()))
+        .r;
+}
+
 // Centre i of an N-element primitive: (x0[i], y0[i], z0[i]).
 V3 element_center(const Call& call, std::size_t i) {
     return {element(call, 1, i), element(call, 2, i), element(call, 3, i)};
@@ -200,13 +249,17 @@ Reg soft(Call& call) {
 }
 
 constexpr ExpansionRow k_rows[] = {
-    {"hfsphere", sphere},         {"hfellipsoid", ellipsoid},   {"hfcylinderx", cylinder<0>},
-    {"hfcylindery", cylinder<1>}, {"hfcylinderz", cylinder<2>}, {"hfellcylx", ell_cyl<0>},
-    {"hfellcyly", ell_cyl<1>},    {"hfellcylz", ell_cyl<2>},    {"hfconex", cone<0>},
-    {"hfconey", cone<1>},         {"hfconez", cone<2>},         {"hfellconex", ell_cone<0>},
-    {"hfellconey", ell_cone<1>},  {"hfellconez", ell_cone<2>},  {"hftorusx", torus<0>},
-    {"hftorusy", torus<1>},       {"hftorusz", torus<2>},       {"hfblock", block},
-    {"hfblobby", blobby},         {"hfmetaball", metaball},     {"hfsoft", soft},
+    {"hfsphere", sphere},         {"hfellipsoid", ellipsoid},
+    {"hfcylinderx", cylinder<0>}, {"hfcylindery", cylinder<1>},
+    {"hfcylinderz", cylinder<2>}, {"hfellcylx", ell_cyl<0>},
+    {"hfellcyly", ell_cyl<1>},    {"hfellcylz", ell_cyl<2>},
+    {"hfconex", cone<0>},         {"hfconey", cone<1>},
+    {"hfconez", cone<2>},         {"hfellconex", ell_cone<0>},
+    {"hfellconey", ell_cone<1>},  {"hfellconez", ell_cone<2>},
+    {"hftorusx", torus<0>},       {"hftorusy", torus<1>},
+    {"hftorusz", torus<2>},       {"hfblock", block},
+    {"hfsuperell", superell},     {"hfblobby", blobby},
+    {"hfmetaball", metaball},     {"hfsoft", soft},
 };
 
 } // namespace

@@ -129,8 +129,9 @@ TEST_P(TapeModel, TapeMatchesTheEvaluator) {
               << comparison.points << " points, " << comparison.failed << " failing, "
               << comparison.not_bit_equal << " not bit-equal\n";
     EXPECT_EQ(comparison.mismatches, 0) << name << " " << comparison.first_mismatch;
-    // The corpus has no reference points; every other folder has them for each model.
-    if (file.parent_path() != k_models / "corpus") {
+    // models/ and models/others/ have reference points for every model (the corpus has none,
+    // tests/attributes/ for some).
+    if (file.parent_path() == k_models || file.parent_path() == k_models / "others") {
         EXPECT_GT(comparison.points, k_hashed_points) << name << ": no reference points";
     }
 }
