@@ -84,6 +84,7 @@ inline V sin(V a) { return a.op(Op::Sin); }
 inline V cos(V a) { return a.op(Op::Cos); }
 inline V abs(V a) { return a.op(Op::Abs); }
 inline V atan(V a) { return a.op(Op::Atan); }
+inline V logical_not(V a) { return a.op(Op::Not); }
 inline V less(V a, V b) { return a.op(Op::Less, b); }
 inline V less_equal(V a, V b) { return a.op(Op::LessEqual, b); }
 inline V logical_or(V a, V b) { return a.op(Op::Or, b); }

@@ -80,7 +80,7 @@ V taper_scale(V coord, V c1, V c2, V s1, V s2) {
     const V below = less(coord, c1);
     const V above = less(c2, coord);
     const Reg outer = tape.guard();
-    const V between = coord.op(Op::Not, logical_or(below, above));
+    const V between = logical_not(logical_or(below, above));
     tape.set_guard(outer == k_none ? between.r : tape.emit(Op::And, outer, between.r));
     const V t = divide(coord - c1, c2 - c1);
     tape.set_guard(outer);

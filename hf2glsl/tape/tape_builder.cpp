@@ -94,6 +94,18 @@ Reg TapeBuilder::fold(Op op, Reg a, Reg b, Reg c, Reg guard) {
         dead_ = true;
         return add(in);
     }
+    // Identities that hold bit for bit (x - (+0), x * 1, x / 1), so that folding a centre at
+    // the origin or a unit scale changes no value.
+    const auto is = [&](Reg r, double v) {
+        return is_constant(r) &&
+               std::bit_cast<std::uint64_t>(value(r)) == std::bit_cast<std::uint64_t>(v);
+    };
+    if ((op == Op::Sub && is(b, 0.0)) || ((op == Op::Mul || op == Op::Div) && is(b, 1.0))) {
+        return a;
+    }
+    if (op == Op::Mul && is(a, 1.0)) {
+        return b;
+    }
     if (op == Op::Select) {
         if (is_constant(a)) {
             return ops::truthy(value(a)) ? b : c;

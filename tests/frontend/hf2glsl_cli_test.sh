@@ -90,6 +90,25 @@ check "a bad point line exits 2" test $? -eq 2
 check "a bad point line is explained" grep -q "stdin line 1: expected three numbers" "$work/points.err"
 "$hf2glsl" --help > "$work/help.txt"
 check "--help describes --eval" grep -q -- "--eval" "$work/help.txt"
+check "--help describes --dump-tape" grep -q -- "--dump-tape" "$work/help.txt"
+
+# --dump-tape: the tape, one instruction a line; a model without one exits 1 with the reason.
+"$hf2glsl" "$others/sphere.hf" --dump-tape > "$work/sphere.tape"
+check "--dump-tape prints the sphere's tape" test "$(cat "$work/sphere.tape")" = "r0 = x
+r1 = y
+r2 = z
+r3 = square r2
+r4 = square r1
+r5 = square r0
+r6 = add r5 r4
+r7 = add r6 r3
+r8 = const 25
+r9 = sub r8 r7
+field r9"
+"$hf2glsl" "$models/noise_rock.hf" --dump-tape > "$work/none.tape" 2> "$work/none.err"
+check "--dump-tape of a model without a tape exits 1" test $? -eq 1
+check "--dump-tape says why a model has no tape" test "$(cat "$work/none.err")" = \
+    "hf2glsl: $models/noise_rock.hf has no tape: hfNoiseG has no tape form yet (line 16)"
 "$hf2glsl" "$models/sphere.hf" --bogus 2> /dev/null
 check "an unknown option exits 2" test $? -eq 2
 

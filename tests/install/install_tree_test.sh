@@ -57,5 +57,5 @@ completion() {
 }
 check "completes a subcommand" test "$(completion hfsketch hfsketch ren)" = render
 check "completes a subcommand's option" test "$(completion hfsketch hfsketch render --outp)" = --output
-check "completes hf2glsl's options" test "$(completion hf2glsl hf2glsl --dump)" = "--dump-tokens --dump-ast"
+check "completes hf2glsl's options" test "$(completion hf2glsl hf2glsl --dump)" = "--dump-tokens --dump-ast --dump-tape"
 finish_checks "the installed tree works on its own"

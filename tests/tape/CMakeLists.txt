@@ -1,7 +1,8 @@
 # The tape lowering (hf2glsl/tape/lower.hpp) against the tree evaluator.
 add_executable(tape_tests
     tape_programs_test.cpp
-    tape_models_test.cpp)
+    tape_models_test.cpp
+    tape_expansions_test.cpp)
 target_link_libraries(tape_tests PRIVATE hf2glsl_core GTest::gtest_main hfsketch_warnings)
 target_include_directories(tape_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(tape_tests PRIVATE

@@ -1,0 +1,131 @@
+// Every library function with a tape form, called with point-dependent and degenerate
+// arguments, against the tree evaluator (bit-equal except where the expansion says otherwise).
+
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "hf2glsl/builtins.hpp"
+#include "hf2glsl/compile.hpp"
+#include "hf2glsl/evaluator.hpp"
+#include "hf2glsl/tape/expand.hpp"
+#include "hf2glsl/tape/lower.hpp"
+#include "tests/tape/tape_compare.hpp"
+
+namespace hf {
+namespace {
+
+// A body of my_model(x[3], a[1], s[3]) with these arrays and q, a copy of x; whether its values
+// may differ from the evaluator's in the last bits (hfSuperell's pow).
+struct ExpansionCase {
+    const char* body;
+    bool exact = true;
+};
+
+const char* const k_prelude =
+    "array c[3]; array q[3]; array x0[2]; array y0[2]; array z0[2]; array w1[2]; array w2[2];\n"
+    "array v[6]; array e[6]; array curve[9]; array col[3]; array col2[3];\n"
+    "c = [0.5, -0.25, 0.1]; x0 = [0, 1]; y0 = [0, 0.5]; z0 = [0, -0.5]; w1 = [1, 2];\n"
+    "w2 = [1.5, 0]; v = [0, 0, 0, 1, 0, 0]; e = [1, 0, 0, 1, 1, 0];\n"
+    "curve = [0, 0, 0, 1, 0, 0, 1, 1, 0]; col = [0.1, 0.2, 0.3]; col2 = [1, 0.5, 0];\n"
+    "q[1] = x[1]; q[2] = x[2]; q[3] = x[3];\n";
+
+const ExpansionCase k_cases[] = {
+    {"my_model = hfSphere(x, c, 1.5);"},
+    {"my_model = hfEllipsoid(x, c, 1, 2, 0.5);"},
+    {"my_model = hfEllipsoid(x, c, 0, 2, 0.5);"},
+    {"my_model = hfEllipsoid(x, c, x[1], 2, 0.5);"},
+    {"my_model = hfCylinderX(x, c, 1) + hfCylinderY(x, c, 1.5) + hfCylinderZ(x, c, 0.5);"},
+    {"my_model = hfEllCylX(x, c, 1, 2) + hfEllCylY(x, c, 1, 0) + hfEllCylZ(x, c, x[1], 1);"},
+    {"my_model = hfConeX(x, c, 0.5) + hfConeY(x, c, 1) + hfConeZ(x, c, 2);"},
+    {"my_model = hfConeX(x, c, x[2]);"},
+    {"my_model = hfEllConeX(x, c, 0.5, 2) + hfEllConeY(x, c, 1, 1) + hfEllConeZ(x, c, 2, 3);"},
+    {"my_model = hfTorusX(x, c, 1.5, 0.5) + hfTorusY(x, c, 1, 0.2) + hfTorusZ(x, c, 2, 1);"},
+    {"my_model = hfBlock(x, c, 1, 2, 3) + hfBlock(x, c, -1, 2, 3) + hfBlock(x, c, x[1], 1, 1);"},
+    {"my_model = hfSuperell(x, c, 1, 2, 1.5, 0.5, 2);", false},
+    {"my_model = hfSuperell(x, c, 1, 2, 1.5, 1, 1) + hfSuperell(x, c, x[1], 1, 1, 2, 2);", false},
+    {"my_model = hfSuperell(x, c, 1, 1, 1, 0, 1);"},
+    {"my_model = hfBlobby(x, x0, y0, z0, w1, w2, 0.3);"},
+    {"my_model = hfMetaball(x, x0, y0, z0, w1, w2, 0.3);"},
+    {"my_model = hfSoft(x, x0, y0, z0, w1, 0.3);"},
+    {"d = hfScale3D(q, 2, 0.5, 1); my_model = hfEllipsoid(q, c, 1, 2, 0.5);"},
+    {"d = hfScale3D(q, x[1], 0.5, 1); my_model = hfEllipsoid(q, c, 1, 2, 0.5);"},
+    {"d = hfShift3D(q, 1, 2, 3); my_model = hfEllipsoid(q, c, 1, 2, 0.5);"},
+    {"d = hfRotate3DX(q, 0.7); d = hfRotate3DY(q, x[1]); d = hfRotate3DZ(q, -2);\n"
+     "my_model = hfEllipsoid(q, c, 1, 2, 0.5);"},
+    {"d = hfTwistX(q, -1, 1, 0, 1.5); d = hfTwistY(q, 0, 2, 1, 0); d = hfTwistZ(q, 1, 2, 0, 1);\n"
+     "my_model = hfEllipsoid(q, c, 1, 2, 0.5);"},
+    {"d = hfTaperX(q, -1, 1, 0.5, 1.5); d = hfTaperY(q, 0, 2, 0, 1);\n"
+     "d = hfTaperZ(q, 2 / 3, 2 / 3, 1, 2); my_model = hfEllipsoid(q, c, 1, 2, 0.5);"},
+    {"d = hfStretch3D(q, c, 2, 0.5, 1.5); my_model = hfEllipsoid(q, c, 1, 2, 0.5);"},
+    {"my_model = hfBlendUni(hfSphere(x, c, 1), x[1] - 0.2, 0.5, 1, 2) +\n"
+     "hfBlendInt(hfSphere(x, c, 1), x[2], 0.5, 1, x[3]);"},
+    {"my_model = hfConvPoint(x, v, w1, 0.5);"},
+    {"my_model = hfConvLine(x, v, e, w1, 0.5);"},
+    {"my_model = hfConvCurve(x, curve, w1, 0.5);"},
+    {"my_model = hfConvLineR(x, v, e, 0.5) + hfConvLineR(x, v, e, 2);"},
+    {"my_model = hfSawtooth(x[1], 5, 2, 0.5) + hfSawtooth(x[2], 1, 2, 0.5);"},
+    {"f = hfSphere(x, c, 1.5); d = hfA_SetColor(f, s, 1, 0.5, 0); my_model = f;"},
+    {"f = hfSphere(x, c, 1.5); d = hfA_SetAttributes(f, s, col); my_model = f;"},
+    {"d = hfA_Lerp(s, col, col2, x[1], -1, 1); my_model = x[2] + d;"},
+    {"d = hfA_Cerp(s, col, col2, x[1], -1, 1); my_model = x[2] + d;"},
+    {"my_model = hfA_Clamp(x[1], -0.5, 0.5) + hfA_Pulse(x[2], -0.5, 0.5) + hfA_Step(x[3], 0.3);"},
+};
+
+std::vector<glm::dvec3> test_points() {
+    std::vector<glm::dvec3> points{{0, 0, 0},         {1, 0, 0},    {0, 1, 0},    {0, 0, 1},
+                                   {0.5, -0.25, 0.1}, {-1, 0.5, 0}, {0, 0.25, 2}, {2.0 / 3, 0, 1}};
+    for (int i = 0; i < 125; ++i) {
+        points.push_back({-2.0 + (i % 5) * 1.1, -2.0 + (i / 5 % 5) * 0.9, -2.0 + (i / 25) * 1.05});
+    }
+    return points;
+}
+
+std::string program_text(const ExpansionCase& c) {
+    return std::string("my_model(x[3], a[1], s[3]) {\n") + k_prelude + c.body + "\n}\n";
+}
+
+class TapeExpansion : public ::testing::TestWithParam<ExpansionCase> {};
+
+TEST_P(TapeExpansion, MatchesTheEvaluator) {
+    const ExpansionCase& c = GetParam();
+    const std::string text = program_text(c);
+    CompileOptions options;
+    options.emit_glsl = false;
+    const CompileResult result = compile(SourceFile{"test.hf", text}, options);
+    ASSERT_TRUE(result.ok) << format_diagnostics(SourceFile{"test.hf", text}, result.diagnostics);
+    const tape::LowerResult lowered = tape::lower(*result.program, {});
+    ASSERT_TRUE(lowered.tape) << c.body << ": " << lowered.reason;
+    Evaluator evaluator(result.program, {});
+    tape::PointEvaluator points(*lowered.tape);
+    test::TapeComparison comparison;
+    test::compare_tape(evaluator, points, test_points(), comparison);
+    EXPECT_EQ(comparison.mismatches, 0) << c.body << ": " << comparison.first_mismatch;
+    if (c.exact) {
+        EXPECT_EQ(comparison.not_bit_equal, 0) << c.body;
+    }
+    EXPECT_LT(comparison.failed, comparison.points) << c.body << ": fails everywhere";
+}
+
+INSTANTIATE_TEST_SUITE_P(Library, TapeExpansion, ::testing::ValuesIn(k_cases),
+                         [](const auto& test_info) {
+                             return "case_" + std::to_string(test_info.index);
+                         });
+
+TEST(TapeExpansion, EveryExpansionHasACase) {
+    for (const Builtin& builtin : builtins()) {
+        if (tape::find_expansion(builtin.name) == nullptr) {
+            continue;
+        }
+        const std::string call = std::string(builtin.display_name) + "(";
+        bool found = false;
+        for (const ExpansionCase& c : k_cases) {
+            found = found || std::string(c.body).find(call) != std::string::npos;
+        }
+        EXPECT_TRUE(found) << builtin.display_name << " has a tape form but no case here";
+    }
+}
+
+} // namespace
+} // namespace hf
