@@ -93,7 +93,14 @@ inline V set_union(V a, V b) { return a.op(Op::Union, b); }
 /// cond ? a : b (cond a 1/0 register).
 inline V select(V cond, V a, V b) { return {a.t, a.t->emit(Op::Select, cond.r, a.r, b.r)}; }
 /// glm::dot(d, d) of a 3-vector: (x x + y y) + z z.
-inline V dot3(V x, V y, V z) { return square(x) + square(y) + square(z); }
+inline V dot3(V x, V y, V z) {
+    // One statement each: the order of the instructions (not their values) would otherwise be
+    // the compiler's order of evaluating operands.
+    const V xx = square(x);
+    const V yy = square(y);
+    const V zz = square(z);
+    return xx + yy + zz;
+}
 
 /// Argument `k` of the call as a value.
 inline V real(const Call& call, std::size_t k) { return {&call.tape, call.args[k].real}; }
@@ -101,6 +108,18 @@ inline V real(const Call& call, std::size_t k) { return {&call.tape, call.args[k
 inline V element(const Call& call, std::size_t k, std::size_t i) {
     return {&call.tape, (*call.args[k].array)[i]};
 }
+/// Three registers: a point or a vector.
+struct V3 {
+    V x, y, z;
+};
+
+inline V3 operator-(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+
+/// Elements 1..3 of array argument `k`.
+inline V3 point(const Call& call, std::size_t k) {
+    return {element(call, k, 0), element(call, k, 1), element(call, k, 2)};
+}
+
 /// Writes elements 1..3 of array argument `k`.
 inline void store_point(const Call& call, std::size_t k, V x, V y, V z) {
     std::vector<Reg>& array = *call.args[k].array;

@@ -11,17 +11,8 @@ namespace hf::tape {
 
 namespace {
 
-struct V3 {
-    V x, y, z;
-};
-
-V3 operator-(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 V dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 V dot_self(V3 a) { return dot3(a.x, a.y, a.z); }
-
-V3 point(const Call& call, std::size_t k) {
-    return {element(call, k, 0), element(call, k, 1), element(call, k, 2)};
-}
 
 V3 triple(const Call& call, std::size_t k, std::size_t n) {
     return {element(call, k, 3 * n), element(call, k, 3 * n + 1), element(call, k, 3 * n + 2)};

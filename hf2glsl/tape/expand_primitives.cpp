@@ -9,16 +9,6 @@ namespace hf::tape {
 
 namespace {
 
-struct V3 {
-    V x, y, z;
-};
-
-V3 point(const Call& call, std::size_t k) {
-    return {element(call, k, 0), element(call, k, 1), element(call, k, 2)};
-}
-
-V3 operator-(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-
 // point(args[0]) - point(args[1]).
 V3 relative(const Call& call) { return point(call, 0) - point(call, 1); }
 
@@ -184,14 +174,24 @@ Reg blobby(Call& call) {
     return (sum - real(call, 6)).r;
 }
 
-// The element radii of hfMetaball and hfSoft decide, per element, whether it counts and how it
-// is divided by: they must be constants, and at least EPS where they divide.
-bool constant_radius(Call& call, V d) {
+// An element radius of hfMetaball and hfSoft: it must be a constant (it decides whether the
+// element counts), and what the kernel divides by (d, or d^2) at least EPS (a plain division).
+enum class Radius { Skip, Counts, Unsupported };
+
+Radius element_radius(Call& call, V d, bool squared) {
     if (!d.constant()) {
         call.reason = "with element radii that depend on the point has no tape form yet";
-        return false;
+        return Radius::Unsupported;
     }
-    return true;
+    if (!(d.value() > 0.0)) {
+        return Radius::Skip;
+    }
+    if ((squared ? d.value() * d.value() : d.value()) < k_eps) {
+        call.reason = "with an element radius it would divide by less than 1e-6 has no tape form "
+                      "yet";
+        return Radius::Unsupported;
+    }
+    return Radius::Counts;
 }
 
 Reg metaball(Call& call) {
@@ -199,15 +199,12 @@ Reg metaball(Call& call) {
     V sum = p.x.k(0.0);
     for (std::size_t i = 0; i < element_count(call); ++i) {
         const V d = element(call, 5, i);
-        if (!constant_radius(call, d)) {
-            return k_none;
-        }
-        if (!(d.value() > 0.0)) {
+        const Radius radius = element_radius(call, d, false);
+        if (radius != Radius::Counts) {
+            if (radius == Radius::Unsupported) {
+                return k_none;
+            }
             continue;
-        }
-        if (d.value() < k_eps) {
-            call.reason = "with an element radius below 1e-6 has no tape form yet";
-            return k_none;
         }
         const V3 delta = p - element_center(call, i);
         const V r = sqrt_nonnegative(dot3(delta.x, delta.y, delta.z));
@@ -227,17 +224,14 @@ Reg soft(Call& call) {
     V sum = p.x.k(0.0);
     for (std::size_t i = 0; i < element_count(call); ++i) {
         const V d = element(call, 4, i);
-        if (!constant_radius(call, d)) {
-            return k_none;
-        }
-        if (!(d.value() > 0.0)) {
+        const Radius radius = element_radius(call, d, true);
+        if (radius != Radius::Counts) {
+            if (radius == Radius::Unsupported) {
+                return k_none;
+            }
             continue;
         }
         const V d2 = d * d;
-        if (d2.value() < k_eps) {
-            call.reason = "with an element radius below 1e-3 has no tape form yet";
-            return k_none;
-        }
         const V3 delta = p - element_center(call, i);
         const V r2 = dot3(delta.x, delta.y, delta.z);
         const V q = plain_divide(r2, d2);

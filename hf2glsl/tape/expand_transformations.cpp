@@ -7,14 +7,6 @@ namespace hf::tape {
 
 namespace {
 
-struct V3 {
-    V x, y, z;
-};
-
-V3 point(const Call& call, std::size_t k) {
-    return {element(call, k, 0), element(call, k, 1), element(call, k, 2)};
-}
-
 Reg store(const Call& call, V3 p) {
     store_point(call, 0, p.x, p.y, p.z);
     return p.x.t->constant(1.0);

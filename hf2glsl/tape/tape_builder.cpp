@@ -3,6 +3,7 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "hf2glsl/runtime.hpp"
 #include "hf2glsl/tape/point_evaluator.hpp"
@@ -82,6 +83,12 @@ Reg TapeBuilder::fold(Op op, Reg a, Reg b, Reg c, Reg guard) {
     for (int k = 0; k < count; ++k) {
         constants = constants && is_constant(operands[k]);
         values[k] = instructions_[operands[k]].constant;
+    }
+    // a + b and a * b are b + a and b * a bit for bit: one order, so that both share one
+    // instruction.
+    if ((op == Op::Add || op == Op::Mul || op == Op::And || op == Op::Or) && b < a) {
+        std::swap(a, b);
+        std::swap(values[0], values[1]);
     }
     Instruction in{op, a, b, c, guard, 0.0};
     if (constants) {

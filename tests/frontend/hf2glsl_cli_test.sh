@@ -97,11 +97,11 @@ check "--help describes --dump-tape" grep -q -- "--dump-tape" "$work/help.txt"
 check "--dump-tape prints the sphere's tape" test "$(cat "$work/sphere.tape")" = "r0 = x
 r1 = y
 r2 = z
-r3 = square r2
+r3 = square r0
 r4 = square r1
-r5 = square r0
-r6 = add r5 r4
-r7 = add r6 r3
+r5 = square r2
+r6 = add r3 r4
+r7 = add r5 r6
 r8 = const 25
 r9 = sub r8 r7
 field r9"

@@ -11,3 +11,7 @@ target_compile_definitions(tape_tests PRIVATE
     HFSKETCH_POINTS_FILE="${PROJECT_SOURCE_DIR}/tests/models/points.txt"
     HFSKETCH_ATTRIBUTES_DIR="${PROJECT_SOURCE_DIR}/tests/attributes")
 gtest_discover_tests(tape_tests DISCOVERY_TIMEOUT 60)
+
+# Numbers for docs/tape.md, built only when asked for (cmake --build build --target tape_speed).
+add_executable(tape_speed EXCLUDE_FROM_ALL tape_speed.cpp)
+target_link_libraries(tape_speed PRIVATE hf2glsl_core hfsketch_warnings)

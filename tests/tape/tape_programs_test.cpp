@@ -185,8 +185,8 @@ TEST(TapeLowering, ParametersAreConstants) {
     EXPECT_EQ(tape::dump(*lowered.tape), "r0 = x\n"
                                          "r1 = const 2\n"
                                          "r2 = const 9\n"
-                                         "r3 = mul r1 r0\n"
-                                         "r4 = add r3 r2\n"
+                                         "r3 = mul r0 r1\n"
+                                         "r4 = add r2 r3\n"
                                          "field r4\n");
 }
 
