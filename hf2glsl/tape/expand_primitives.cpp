@@ -1,5 +1,6 @@
 // Tape forms of LIBRARY.md section 2 (hf2glsl/library/primitives.cpp, line for line).
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -242,6 +243,73 @@ Reg soft(Call& call) {
     return (sum - real(call, 5)).r;
 }
 
+Reg noise_g(Call& call) {
+    const V3 p = point(call, 0);
+    const V amp = real(call, 1);
+    const V freq = real(call, 2);
+    const V phase = real(call, 3);
+    const V3 s{sin(freq * p.x), sin(freq * p.y), sin(freq * p.z)};
+    const V amp2 = plain_divide(amp, 1.17);
+    const V gx = amp * s.x + amp2 * sin(plain_divide(freq * p.x, 1.35) + phase * s.z);
+    const V gy = amp * s.y + amp2 * sin(plain_divide(freq * p.y, 1.35) + phase * s.x);
+    const V gz = amp * s.z + amp2 * sin(plain_divide(freq * p.z, 1.35) + phase * s.y);
+    return (gx * gy * gz).r;
+}
+
+// C(deg, i) (1 - t)^(deg - i) t^i as primitives.cpp's bernstein, the factors in its order.
+V bernstein(int i, int deg, V t) {
+    V value = t.k(1.0);
+    for (int q = 1; q <= i; ++q) {
+        value = value * (t.k(static_cast<double>(deg - i + q) / q) * t);
+    }
+    for (int q = 0; q < deg - i; ++q) {
+        value = value * (1.0 - t);
+    }
+    return value;
+}
+
+// The numbers of control values l, m, n decide the loops: they must be constants.
+Reg bezier_volume(Call& call) {
+    const V l = real(call, 1);
+    const V m = real(call, 2);
+    const V n = real(call, 3);
+    if (!l.constant() || !m.constant() || !n.constant()) {
+        call.reason = "with l, m or n that depend on the point has no tape form yet";
+        return k_none;
+    }
+    const auto count = [](double c) { return c >= 1.0 ? std::trunc(c) : 0.0; };
+    const double w_length = static_cast<double>(call.args[5].array->size());
+    if (count(l.value()) * count(m.value()) * count(n.value()) > w_length) {
+        call.tape.fail();
+        return l.r;
+    }
+    const int size_l = static_cast<int>(std::min(count(l.value()), w_length));
+    const int size_m = static_cast<int>(std::min(count(m.value()), w_length));
+    const int size_n = static_cast<int>(std::min(count(n.value()), w_length));
+    const V3 p = point(call, 0);
+    const auto box = [&](std::size_t i) { return element(call, 4, i); };
+    const V u = divide(p.x - box(0), box(3) - box(0));
+    const V v = divide(p.y - box(1), box(4) - box(1));
+    const V t = divide(p.z - box(2), box(5) - box(2));
+    V value = p.x.k(0.0);
+    for (int i = 0; i < size_l; ++i) {
+        const V bu = bernstein(i, size_l - 1, u);
+        for (int j = 0; j < size_m; ++j) {
+            const V bt = bernstein(j, size_m - 1, t);
+            const int row = (i * size_m + j) * size_n;
+            for (int k = 0; k < size_n; ++k) {
+                const V bv = bernstein(k, size_n - 1, v);
+                value = value + bu * bt * bv * element(call, 5, static_cast<std::size_t>(row + k));
+            }
+        }
+    }
+    const V cx = (box(3) - p.x) * (p.x - box(0));
+    const V cy = (box(4) - p.y) * (p.y - box(1));
+    const V cz = (box(5) - p.z) * (p.z - box(2));
+    const V cube = set_intersection(set_intersection(cx, cy), cz);
+    return set_intersection(cube, value).r;
+}
+
 constexpr ExpansionRow k_rows[] = {
     {"hfsphere", sphere},         {"hfellipsoid", ellipsoid},
     {"hfcylinderx", cylinder<0>}, {"hfcylindery", cylinder<1>},
@@ -254,6 +322,7 @@ constexpr ExpansionRow k_rows[] = {
     {"hftorusz", torus<2>},       {"hfblock", block},
     {"hfsuperell", superell},     {"hfblobby", blobby},
     {"hfmetaball", metaball},     {"hfsoft", soft},
+    {"hfnoiseg", noise_g},        {"hfbeziervolume", bezier_volume},
 };
 
 } // namespace

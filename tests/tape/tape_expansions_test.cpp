@@ -25,7 +25,8 @@ struct ExpansionCase {
 
 const char* const k_prelude =
     "array c[3]; array q[3]; array x0[2]; array y0[2]; array z0[2]; array w1[2]; array w2[2];\n"
-    "array v[6]; array e[6]; array curve[9]; array col[3]; array col2[3];\n"
+    "array v[6]; array e[6]; array curve[9]; array col[3]; array col2[3]; array box[6];\n"
+    "array bw[12];\n"
     "c = [0.5, -0.25, 0.1]; x0 = [0, 1]; y0 = [0, 0.5]; z0 = [0, -0.5]; w1 = [1, 2];\n"
     "w2 = [1.5, 0]; v = [0, 0, 0, 1, 0, 0]; e = [1, 0, 0, 1, 1, 0];\n"
     "curve = [0, 0, 0, 1, 0, 0, 1, 1, 0]; col = [0.1, 0.2, 0.3]; col2 = [1, 0.5, 0];\n"
@@ -49,6 +50,11 @@ const ExpansionCase k_cases[] = {
     {"my_model = hfBlobby(x, x0, y0, z0, w1, w2, 0.3);"},
     {"my_model = hfMetaball(x, x0, y0, z0, w1, w2, 0.3);"},
     {"my_model = hfSoft(x, x0, y0, z0, w1, 0.3);"},
+    {"my_model = hfNoiseG(x, 0.45, 1.7, 0.8) + hfNoiseG(x, x[1], 3, 1.5);"},
+    {"box = [-1, -1.5, -1, 1, 1.5, 2]; bw = [1, 2, 3, -1, 0.5, 0, 2, 1, -2, 1, 0.25, 3];\n"
+     "my_model = hfBezierVolume(x, 2, 3, 2, box, bw) + hfBezierVolume(x, 1, 1, 1, box, bw);"},
+    {"box = [-1, -1.5, -1, 1, 1.5, 2]; bw = [1, 2, 3, 4, 5, 6, 7, 8, 9, 1, 2, 3];\n"
+     "my_model = hfBezierVolume(x, 2.7, 0.5, 3, box, bw);"},
     {"d = hfScale3D(q, 2, 0.5, 1); my_model = hfEllipsoid(q, c, 1, 2, 0.5);"},
     {"d = hfScale3D(q, x[1], 0.5, 1); my_model = hfEllipsoid(q, c, 1, 2, 0.5);"},
     {"d = hfShift3D(q, 1, 2, 3); my_model = hfEllipsoid(q, c, 1, 2, 0.5);"},

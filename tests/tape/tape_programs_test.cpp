@@ -132,6 +132,11 @@ INSTANTIATE_TEST_SUITE_P(
                     {{1, 0, 0}},
                     "",
                     "a constant index out of range always fails"},
+        ProgramCase{"array box[6]; array w[2]; box = [-1, -1, -1, 1, 1, 1]; w = [1, 2];\n"
+                    "my_model = hfBezierVolume(x, 2, 2, 2, box, w);",
+                    {{0, 0, 0}},
+                    "",
+                    "a library function's constant error always fails"},
         ProgramCase{"t = sqrt(x[1]); my_model = 1;",
                     {{-1, 0, 0}, {1, 0, 0}},
                     "",
@@ -159,9 +164,9 @@ INSTANTIATE_TEST_SUITE_P(
                     {},
                     "an array index that depends on the point (line 2)",
                     "a point-dependent index has no tape"},
-        ProgramCase{"my_model = hfNoiseG(x, 1, 1, 1);",
+        ProgramCase{"my_model = hfA_Wave(x[1], 0, 1, 2);",
                     {},
-                    "hfNoiseG has no tape form yet (line 2)",
+                    "hfA_Wave has no tape form yet (line 2)",
                     "a library function without a tape form"}),
     [](const auto& test_info) { return "case_" + std::to_string(test_info.index); });
 
