@@ -1,8 +1,9 @@
 // Measures, for each model named on the command line, the lowering's time and the tape's size,
 // and the time of one point on the tree evaluator and on the tape's point evaluator (the same
-// hashed points of the model's box). Not a test: numbers for docs/tape.md.
+// points of the model's box, the best of five runs). Not a test: numbers for docs/tape.md.
 // Usage: tape_speed MODEL.hf...
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -39,7 +40,7 @@ std::vector<glm::dvec3> box_points(const hf::Bbox& box, int count) {
 } // namespace
 
 int main(int argc, char** argv) {
-    constexpr int k_points = 20000;
+    constexpr int k_points = 4000;
     std::printf("%-28s %12s %14s %14s %14s\n", "model", "instructions", "lowering ms",
                 "tree ns/point", "tape ns/point");
     for (int i = 1; i < argc; ++i) {
@@ -67,17 +68,22 @@ int main(int argc, char** argv) {
         const auto points = box_points(result.info.bbox.value_or(hf::Bbox{}), k_points);
         hf::Evaluator evaluator(result.program, params);
         hf::tape::PointEvaluator tape(*lowered.tape);
+        // The best of five runs each: the machine is shared.
         double sink = 0.0;
-        auto start = Clock::now();
-        for (const glm::dvec3& p : points) {
-            sink += evaluator.value(p);
+        double tree = 1e30;
+        double flat = 1e30;
+        for (int run = 0; run < 5; ++run) {
+            auto start = Clock::now();
+            for (const glm::dvec3& p : points) {
+                sink += evaluator.value(p);
+            }
+            tree = std::min(tree, seconds_since(start));
+            start = Clock::now();
+            for (const glm::dvec3& p : points) {
+                sink -= tape.value(p);
+            }
+            flat = std::min(flat, seconds_since(start));
         }
-        const double tree = seconds_since(start);
-        start = Clock::now();
-        for (const glm::dvec3& p : points) {
-            sink -= tape.value(p);
-        }
-        const double flat = seconds_since(start);
         std::printf("%-28s %12zu %14.3f %14.1f %14.1f%s\n", argv[i],
                     lowered.tape->instructions.size(), lowering * 1e3, tree / k_points * 1e9,
                     flat / k_points * 1e9, sink == sink ? "" : " (a point failed)");
