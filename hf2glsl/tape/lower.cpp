@@ -45,6 +45,7 @@ class Tracer {
     explicit Tracer(const CheckedProgram& program) : program_(program) {
         zero_ = t_.constant(0.0);
         one_ = t_.constant(1.0);
+        loop_budget_ = t_.constant(k_loop_cap);
     }
 
     LowerResult run(std::span<const double> params) {
@@ -208,11 +209,9 @@ class Tracer {
                 if (!ops::truthy(t_.value(condition))) {
                     return;
                 }
-                if (loop_budget_ <= 0) {
-                    t_.fail();
+                if (!spend_iteration()) {
                     return;
                 }
-                --loop_budget_;
                 statements(stmt.body, frame);
                 if (stopped()) {
                     return;
@@ -221,25 +220,44 @@ class Tracer {
         }
     }
 
+    // One more `while` iteration from the loop budget; false when the path failed for lack of
+    // it. After point-dependent branches whose loops ran differently the budget left is a
+    // register: the points whose path has none left fail (guarded), and the path fails once no
+    // path has any.
+    bool spend_iteration() {
+        if (t_.is_constant(loop_budget_) ? t_.value(loop_budget_) <= 0 : most_budget_ <= 0) {
+            t_.fail();
+            return false;
+        }
+        if (!t_.is_constant(loop_budget_)) {
+            t_.emit(Op::FailIf, t_.emit(Op::LessEqual, loop_budget_, zero_));
+        }
+        loop_budget_ = t_.emit(Op::Sub, loop_budget_, one_);
+        --most_budget_;
+        return true;
+    }
+
     // A point-dependent `if`: each branch from the same state under its path condition, then
-    // a Select on the condition for every value and "assigned" flag that differs. A branch that
-    // fails wherever it is taken leaves the other's state; the loop budget left is the smaller
-    // (a later loop that exceeds it fails on both paths: conservative).
+    // a Select on the condition for every value, "assigned" flag and the loop budget that
+    // differ. A branch that fails wherever it is taken leaves the other's state.
     void both_branches(const Stmt& stmt, Reg condition, TraceFrame& frame) {
         const Reg outer = t_.guard();
-        const int budget = loop_budget_;
+        const Reg budget = loop_budget_;
+        const int most = most_budget_;
         const Reg otherwise = t_.emit(Op::Not, condition);
         const TraceFrame before = frame;
 
         t_.set_guard(outer == k_none ? condition : t_.emit(Op::And, outer, condition));
         statements(stmt.body, frame);
         const bool then_failed = t_.dead();
-        const int then_budget = loop_budget_;
+        const Reg then_budget = loop_budget_;
+        const int then_most = most_budget_;
         TraceFrame taken = std::move(frame);
 
         frame = before;
         t_.set_dead(false);
         loop_budget_ = budget;
+        most_budget_ = most;
         t_.set_guard(outer == k_none ? otherwise : t_.emit(Op::And, outer, otherwise));
         statements(stmt.orelse, frame);
         const bool else_failed = t_.dead();
@@ -252,10 +270,12 @@ class Tracer {
             if (else_failed) {
                 frame = std::move(taken);
                 loop_budget_ = then_budget;
+                most_budget_ = then_most;
             }
             return;
         }
-        loop_budget_ = std::min(loop_budget_, then_budget);
+        loop_budget_ = t_.emit(Op::Select, condition, then_budget, loop_budget_);
+        most_budget_ = std::max(most_budget_, then_most);
         const auto merge = [&](const std::vector<Reg>& then_values, std::vector<Reg>& into) {
             for (std::size_t k = 0; k < into.size(); ++k) {
                 into[k] = t_.emit(Op::Select, condition, then_values[k], into[k]);
@@ -429,7 +449,9 @@ class Tracer {
     Reg zero_ = k_none;
     Reg one_ = k_none;
     std::string reason_;
-    int loop_budget_ = k_loop_cap;
+    /// While iterations left (k_loop_cap at the start), and the most any path has left.
+    Reg loop_budget_ = k_none;
+    int most_budget_ = k_loop_cap;
 };
 
 } // namespace

@@ -124,6 +124,12 @@ INSTANTIATE_TEST_SUITE_P(
                     {{1, 0, 0}, {-1, 0, 0}},
                     "",
                     "past the loop budget on one branch fails there only"},
+        ProgramCase{"if x[1] > 0 then i = 0; while i < 64999 loop i = i + 1; endloop; endif;\n"
+                    "j = 0; while j < 2 loop j = j + 1; endloop; my_model = x[1];",
+                    {{1, 0, 0}, {-1, 0, 0}},
+                    "",
+                    "a loop after branches that spent the budget differently fails on the path "
+                    "that spent more"},
         ProgramCase{"my_model = x[1] + 1 / 0;",
                     {{1, 0, 0}},
                     "",
