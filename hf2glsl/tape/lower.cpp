@@ -412,6 +412,9 @@ class Tracer {
         if (const auto it = direct_ops().find(builtin.name); it != direct_ops().end()) {
             return t_.emit(it->second, args[0].real, count > 1 ? args[1].real : k_none);
         }
+        if (all_constant(args)) {
+            return fold_call(builtin, args);
+        }
         const Expansion expand = find_expansion(builtin.name);
         if (expand == nullptr) {
             unsupported(std::string(builtin.display_name) + " has no tape form yet", expr.offset);
@@ -424,6 +427,48 @@ class Tracer {
             return nan();
         }
         return value;
+    }
+
+    bool all_constant(const std::vector<ExpandArg>& args) const {
+        for (const ExpandArg& arg : args) {
+            if (arg.array == nullptr ? !t_.is_constant(arg.real)
+                                     : !std::all_of(arg.array->begin(), arg.array->end(),
+                                                    [&](Reg r) { return t_.is_constant(r); })) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    // A call on constants only (a colour conversion of constant colours): the built-in's own CPU
+    // function at lowering, its value and the arrays it writes constants, whether it has a tape
+    // form or not.
+    Reg fold_call(const Builtin& builtin, std::vector<ExpandArg>& args) {
+        std::vector<std::vector<double>> arrays(args.size());
+        std::vector<ArgValue> values(args.size());
+        for (std::size_t k = 0; k < args.size(); ++k) {
+            if (args[k].array == nullptr) {
+                values[k].real = t_.value(args[k].real);
+                continue;
+            }
+            for (const Reg r : *args[k].array) {
+                arrays[k].push_back(t_.value(r));
+            }
+            values[k].data = arrays[k].data();
+            values[k].length = static_cast<int>(arrays[k].size());
+        }
+        EvalStatus status;
+        const double value = builtin.cpu(values, status);
+        if (status.failed()) {
+            t_.fail();
+            return nan();
+        }
+        for (std::size_t k = 0; k < args.size(); ++k) {
+            for (std::size_t i = 0; i < arrays[k].size(); ++i) {
+                (*args[k].array)[i] = t_.constant(arrays[k][i]);
+            }
+        }
+        return t_.constant(value);
     }
 
     Reg object_call(const Expr& expr, TraceFrame& frame) {

@@ -143,6 +143,11 @@ INSTANTIATE_TEST_SUITE_P(
                     {{0, 0, 0}},
                     "",
                     "a library function's constant error always fails"},
+        ProgramCase{"array hsv[3]; array rgb[3]; hsv = [200, 0.5, 0.8]; rgb = [0, 0, 0];\n"
+                    "d = hfA_HSVToRGB(hsv, rgb); my_model = x[1] * rgb[1] + rgb[2] - rgb[3];",
+                    {{1, 0, 0}},
+                    "",
+                    "a call on constants folds, with or without a tape form"},
         ProgramCase{"t = sqrt(x[1]); my_model = 1;",
                     {{-1, 0, 0}, {1, 0, 0}},
                     "",
