@@ -97,11 +97,60 @@ template <int Axis> Reg taper(Call& call) {
     return store(call, p);
 }
 
+// Triple k of a 3K-element array argument.
+V3 triple(const Call& call, std::size_t arg, std::size_t k) {
+    return {element(call, arg, 3 * k), element(call, arg, 3 * k + 1),
+            element(call, arg, 3 * k + 2)};
+}
+
+// space_map_e: p relative to the target's region of influence.
+V3 space_map_e(V3 p, V3 target, V3 delta, V3 b) {
+    const V3 scale{b.x * (1.0 + abs(delta.x)), b.y * (1.0 + abs(delta.y)),
+                   b.z * (1.0 + abs(delta.z))};
+    return {divide(p.x - target.x, scale.x), divide(p.y - target.y, scale.y),
+            divide(p.z - target.z, scale.z)};
+}
+
+// p - weight * delta.
+V3 displaced(V3 p, V weight, V3 delta) {
+    return {p.x - weight * delta.x, p.y - weight * delta.y, p.z - weight * delta.z};
+}
+
+template <bool Cubic> Reg space_map(Call& call) {
+    V3 p = point(call, 0);
+    for (std::size_t k = 0; k < call.args[1].array->size() / 3; ++k) {
+        const V3 target = triple(call, 2, k);
+        const V3 delta = target - triple(call, 1, k);
+        const V3 e = space_map_e(p, target, delta, triple(call, 3, k));
+        if constexpr (Cubic) {
+            const V rho = sqrt_nonnegative(dot3(e.x, e.y, e.z));
+            const V weight = plain_divide((1.0 - rho) * (1.0 - rho) * (1.0 - rho), 1.0 + rho);
+            const V3 moved = displaced(p, weight, delta);
+            const V inside = less_equal(rho, rho.k(1.0));
+            p = {select(inside, moved.x, p.x), select(inside, moved.y, p.y),
+                 select(inside, moved.z, p.z)};
+        } else {
+            p = displaced(p, exp(-dot3(e.x, e.y, e.z)), delta);
+        }
+    }
+    return store(call, p);
+}
+
 constexpr ExpansionRow k_rows[] = {
-    {"hfscale3d", scale3d},       {"hfshift3d", shift3d},       {"hfrotate3dx", rotate3d<0>},
-    {"hfrotate3dy", rotate3d<1>}, {"hfrotate3dz", rotate3d<2>}, {"hftwistx", twist<0>},
-    {"hftwisty", twist<1>},       {"hftwistz", twist<2>},       {"hfstretch3d", stretch3d},
-    {"hftaperx", taper<0>},       {"hftapery", taper<1>},       {"hftaperz", taper<2>},
+    {"hfscale3d", scale3d},
+    {"hfshift3d", shift3d},
+    {"hfrotate3dx", rotate3d<0>},
+    {"hfrotate3dy", rotate3d<1>},
+    {"hfrotate3dz", rotate3d<2>},
+    {"hftwistx", twist<0>},
+    {"hftwisty", twist<1>},
+    {"hftwistz", twist<2>},
+    {"hfstretch3d", stretch3d},
+    {"hftaperx", taper<0>},
+    {"hftapery", taper<1>},
+    {"hftaperz", taper<2>},
+    {"hfspacemapcubic", space_map<true>},
+    {"hfspacemapexp", space_map<false>},
 };
 
 } // namespace

@@ -26,11 +26,11 @@ struct ExpansionCase {
 const char* const k_prelude =
     "array c[3]; array q[3]; array x0[2]; array y0[2]; array z0[2]; array w1[2]; array w2[2];\n"
     "array v[6]; array e[6]; array curve[9]; array col[3]; array col2[3]; array box[6];\n"
-    "array bw[12];\n"
+    "array bw[12]; array bnd[6];\n"
     "c = [0.5, -0.25, 0.1]; x0 = [0, 1]; y0 = [0, 0.5]; z0 = [0, -0.5]; w1 = [1, 2];\n"
     "w2 = [1.5, 0]; v = [0, 0, 0, 1, 0, 0]; e = [1, 0, 0, 1, 1, 0];\n"
     "curve = [0, 0, 0, 1, 0, 0, 1, 1, 0]; col = [0.1, 0.2, 0.3]; col2 = [1, 0.5, 0];\n"
-    "q[1] = x[1]; q[2] = x[2]; q[3] = x[3];\n";
+    "bnd = [1, 1.5, 2, 0.5, 1, 1]; q[1] = x[1]; q[2] = x[2]; q[3] = x[3];\n";
 
 const ExpansionCase k_cases[] = {
     {"my_model = hfSphere(x, c, 1.5);"},
@@ -65,6 +65,8 @@ const ExpansionCase k_cases[] = {
     {"d = hfTaperX(q, -1, 1, 0.5, 1.5); d = hfTaperY(q, 0, 2, 0, 1);\n"
      "d = hfTaperZ(q, 2 / 3, 2 / 3, 1, 2); my_model = hfEllipsoid(q, c, 1, 2, 0.5);"},
     {"d = hfStretch3D(q, c, 2, 0.5, 1.5); my_model = hfEllipsoid(q, c, 1, 2, 0.5);"},
+    {"d = hfSpaceMapCubic(q, v, e, bnd); my_model = hfEllipsoid(q, c, 1, 2, 0.5);"},
+    {"d = hfSpaceMapExp(q, v, e, bnd); my_model = hfEllipsoid(q, c, 1, 2, 0.5);"},
     {"my_model = hfBlendUni(hfSphere(x, c, 1), x[1] - 0.2, 0.5, 1, 2) +\n"
      "hfBlendInt(hfSphere(x, c, 1), x[2], 0.5, 1, x[3]);"},
     {"my_model = hfConvPoint(x, v, w1, 0.5);"},
