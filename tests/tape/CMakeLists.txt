@@ -9,7 +9,8 @@ target_compile_definitions(tape_tests PRIVATE
     HFSKETCH_MODELS_DIR="${HFSKETCH_MODELS_DIR}"
     HFSKETCH_REFERENCE_DIR="${HFSKETCH_REFERENCE_DIR}"
     HFSKETCH_POINTS_FILE="${PROJECT_SOURCE_DIR}/tests/models/points.txt"
-    HFSKETCH_ATTRIBUTES_DIR="${PROJECT_SOURCE_DIR}/tests/attributes")
+    HFSKETCH_ATTRIBUTES_DIR="${PROJECT_SOURCE_DIR}/tests/attributes"
+    HFSKETCH_SPEC_VALID_DIR="${PROJECT_SOURCE_DIR}/tests/spec/valid")
 gtest_discover_tests(tape_tests DISCOVERY_TIMEOUT 60)
 
 # Numbers for docs/tape.md, built only when asked for (cmake --build build --target tape_speed).

@@ -24,13 +24,14 @@ const fs::path k_models = HFSKETCH_MODELS_DIR;
 const fs::path k_reference = HFSKETCH_REFERENCE_DIR;
 const fs::path k_points = HFSKETCH_POINTS_FILE;
 const fs::path k_attributes = HFSKETCH_ATTRIBUTES_DIR;
+const fs::path k_spec = HFSKETCH_SPEC_VALID_DIR;
 
 constexpr int k_hashed_points = 300;
 
 std::vector<fs::path> model_files() {
     std::vector<fs::path> files;
     for (const fs::path& folder :
-         {k_models, k_models / "others", k_models / "corpus", k_attributes}) {
+         {k_models, k_models / "others", k_models / "corpus", k_attributes, k_spec}) {
         const auto found = test::data_files(folder, ".hf");
         files.insert(files.end(), found.begin(), found.end());
     }
@@ -54,9 +55,28 @@ std::vector<glm::dvec3> read_points(const fs::path& file) {
     return points;
 }
 
-// The model's reference points: tests/models/points.txt, tests/reference/*.pts and
-// tests/attributes/*.pts.
+// The points of a spec file's "-- expect value: x y z = v" lines.
+std::vector<glm::dvec3> expected_points(const fs::path& file) {
+    std::vector<glm::dvec3> points;
+    std::ifstream in(file);
+    std::string line;
+    const std::string tag = "-- expect value:";
+    while (std::getline(in, line)) {
+        glm::dvec3 p;
+        if (line.rfind(tag, 0) == 0 &&
+            std::istringstream(line.substr(tag.size())) >> p.x >> p.y >> p.z) {
+            points.push_back(p);
+        }
+    }
+    return points;
+}
+
+// The model's reference points: tests/models/points.txt, tests/reference/*.pts,
+// tests/attributes/*.pts and the spec files' expected values.
 std::vector<glm::dvec3> reference_points(const fs::path& file) {
+    if (file.parent_path() == k_spec) {
+        return expected_points(file);
+    }
     if (file.parent_path() != k_models) {
         const fs::path pts = file.parent_path() == k_attributes
                                  ? k_attributes / (file.stem().string() + ".pts")
@@ -129,9 +149,10 @@ TEST_P(TapeModel, TapeMatchesTheEvaluator) {
               << comparison.points << " points, " << comparison.failed << " failing, "
               << comparison.not_bit_equal << " not bit-equal\n";
     EXPECT_EQ(comparison.mismatches, 0) << name << " " << comparison.first_mismatch;
-    // models/ and models/others/ have reference points for every model (the corpus has none,
-    // tests/attributes/ for some).
-    if (file.parent_path() == k_models || file.parent_path() == k_models / "others") {
+    // models/, models/others/ and tests/spec/valid/ have reference points for every model (the
+    // corpus has none, tests/attributes/ for some).
+    if (file.parent_path() == k_models || file.parent_path() == k_models / "others" ||
+        file.parent_path() == k_spec) {
         EXPECT_GT(comparison.points, k_hashed_points) << name << ": no reference points";
     }
 }
@@ -150,6 +171,7 @@ GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(TapeModel);
 TEST(TapeModel, TheModelFoldersAreThere) {
     test::expect_data_folder(k_models, ".hf", "the project's models");
     test::expect_data_folder(k_attributes, ".hf", "the attribute test models");
+    test::expect_data_folder(k_spec, ".hf", "the spec files of valid programs");
 }
 
 } // namespace
