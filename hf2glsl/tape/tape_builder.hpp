@@ -16,7 +16,7 @@ namespace hf::tape {
 using Reg = std::uint32_t;
 
 /// Most instructions a lowering may emit before it gives up (unrolled loops can be long).
-inline constexpr std::size_t k_max_instructions = 1u << 21;
+inline constexpr std::size_t k_max_instructions = 1u << 20;
 
 /// The tape under construction and the path it is on: the guard (path condition) that new
 /// run-time errors get, and whether the path has already failed for every point it is taken at.
