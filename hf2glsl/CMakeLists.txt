@@ -27,6 +27,13 @@ add_library(hf2glsl_core STATIC
     tape/builtin_ops.cpp
     tape/interval_evaluator.cpp
     tape/simplify.cpp
+    tape/tape_builder.cpp
+    tape/lower.cpp
+    tape/expand_primitives.cpp
+    tape/expand_transformations.cpp
+    tape/expand_blends.cpp
+    tape/expand_convolution.cpp
+    tape/expand_attributes.cpp
     ${HF2GLSL_LIBRARY_SOURCES})
 add_dependencies(hf2glsl_core hfsketch_glsl_embedded)
 target_compile_features(hf2glsl_core PUBLIC cxx_std_20)
