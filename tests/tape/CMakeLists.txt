@@ -23,9 +23,12 @@ target_link_libraries(tape_speed PRIVATE hf2glsl_core hfsketch_warnings)
 add_executable(tape_interval_tests
     interval_evaluator_test.cpp
     simplify_test.cpp
-    interval_models_test.cpp)
+    interval_models_test.cpp
+    ${PROJECT_SOURCE_DIR}/tests/gpu/model_cases.cpp)
 target_link_libraries(tape_interval_tests
     PRIVATE hf2glsl_core hfsketch_test_boxes GTest::gtest_main hfsketch_warnings)
 target_compile_definitions(tape_interval_tests PRIVATE
-    HFSKETCH_MODELS_DIR="${HFSKETCH_MODELS_DIR}")
+    HFSKETCH_MODELS_DIR="${HFSKETCH_MODELS_DIR}"
+    HFSKETCH_OTHERS_MODELS_DIR="${HFSKETCH_OTHERS_MODELS_DIR}"
+    HFSKETCH_SPEC_VALID_DIR="${PROJECT_SOURCE_DIR}/tests/spec/valid")
 gtest_discover_tests(tape_interval_tests TEST_PREFIX "tape_interval." NO_PRETTY_VALUES)

@@ -1,5 +1,6 @@
-// Every model of the repository that lowers: its tape's interval evaluator and per-box
-// simplification over random boxes of its bounding box, against the tape's point values.
+// Every model that lowers (the models' folders, the valid spec programs, models/corpus/): its
+// tape's interval evaluator and per-box simplification over random boxes of its bounding box,
+// against the tape's point values.
 
 #include <cmath>
 #include <filesystem>
@@ -8,46 +9,36 @@
 
 #include <gtest/gtest.h>
 
-#include "hf2glsl/compile.hpp"
-#include "hf2glsl/diagnostics.hpp"
 #include "hf2glsl/tape/interval_evaluator.hpp"
 #include "hf2glsl/tape/lower.hpp"
 #include "hf2glsl/tape/point_evaluator.hpp"
 #include "hf2glsl/tape/simplify.hpp"
 #include "tests/data_files.hpp"
+#include "tests/gpu/model_cases.hpp"
 #include "tests/interval/boxes.hpp"
 
 namespace hf::tape {
 namespace {
 
-namespace fs = std::filesystem;
-
-const fs::path k_models = HFSKETCH_MODELS_DIR;
-
-std::vector<fs::path> model_files() {
-    std::vector<fs::path> files;
-    for (const fs::path& folder : {k_models, k_models / "others", k_models / "corpus"}) {
-        const auto found = test::data_files(folder, ".hf");
-        files.insert(files.end(), found.begin(), found.end());
+std::vector<test::ModelCase> model_cases() {
+    std::vector<test::ModelCase> cases = test::all_model_cases();
+    const std::filesystem::path corpus = std::filesystem::path(HFSKETCH_MODELS_DIR) / "corpus";
+    for (const std::filesystem::path& file : test::data_files(corpus, ".hf")) {
+        cases.push_back({"corpus_" + file.stem().string(), file, ""});
     }
-    return files;
+    return cases;
 }
 
-class TapeIntervalModel : public ::testing::TestWithParam<fs::path> {};
+class TapeIntervalModel : public ::testing::TestWithParam<test::ModelCase> {};
 
 TEST_P(TapeIntervalModel, BoundsAndSimplifiedSignsHoldThePointValues) {
-    const fs::path& file = GetParam();
-    std::string error;
-    const auto source = read_source_file(file.string(), error);
-    ASSERT_TRUE(source) << error;
-    CompileOptions options;
-    options.emit_glsl = false;
-    const CompileResult result = compile(*source, options);
-    ASSERT_TRUE(result.ok) << format_diagnostics(*source, result.diagnostics);
+    const test::CompiledCase model = test::compile_case(GetParam(), false);
+    ASSERT_TRUE(model.error.empty()) << model.error;
+    const CompileResult& result = model.compiled;
     const LowerResult lowered =
         lower(*result.program, result.info.params.value_or(std::vector<double>{}));
     if (!lowered.tape) {
-        std::cout << "[tape interval] " << file.filename().string() << ": no tape\n";
+        std::cout << "[tape interval] " << GetParam().name << ": no tape\n";
         return;
     }
     const Tape& tape = *lowered.tape;
@@ -59,8 +50,8 @@ TEST_P(TapeIntervalModel, BoundsAndSimplifiedSignsHoldThePointValues) {
     int signs = 0;
     std::size_t kept = 0;
     std::string first;
-    const auto boxes_of_model = test::random_boxes(result.info.bbox.value_or(Bbox{}), 120, 17);
-    for (const test::Box& box : boxes_of_model) {
+    const auto model_boxes = test::random_boxes(result.info.bbox.value_or(Bbox{}), 120, 17);
+    for (const test::Box& box : model_boxes) {
         const Interval r = boxes.interval(box.lo, box.hi);
         const Tape simplified = simplifier.simplify(box.lo, box.hi);
         kept += simplifier.kept();
@@ -78,38 +69,27 @@ TEST_P(TapeIntervalModel, BoundsAndSimplifiedSignsHoldThePointValues) {
             const double s = short_points.value(p);
             const bool inside = !failed && v >= 0.0;
             const bool short_inside = short_points.last_error() == nullptr && s >= 0.0;
-            if (inside != short_inside) {
-                if (signs++ == 0 && first.empty()) {
-                    first = "sign: " + std::to_string(v) + " against " + std::to_string(s);
-                }
+            if (inside != short_inside && signs++ == 0 && first.empty()) {
+                first = "sign: " + std::to_string(v) + " against " + std::to_string(s);
             }
         }
     }
-    std::cout << "[tape interval] " << file.filename().string() << ": " << tape.instructions.size()
+    std::cout << "[tape interval] " << GetParam().name << ": " << tape.instructions.size()
               << " instructions, "
               << 100.0 * static_cast<double>(kept) /
-                     static_cast<double>(boxes_of_model.size() * tape.instructions.size())
+                     static_cast<double>(model_boxes.size() * tape.instructions.size())
               << "% kept on average\n";
     EXPECT_EQ(outside, 0) << first;
     EXPECT_EQ(signs, 0) << first;
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, TapeIntervalModel, ::testing::ValuesIn(model_files()),
-                         [](const auto& test_info) {
-                             const fs::path& file = test_info.param;
-                             std::string name = file.parent_path().filename().string() + "_" +
-                                                file.stem().string();
-                             for (char& c : name) {
-                                 c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-                             }
-                             return name;
-                         });
-
-GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(TapeIntervalModel);
-
-TEST(TapeIntervalModel, TheModelsFolderIsThere) {
-    test::expect_data_folder(k_models, ".hf", "the project's models");
+std::string case_name(const testing::TestParamInfo<test::ModelCase>& info) {
+    return info.param.name;
 }
+
+INSTANTIATE_TEST_SUITE_P(Models, TapeIntervalModel, testing::ValuesIn(model_cases()), case_name);
+
+TEST(ModelFolders, exist) { test::expect_model_folders(); }
 
 } // namespace
 } // namespace hf::tape
