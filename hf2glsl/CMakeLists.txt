@@ -24,6 +24,9 @@ add_library(hf2glsl_core STATIC
     runtime.cpp
     tape/tape.cpp
     tape/point_evaluator.cpp
+    tape/builtin_ops.cpp
+    tape/interval_evaluator.cpp
+    tape/simplify.cpp
     tape/tape_builder.cpp
     tape/lower.cpp
     tape/expand_primitives.cpp

@@ -16,3 +16,19 @@ gtest_discover_tests(tape_tests DISCOVERY_TIMEOUT 60)
 # Numbers for docs/tape.md, built only when asked for (cmake --build build --target tape_speed).
 add_executable(tape_speed EXCLUDE_FROM_ALL tape_speed.cpp)
 target_link_libraries(tape_speed PRIVATE hf2glsl_core hfsketch_warnings)
+
+# The tape's interval evaluator and per-box simplification (docs/tape.md) on the CPU: containment
+# over every operation, the simplified tapes' sign over tapes of many spheres, and both on every
+# model that lowers.
+add_executable(tape_interval_tests
+    interval_evaluator_test.cpp
+    simplify_test.cpp
+    interval_models_test.cpp
+    ${PROJECT_SOURCE_DIR}/tests/gpu/model_cases.cpp)
+target_link_libraries(tape_interval_tests
+    PRIVATE hf2glsl_core hfsketch_test_boxes GTest::gtest_main hfsketch_warnings)
+target_compile_definitions(tape_interval_tests PRIVATE
+    HFSKETCH_MODELS_DIR="${HFSKETCH_MODELS_DIR}"
+    HFSKETCH_OTHERS_MODELS_DIR="${HFSKETCH_OTHERS_MODELS_DIR}"
+    HFSKETCH_SPEC_VALID_DIR="${PROJECT_SOURCE_DIR}/tests/spec/valid")
+gtest_discover_tests(tape_interval_tests TEST_PREFIX "tape_interval." NO_PRETTY_VALUES)
