@@ -24,6 +24,9 @@ add_library(hf2glsl_core STATIC
     runtime.cpp
     tape/tape.cpp
     tape/point_evaluator.cpp
+    tape/register_allocation.cpp
+    tape/gpu_tape.cpp
+    tape/interpreter_glsl.cpp
     ${HF2GLSL_LIBRARY_SOURCES})
 add_dependencies(hf2glsl_core hfsketch_glsl_embedded)
 target_compile_features(hf2glsl_core PUBLIC cxx_std_20)

@@ -1,0 +1,61 @@
+#include "hf2glsl/tape/gpu_tape.hpp"
+
+#include <bit>
+
+#include "hf2glsl/tape/register_allocation.hpp"
+
+namespace hf::tape {
+
+namespace {
+
+constexpr std::uint32_t k_no_guard = 255;
+
+std::uint32_t first_word(Op op, std::uint32_t slot, std::uint32_t guard) {
+    return static_cast<std::uint32_t>(op) | slot << 8 | guard << 16;
+}
+
+} // namespace
+
+std::optional<GpuTape> encode_for_gpu(const Tape& tape, std::string& error, int registers) {
+    if (registers < 8 || registers > 128 ||
+        !std::has_single_bit(static_cast<unsigned>(registers))) {
+        error = "the interpreter's register file must be a power of two from 8 to 128";
+        return std::nullopt;
+    }
+    const std::optional<RegisterAllocation> allocation = allocate_registers(tape, registers, error);
+    if (!allocation) {
+        return std::nullopt;
+    }
+    const auto slot = [&](std::uint32_t r) { return r == k_none ? 0u : allocation->slots[r]; };
+    const std::size_t n = tape.instructions.size();
+    const std::size_t padded = (n + k_gpu_tape_pad - 1) / k_gpu_tape_pad * k_gpu_tape_pad;
+    const std::size_t s_count = tape.attributes.size();
+    const std::size_t first = (s_count + 1) / 2;
+
+    GpuTape out;
+    out.instructions = static_cast<std::uint32_t>(padded);
+    out.slots_used = allocation->slots_used;
+    out.words = {out.instructions, slot(tape.field), static_cast<std::uint32_t>(s_count),
+                 static_cast<std::uint32_t>(first)};
+    for (std::size_t k = 0; k < 2 * first; ++k) {
+        out.words.push_back(k < s_count ? slot(tape.attributes[k]) : 0u);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        const Instruction& in = tape.instructions[i];
+        const std::uint32_t guard = in.guard == k_none ? k_no_guard : slot(in.guard);
+        out.words.push_back(first_word(in.op, allocation->slots[i], guard));
+        const int operands = operand_count(in.op);
+        out.words.push_back(in.op == Op::Constant
+                                ? std::bit_cast<std::uint32_t>(static_cast<float>(in.constant))
+                                : slot(operands > 0 ? in.a : k_none) |
+                                      slot(operands > 1 ? in.b : k_none) << 8 |
+                                      slot(operands > 2 ? in.c : k_none) << 16);
+    }
+    for (std::size_t i = n; i < padded; ++i) {
+        out.words.push_back(first_word(Op::Constant, allocation->scratch, k_no_guard));
+        out.words.push_back(0u);
+    }
+    return out;
+}
+
+} // namespace hf::tape
