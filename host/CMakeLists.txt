@@ -49,6 +49,7 @@ add_library(hfsketch_host STATIC
     gl/shader_program.cpp
     gl/float_texture.cpp
     gl/float_target.cpp
+    gl/tape_buffer.cpp
     context/gl_context.cpp
     context/egl_device_order.cpp
     context/unavailable_backends.cpp

@@ -58,3 +58,11 @@ target_link_libraries(library_agreement_test
     PRIVATE hf2glsl_core hfsketch_host GTest::gtest_main hfsketch_warnings)
 gtest_discover_tests(library_agreement_test TEST_PREFIX "library_agreement." NO_PRETTY_VALUES
                      PROPERTIES ${hfsketch_gpu_test_properties})
+
+# gpu_tape_interpreter_test: the tape interpreter shader (glsl/tape/) on hand-built tapes against
+# hf::tape::PointEvaluator (docs/tape.md).
+add_executable(gpu_tape_interpreter_test tape_interpreter_test.cpp backends.cpp)
+target_link_libraries(gpu_tape_interpreter_test
+    PRIVATE hf2glsl_core hfsketch_host GTest::gtest_main hfsketch_warnings)
+gtest_discover_tests(gpu_tape_interpreter_test TEST_PREFIX "gpu_tape_interpreter."
+                     NO_PRETTY_VALUES PROPERTIES ${hfsketch_gpu_test_properties})
