@@ -16,6 +16,64 @@ std::uint32_t first_word(Op op, std::uint32_t slot, std::uint32_t guard) {
 
 } // namespace
 
+std::uint32_t op_group(Op op) {
+    switch (op) {
+    case Op::Constant:
+    case Op::X:
+    case Op::Y:
+    case Op::Z:
+    case Op::Neg:
+    case Op::Square:
+    case Op::Sqrt:
+    case Op::Abs:
+    case Op::Add:
+    case Op::Sub:
+    case Op::Mul:
+    case Op::Div:
+    case Op::Min:
+    case Op::Max:
+    case Op::Union:
+    case Op::Intersection:
+    case Op::Subtraction:
+        return 0;
+    case Op::Not:
+    case Op::Sign:
+    case Op::Less:
+    case Op::LessEqual:
+    case Op::Equal:
+    case Op::NotEqual:
+    case Op::And:
+    case Op::Or:
+    case Op::Select:
+    case Op::FailIf:
+        return k_logic_ops;
+    case Op::Ceil:
+    case Op::Floor:
+    case Op::Int:
+    case Op::Frac:
+    case Op::RoundHalfUp:
+    case Op::Mod:
+        return k_rounding_ops;
+    case Op::Exp:
+    case Op::Log:
+    case Op::Logd:
+    case Op::Sinh:
+    case Op::Cosh:
+    case Op::Tanh:
+    case Op::Pow:
+        return k_exponential_ops;
+    case Op::Sin:
+    case Op::Cos:
+    case Op::Tan:
+    case Op::Asin:
+    case Op::Acos:
+    case Op::Atan:
+    case Op::Atan2:
+        return k_trigonometry_ops;
+    }
+    return k_all_ops;
+}
+
 std::optional<GpuTape> encode_for_gpu(const Tape& tape, std::string& error, int registers) {
     if (registers < 8 || registers > 128 ||
         !std::has_single_bit(static_cast<unsigned>(registers))) {
@@ -42,6 +100,7 @@ std::optional<GpuTape> encode_for_gpu(const Tape& tape, std::string& error, int 
     }
     for (std::size_t i = 0; i < n; ++i) {
         const Instruction& in = tape.instructions[i];
+        out.op_groups |= op_group(in.op);
         const std::uint32_t guard = in.guard == k_none ? k_no_guard : slot(in.guard);
         out.words.push_back(first_word(in.op, allocation->slots[i], guard));
         const int operands = operand_count(in.op);

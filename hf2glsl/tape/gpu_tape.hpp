@@ -19,6 +19,18 @@ inline constexpr int k_gpu_tape_pad = 16;
 /// The shader storage buffer binding the interpreter reads the tape from.
 inline constexpr unsigned k_gpu_tape_binding = 5;
 
+/// The groups of operations an interpreter may leave out, as bits: llvmpipe runs every
+/// operation an interpreter has at every step, so each group costs every instruction time.
+inline constexpr std::uint32_t k_logic_ops = 1;        ///< not, sign, comparisons, select, fail_if
+inline constexpr std::uint32_t k_rounding_ops = 2;     ///< ceil, floor, int, frac, round, mod
+inline constexpr std::uint32_t k_exponential_ops = 4;  ///< exp, log, logd, sinh, cosh, tanh, pow
+inline constexpr std::uint32_t k_trigonometry_ops = 8; ///< sin, cos, tan, asin, acos, atan, atan2
+inline constexpr std::uint32_t k_all_ops = 15;
+
+/// The group bit of `op`; 0 for the operations every interpreter has (constants, x, y, z,
+/// arithmetic, sqrt, abs, min, max and the R-functions).
+std::uint32_t op_group(Op op);
+
 /// The buffer's words and what the encoding found.
 struct GpuTape {
     /// glsl/tape/tape_buffer.glsl's layout: the header (instruction count, field slot, number
@@ -29,6 +41,8 @@ struct GpuTape {
     std::uint32_t instructions = 0;
     /// Register slots the tape uses.
     int slots_used = 0;
+    /// The groups of operations its instructions need (op_group).
+    std::uint32_t op_groups = 0;
 };
 
 /// The words of `tape` for an interpreter of `registers` slots (a power of two from 8 to 128).

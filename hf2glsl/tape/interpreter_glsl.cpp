@@ -15,6 +15,13 @@ std::string interpreter_glsl(int s_length, const InterpreterOptions& options) {
         << "#define HF_TAPE_UNROLL " << options.unroll << "\n"
         << "#define HF_TAPE_INTERVAL_UNROLL " << options.interval_unroll << "\n"
         << "#define HF_TAPE_DISPATCH " << static_cast<int>(options.dispatch) << "\n";
+    const auto group = [&](const char* name, std::uint32_t bit) {
+        out << "#define " << name << " " << ((options.op_groups & bit) != 0 ? 1 : 0) << "\n";
+    };
+    group("HF_TAPE_LOGIC", k_logic_ops);
+    group("HF_TAPE_ROUNDING", k_rounding_ops);
+    group("HF_TAPE_EXPONENTIAL", k_exponential_ops);
+    group("HF_TAPE_TRIGONOMETRY", k_trigonometry_ops);
     if (s_length > 0) {
         out << "#define HF_S_LENGTH " << s_length << "\n";
     }
@@ -28,7 +35,7 @@ std::string interpreter_glsl(int s_length, const InterpreterOptions& options) {
     for (const char* file :
          {"library/core.glsl", "library/interval_core.glsl", "library/math.glsl",
           "library/iv_math.glsl", "tape/tape_buffer.glsl", "tape/tape_dispatch.glsl",
-          "tape/tape_point.glsl", "tape/tape_interval.glsl"}) {
+          "tape/tape_power.glsl", "tape/tape_point.glsl", "tape/tape_interval.glsl"}) {
         out << glsl_source(file) << "\n";
     }
     return out.str();

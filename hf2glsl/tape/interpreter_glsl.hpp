@@ -9,7 +9,7 @@
 namespace hf::tape {
 
 /// How the interpreter picks an instruction's operation (glsl/tape/tape_dispatch.glsl).
-enum class Dispatch { Switch = 0, IfChain = 1, GroupedIfChain = 2 };
+enum class Dispatch { Switch = 0, IfChain = 1 };
 
 /// The interpreter's compile-time choices; the defaults are the measured best (docs/tape.md).
 struct InterpreterOptions {
@@ -20,6 +20,9 @@ struct InterpreterOptions {
     /// Instructions per loop iteration of hf_model_interval: 1, 2, 4 or 8.
     int interval_unroll = 4;
     Dispatch dispatch = Dispatch::Switch;
+    /// The optional operations it has (k_logic_ops | ...): a tape runs on an interpreter that
+    /// has its GpuTape::op_groups. A handful of programs in all, each compiled once.
+    std::uint32_t op_groups = k_all_ops;
 };
 
 /// GLSL 4.50 text without a #version line that defines what hf2glsl's emitter defines for a

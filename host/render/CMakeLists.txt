@@ -33,6 +33,7 @@ target_include_directories(hfsketch_render_core SYSTEM PRIVATE ${HFSKETCH_STB_IN
 # context (EGL, OSMesa) or the CPU reference, and the SVG output.
 add_library(hfsketch_renderer STATIC
     gpu_renderer.cpp
+    gpu_renderer_tape.cpp
     renderer.cpp
     svg.cpp
     tiled_render.cpp)

@@ -17,6 +17,7 @@
 #include "host/cpu_reference/strokes.hpp"
 #include "host/gl/gl_errors.hpp"
 #include "host/gl/shader_program.hpp"
+#include "host/gl/tape_buffer.hpp"
 #include "host/render/brush.hpp"
 #include "host/render/colour.hpp"
 #include "host/render/driver_log.hpp"
@@ -631,6 +632,9 @@ bool GpuRenderer::draw_window(const RenderOptions& picture_options, const ImageR
     gl_->glDisable(GL_BLEND);
     gl_->glBindVertexArray(vertex_array_.id());
     gl_->glBindBufferBase(GL_SHADER_STORAGE_BUFFER, k_ray_progress_binding, ray_progress_.id());
+    if (tape_buffer_.id() != 0) {
+        host::bind_tape_buffer(*gl_, tape_buffer_);
+    }
     // Units 2 and 3 hold a resumed draw's input in every trace pass (the variant).
     gl_->glBindTextureUnit(2, resume_->texture(0));
     gl_->glBindTextureUnit(3, resume_->texture(1));

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "hf2glsl/compile.hpp"
+#include "hf2glsl/tape/tape.hpp"
 #include "host/gl/float_target.hpp"
 #include "host/gl/gl_object.hpp"
 #include "host/render/image.hpp"
@@ -41,6 +42,14 @@ class GpuRenderer {
     /// `error` starts with them as diagnostics at the model (file:line:col: error: ...).
     static std::optional<GpuRenderer> create(const host::GlFunctions& gl,
                                              const CompileResult& model, std::string& error);
+
+    /// As create(), with the tape interpreter (glsl/tape/, docs/tape.md) in place of the
+    /// model's GLSL and `tape` (the model lowered) in a buffer bound for every draw: no shader
+    /// is made from the model. Also returns nullopt and sets `error` when the tape needs more
+    /// registers than the interpreter has (the caller then keeps create()).
+    static std::optional<GpuRenderer> create_from_tape(const host::GlFunctions& gl,
+                                                       const CompileResult& model,
+                                                       const tape::Tape& tape, std::string& error);
 
     /// Draws one frame of `options` into the targets (resized when the image size or the
     /// style's block size changed), without reading anything back. Returns false and sets
@@ -141,6 +150,8 @@ class GpuRenderer {
     /// trace.frag's RayProgress: rays of the last draw still cut short, and rays it got
     /// further.
     host::GlBuffer ray_progress_;
+    /// The tape's words, for a renderer made by create_from_tape (else empty).
+    host::GlBuffer tape_buffer_;
     /// Length of the model's u_a array.
     int param_count_;
     int max_image_size_ = 0;

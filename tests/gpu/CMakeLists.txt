@@ -66,3 +66,9 @@ target_link_libraries(gpu_tape_interpreter_test
     PRIVATE hf2glsl_core hfsketch_host GTest::gtest_main hfsketch_warnings)
 gtest_discover_tests(gpu_tape_interpreter_test TEST_PREFIX "gpu_tape_interpreter."
                      NO_PRETTY_VALUES PROPERTIES ${hfsketch_gpu_test_properties})
+
+# tape_interpreter_bench: the interpreter's cost per instruction per pixel (docs/tape.md); not a
+# test.
+add_executable(tape_interpreter_bench tape_interpreter_bench.cpp backends.cpp)
+target_link_libraries(tape_interpreter_bench
+    PRIVATE hf2glsl_core hfsketch_host hfsketch_warnings)

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -53,14 +54,27 @@ class TapeInterpreterTest : public testing::Test {
         std::string error;
         context_ = create_context(Backend::Egl, error);
         ASSERT_NE(context_, nullptr) << error;
-        const std::string glsl = tape::interpreter_glsl(0);
-        points_ = host::FieldProbe::create(gl(), glsl, error);
-        ASSERT_TRUE(points_) << error;
-        boxes_ = host::FieldProbe::create_interval(gl(), glsl, error);
-        ASSERT_TRUE(boxes_) << error;
-        attributes_ =
-            host::FieldProbe::create_attributes(gl(), tape::interpreter_glsl(k_s_length), error);
-        ASSERT_TRUE(attributes_) << error;
+    }
+
+    // The probes, each compiled when a test first needs it (llvmpipe takes seconds for a cold
+    // interpreter) and then kept for every tape.
+    static const host::FieldProbe& point_probe() { return probe(points_, 0); }
+    static const host::FieldProbe& interval_probe() { return probe(boxes_, 1); }
+    static const host::FieldProbe& attribute_probe() { return probe(attributes_, 2); }
+
+    static const host::FieldProbe& probe(std::optional<host::FieldProbe>& slot, int kind) {
+        if (!slot) {
+            std::string error;
+            const std::string glsl = tape::interpreter_glsl(kind == 2 ? k_s_length : 0);
+            slot = kind == 0   ? host::FieldProbe::create(gl(), glsl, error)
+                   : kind == 1 ? host::FieldProbe::create_interval(gl(), glsl, error)
+                               : host::FieldProbe::create_attributes(gl(), glsl, error);
+            if (!slot) {
+                ADD_FAILURE() << error;
+                std::abort();
+            }
+        }
+        return *slot;
     }
 
     static void TearDownTestSuite() {
@@ -85,7 +99,7 @@ class TapeInterpreterTest : public testing::Test {
     static std::vector<float> values(const tape::Tape& t, const std::vector<glm::vec3>& points) {
         use(t);
         std::string error;
-        std::optional<std::vector<float>> out = points_->evaluate(points, {}, error);
+        std::optional<std::vector<float>> out = point_probe().evaluate(points, {}, error);
         EXPECT_TRUE(out) << error;
         return out.value_or(std::vector<float>(points.size(), 0.0f));
     }
@@ -94,7 +108,8 @@ class TapeInterpreterTest : public testing::Test {
                                             const std::vector<glm::vec3>& hi) {
         use(t);
         std::string error;
-        std::optional<std::vector<glm::vec2>> out = boxes_->evaluate_boxes(lo, hi, {}, error);
+        std::optional<std::vector<glm::vec2>> out =
+            interval_probe().evaluate_boxes(lo, hi, {}, error);
         EXPECT_TRUE(out) << error;
         return out.value_or(std::vector<glm::vec2>(lo.size(), glm::vec2(0.0f)));
     }
@@ -168,6 +183,34 @@ TEST_F(TapeInterpreterTest, every_op_matches_the_point_evaluator) {
     }
 }
 
+TEST_F(TapeInterpreterTest, whole_powers_match_the_point_evaluator) {
+    // The interpreter's loop-free hf_power (glsl/tape/tape_power.glsl) by products up to 4,
+    // by squaring above, through exp2 beyond 2^16.
+    const std::vector<glm::vec3> points = hashed_points(1024, 7);
+    for (const double e : {0.0, 3.0, 4.0, 7.0, -5.0, 20.0, 100001.0}) {
+        TapeBuilder b;
+        // x / 2.5 keeps x^100001 finite, and some of it away from 0.
+        const std::uint32_t base =
+            e > 1000.0 ? b.op(Op::Add, b.constant(1.0), b.op(Op::Mul, b.x(), b.constant(1e-6)))
+                       : b.x();
+        const tape::Tape t = b.finish(b.op(Op::Pow, base, b.constant(e)));
+        // The float base 1 + x 1e-6 is a rounding (2^-24) away from the double one, which
+        // x^e multiplies by |e|.
+        const double base_error = e > 1000.0 ? 2.0 * e * std::ldexp(1.0, -24) : 0.0;
+        tape::PointEvaluator reference(t);
+        const std::vector<float> got = values(t, points);
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            const double want = reference.value(glm::dvec3(points[i]));
+            if (std::isnan(want)) {
+                EXPECT_TRUE(std::isnan(got[i])) << "x^" << e << " at point " << i;
+            } else {
+                EXPECT_NEAR(got[i], want, (2e-5 + base_error) * (1.0 + std::abs(want)))
+                    << "x^" << e << " at point " << i;
+            }
+        }
+    }
+}
+
 TEST_F(TapeInterpreterTest, sphere_union_matches_the_point_evaluator) {
     const std::vector<glm::vec3> points = hashed_points(4096, 2);
     const tape::Tape t = sphere_union(40);
@@ -232,7 +275,7 @@ TEST_F(TapeInterpreterTest, attributes_match_the_point_evaluator) {
     const std::vector<glm::vec3> points = hashed_points(256, 4);
     std::string error;
     const std::optional<std::vector<float>> s =
-        attributes_->evaluate_attributes(points, {}, k_s_length, error);
+        attribute_probe().evaluate_attributes(points, {}, k_s_length, error);
     ASSERT_TRUE(s) << error;
     tape::PointEvaluator reference(t);
     for (std::size_t i = 0; i < points.size(); ++i) {

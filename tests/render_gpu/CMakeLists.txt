@@ -32,3 +32,14 @@ target_compile_definitions(hit_mask_test PRIVATE
 gtest_discover_tests(hit_mask_test TEST_PREFIX "hit_mask."
                      NO_PRETTY_VALUES
                      PROPERTIES LABELS gpu ENVIRONMENT "${HFSKETCH_GL_TEST_ENVIRONMENT}")
+
+# tape_render_test: the renderer on the tape interpreter against the model's GLSL (docs/tape.md).
+add_executable(tape_render_test tape_render_test.cpp)
+target_link_libraries(tape_render_test
+    PRIVATE hfsketch_renderer render_test_support GTest::gtest_main hfsketch_warnings)
+target_compile_definitions(tape_render_test PRIVATE
+    HFSKETCH_MODELS_DIR="${HFSKETCH_MODELS_DIR}"
+    HFSKETCH_OTHERS_MODELS_DIR="${HFSKETCH_OTHERS_MODELS_DIR}"
+    HFSKETCH_RENDER_DIFF_DIR="${CMAKE_CURRENT_BINARY_DIR}/diffs")
+gtest_discover_tests(tape_render_test TEST_PREFIX "tape_render." NO_PRETTY_VALUES
+                     PROPERTIES LABELS gpu ENVIRONMENT "${HFSKETCH_GL_TEST_ENVIRONMENT}")
