@@ -71,4 +71,6 @@ gtest_discover_tests(gpu_tape_interpreter_test TEST_PREFIX "gpu_tape_interpreter
 # test.
 add_executable(tape_interpreter_bench tape_interpreter_bench.cpp backends.cpp)
 target_link_libraries(tape_interpreter_bench
-    PRIVATE hf2glsl_core hfsketch_host hfsketch_warnings)
+    PRIVATE hf2glsl_core hfsketch_host hfsketch_renderer hfsketch_warnings)
+target_compile_definitions(tape_interpreter_bench PRIVATE
+    HFSKETCH_MODELS_DIR="${HFSKETCH_MODELS_DIR}")

@@ -16,11 +16,13 @@
 #include <string>
 #include <vector>
 
+#include "hf2glsl/compile.hpp"
 #include "hf2glsl/glsl_sources.hpp"
 #include "hf2glsl/tape/gpu_tape.hpp"
 #include "hf2glsl/tape/interpreter_glsl.hpp"
 #include "host/field_probe.hpp"
 #include "host/gl/tape_buffer.hpp"
+#include "host/render/gpu_renderer.hpp"
 #include "host/render/stopwatch.hpp"
 #include "tests/gpu/backends.hpp"
 #include "tests/tape_builder.hpp"
@@ -147,6 +149,65 @@ host::FieldProbe compile(const host::GlFunctions& gl, const std::string& glsl, d
     return std::move(*probe);
 }
 
+// The frames of models/sphere.hf through its GLSL and through its tape (hfSphere lowered):
+// the renderer's create time (compiles) and the least total of the passes' times of 3 frames.
+void frames(const host::GlFunctions& gl, int size) {
+    std::string error;
+    std::optional<SourceFile> source =
+        read_source_file(std::string(HFSKETCH_MODELS_DIR) + "/sphere.hf", error);
+    if (!source) {
+        std::fprintf(stderr, "%s\n", error.c_str());
+        std::exit(1);
+    }
+    const CompileResult model = compile(*source, CompileOptions{});
+    TapeBuilder b;
+    const tape::Tape sphere = b.finish(b.sphere(0.0, 0.0, 0.0, 5.0));
+    for (const bool taped : {false, true}) {
+        const Clock::time_point start = Clock::now();
+        std::optional<render::GpuRenderer> renderer =
+            taped ? render::GpuRenderer::create_from_tape(gl, model, sphere, error)
+                  : render::GpuRenderer::create(gl, model, error);
+        if (!renderer) {
+            std::fprintf(stderr, "%s\n", error.c_str());
+            std::exit(1);
+        }
+        const double create_ms = milliseconds_since(start);
+        for (const render::Style style : {render::Style::Shaded, render::Style::Strokes}) {
+            render::RenderOptions options;
+            options.style = style;
+            options.width = size;
+            options.height = size;
+            if (model.info.bbox) {
+                options.bbox = *model.info.bbox;
+            }
+            double best = 1e30;
+            std::string passes;
+            for (int run = 0; run < 4; ++run) {
+                const std::optional<render::RenderResult> result = renderer->render(options, error);
+                if (!result) {
+                    std::fprintf(stderr, "%s\n", error.c_str());
+                    std::exit(1);
+                }
+                double total = 0.0;
+                std::string names;
+                for (const auto& [name, ms] : result->stats.pass_ms) {
+                    total += ms;
+                    char part[64];
+                    std::snprintf(part, sizeof part, " %s %.1f", name.c_str(), ms);
+                    names += part;
+                }
+                if (run > 0 && total < best) {
+                    best = total;
+                    passes = names;
+                }
+            }
+            std::printf("sphere.hf %s, %s %dx%d: create %.0f ms, frame %.1f ms (%s)\n",
+                        taped ? "tape" : "GLSL", render::style_name(style), size, size, create_ms,
+                        best, passes.c_str() + 1);
+        }
+    }
+}
+
 int run(int side) {
     std::string error;
     const std::unique_ptr<host::GlContext> context = create_context(Backend::Egl, error);
@@ -229,6 +290,8 @@ int run(int side) {
     std::printf("%-40s %10.1f %9.2f %9.2f %9.2f %12.3f\n", "point straight-line GLSL (N=1024)",
                 compile_total, ms[0], ms[1], ms[2],
                 (ms[2] - ms[0]) * 1e6 / ((sizes[2] - sizes[0]) * pixels));
+
+    frames(gl, 512);
 
     // The loop limit: a chain of n additions of 1 gives n unless the invocation's loops end
     // early (then less).
