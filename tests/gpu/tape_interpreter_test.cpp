@@ -370,6 +370,38 @@ TEST_F(TapeInterpreterTest, intervals_hold_the_point_values) {
     EXPECT_EQ(hold(sphere_union(40), "union of 40 spheres"), 300);
 }
 
+TEST_F(TapeInterpreterTest, start_and_length_run_a_part_of_the_tape) {
+    // Instructions 0 to 15 fail everywhere; 16 to 31 compute x + 1 on their own.
+    TapeBuilder b;
+    b.op(Op::FailIf, b.constant(1.0));
+    while (b.finish(0).instructions.size() < 16) {
+        b.constant(0.0);
+    }
+    const std::uint32_t field = b.op(Op::Add, b.x(), b.constant(1.0));
+    const tape::Tape t = b.finish(field);
+    const std::vector<glm::vec3> points = hashed_points(64, 8);
+    for (const float v : values(t, points)) {
+        EXPECT_TRUE(std::isnan(v)) << v;
+    }
+    // hf_model of the same interpreter, run from instruction 16 for 16 instructions.
+    const std::string glsl = "#define hf_model hf_tape_whole_model\n" + tape::interpreter_glsl(0) +
+                             "#undef hf_model\n"
+                             "float hf_model(vec3 p) {\n"
+                             "    hf_tape_start = 16u;\n"
+                             "    hf_tape_length = 16u;\n"
+                             "    return hf_tape_whole_model(p);\n"
+                             "}\n";
+    std::string error;
+    const std::optional<host::FieldProbe> part = host::FieldProbe::create(gl(), glsl, error);
+    ASSERT_TRUE(part) << error;
+    use(t);
+    const std::optional<std::vector<float>> got = part->evaluate(points, {}, error);
+    ASSERT_TRUE(got) << error;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        EXPECT_EQ((*got)[i], points[i].x + 1.0f) << "point " << i;
+    }
+}
+
 TEST_F(TapeInterpreterTest, giving_up_makes_one_register_unknown) {
     // x^y gives up for a box (its exponent is not one number), but the select never takes it.
     TapeBuilder b;
