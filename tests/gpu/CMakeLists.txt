@@ -58,3 +58,19 @@ target_link_libraries(library_agreement_test
     PRIVATE hf2glsl_core hfsketch_host GTest::gtest_main hfsketch_warnings)
 gtest_discover_tests(library_agreement_test TEST_PREFIX "library_agreement." NO_PRETTY_VALUES
                      PROPERTIES ${hfsketch_gpu_test_properties})
+
+# gpu_tape_interpreter_test: the tape interpreter shader (glsl/tape/) on hand-built tapes against
+# hf::tape::PointEvaluator (docs/tape.md).
+add_executable(gpu_tape_interpreter_test tape_interpreter_test.cpp backends.cpp)
+target_link_libraries(gpu_tape_interpreter_test
+    PRIVATE hf2glsl_core hfsketch_host GTest::gtest_main hfsketch_warnings)
+gtest_discover_tests(gpu_tape_interpreter_test TEST_PREFIX "gpu_tape_interpreter."
+                     NO_PRETTY_VALUES PROPERTIES ${hfsketch_gpu_test_properties})
+
+# tape_interpreter_bench: the interpreter's cost per instruction per pixel (docs/tape.md); not a
+# test.
+add_executable(tape_interpreter_bench tape_interpreter_bench.cpp backends.cpp)
+target_link_libraries(tape_interpreter_bench
+    PRIVATE hf2glsl_core hfsketch_host hfsketch_renderer hfsketch_warnings)
+target_compile_definitions(tape_interpreter_bench PRIVATE
+    HFSKETCH_MODELS_DIR="${HFSKETCH_MODELS_DIR}")

@@ -32,3 +32,8 @@ target_compile_definitions(tape_interval_tests PRIVATE
     HFSKETCH_OTHERS_MODELS_DIR="${HFSKETCH_OTHERS_MODELS_DIR}"
     HFSKETCH_SPEC_VALID_DIR="${PROJECT_SOURCE_DIR}/tests/spec/valid")
 gtest_discover_tests(tape_interval_tests TEST_PREFIX "tape_interval." NO_PRETTY_VALUES)
+
+# The tape's encoding for the interpreter shader, on the CPU: register allocation and words.
+add_executable(gpu_tape_tests gpu_tape_test.cpp)
+target_link_libraries(gpu_tape_tests PRIVATE hf2glsl_core GTest::gtest_main hfsketch_warnings)
+gtest_discover_tests(gpu_tape_tests TEST_PREFIX "gpu_tape.")
