@@ -1,9 +1,8 @@
 #include "hf2glsl/tape/point_evaluator.hpp"
 
-#include <array>
+#include <cmath>
 #include <limits>
 
-#include "hf2glsl/builtins.hpp"
 #include "hf2glsl/runtime.hpp"
 
 namespace hf::tape {
@@ -12,56 +11,35 @@ namespace {
 
 constexpr double k_nan = std::numeric_limits<double>::quiet_NaN();
 
-// The section 1 operations are the built-ins' own CPU functions, so that a tape computes the
-// very numbers the tree evaluator does.
-const Builtin* builtin_of(Op op) {
-    static const auto table = [] {
-        std::array<const Builtin*, 256> rows{};
-        const auto set = [&](Op o, const char* name) {
-            rows[static_cast<std::size_t>(o)] = find_builtin(name);
-        };
-        set(Op::Sqrt, "sqrt");
-        set(Op::Exp, "exp");
-        set(Op::Log, "log");
-        set(Op::Logd, "logd");
-        set(Op::Sin, "sin");
-        set(Op::Cos, "cos");
-        set(Op::Tan, "tan");
-        set(Op::Asin, "asin");
-        set(Op::Acos, "acos");
-        set(Op::Atan, "atan");
-        set(Op::Abs, "abs");
-        set(Op::Sinh, "sinh");
-        set(Op::Cosh, "cosh");
-        set(Op::Tanh, "tanh");
-        set(Op::Sign, "sign");
-        set(Op::Ceil, "ceil");
-        set(Op::Floor, "floor");
-        set(Op::Int, "int");
-        set(Op::Frac, "frac");
-        set(Op::Mod, "mod");
-        set(Op::Atan2, "atan2");
-        set(Op::Min, "min");
-        set(Op::Max, "max");
-        return rows;
-    }();
-    return table[static_cast<std::size_t>(op)];
+// The messages of the built-ins and operators whose errors the ops raise (library/math.cpp,
+// runtime.cpp); tests/tape/tape_ops_test.cpp holds them to the built-ins' own.
+constexpr const char* k_sqrt_error = "square root of a negative value";
+constexpr const char* k_log_error = "logarithm of a value <= 0";
+constexpr const char* k_tan_error = "tan of an argument where cos is 0";
+constexpr const char* k_arc_error = "argument of asin/acos outside [-1, 1]";
+constexpr const char* k_division_error = "division by zero";
+constexpr const char* k_modulo_error = "modulo by zero";
+constexpr const char* k_unassigned_error = "a variable was read before it was assigned";
+
+inline bool truthy(double v) { return std::abs(v) >= k_eps; }
+
+inline double round_half_up(double d) {
+    const double c = std::ceil(d);
+    return (c - d > 0.5) ? c - 1.0 : c;
 }
 
-double call(const Builtin& builtin, double a, double b, const char*& error) {
-    const std::array<ArgValue, 2> args{ArgValue{a, nullptr, 0}, ArgValue{b, nullptr, 0}};
-    EvalStatus status;
-    const double value =
-        builtin.cpu(std::span<const ArgValue>(args.data(), builtin.params.size()), status);
-    error = status.error;
-    return value;
+inline double set_intersection(double f1, double f2) {
+    const double sum = f1 + f2;
+    const double root = std::sqrt(f1 * f1 + f2 * f2);
+    return sum <= 0.0 ? sum - root : 2.0 * f1 * f2 / (sum + root);
 }
 
-} // namespace
-
-double apply(Op op, double constant, double a, double b, double c, const char*& error) {
-    error = nullptr;
-    EvalStatus status;
+// One operation, inline in the evaluator's loop. The expressions are copies of the built-ins'
+// CPU functions (library/math.cpp) and of ops:: (runtime.cpp), so that the loop calls no
+// function pointer; only Pow calls ops::power (rare, and a loop). Sets `error` (left as it is
+// otherwise) where the operation's run-time error happens.
+[[gnu::always_inline]] inline double compute(Op op, double constant, double a, double b, double c,
+                                             const char*& error) {
     switch (op) {
     case Op::Constant:
         return constant;
@@ -72,67 +50,174 @@ double apply(Op op, double constant, double a, double b, double c, const char*& 
     case Op::Neg:
         return -a;
     case Op::Not:
-        return ops::truthy(a) ? 0.0 : 1.0;
+        return truthy(a) ? 0.0 : 1.0;
     case Op::Square:
         return a * a;
+    case Op::Sqrt:
+        if (a < 0.0) {
+            error = k_sqrt_error;
+            return 0.0;
+        }
+        return std::sqrt(a);
+    case Op::Exp:
+        return std::exp(a);
+    case Op::Log:
+        if (!(a > 0.0)) {
+            error = k_log_error;
+            return 0.0;
+        }
+        return std::log(a);
+    case Op::Logd:
+        if (!(a > 0.0)) {
+            error = k_log_error;
+            return 0.0;
+        }
+        return std::log10(a);
+    case Op::Sin:
+        return std::sin(a);
+    case Op::Cos:
+        return std::cos(a);
+    case Op::Tan:
+        if (std::abs(std::cos(a)) < k_eps) {
+            error = k_tan_error;
+            return 0.0;
+        }
+        return std::tan(a);
+    case Op::Asin:
+        if (std::abs(a) > 1.0) {
+            error = k_arc_error;
+            return 0.0;
+        }
+        return std::asin(a);
+    case Op::Acos:
+        if (std::abs(a) > 1.0) {
+            error = k_arc_error;
+            return 0.0;
+        }
+        return std::acos(a);
+    case Op::Atan:
+        return std::atan(a);
+    case Op::Abs:
+        return std::abs(a);
+    case Op::Sinh:
+        return std::sinh(a);
+    case Op::Cosh:
+        return std::cosh(a);
+    case Op::Tanh:
+        return std::tanh(a);
+    case Op::Sign:
+        return a > 0.0 ? 1.0 : (a < 0.0 ? -1.0 : 0.0);
+    case Op::Ceil:
+        return std::ceil(a);
+    case Op::Floor:
+        return std::floor(a);
+    case Op::Int:
+        return std::trunc(a);
+    case Op::Frac:
+        return a - std::trunc(a);
     case Op::RoundHalfUp:
-        return ops::round_half_up(a);
+        return round_half_up(a);
     case Op::Add:
         return a + b;
     case Op::Sub:
         return a - b;
     case Op::Mul:
         return a * b;
-    case Op::Div: {
-        const double value = ops::divide(a, b, status);
-        error = status.error;
-        return value;
-    }
+    case Op::Div:
+        if (std::abs(b) < k_eps) {
+            error = k_division_error;
+            return 0.0;
+        }
+        return a / b;
     case Op::Pow: {
+        EvalStatus status;
         const double value = ops::power(a, b, status);
-        error = status.error;
+        if (status.failed()) {
+            error = status.error;
+        }
         return value;
     }
-    case Op::Union:
-        return ops::set_union(a, b);
+    case Op::Mod: {
+        const double ra = round_half_up(a);
+        const double rb = round_half_up(b);
+        if (rb == 0.0) {
+            error = k_modulo_error;
+            return 0.0;
+        }
+        return std::fmod(ra, rb);
+    }
+    case Op::Atan2:
+        if (b == 0.0 && a == 0.0) {
+            return 0.0;
+        }
+        return std::atan2(a, b);
+    case Op::Min:
+        return a < b ? a : b;
+    case Op::Max:
+        return a > b ? a : b;
+    case Op::Union: {
+        const double sum = a + b;
+        const double root = std::sqrt(a * a + b * b);
+        return sum >= 0.0 ? sum + root : -2.0 * a * b / (root - sum);
+    }
     case Op::Intersection:
-        return ops::set_intersection(a, b);
+        return set_intersection(a, b);
     case Op::Subtraction:
-        return ops::set_subtraction(a, b);
+        return set_intersection(a, -b);
     case Op::Less:
         return a < b ? 1.0 : 0.0;
     case Op::LessEqual:
         return a <= b ? 1.0 : 0.0;
     case Op::Equal:
-        return ops::equal(a, b);
+        return std::abs(a - b) < k_eps ? 1.0 : 0.0;
     case Op::NotEqual:
-        return ops::not_equal(a, b);
+        return std::abs(a - b) >= k_eps ? 1.0 : 0.0;
     case Op::And:
-        return ops::truthy(a) && ops::truthy(b) ? 1.0 : 0.0;
+        return truthy(a) && truthy(b) ? 1.0 : 0.0;
     case Op::Or:
-        return ops::truthy(a) || ops::truthy(b) ? 1.0 : 0.0;
+        return truthy(a) || truthy(b) ? 1.0 : 0.0;
     case Op::Select:
-        return ops::truthy(a) ? b : c;
+        return truthy(a) ? b : c;
     case Op::FailIf:
-        if (ops::truthy(a)) {
-            error = "a variable was read before it was assigned";
+        if (truthy(a)) {
+            error = k_unassigned_error;
         }
         return 0.0;
-    default:
-        return call(*builtin_of(op), a, b, error);
+    }
+    return k_nan;
+}
+
+} // namespace
+
+double apply(Op op, double constant, double a, double b, double c, const char*& error) {
+    error = nullptr;
+    return compute(op, constant, a, b, c, error);
+}
+
+// The instructions are copied with every missing operand pointing at a register that holds 0
+// and every missing guard at one that holds 1, so the loop reads operands without a test.
+PointEvaluator::PointEvaluator(const Tape& tape)
+    : tape_(tape), code_(tape.instructions), registers_(tape.instructions.size() + 2, 0.0),
+      attributes_(tape.attributes.size(), 0.0) {
+    const auto zero = static_cast<std::uint32_t>(code_.size());
+    const std::uint32_t one = zero + 1;
+    registers_[one] = 1.0;
+    for (Instruction& in : code_) {
+        in.a = in.a == k_none ? zero : in.a;
+        in.b = in.b == k_none ? zero : in.b;
+        in.c = in.c == k_none ? zero : in.c;
+        in.guard = in.guard == k_none ? one : in.guard;
     }
 }
 
-PointEvaluator::PointEvaluator(const Tape& tape)
-    : tape_(tape), registers_(tape.instructions.size(), 0.0),
-      attributes_(tape.attributes.size(), 0.0) {}
-
 double PointEvaluator::value(const glm::dvec3& p) {
-    last_error_ = nullptr;
-    const auto reg = [&](std::uint32_t r) { return r == k_none ? 0.0 : registers_[r]; };
-    for (std::size_t i = 0; i < tape_.instructions.size(); ++i) {
-        const Instruction& in = tape_.instructions[i];
-        double value = 0.0;
+    const char* failure = nullptr;
+    double* const r = registers_.data();
+    const Instruction* const code = code_.data();
+    const std::size_t count = code_.size();
+    for (std::size_t i = 0; i < count; ++i) {
+        const Instruction& in = code[i];
+        double value;
         switch (in.op) {
         case Op::X:
             value = p.x;
@@ -145,19 +230,21 @@ double PointEvaluator::value(const glm::dvec3& p) {
             break;
         default: {
             const char* error = nullptr;
-            value = apply(in.op, in.constant, reg(in.a), reg(in.b), reg(in.c), error);
-            if (error != nullptr && last_error_ == nullptr &&
-                (in.guard == k_none || ops::truthy(registers_[in.guard]))) {
-                last_error_ = error;
+            value = compute(in.op, in.constant, r[in.a], r[in.b], r[in.c], error);
+            if (error != nullptr) [[unlikely]] {
+                if (failure == nullptr && truthy(r[in.guard])) {
+                    failure = error;
+                }
             }
         }
         }
-        registers_[i] = value;
+        r[i] = value;
     }
+    last_error_ = failure;
     for (std::size_t k = 0; k < attributes_.size(); ++k) {
-        attributes_[k] = registers_[tape_.attributes[k]];
+        attributes_[k] = r[tape_.attributes[k]];
     }
-    return last_error_ != nullptr ? k_nan : registers_[tape_.field];
+    return failure != nullptr ? k_nan : r[tape_.field];
 }
 
 } // namespace hf::tape

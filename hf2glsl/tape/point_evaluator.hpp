@@ -27,17 +27,23 @@ class PointEvaluator {
     const char* last_error() const { return last_error_; }
 
     /// Every register after the last value() call (tests, the pruning's checks).
-    std::span<const double> registers() const { return registers_; }
+    std::span<const double> registers() const {
+        return std::span<const double>(registers_).first(code_.size());
+    }
 
   private:
     const Tape& tape_;
+    /// The tape's instructions, missing operands and guards pointing at constant registers.
+    std::vector<Instruction> code_;
+    /// One a register, then a 0 and a 1 (the missing operands and guards).
     std::vector<double> registers_;
     std::vector<double> attributes_;
     const char* last_error_ = nullptr;
 };
 
 /// The value of one operation on `a`, `b`, `c` (unused operands ignored) as the point
-/// evaluator computes it; `error` receives its run-time error (static text), if any.
+/// evaluator computes it (the same inline code); `error` receives its run-time error (static
+/// text, the built-in's message), if any, else nullptr.
 double apply(Op op, double constant, double a, double b, double c, const char*& error);
 
 } // namespace hf::tape

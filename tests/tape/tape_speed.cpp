@@ -41,8 +41,8 @@ std::vector<glm::dvec3> box_points(const hf::Bbox& box, int count) {
 
 int main(int argc, char** argv) {
     constexpr int k_points = 4000;
-    std::printf("%-28s %12s %14s %14s %14s\n", "model", "instructions", "lowering ms",
-                "tree ns/point", "tape ns/point");
+    std::printf("%-28s %12s %14s %14s %14s %10s\n", "model", "instructions", "lowering ms",
+                "tree ns/point", "tape ns/point", "ns/instr");
     for (int i = 1; i < argc; ++i) {
         std::string error;
         const auto source = hf::read_source_file(argv[i], error);
@@ -84,9 +84,11 @@ int main(int argc, char** argv) {
             }
             flat = std::min(flat, seconds_since(start));
         }
-        std::printf("%-28s %12zu %14.3f %14.1f %14.1f%s\n", argv[i],
-                    lowered.tape->instructions.size(), lowering * 1e3, tree / k_points * 1e9,
-                    flat / k_points * 1e9, sink == sink ? "" : " (a point failed)");
+        const std::size_t size = lowered.tape->instructions.size();
+        std::printf("%-28s %12zu %14.3f %14.1f %14.1f %10.2f%s\n", argv[i], size, lowering * 1e3,
+                    tree / k_points * 1e9, flat / k_points * 1e9,
+                    flat / k_points * 1e9 / static_cast<double>(size),
+                    sink == sink ? "" : " (a point failed)");
     }
     return 0;
 }
