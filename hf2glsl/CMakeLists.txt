@@ -31,6 +31,7 @@ add_library(hf2glsl_core STATIC
     tape/expand_blends.cpp
     tape/expand_convolution.cpp
     tape/expand_attributes.cpp
+    tape/expand_distance.cpp
     ${HF2GLSL_LIBRARY_SOURCES})
 add_dependencies(hf2glsl_core hfsketch_glsl_embedded)
 target_compile_features(hf2glsl_core PUBLIC cxx_std_20)

@@ -45,6 +45,7 @@ std::span<const ExpansionRow> transformation_expansions();
 std::span<const ExpansionRow> blend_expansions();
 std::span<const ExpansionRow> convolution_expansions();
 std::span<const ExpansionRow> attribute_expansions();
+std::span<const ExpansionRow> distance_expansions();
 
 /// A register with the arithmetic of the CPU code, for writing expansions line for line as the
 /// CPU functions they mirror.
@@ -92,6 +93,20 @@ inline V set_intersection(V a, V b) { return a.op(Op::Intersection, b); }
 inline V set_union(V a, V b) { return a.op(Op::Union, b); }
 /// cond ? a : b (cond a 1/0 register).
 inline V select(V cond, V a, V b) { return {a.t, a.t->emit(Op::Select, cond.r, a.r, b.r)}; }
+inline V logical_and(V a, V b) { return a.op(Op::And, b); }
+/// |a| < EPS (1 or 0).
+inline V tiny(V a) { return less(abs(a), a.k(k_eps)); }
+/// `formula`, or the sentinel where `degenerate` holds (folded when it is a constant).
+inline V unless_degenerate(V degenerate, V formula) {
+    return select(degenerate, formula.k(k_sentinel), formula);
+}
+/// The plain C++ a / b for any b: where |b| < EPS (the tape's division gives 0 there) the same
+/// quotient of both scaled by 2^60, which is exact. Differs from C only for |b| < 2^-60 EPS
+/// (about 8.7e-25; C gives a huge quotient or inf, the tape 0) and where a 2^60 overflows.
+inline V exact_divide(V a, V b) {
+    constexpr double k_scale = 0x1p60;
+    return select(tiny(b), plain_divide(a * k_scale, b * k_scale), plain_divide(a, b));
+}
 /// glm::dot(d, d) of a 3-vector: (x x + y y) + z z.
 inline V dot3(V x, V y, V z) {
     // One statement each: the order of the instructions (not their values) would otherwise be

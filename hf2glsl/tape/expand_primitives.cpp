@@ -13,13 +13,6 @@ namespace {
 // point(args[0]) - point(args[1]).
 V3 relative(const Call& call) { return point(call, 0) - point(call, 1); }
 
-V tiny(V a) { return less(abs(a), a.k(k_eps)); }
-
-// `formula`, or the sentinel where `degenerate` holds (folded when it is a constant).
-V unless_degenerate(V degenerate, V formula) {
-    return select(degenerate, formula.k(k_sentinel), formula);
-}
-
 V cylinder_value(V u, V v, V r) { return square(r) - square(u) - square(v); }
 
 V ell_cyl_value(V u, V v, V a, V b) {

@@ -21,6 +21,8 @@ namespace {
 struct ExpansionCase {
     const char* body;
     bool exact = true;
+    /// The lowering gives no tape (an argument it needs constant depends on the point).
+    bool no_tape = false;
 };
 
 const char* const k_prelude =
@@ -79,6 +81,17 @@ const ExpansionCase k_cases[] = {
     {"d = hfA_Lerp(s, col, col2, x[1], -1, 1); my_model = x[2] + d;"},
     {"d = hfA_Cerp(s, col, col2, x[1], -1, 1); my_model = x[2] + d;"},
     {"my_model = hfA_Clamp(x[1], -0.5, 0.5) + hfA_Pulse(x[2], -0.5, 0.5) + hfA_Step(x[3], 0.3);"},
+    {"my_model = hfDConeX(x, c, 0.5) + hfDConeY(x, c, x[1]) + hfDConeZ(x, c, 2);"},
+    {"my_model = hfDTorusX(x, c, 1.5, 0.5) + hfDTorusY(x, c, 1, x[2]) + hfDTorusZ(x, c, 2, 1);"},
+    {"my_model = hfDCylinder(x, c, col2, 0.5) + hfDCylinder(x, c, col, 1);"},
+    {"my_model = hfDCylinder(x, c, q, 0.5);", false, true},
+    {"my_model = hfDEllipsoid(x, c, 1, 2, 0.5) + hfDEllipsoid(x, c, 0.25, 0.32, 0.4);"},
+    {"my_model = hfDEllipsoid(x, c, x[1], 2, 0.5) + hfDEllipsoid(x, c, 0, 1, 1);"},
+    {"my_model = hfDUni(x[1], x[2], 0.5, 0.3) + hfDUni(x[1] - 1, 2 * x[2], 1, 0.7);"},
+    {"my_model = hfDInt(x[1], x[2], 0.5, 0.3) + hfDInt(x[1] - 1, 2 * x[2], 1, 0.7);"},
+    {"my_model = hfDSub(x[1], x[2], 0.5, 0.3) + hfDUni(x[1], x[2], x[3], 0.3);", false, true},
+    {"my_model = hfDSub(x[1] + x[3], x[2], 0.25, 1.2) + hfDUni(x[1], 0, 0.5, 0.3);"},
+    {"my_model = hfDBlendUni(x[1], x[2], 0.5) + hfDBlendInt(x[1] - 1, x[2], x[3]);"},
 };
 
 std::vector<glm::dvec3> test_points() {
@@ -104,6 +117,12 @@ TEST_P(TapeExpansion, MatchesTheEvaluator) {
     const CompileResult result = compile(SourceFile{"test.hf", text}, options);
     ASSERT_TRUE(result.ok) << format_diagnostics(SourceFile{"test.hf", text}, result.diagnostics);
     const tape::LowerResult lowered = tape::lower(*result.program, {});
+    if (c.no_tape) {
+        EXPECT_FALSE(lowered.tape) << c.body;
+        EXPECT_NE(lowered.reason.find("on the point has no tape form yet"), std::string::npos)
+            << lowered.reason;
+        return;
+    }
     ASSERT_TRUE(lowered.tape) << c.body << ": " << lowered.reason;
     Evaluator evaluator(result.program, {});
     tape::PointEvaluator points(*lowered.tape);
