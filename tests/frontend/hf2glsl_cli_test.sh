@@ -105,10 +105,11 @@ r7 = add r5 r6
 r8 = const 25
 r9 = sub r8 r7
 field r9"
-"$hf2glsl" "$models/convmesh.hf" --dump-tape > "$work/none.tape" 2> "$work/none.err"
+printf 'my_model(x[3], a[1]) {\n    i = 0;\n    while x[1] > i loop\n        i = i + 1;\n    endloop;\n    my_model = i;\n}\n' > "$work/loop.hf"
+"$hf2glsl" "$work/loop.hf" --dump-tape > "$work/none.tape" 2> "$work/none.err"
 check "--dump-tape of a model without a tape exits 1" test $? -eq 1
 check "--dump-tape says why a model has no tape" test "$(cat "$work/none.err")" = \
-    "hf2glsl: $models/convmesh.hf has no tape: hfConvMesh has no tape form yet (line 24)"
+    "hf2glsl: $work/loop.hf has no tape: a while loop whose condition depends on the point (line 3)"
 "$hf2glsl" "$models/sphere.hf" --bogus 2> /dev/null
 check "an unknown option exits 2" test $? -eq 2
 

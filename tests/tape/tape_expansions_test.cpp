@@ -28,7 +28,8 @@ struct ExpansionCase {
 const char* const k_prelude =
     "array c[3]; array q[3]; array x0[2]; array y0[2]; array z0[2]; array w1[2]; array w2[2];\n"
     "array v[6]; array e[6]; array curve[9]; array col[3]; array col2[3]; array box[6];\n"
-    "array bw[12]; array bnd[6];\n"
+    "array bw[12]; array bnd[6]; array tri[18]; array faces[6]; array r2[2]; array th[2];\n"
+    "array k2[6]; array an[2];\n"
     "c = [0.5, -0.25, 0.1]; x0 = [0, 1]; y0 = [0, 0.5]; z0 = [0, -0.5]; w1 = [1, 2];\n"
     "w2 = [1.5, 0]; v = [0, 0, 0, 1, 0, 0]; e = [1, 0, 0, 1, 1, 0];\n"
     "curve = [0, 0, 0, 1, 0, 0, 1, 1, 0]; col = [0.1, 0.2, 0.3]; col2 = [1, 0.5, 0];\n"
@@ -81,6 +82,15 @@ const ExpansionCase k_cases[] = {
     {"d = hfA_Lerp(s, col, col2, x[1], -1, 1); my_model = x[2] + d;"},
     {"d = hfA_Cerp(s, col, col2, x[1], -1, 1); my_model = x[2] + d;"},
     {"my_model = hfA_Clamp(x[1], -0.5, 0.5) + hfA_Pulse(x[2], -0.5, 0.5) + hfA_Step(x[3], 0.3);"},
+    {"tri = [0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 1, 2, 0, 1];\n"
+     "my_model = hfConvTriangle(x, tri, w1, 0.5);"},
+    {"tri = [0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1]; faces = [1, 2, 3, 1, 3, 6];\n"
+     "my_model = hfConvMesh(x, tri, faces, w1, 0.5);"},
+    {"r2 = [1, 0.5]; th = [90, 270]; k2 = [0, 0, 1, 1, 0, 0]; an = [0, 30];\n"
+     "my_model = hfConvArc(x, v, r2, th, k2, an, w1, 0.3);"},
+    {"r2 = [1, 0.5]; th = [400, 45]; k2 = [0, 0, 0, 0, 1, 0];\n"
+     "my_model = hfConvArc(x, v, r2, th, k2, th, w1, 0.3) + hfConvArc(x, v, r2, th, k2, th, w1, "
+     "0);"},
     {"my_model = hfDConeX(x, c, 0.5) + hfDConeY(x, c, x[1]) + hfDConeZ(x, c, 2);"},
     {"my_model = hfDTorusX(x, c, 1.5, 0.5) + hfDTorusY(x, c, 1, x[2]) + hfDTorusZ(x, c, 2, 1);"},
     {"my_model = hfDCylinder(x, c, col2, 0.5) + hfDCylinder(x, c, col, 1);"},
