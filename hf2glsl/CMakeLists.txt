@@ -32,6 +32,7 @@ add_library(hf2glsl_core STATIC
     tape/expand_convolution.cpp
     tape/expand_attributes.cpp
     tape/expand_distance.cpp
+    tape/expand_attribute_patterns.cpp
     ${HF2GLSL_LIBRARY_SOURCES})
 add_dependencies(hf2glsl_core hfsketch_glsl_embedded)
 target_compile_features(hf2glsl_core PUBLIC cxx_std_20)

@@ -46,6 +46,7 @@ std::span<const ExpansionRow> blend_expansions();
 std::span<const ExpansionRow> convolution_expansions();
 std::span<const ExpansionRow> attribute_expansions();
 std::span<const ExpansionRow> distance_expansions();
+std::span<const ExpansionRow> attribute_pattern_expansions();
 
 /// A register with the arithmetic of the CPU code, for writing expansions line for line as the
 /// CPU functions they mirror.
@@ -122,6 +123,11 @@ inline V real(const Call& call, std::size_t k) { return {&call.tape, call.args[k
 /// Element `i` of array argument `k`.
 inline V element(const Call& call, std::size_t k, std::size_t i) {
     return {&call.tape, (*call.args[k].array)[i]};
+}
+/// Element `i` of array argument `k`, 0 outside it (attributes.cpp's `at`).
+inline V at(const Call& call, std::size_t k, std::size_t i) {
+    const std::vector<Reg>& array = *call.args[k].array;
+    return {&call.tape, i < array.size() ? array[i] : call.tape.constant(0.0)};
 }
 /// Three registers: a point or a vector.
 struct V3 {

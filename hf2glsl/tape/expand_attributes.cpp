@@ -10,12 +10,6 @@ namespace hf::tape {
 
 namespace {
 
-// Element `i` of array argument `k`, 0 outside it (attributes.cpp's `at`).
-V at(const Call& call, std::size_t k, std::size_t i) {
-    const std::vector<Reg>& array = *call.args[k].array;
-    return {&call.tape, i < array.size() ? array[i] : call.tape.constant(0.0)};
-}
-
 // Writes `value` into element `i` of array argument `k` where `where` holds (and it exists).
 void put_where(const Call& call, V where, std::size_t k, std::size_t i, V value) {
     std::vector<Reg>& array = *call.args[k].array;

@@ -506,7 +506,8 @@ Expansion find_expansion(std::string_view name) {
         std::unordered_map<std::string_view, Expansion> rows;
         for (const auto& group :
              {primitive_expansions(), transformation_expansions(), blend_expansions(),
-              convolution_expansions(), attribute_expansions(), distance_expansions()}) {
+              convolution_expansions(), attribute_expansions(), distance_expansions(),
+              attribute_pattern_expansions()}) {
             for (const ExpansionRow& row : group) {
                 rows.emplace(row.name, row.expand);
             }

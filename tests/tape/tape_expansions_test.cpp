@@ -29,7 +29,7 @@ const char* const k_prelude =
     "array c[3]; array q[3]; array x0[2]; array y0[2]; array z0[2]; array w1[2]; array w2[2];\n"
     "array v[6]; array e[6]; array curve[9]; array col[3]; array col2[3]; array box[6];\n"
     "array bw[12]; array bnd[6]; array tri[18]; array faces[6]; array r2[2]; array th[2];\n"
-    "array k2[6]; array an[2];\n"
+    "array k2[6]; array an[2]; array keys[3]; array k5[7]; array blk[3];\n"
     "c = [0.5, -0.25, 0.1]; x0 = [0, 1]; y0 = [0, 0.5]; z0 = [0, -0.5]; w1 = [1, 2];\n"
     "w2 = [1.5, 0]; v = [0, 0, 0, 1, 0, 0]; e = [1, 0, 0, 1, 1, 0];\n"
     "curve = [0, 0, 0, 1, 0, 0, 1, 1, 0]; col = [0.1, 0.2, 0.3]; col2 = [1, 0.5, 0];\n"
@@ -91,6 +91,21 @@ const ExpansionCase k_cases[] = {
     {"r2 = [1, 0.5]; th = [400, 45]; k2 = [0, 0, 0, 0, 1, 0];\n"
      "my_model = hfConvArc(x, v, r2, th, k2, th, w1, 0.3) + hfConvArc(x, v, r2, th, k2, th, w1, "
      "0);"},
+    {"my_model = hfA_Floor(3 * x[1]) + hfA_SmoothStep(x[2], -1, 1) + hfA_Modulo(x[3], 0.7) +\n"
+     "hfA_Wave(x[1], 0, 1, 3) + hfA_Wave(x[2], 1, -1, x[3]) + hfA_Modulo(x[1], x[2]);"},
+    {"d = hfA_Union(x[1], x[2], s, col, col2, 1); d = hfA_Union(x[2], x[3], s, col, col2, 3);\n"
+     "my_model = d + hfA_Union(x[1], x[3], s, col, col2, x[2] * 3);"},
+    {"keys = [-1.5, 0, 1.5]; d = hfA_LookUpTable(x[2], col, curve, keys);\n"
+     "d = hfA_SmoothLookUpTable(x[1], col2, curve, keys); my_model = col[1] + col2[2];"},
+    {"k5 = [0, 1, 4, 9, 16, 2, 3]; d = hfA_Spline(c, k5, x[3], -2, 2); my_model = c[1] + d;"},
+    {"k5 = [0, 1, 4, 9, 16, 2, 3]; d = hfA_Spline(w1, k5, x[1], -1, 1.5); my_model = w1[2];"},
+    {"blk = [0.5, 0.5, 0.5]; d = hfA_CheckerBoard(x, blk, c, q, col, col2); my_model = q[1];"},
+    {"col[1] = x[1]; col[2] = x[2]; d = hfA_RGBToHSV(col, q); my_model = q[1] + q[2] + q[3];"},
+    {"col[1] = 300 * x[1]; col[2] = x[2]; d = hfA_HSVToRGB(col, q); my_model = q[1] + q[3];"},
+    {"col[1] = 1e9 * x[1]; col[2] = x[2]; d = hfA_HSVToRGB(col, q); my_model = q[2] + q[3];"},
+    {"d = hfA_NoiseG(x, 2, 0.5) + hfA_NoiseG(x, x[1], x[2]); my_model = d;"},
+    {"keys = [0, 0.3, 0.6]; d = hfA_Crackles(x, col, 2, curve, keys); my_model = col[1];"},
+    {"keys = [0, 0.3, 0.6]; d = hfA_Circles(x, col, curve, keys); my_model = col[1] + col[2];"},
     {"my_model = hfDConeX(x, c, 0.5) + hfDConeY(x, c, x[1]) + hfDConeZ(x, c, 2);"},
     {"my_model = hfDTorusX(x, c, 1.5, 0.5) + hfDTorusY(x, c, 1, x[2]) + hfDTorusZ(x, c, 2, 1);"},
     {"my_model = hfDCylinder(x, c, col2, 0.5) + hfDCylinder(x, c, col, 1);"},

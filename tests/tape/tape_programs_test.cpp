@@ -175,9 +175,9 @@ INSTANTIATE_TEST_SUITE_P(
                     {},
                     "an array index that depends on the point (line 2)",
                     "a point-dependent index has no tape"},
-        ProgramCase{"my_model = hfA_Wave(x[1], 0, 1, 2);",
+        ProgramCase{"my_model = hfA_NoiseP(x);",
                     {},
-                    "hfA_Wave has no tape form yet (line 2)",
+                    "hfA_NoiseP has no tape form yet (line 2)",
                     "a library function without a tape form"}),
     [](const auto& test_info) { return "case_" + std::to_string(test_info.index); });
 
