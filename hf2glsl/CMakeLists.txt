@@ -24,6 +24,7 @@ add_library(hf2glsl_core STATIC
     runtime.cpp
     tape/tape.cpp
     tape/point_evaluator.cpp
+    tape/gradient_evaluator.cpp
     tape/tape_builder.cpp
     tape/lower.cpp
     tape/expand_primitives.cpp

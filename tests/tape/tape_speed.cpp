@@ -11,6 +11,7 @@
 
 #include "hf2glsl/compile.hpp"
 #include "hf2glsl/evaluator.hpp"
+#include "hf2glsl/tape/gradient_evaluator.hpp"
 #include "hf2glsl/tape/lower.hpp"
 #include "hf2glsl/tape/point_evaluator.hpp"
 
@@ -41,8 +42,8 @@ std::vector<glm::dvec3> box_points(const hf::Bbox& box, int count) {
 
 int main(int argc, char** argv) {
     constexpr int k_points = 4000;
-    std::printf("%-28s %12s %14s %14s %14s %10s\n", "model", "instructions", "lowering ms",
-                "tree ns/point", "tape ns/point", "ns/instr");
+    std::printf("%-28s %12s %14s %14s %14s %10s %14s\n", "model", "instructions", "lowering ms",
+                "tree ns/point", "tape ns/point", "ns/instr", "grad ns/point");
     for (int i = 1; i < argc; ++i) {
         std::string error;
         const auto source = hf::read_source_file(argv[i], error);
@@ -72,6 +73,8 @@ int main(int argc, char** argv) {
         double sink = 0.0;
         double tree = 1e30;
         double flat = 1e30;
+        double gradient = 1e30;
+        hf::tape::GradientEvaluator gradients(*lowered.tape);
         for (int run = 0; run < 5; ++run) {
             auto start = Clock::now();
             for (const glm::dvec3& p : points) {
@@ -83,11 +86,16 @@ int main(int argc, char** argv) {
                 sink -= tape.value(p);
             }
             flat = std::min(flat, seconds_since(start));
+            start = Clock::now();
+            for (const glm::dvec3& p : points) {
+                sink += gradients.evaluate(p).gradient.x;
+            }
+            gradient = std::min(gradient, seconds_since(start));
         }
         const std::size_t size = lowered.tape->instructions.size();
-        std::printf("%-28s %12zu %14.3f %14.1f %14.1f %10.2f%s\n", argv[i], size, lowering * 1e3,
-                    tree / k_points * 1e9, flat / k_points * 1e9,
-                    flat / k_points * 1e9 / static_cast<double>(size),
+        std::printf("%-28s %12zu %14.3f %14.1f %14.1f %10.2f %14.1f%s\n", argv[i], size,
+                    lowering * 1e3, tree / k_points * 1e9, flat / k_points * 1e9,
+                    flat / k_points * 1e9 / static_cast<double>(size), gradient / k_points * 1e9,
                     sink == sink ? "" : " (a point failed)");
     }
     return 0;
