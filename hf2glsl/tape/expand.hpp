@@ -136,6 +136,16 @@ struct V3 {
 
 inline V3 operator-(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 
+/// A vector as the coordinate along axis `Axis` (0, 1, 2: x, y, z) and the two others in
+/// order: (x, y, z), (y, x, z), (z, x, y), as the library's cones and tori take them.
+struct AlongAxis {
+    V axial, u, v;
+};
+template <int Axis> AlongAxis along_axis(V3 d) {
+    return Axis == 0 ? AlongAxis{d.x, d.y, d.z}
+                     : (Axis == 1 ? AlongAxis{d.y, d.x, d.z} : AlongAxis{d.z, d.x, d.y});
+}
+
 /// Elements 1..3 of array argument `k`.
 inline V3 point(const Call& call, std::size_t k) {
     return {element(call, k, 0), element(call, k, 1), element(call, k, 2)};

@@ -49,22 +49,13 @@ V torus_distance(V axial, V u, V v, V ring, V tube) {
 }
 
 template <int Axis> Reg d_cone(Call& call) {
-    const V3 d = relative(call);
-    const V r = real(call, 2);
-    return (Axis == 0   ? cone_distance(d.x, d.y, d.z, r)
-            : Axis == 1 ? cone_distance(d.y, d.x, d.z, r)
-                        : cone_distance(d.z, d.x, d.y, r))
-        .r;
+    const AlongAxis d = along_axis<Axis>(relative(call));
+    return cone_distance(d.axial, d.u, d.v, real(call, 2)).r;
 }
 
 template <int Axis> Reg d_torus(Call& call) {
-    const V3 d = relative(call);
-    const V ring = real(call, 2);
-    const V tube = real(call, 3);
-    return (Axis == 0   ? torus_distance(d.x, d.y, d.z, ring, tube)
-            : Axis == 1 ? torus_distance(d.y, d.x, d.z, ring, tube)
-                        : torus_distance(d.z, d.x, d.y, ring, tube))
-        .r;
+    const AlongAxis d = along_axis<Axis>(relative(call));
+    return torus_distance(d.axial, d.u, d.v, real(call, 2), real(call, 3)).r;
 }
 
 Reg d_cylinder(Call& call) {
@@ -284,31 +275,21 @@ V sardef_intersection(V x, V y, double r_value, double alpha) {
     return first.otherwise(zero);
 }
 
-Reg d_uni(Call& call) {
-    double r = 0.0;
-    double alpha = 0.0;
-    if (!sardef_constants(call, r, alpha)) {
-        return k_none;
-    }
-    return sardef_union(real(call, 0), real(call, 1), r, alpha).r;
-}
+// hfDUni, hfDInt and hfDSub (sardef_intersection(x, -y)).
+enum class Sardef { Union, Intersection, Subtraction };
 
-Reg d_int(Call& call) {
+template <Sardef Kind> Reg d_sardef(Call& call) {
     double r = 0.0;
     double alpha = 0.0;
     if (!sardef_constants(call, r, alpha)) {
         return k_none;
     }
-    return sardef_intersection(real(call, 0), real(call, 1), r, alpha).r;
-}
-
-Reg d_sub(Call& call) {
-    double r = 0.0;
-    double alpha = 0.0;
-    if (!sardef_constants(call, r, alpha)) {
-        return k_none;
-    }
-    return sardef_intersection(real(call, 0), -real(call, 1), r, alpha).r;
+    const V x = real(call, 0);
+    const V y = real(call, 1);
+    return (Kind == Sardef::Union          ? sardef_union(x, y, r, alpha)
+            : Kind == Sardef::Intersection ? sardef_intersection(x, y, r, alpha)
+                                           : sardef_intersection(x, -y, r, alpha))
+        .r;
 }
 
 // blend_union and blend_intersection: the stripe between y = x - r and y = x + r, else the
@@ -334,9 +315,9 @@ constexpr ExpansionRow k_rows[] = {
     {"hfdtorusz", d_torus<2>},
     {"hfdcylinder", d_cylinder},
     {"hfdellipsoid", d_ellipsoid},
-    {"hfduni", d_uni},
-    {"hfdint", d_int},
-    {"hfdsub", d_sub},
+    {"hfduni", d_sardef<Sardef::Union>},
+    {"hfdint", d_sardef<Sardef::Intersection>},
+    {"hfdsub", d_sardef<Sardef::Subtraction>},
     {"hfdblenduni", d_blend<true>},
     {"hfdblendint", d_blend<false>},
 };

@@ -68,12 +68,10 @@ template <int Axis> Reg ell_cyl(Call& call) {
         .r;
 }
 
-// The cones and elliptic cones: (axial, u, v) = (x, y, z), (y, x, z), (z, x, y).
+// The cones and elliptic cones.
 template <int Axis> V axis_cone(const Call& call, V a, V b) {
-    const V3 d = relative(call);
-    return Axis == 0   ? ell_cone_value(d.x, d.y, d.z, a, b)
-           : Axis == 1 ? ell_cone_value(d.y, d.x, d.z, a, b)
-                       : ell_cone_value(d.z, d.x, d.y, a, b);
+    const AlongAxis d = along_axis<Axis>(relative(call));
+    return ell_cone_value(d.axial, d.u, d.v, a, b);
 }
 
 template <int Axis> Reg cone(Call& call) {
@@ -85,13 +83,8 @@ template <int Axis> Reg ell_cone(Call& call) {
 }
 
 template <int Axis> Reg torus(Call& call) {
-    const V3 d = relative(call);
-    const V ring = real(call, 2);
-    const V tube = real(call, 3);
-    return (Axis == 0   ? torus_value(d.x, d.y, d.z, ring, tube)
-            : Axis == 1 ? torus_value(d.y, d.x, d.z, ring, tube)
-                        : torus_value(d.z, d.x, d.y, ring, tube))
-        .r;
+    const AlongAxis d = along_axis<Axis>(relative(call));
+    return torus_value(d.axial, d.u, d.v, real(call, 2), real(call, 3)).r;
 }
 
 Reg block(Call& call) {
