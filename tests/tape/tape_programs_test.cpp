@@ -143,6 +143,31 @@ INSTANTIATE_TEST_SUITE_P(
                     {{0, 0, 0}},
                     "",
                     "a library function's constant error always fails"},
+        ProgramCase{"array c[3]; array u[3]; c = [0, 0, 0]; u = [0, 0, 0];\n"
+                    "my_model = hfDCylinder(x, c, u, 1);",
+                    {{0, 0, 0}},
+                    "",
+                    "hfDCylinder with a zero axis always fails"},
+        ProgramCase{"array t[9]; array w[1]; t = [0, 0, 0, 1, 0, 0, 2, 0, 0]; w = [1];\n"
+                    "my_model = hfConvTriangle(x, t, w, 0.1) + x[1];",
+                    {{0, 0, 0}},
+                    "",
+                    "a triangle without area always fails"},
+        ProgramCase{"array v[9]; array t[3]; array w[1]; v = [0, 0, 0, 1, 0, 0, 0, 1, 0];\n"
+                    "t = [1, 2, 4]; w = [1]; my_model = hfConvMesh(x, v, t, w, 0.1) + x[1];",
+                    {{0, 0, 0}},
+                    "",
+                    "a mesh index out of range always fails"},
+        ProgramCase{"array v[9]; array t[3]; array w[1]; v = [0, 0, 0, 1, 0, 0, 0, 1, 0];\n"
+                    "t = [1, 2, 3]; t[3] = x[1]; w = [1]; my_model = hfConvMesh(x, v, t, w, 0.1);",
+                    {},
+                    "hfConvMesh with vertex indices that depend on the point has no tape form yet "
+                    "(line 3)",
+                    "a point-dependent mesh index has no tape"},
+        ProgramCase{"my_model = hfDUni(x[1], x[2], x[3], 0.3);",
+                    {},
+                    "hfDUni with r or alpha that depend on the point has no tape form yet (line 2)",
+                    "a point-dependent SARDEF radius has no tape"},
         ProgramCase{"array hsv[3]; array rgb[3]; hsv = [200, 0.5, 0.8]; rgb = [0, 0, 0];\n"
                     "d = hfA_HSVToRGB(hsv, rgb); my_model = x[1] * rgb[1] + rgb[2] - rgb[3];",
                     {{1, 0, 0}},
