@@ -100,11 +100,18 @@ Reg block(Call& call) {
 
 // std::pow(x, y) for x >= 0 and a constant y, which the tape has no operation for: a whole
 // y >= 1 by the power operation (by squaring, within rounding of pow), else exp(y log x) (within
-// |y log x| units in the last place), and pow's value at x = 0.
+// |y log x| units in the last place), and pow's value at x = 0. The power operation is 0 for
+// x < EPS (ops::power's rule): there, up to y = 16, the power of x 2^60 times 2^(-60 y), which
+// scales every product of the squaring exactly.
 V pow_nonnegative(V x, double y) {
     TapeBuilder& tape = *x.t;
     if (y >= 1.0 && y == std::floor(y)) {
-        return {&tape, tape.emit_unchecked(Op::Pow, x.r, tape.constant(y))};
+        const V power{&tape, tape.emit_unchecked(Op::Pow, x.r, tape.constant(y))};
+        if (y > 16.0) {
+            return power;
+        }
+        const V scaled{&tape, tape.emit_unchecked(Op::Pow, (x * 0x1p60).r, tape.constant(y))};
+        return select(tiny(x), scaled * std::ldexp(1.0, static_cast<int>(-60.0 * y)), power);
     }
     const V at_zero = x.k(y > 0.0 ? 0.0 : y < 0.0 ? std::numeric_limits<double>::infinity() : 1.0);
     const V log_x{&tape, tape.emit_unchecked(Op::Log, x.r)};

@@ -122,6 +122,8 @@ const ExpansionCase k_cases[] = {
 std::vector<glm::dvec3> test_points() {
     std::vector<glm::dvec3> points{{0, 0, 0},         {1, 0, 0},    {0, 1, 0},    {0, 0, 1},
                                    {0.5, -0.25, 0.1}, {-1, 0.5, 0}, {0, 0.25, 2}, {2.0 / 3, 0, 1}};
+    // Where hfSuperell's whole powers of a ratio below EPS were 0 (ops::power's rule).
+    points.push_back({1.8417158365746646e-06, -0.028383598954533195, -0.0096666879717499168});
     for (int i = 0; i < 125; ++i) {
         points.push_back({-2.0 + (i % 5) * 1.1, -2.0 + (i / 5 % 5) * 0.9, -2.0 + (i / 25) * 1.05});
     }
