@@ -172,11 +172,20 @@ const char* builtin_name(Op op) {
 
 std::string text(const char* error) { return error == nullptr ? "(none)" : error; }
 
+// Every operation of the table but those the evaluator reads from the instruction or the point.
+std::vector<Op> computed_ops() {
+    std::vector<Op> ops;
+#define HF_TAPE_OP_ENTRY(name, spelling, operands, fails) ops.push_back(Op::name);
+    HF_TAPE_OPS(HF_TAPE_OP_ENTRY)
+#undef HF_TAPE_OP_ENTRY
+    std::erase_if(
+        ops, [](Op op) { return op == Op::Constant || op == Op::X || op == Op::Y || op == Op::Z; });
+    return ops;
+}
+
 TEST(TapeOps, EveryOpIsTheFunctionItStandsFor) {
-    const std::vector<double> selectors = {0.0, 1.0};
     int checked = 0;
-    for (int o = static_cast<int>(Op::Neg); o <= static_cast<int>(Op::FailIf); ++o) {
-        const Op op = static_cast<Op>(o);
+    for (const Op op : computed_ops()) {
         const int operands = tape::operand_count(op);
         const std::vector<double> none = {0.0};
         for (double a : k_arguments) {
@@ -201,8 +210,7 @@ TEST(TapeOps, EveryOpIsTheFunctionItStandsFor) {
 }
 
 TEST(TapeOps, CanFailIsWhereAnErrorHappens) {
-    for (int o = static_cast<int>(Op::Neg); o <= static_cast<int>(Op::FailIf); ++o) {
-        const Op op = static_cast<Op>(o);
+    for (const Op op : computed_ops()) {
         bool failed = false;
         for (double a : k_arguments) {
             for (double b : k_arguments) {
