@@ -27,6 +27,7 @@ add_library(hf2glsl_core STATIC
     tape/builtin_ops.cpp
     tape/interval_evaluator.cpp
     tape/simplify.cpp
+    tape/gradient_evaluator.cpp
     tape/tape_builder.cpp
     tape/lower.cpp
     tape/expand_primitives.cpp
@@ -37,6 +38,8 @@ add_library(hf2glsl_core STATIC
     tape/register_allocation.cpp
     tape/gpu_tape.cpp
     tape/interpreter_glsl.cpp
+    tape/expand_distance.cpp
+    tape/expand_attribute_patterns.cpp
     ${HF2GLSL_LIBRARY_SOURCES})
 add_dependencies(hf2glsl_core hfsketch_glsl_embedded)
 target_compile_features(hf2glsl_core PUBLIC cxx_std_20)

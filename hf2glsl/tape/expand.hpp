@@ -45,6 +45,8 @@ std::span<const ExpansionRow> transformation_expansions();
 std::span<const ExpansionRow> blend_expansions();
 std::span<const ExpansionRow> convolution_expansions();
 std::span<const ExpansionRow> attribute_expansions();
+std::span<const ExpansionRow> distance_expansions();
+std::span<const ExpansionRow> attribute_pattern_expansions();
 
 /// A register with the arithmetic of the CPU code, for writing expansions line for line as the
 /// CPU functions they mirror.
@@ -92,6 +94,20 @@ inline V set_intersection(V a, V b) { return a.op(Op::Intersection, b); }
 inline V set_union(V a, V b) { return a.op(Op::Union, b); }
 /// cond ? a : b (cond a 1/0 register).
 inline V select(V cond, V a, V b) { return {a.t, a.t->emit(Op::Select, cond.r, a.r, b.r)}; }
+inline V logical_and(V a, V b) { return a.op(Op::And, b); }
+/// |a| < EPS (1 or 0).
+inline V tiny(V a) { return less(abs(a), a.k(k_eps)); }
+/// `formula`, or the sentinel where `degenerate` holds (folded when it is a constant).
+inline V unless_degenerate(V degenerate, V formula) {
+    return select(degenerate, formula.k(k_sentinel), formula);
+}
+/// The plain C++ a / b for any b: where |b| < EPS (the tape's division gives 0 there) the same
+/// quotient of both scaled by 2^60, which is exact. Differs from C only for |b| < 2^-60 EPS
+/// (about 8.7e-25; C gives a huge quotient or inf, the tape 0) and where a 2^60 overflows.
+inline V exact_divide(V a, V b) {
+    constexpr double k_scale = 0x1p60;
+    return select(tiny(b), plain_divide(a * k_scale, b * k_scale), plain_divide(a, b));
+}
 /// glm::dot(d, d) of a 3-vector: (x x + y y) + z z.
 inline V dot3(V x, V y, V z) {
     // One statement each: the order of the instructions (not their values) would otherwise be
@@ -108,12 +124,27 @@ inline V real(const Call& call, std::size_t k) { return {&call.tape, call.args[k
 inline V element(const Call& call, std::size_t k, std::size_t i) {
     return {&call.tape, (*call.args[k].array)[i]};
 }
+/// Element `i` of array argument `k`, 0 outside it (attributes.cpp's `at`).
+inline V at(const Call& call, std::size_t k, std::size_t i) {
+    const std::vector<Reg>& array = *call.args[k].array;
+    return {&call.tape, i < array.size() ? array[i] : call.tape.constant(0.0)};
+}
 /// Three registers: a point or a vector.
 struct V3 {
     V x, y, z;
 };
 
 inline V3 operator-(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+
+/// A vector as the coordinate along axis `Axis` (0, 1, 2: x, y, z) and the two others in
+/// order: (x, y, z), (y, x, z), (z, x, y), as the library's cones and tori take them.
+struct AlongAxis {
+    V axial, u, v;
+};
+template <int Axis> AlongAxis along_axis(V3 d) {
+    return Axis == 0 ? AlongAxis{d.x, d.y, d.z}
+                     : (Axis == 1 ? AlongAxis{d.y, d.x, d.z} : AlongAxis{d.z, d.x, d.y});
+}
 
 /// Elements 1..3 of array argument `k`.
 inline V3 point(const Call& call, std::size_t k) {

@@ -13,13 +13,6 @@ namespace {
 // point(args[0]) - point(args[1]).
 V3 relative(const Call& call) { return point(call, 0) - point(call, 1); }
 
-V tiny(V a) { return less(abs(a), a.k(k_eps)); }
-
-// `formula`, or the sentinel where `degenerate` holds (folded when it is a constant).
-V unless_degenerate(V degenerate, V formula) {
-    return select(degenerate, formula.k(k_sentinel), formula);
-}
-
 V cylinder_value(V u, V v, V r) { return square(r) - square(u) - square(v); }
 
 V ell_cyl_value(V u, V v, V a, V b) {
@@ -75,12 +68,10 @@ template <int Axis> Reg ell_cyl(Call& call) {
         .r;
 }
 
-// The cones and elliptic cones: (axial, u, v) = (x, y, z), (y, x, z), (z, x, y).
+// The cones and elliptic cones.
 template <int Axis> V axis_cone(const Call& call, V a, V b) {
-    const V3 d = relative(call);
-    return Axis == 0   ? ell_cone_value(d.x, d.y, d.z, a, b)
-           : Axis == 1 ? ell_cone_value(d.y, d.x, d.z, a, b)
-                       : ell_cone_value(d.z, d.x, d.y, a, b);
+    const AlongAxis d = along_axis<Axis>(relative(call));
+    return ell_cone_value(d.axial, d.u, d.v, a, b);
 }
 
 template <int Axis> Reg cone(Call& call) {
@@ -92,13 +83,8 @@ template <int Axis> Reg ell_cone(Call& call) {
 }
 
 template <int Axis> Reg torus(Call& call) {
-    const V3 d = relative(call);
-    const V ring = real(call, 2);
-    const V tube = real(call, 3);
-    return (Axis == 0   ? torus_value(d.x, d.y, d.z, ring, tube)
-            : Axis == 1 ? torus_value(d.y, d.x, d.z, ring, tube)
-                        : torus_value(d.z, d.x, d.y, ring, tube))
-        .r;
+    const AlongAxis d = along_axis<Axis>(relative(call));
+    return torus_value(d.axial, d.u, d.v, real(call, 2), real(call, 3)).r;
 }
 
 Reg block(Call& call) {
@@ -114,11 +100,18 @@ Reg block(Call& call) {
 
 // std::pow(x, y) for x >= 0 and a constant y, which the tape has no operation for: a whole
 // y >= 1 by the power operation (by squaring, within rounding of pow), else exp(y log x) (within
-// |y log x| units in the last place), and pow's value at x = 0.
+// |y log x| units in the last place), and pow's value at x = 0. The power operation is 0 for
+// x < EPS (ops::power's rule): there, up to y = 16, the power of x 2^60 times 2^(-60 y), which
+// scales every product of the squaring exactly.
 V pow_nonnegative(V x, double y) {
     TapeBuilder& tape = *x.t;
     if (y >= 1.0 && y == std::floor(y)) {
-        return {&tape, tape.emit_unchecked(Op::Pow, x.r, tape.constant(y))};
+        const V power{&tape, tape.emit_unchecked(Op::Pow, x.r, tape.constant(y))};
+        if (y > 16.0) {
+            return power;
+        }
+        const V scaled{&tape, tape.emit_unchecked(Op::Pow, (x * 0x1p60).r, tape.constant(y))};
+        return select(tiny(x), scaled * std::ldexp(1.0, static_cast<int>(-60.0 * y)), power);
     }
     const V at_zero = x.k(y > 0.0 ? 0.0 : y < 0.0 ? std::numeric_limits<double>::infinity() : 1.0);
     const V log_x{&tape, tape.emit_unchecked(Op::Log, x.r)};
