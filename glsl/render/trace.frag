@@ -132,6 +132,10 @@ RaySample trace_ray(vec2 point, bool tile_pass, inout TileBound tile, int resume
     status = k_status_done;
     resume_at = 0;
     Ray ray = ray_at(point.x, point.y);
+#ifdef HF_TAPE_TILES
+    // The marching reads only the field's sign: the tile's tape has the whole one's there.
+    hf_tape_use_tile(ivec2(floor(point)) - u_origin);
+#endif
     RaySample result = RaySample(false, false, vec3(0.0), ray.direction, vec3(0.0, 0.0, 1.0),
                                  0.0, false, 0, 0, -1.0, 0);
     float t0 = 0.0;
@@ -259,6 +263,11 @@ RaySample trace_ray(vec2 point, bool tile_pass, inout TileBound tile, int resume
                 q = result.p + offset;
             }
             bool failed;
+#ifdef HF_TAPE_TILES
+            if (phase == k_phase_gradient) {
+                hf_tape_use_whole(); // normals need the field's value
+            }
+#endif
             float f = field(q, failed);
             ++result.evaluations;
             if (!loops_intact()) {

@@ -4,4 +4,5 @@ set(HF_GLSL_TAPE_FILES
     tape/tape_dispatch.glsl
     tape/tape_power.glsl
     tape/tape_point.glsl
-    tape/tape_interval.glsl)
+    tape/tape_interval.glsl
+    tape/tape_tiles.glsl)

@@ -20,11 +20,17 @@ const uint HF_TAPE_WHOLE = 0xFFFFFFFFu;
 // hf_tape_start + hf_tape_length (multiples of HF_TAPE_PAD); HF_TAPE_WHOLE: to the end.
 uint hf_tape_start = 0u;
 uint hf_tape_length = HF_TAPE_WHOLE;
+// The slot of the field of that part; HF_TAPE_WHOLE: the header's (the whole tape's).
+uint hf_tape_field = HF_TAPE_WHOLE;
 
 // The register files of the two forms, globals so that the step functions share them without
 // copies (the compiler makes them locals of the entry point once it has inlined everything).
 float hf_tape_r[HF_TAPE_REGISTERS];
 vec2 hf_tape_ri[HF_TAPE_REGISTERS];
+
+uint hf_tape_field_word() {
+    return hf_tape_field == HF_TAPE_WHOLE ? hf_tape_header.y : hf_tape_field;
+}
 
 uint hf_tape_end() {
     return hf_tape_length == HF_TAPE_WHOLE ? hf_tape_header.x : hf_tape_start + hf_tape_length;

@@ -122,7 +122,7 @@ vec2 hf_model_interval(vec3 box_min, vec3 box_max) {
     if (hf_failed) {
         return vec2(-hf_inf());
     }
-    vec2 f = hf_tape_ri[hf_tape_slot(hf_tape_header.y, 0u)];
+    vec2 f = hf_tape_ri[hf_tape_slot(hf_tape_field_word(), 0u)];
     // Beyond HF_IV_HUGE a bound stands for infinity (unknown registers are +-HF_FLT_MAX).
     return vec2(f.x <= -HF_IV_HUGE ? -hf_inf() : f.x, f.y >= HF_IV_HUGE ? hf_inf() : f.y);
 }

@@ -112,7 +112,7 @@ float hf_model(vec3 p) {
 #endif
     }
     hf_failed = hf_tape_point_failed;
-    return hf_failed ? hf_nan() : hf_tape_r[hf_tape_slot(hf_tape_header.y, 0u)];
+    return hf_failed ? hf_nan() : hf_tape_r[hf_tape_slot(hf_tape_field_word(), 0u)];
 }
 
 #ifdef HF_S_LENGTH

@@ -12,12 +12,14 @@
 namespace hf::tape {
 
 /// The interpreter's register file size, K (a power of two, at most 128).
-inline constexpr int k_gpu_registers = 64;
+inline constexpr int k_gpu_registers = 128;
 /// The encoded instruction count is a multiple of this (padding writes a scratch slot), so that
 /// the interpreter may run any unroll factor up to it.
 inline constexpr int k_gpu_tape_pad = 16;
 /// The shader storage buffer binding the interpreter reads the tape from.
 inline constexpr unsigned k_gpu_tape_binding = 5;
+/// The shader storage buffer binding of the per-tile tapes' table (glsl/tape/tape_tiles.glsl).
+inline constexpr unsigned k_gpu_tape_tiles_binding = 6;
 
 /// The groups of operations an interpreter may leave out, as bits: llvmpipe runs every
 /// operation an interpreter has at every step, so each group costs every instruction time.

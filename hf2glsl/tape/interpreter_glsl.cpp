@@ -22,6 +22,9 @@ std::string interpreter_glsl(int s_length, const InterpreterOptions& options) {
     group("HF_TAPE_ROUNDING", k_rounding_ops);
     group("HF_TAPE_EXPONENTIAL", k_exponential_ops);
     group("HF_TAPE_TRIGONOMETRY", k_trigonometry_ops);
+    if (options.tile_tapes) {
+        out << "#define HF_TAPE_TILES_BINDING " << k_gpu_tape_tiles_binding << "\n";
+    }
     if (s_length > 0) {
         out << "#define HF_S_LENGTH " << s_length << "\n";
     }
@@ -37,6 +40,9 @@ std::string interpreter_glsl(int s_length, const InterpreterOptions& options) {
           "library/iv_math.glsl", "tape/tape_buffer.glsl", "tape/tape_dispatch.glsl",
           "tape/tape_power.glsl", "tape/tape_point.glsl", "tape/tape_interval.glsl"}) {
         out << glsl_source(file) << "\n";
+    }
+    if (options.tile_tapes) {
+        out << glsl_source("tape/tape_tiles.glsl") << "\n";
     }
     return out.str();
 }

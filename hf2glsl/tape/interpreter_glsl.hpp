@@ -23,6 +23,9 @@ struct InterpreterOptions {
     /// The optional operations it has (k_logic_ops | ...): a tape runs on an interpreter that
     /// has its GpuTape::op_groups. A handful of programs in all, each compiled once.
     std::uint32_t op_groups = k_all_ops;
+    /// Also the per-tile tapes' table (glsl/tape/tape_tiles.glsl, which defines HF_TAPE_TILES
+    /// for trace.frag).
+    bool tile_tapes = false;
 };
 
 /// GLSL 4.50 text without a #version line that defines what hf2glsl's emitter defines for a

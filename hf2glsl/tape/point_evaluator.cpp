@@ -4,7 +4,6 @@
 #include <limits>
 
 #include "hf2glsl/runtime.hpp"
-#include "hf2glsl/tape/builtin_ops.hpp"
 
 namespace hf::tape {
 

@@ -30,10 +30,8 @@ double forward_depth(const Camera& camera, const glm::dvec3& p) {
     return glm::dot(p - camera.centre_, camera.forward_) + camera.start_back_;
 }
 
-/// The box around every point of the bbox that a ray of the image rectangle [x0, x1] x [y0, y1]
-/// (pixel units) reaches at forward depth in [sa, sb]: the corners of that frustum slice (a
-/// convex set, so their box holds it), widened by `pad` and cut down to the widened bbox.
-/// Returns false when nothing of the bbox is left.
+} // namespace
+
 bool tile_box(const Camera& camera, double x0, double y0, double x1, double y1, double sa,
               double sb, double pad, glm::dvec3& lo, glm::dvec3& hi) {
     lo = glm::dvec3(std::numeric_limits<double>::infinity());
@@ -51,8 +49,6 @@ bool tile_box(const Camera& camera, double x0, double y0, double x1, double y1, 
     hi = glm::min(hi + pad, camera.box_max_ + pad);
     return lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z;
 }
-
-} // namespace
 
 void box_depth_range(const Camera& camera, double& lo, double& hi) {
     lo = std::numeric_limits<double>::infinity();
@@ -237,8 +233,8 @@ MarchResult march_lipschitz(hf::Evaluator& f, const Ray& ray, double t0, double 
     return result;
 }
 
-TileBound tile_bound(hf::Evaluator& f, const Camera& camera, const MarchSettings& settings,
-                     int tx, int ty) {
+TileBound tile_bound(hf::Evaluator& f, const Camera& camera, const MarchSettings& settings, int tx,
+                     int ty) {
     TileBound bound;
     const double x0 = static_cast<double>(k_tile_size * tx);
     const double y0 = static_cast<double>(k_tile_size * ty);

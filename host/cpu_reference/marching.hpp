@@ -76,6 +76,13 @@ struct TileBound {
 /// perspective eye), lo at least 0. The tile descent's grid runs over it.
 void box_depth_range(const Camera& camera, double& lo, double& hi);
 
+/// The box around every point of the bbox that a ray of the image rectangle [x0, x1] x [y0, y1]
+/// (pixel units) reaches at forward depth in [sa, sb]: the corners of that frustum slice (a
+/// convex set, so their box holds it), widened by `pad` and cut down to the widened bbox.
+/// Returns false when nothing of the bbox is left. GLSL twin: marching.glsl's tile_box.
+bool tile_box(const Camera& camera, double x0, double y0, double x1, double y1, double sa,
+              double sb, double pad, glm::dvec3& lo, glm::dvec3& hi);
+
 /// f at `p`; NaN when the evaluation fails (counts as outside: NaN >= 0 is false).
 double field(hf::Evaluator& f, const glm::dvec3& p);
 
@@ -125,8 +132,8 @@ MarchResult march_lipschitz(hf::Evaluator& f, const Ray& ray, double t0, double 
 /// The tile pass for tile (tx, ty) (pixels [4 tx, 4 tx + 4) x [4 ty, 4 ty + 4) within the
 /// image): a descent over forward depth with boxes that hold every ray of the tile at that
 /// depth range, down to settings.tile_level.
-TileBound tile_bound(hf::Evaluator& f, const Camera& camera, const MarchSettings& settings,
-                     int tx, int ty);
+TileBound tile_bound(hf::Evaluator& f, const Camera& camera, const MarchSettings& settings, int tx,
+                     int ty);
 
 /// First grid index of the ray of image point (px, py), clipped to [t0, t1], that a tile bound
 /// leaves to test: floor((depth t - t0) / h) clamped to [0, K + 1] (K + 1: nothing left, a

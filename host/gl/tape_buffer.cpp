@@ -15,4 +15,8 @@ void bind_tape_buffer(const GlFunctions& gl, const GlBuffer& buffer) {
     gl.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, tape::k_gpu_tape_binding, buffer.id());
 }
 
+void bind_tape_tiles_buffer(const GlFunctions& gl, const GlBuffer& buffer) {
+    gl.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, tape::k_gpu_tape_tiles_binding, buffer.id());
+}
+
 } // namespace hf::host

@@ -16,4 +16,8 @@ GlBuffer create_tape_buffer(const GlFunctions& gl, std::span<const std::uint32_t
 /// that follow.
 void bind_tape_buffer(const GlFunctions& gl, const GlBuffer& buffer);
 
+/// Binds `buffer` (made by create_tape_buffer from the per-tile tapes' table) at the binding of
+/// that table (hf::tape::k_gpu_tape_tiles_binding).
+void bind_tape_tiles_buffer(const GlFunctions& gl, const GlBuffer& buffer);
+
 } // namespace hf::host

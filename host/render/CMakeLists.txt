@@ -13,6 +13,7 @@ add_library(hfsketch_render_core STATIC
     png_io.cpp
     png_rows.cpp
     render_stats.cpp
+    tile_tapes.cpp
     watercolour.cpp)
 target_compile_features(hfsketch_render_core PUBLIC cxx_std_20)
 target_include_directories(hfsketch_render_core PUBLIC ${PROJECT_SOURCE_DIR})

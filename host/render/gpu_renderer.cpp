@@ -632,8 +632,8 @@ bool GpuRenderer::draw_window(const RenderOptions& picture_options, const ImageR
     gl_->glDisable(GL_BLEND);
     gl_->glBindVertexArray(vertex_array_.id());
     gl_->glBindBufferBase(GL_SHADER_STORAGE_BUFFER, k_ray_progress_binding, ray_progress_.id());
-    if (tape_buffer_.id() != 0) {
-        host::bind_tape_buffer(*gl_, tape_buffer_);
+    if (!prepare_tape(options, window, error)) {
+        return false;
     }
     // Units 2 and 3 hold a resumed draw's input in every trace pass (the variant).
     gl_->glBindTextureUnit(2, resume_->texture(0));
@@ -832,6 +832,12 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options,
     stats.pass_ms = pass_ms_;
     stats.pixel_draws = pixel_draws_;
     stats.megapixel_draws = megapixel_draws_;
+    if (tape_) {
+        stats.evaluation = "tape";
+        stats.tape_instructions = static_cast<long long>(tape_->instructions.size());
+        stats.tile_tape_instructions = static_cast<long long>(tile_tape_instructions_);
+        stats.tape_tiles = tape_tiles_;
+    }
     auto add_ray = [&](long long steps, long long evaluations, long long intervals) {
         ++stats.rays;
         stats.total_steps += steps;

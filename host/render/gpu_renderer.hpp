@@ -3,6 +3,7 @@
 // framebuffer objects of whatever context is current (EGL, OSMesa, a window). The context is
 // made outside, so the headless command and the real-time viewer share this code.
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -50,6 +51,16 @@ class GpuRenderer {
     static std::optional<GpuRenderer> create_from_tape(const host::GlFunctions& gl,
                                                        const CompileResult& model,
                                                        const tape::Tape& tape, std::string& error);
+
+    /// The renderer `options.evaluation` asks for (docs/tape.md): Glsl, create(); Tape, the model
+    /// lowered with options.params, on the interpreter with per-tile tapes (nullopt and `error`
+    /// when the model has no tape or it does not fit the interpreter).
+    static std::optional<GpuRenderer> create_for(const host::GlFunctions& gl,
+                                                 const CompileResult& model,
+                                                 const RenderOptions& options, std::string& error);
+
+    /// What the renderer evaluates the field with: Glsl or Tape.
+    Evaluation evaluation() const { return tape_ ? Evaluation::Tape : Evaluation::Glsl; }
 
     /// Draws one frame of `options` into the targets (resized when the image size or the
     /// style's block size changed), without reading anything back. Returns false and sets
@@ -150,8 +161,24 @@ class GpuRenderer {
     /// trace.frag's RayProgress: rays of the last draw still cut short, and rays it got
     /// further.
     host::GlBuffer ray_progress_;
+    /// Lowers the tape again when `options` has other parameters than the tape, and builds,
+    /// uploads and binds the tapes of `window`'s tiles (tile_tapes.hpp; with interval or dense
+    /// marching: the Lipschitz stepping reads the field's value). Returns false and sets
+    /// `error` when the new parameters' tape cannot be made.
+    bool prepare_tape(const RenderOptions& options, const ImageRegion& window, std::string& error);
+
     /// The tape's words, for a renderer made by create_from_tape (else empty).
     host::GlBuffer tape_buffer_;
+    /// The per-tile tapes' table of the last window (glsl/tape/tape_tiles.glsl).
+    host::GlBuffer tape_tiles_buffer_;
+    /// The program the tape was lowered from, the tape and its parameters (a renderer on the
+    /// tape).
+    std::shared_ptr<const CheckedProgram> tape_program_;
+    std::optional<tape::Tape> tape_;
+    std::vector<double> tape_params_;
+    /// Instructions the last window's tiles evaluate, summed over the tiles (RenderStats).
+    std::size_t tile_tape_instructions_ = 0;
+    long long tape_tiles_ = 0;
     /// Length of the model's u_a array.
     int param_count_;
     int max_image_size_ = 0;

@@ -2,16 +2,145 @@
 // gpu_renderer.cpp, which only binds the tape's buffer.
 
 #include <algorithm>
+#include <array>
 #include <stdexcept>
+#include <thread>
 
 #include "hf2glsl/checked_program.hpp"
 #include "hf2glsl/glsl_emitter.hpp"
 #include "hf2glsl/tape/gpu_tape.hpp"
 #include "hf2glsl/tape/interpreter_glsl.hpp"
+#include "hf2glsl/tape/lower.hpp"
 #include "host/gl/tape_buffer.hpp"
+#include "host/render/camera.hpp"
 #include "host/render/gpu_renderer.hpp"
+#include "host/render/stopwatch.hpp"
+#include "host/render/tile_tapes.hpp"
 
 namespace hf::render {
+
+namespace {
+
+/// Side of a per-tile tape's tile in pixels, and coarse tiles per side of 4 of them.
+constexpr int k_tape_tile_size = 16;
+
+/// The boxes a tile tape is simplified over reach beyond its rays by this fraction of the bbox
+/// diagonal: more than the marching's own pad (D / 2^20) and the interval form's widening.
+constexpr double k_tape_tile_pad = 0x1p-16;
+
+/// The words of `whole` followed by each tile tape's instructions, and per tile its
+/// (first instruction, count, field slot, 0) entry. A tile tape that does not fit the
+/// interpreter's registers runs the whole tape.
+struct PackedTileTapes {
+    std::vector<std::uint32_t> words;
+    std::vector<std::uint32_t> table;
+};
+
+PackedTileTapes pack_tile_tapes(const tape::GpuTape& whole, const TileTapes& tiles) {
+    PackedTileTapes packed;
+    packed.words = whole.words;
+    const std::uint32_t code_start = 4u + 2u * whole.words[3];
+    std::vector<std::array<std::uint32_t, 3>> entries(tiles.tapes.size(),
+                                                      {0u, whole.instructions, whole.words[1]});
+    for (std::size_t t = 1; t < tiles.tapes.size(); ++t) {
+        std::string unused;
+        const std::optional<tape::GpuTape> words = tape::encode_for_gpu(tiles.tapes[t], unused);
+        if (!words) {
+            continue;
+        }
+        const std::uint32_t first =
+            static_cast<std::uint32_t>((packed.words.size() - code_start) / 2);
+        const std::uint32_t own_start = 4u + 2u * words->words[3];
+        packed.words.insert(packed.words.end(), words->words.begin() + own_start,
+                            words->words.end());
+        entries[t] = {first, words->instructions, words->words[1]};
+    }
+    packed.table.reserve(4 * tiles.tape_of_tile.size());
+    for (const std::uint32_t index : tiles.tape_of_tile) {
+        const std::array<std::uint32_t, 3>& entry = entries[index];
+        packed.table.insert(packed.table.end(), {entry[0], entry[1], entry[2], 0u});
+    }
+    return packed;
+}
+
+} // namespace
+
+std::optional<GpuRenderer> GpuRenderer::create_for(const host::GlFunctions& gl,
+                                                   const CompileResult& model,
+                                                   const RenderOptions& options,
+                                                   std::string& error) {
+    if (options.evaluation == Evaluation::Glsl || !model.ok || !model.program) {
+        return create(gl, model, error);
+    }
+    tape::LowerResult lowered = tape::lower(*model.program, options.params);
+    std::string why;
+    if (lowered.tape) {
+        std::optional<GpuRenderer> renderer = create_from_tape(gl, model, *lowered.tape, why);
+        if (renderer) {
+            renderer->tape_program_ = model.program;
+            renderer->tape_ = std::move(lowered.tape);
+            renderer->tape_params_ = options.params;
+            return renderer;
+        }
+    } else {
+        why = lowered.reason;
+    }
+    error = "the model cannot be evaluated as a tape: " + why;
+    return std::nullopt;
+}
+
+bool GpuRenderer::prepare_tape(const RenderOptions& options, const ImageRegion& window,
+                               std::string& error) {
+    if (!tape_) {
+        return true;
+    }
+    const Clock::time_point start = Clock::now();
+    if (options.params != tape_params_) {
+        tape::LowerResult lowered = tape::lower(*tape_program_, options.params);
+        if (!lowered.tape) {
+            error =
+                "the model cannot be evaluated as a tape with these parameters: " + lowered.reason;
+            return false;
+        }
+        tape_ = std::move(lowered.tape);
+        tape_params_ = options.params;
+    }
+    const std::optional<tape::GpuTape> whole = tape::encode_for_gpu(*tape_, error);
+    if (!whole) {
+        return false;
+    }
+    const auto set_uniform = [&](const char* name, int value) {
+        gl_->glProgramUniform1i(trace_.id(), gl_->glGetUniformLocation(trace_.id(), name), value);
+    };
+    PackedTileTapes packed;
+    if (options.marching == Marching::Lipschitz) {
+        // The Lipschitz stepping reads the field's value, which only the whole tape has.
+        packed.words = whole->words;
+        packed.table = {0u, whole->instructions, whole->words[1], 0u};
+        set_uniform("u_tape_tile_size", 0);
+        tile_tape_instructions_ = 0;
+        tape_tiles_ = 0;
+    } else {
+        const Camera camera(options);
+        TileTapeSettings settings;
+        settings.tile_size = k_tape_tile_size;
+        settings.pad = camera.diagonal_ * k_tape_tile_pad;
+        settings.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+        const TileTapes tiles = build_tile_tapes(*tape_, camera, window, settings);
+        packed = pack_tile_tapes(*whole, tiles);
+        set_uniform("u_tape_tile_size", tiles.tile_size);
+        set_uniform("u_tape_tiles_x", tiles.tiles_x);
+        set_uniform("u_tape_tiles_y", tiles.tiles_y);
+        tile_tape_instructions_ = tiles.instructions_over_tiles();
+        tape_tiles_ = static_cast<long long>(tiles.tape_of_tile.size());
+    }
+    tape_buffer_ = host::create_tape_buffer(*gl_, packed.words);
+    tape_tiles_buffer_ = host::create_tape_buffer(*gl_, packed.table);
+    host::bind_tape_buffer(*gl_, tape_buffer_);
+    host::bind_tape_tiles_buffer(*gl_, tape_tiles_buffer_);
+    pass_ms_.emplace_back("tapes", milliseconds_since(start));
+    return true;
+}
 
 std::optional<GpuRenderer> GpuRenderer::create_from_tape(const host::GlFunctions& gl,
                                                          const CompileResult& model,
@@ -29,6 +158,7 @@ std::optional<GpuRenderer> GpuRenderer::create_from_tape(const host::GlFunctions
     const Object& main = program.program.objects[static_cast<std::size_t>(program.main_object)];
     tape::InterpreterOptions options;
     options.op_groups = words->op_groups;
+    options.tile_tapes = true;
     CompileResult interpreted = model;
     try {
         interpreted.glsl = tape::interpreter_glsl(main.has_s ? main.s_length : 0, options);

@@ -79,6 +79,13 @@ struct RenderStats {
     /// Draws of the mega-pixel pass, likewise (GPU; 0 for the styles without mega-pixels and
     /// on the CPU).
     int megapixel_draws = 0;
+    /// The field's evaluation ("glsl" or "tape", RenderOptions::evaluation); with the tape, its
+    /// instructions and the instructions of the per-tile tapes summed over the tiles and the
+    /// tiles (their mean is what a tile's rays evaluate).
+    std::string evaluation = "glsl";
+    long long tape_instructions = 0;
+    long long tile_tape_instructions = 0;
+    long long tape_tiles = 0;
     /// Milliseconds per pass, in pass order ("tiles", "megapixels", "pixels", "strokes",
     /// "readback", ...).
     std::vector<std::pair<std::string, double>> pass_ms;

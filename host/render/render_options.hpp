@@ -82,6 +82,12 @@ enum class Marching {
     Dense,     ///< the reference: f at every grid point (D / 4096 apart), slow
 };
 
+/// How the model's field is evaluated (docs/tape.md).
+enum class Evaluation {
+    Glsl, ///< the model transpiled to a GLSL function (hf2glsl), compiled per model
+    Tape, ///< the model lowered to a tape that one interpreter shader runs, pruned per tile
+};
+
 /// How outlines are found (docs/rendering.md, "Lines").
 enum class Lines {
     Paper,   ///< the paper's: a hit pixel is silhouette where |cos(n, v)| < threshold
@@ -137,6 +143,7 @@ struct RenderOptions {
     double variation = 10;
     std::uint32_t seed = 1;
     Marching marching = Marching::Interval;
+    Evaluation evaluation = Evaluation::Glsl;
     double lipschitz = 1;
     /// Camera orbit around the bbox centre, degrees; 0,0 looks along -z.
     double azimuth = 0;

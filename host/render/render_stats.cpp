@@ -18,6 +18,10 @@ void add_region_stats(RenderStats& total, const RenderStats& part) {
     total.cut_short += part.cut_short;
     total.pixel_draws = std::max(total.pixel_draws, part.pixel_draws);
     total.megapixel_draws = std::max(total.megapixel_draws, part.megapixel_draws);
+    total.evaluation = part.evaluation;
+    total.tape_instructions = part.tape_instructions;
+    total.tile_tape_instructions += part.tile_tape_instructions;
+    total.tape_tiles += part.tape_tiles;
     for (const auto& timing : part.pass_ms) {
         auto same = std::find_if(total.pass_ms.begin(), total.pass_ms.end(),
                                  [&](const auto& entry) { return entry.first == timing.first; });

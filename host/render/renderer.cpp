@@ -29,6 +29,11 @@ GlUsed GpuSession::gl_used() const {
 
 std::optional<GpuSession> open_gpu_session(const CompileResult& model, const GlChoice& gl,
                                            std::string& error) {
+    return open_gpu_session(model, gl, RenderOptions{}, error);
+}
+
+std::optional<GpuSession> open_gpu_session(const CompileResult& model, const GlChoice& gl,
+                                           const RenderOptions& options, std::string& error) {
     GpuSession session;
     Clock::time_point start = Clock::now();
     session.context = gl.api == GlApi::Egl
@@ -39,7 +44,7 @@ std::optional<GpuSession> open_gpu_session(const CompileResult& model, const GlC
     }
     session.context_ms = milliseconds_since(start);
     start = Clock::now();
-    session.renderer = GpuRenderer::create(session.context->gl(), model, error);
+    session.renderer = GpuRenderer::create_for(session.context->gl(), model, options, error);
     if (!session.renderer) {
         return std::nullopt;
     }
@@ -59,7 +64,7 @@ std::optional<RenderResult> render_model(const CompileResult& model, const Rende
     if (backend == Backend::Cpu) {
         return render_cpu(model, options);
     }
-    std::optional<GpuSession> session = open_gpu_session(model, gl, error);
+    std::optional<GpuSession> session = open_gpu_session(model, gl, options, error);
     if (!session) {
         return std::nullopt;
     }

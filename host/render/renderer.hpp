@@ -39,6 +39,11 @@ struct GpuSession {
 std::optional<GpuSession> open_gpu_session(const CompileResult& model, const GlChoice& gl,
                                            std::string& error);
 
+/// As above, with the renderer options.evaluation asks for (GpuRenderer::create_for; a tape
+/// renderer is lowered with options.params).
+std::optional<GpuSession> open_gpu_session(const CompileResult& model, const GlChoice& gl,
+                                           const RenderOptions& options, std::string& error);
+
 /// Renders `model` (a successful compile) with `options`: Backend::Gpu makes a headless context
 /// of `gl` (EGL surfaceless or OSMesa) and draws with a GpuRenderer; Backend::Cpu calls
 /// render_cpu (one thread per core; `gl` is ignored). Returns nullopt and sets `error` to a

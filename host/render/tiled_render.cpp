@@ -109,7 +109,7 @@ std::optional<TiledResult> render_tiled(const CompileResult& model, const Render
             },
             TiledResult{}, error);
     }
-    std::optional<GpuSession> session = open_gpu_session(model, gl, error);
+    std::optional<GpuSession> session = open_gpu_session(model, gl, options, error);
     if (!session) {
         return std::nullopt;
     }

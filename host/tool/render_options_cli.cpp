@@ -39,6 +39,11 @@ constexpr Named<render::Marching> k_marchings[] = {
     {"dense", render::Marching::Dense},
 };
 
+constexpr Named<render::Evaluation> k_evaluations[] = {
+    {"glsl", render::Evaluation::Glsl},
+    {"tape", render::Evaluation::Tape},
+};
+
 /// The value named `text` in `table`; throws a UsageError naming every choice otherwise.
 template <class T, std::size_t N>
 T parse_named(const Named<T> (&table)[N], const char* option, const std::string& text) {
@@ -215,6 +220,11 @@ void add_render_options(CLI::App& command, RenderOptionArguments& arguments) {
                        "the grid of D/4096 steps, no Lipschitz value needed), lipschitz (the "
                        "paper's step |f|/L; --lipschitz gives L) or dense (f at every grid "
                        "point: the slow reference)");
+    command.add_option("--eval", arguments.evaluation,
+                       "How the field is evaluated: glsl (default: the model transpiled to a GLSL "
+                       "function, compiled per model) or tape (the model lowered to a tape that "
+                       "one interpreter shader runs, pruned per tile: no compile per model, but "
+                       "slower frames on llvmpipe; a model the tape cannot express is refused)");
     command.add_option("--lipschitz", arguments.lipschitz,
                        "March with the paper's step |f| / L (a larger L: smaller, safer steps); "
                        "implies --marching lipschitz");
@@ -299,6 +309,9 @@ render::RenderOptions make_render_options(const RenderOptionArguments& arguments
     options.seed = arguments.seed;
     if (!arguments.marching.empty()) {
         options.marching = parse_marching(arguments.marching);
+    }
+    if (!arguments.evaluation.empty()) {
+        options.evaluation = parse_named(k_evaluations, "--eval", arguments.evaluation);
     }
     if (const std::optional<double> lipschitz =
             parse_positive("--lipschitz", arguments.lipschitz)) {

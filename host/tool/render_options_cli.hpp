@@ -26,8 +26,9 @@ struct RenderOptionArguments {
     std::string sub_light = "60,-60,50";
     double variation = 10;
     std::uint32_t seed = 1;
-    std::string marching;  ///< empty: not given (interval marching, or lipschitz with --lipschitz)
-    std::string lipschitz; ///< empty: not given
+    std::string evaluation; ///< empty: not given (glsl)
+    std::string marching;   ///< empty: not given (interval marching, or lipschitz with --lipschitz)
+    std::string lipschitz;  ///< empty: not given
     std::string params;
     std::string object;
     std::string view = "0,0";

@@ -16,7 +16,15 @@ std::string stats_json(const render::RenderStats& stats, const render::GlUsed& g
                  {"cut_short", stats.cut_short},
                  {"pixel_draws", stats.pixel_draws},
                  {"tiles", tiles},
+                 {"evaluation", stats.evaluation},
                  {"peak_rss_mib", json_number(peak_rss_mib, 1)}};
+    if (stats.evaluation == "tape") {
+        json["tape_instructions"] = stats.tape_instructions;
+        json["tile_tape_instructions_mean"] =
+            stats.tape_tiles > 0 ? json_number(static_cast<double>(stats.tile_tape_instructions) /
+                                               static_cast<double>(stats.tape_tiles))
+                                 : Json(nullptr);
+    }
     Json ms = Json::object();
     for (const auto& [pass, pass_ms] : stats.pass_ms) {
         ms[pass] = json_number(pass_ms);
