@@ -1,22 +1,21 @@
 // The line pass of the GPU renderer (--lines contour), three draws into R32F targets:
-// u_stage 0 writes each pixel's edge_flags (as a float) to the W x H flags target; u_stage 2
+// stage 0 writes each pixel's edge_flags (as a float) to the W x H flags target; stage 2
 // writes 1 to the ceil(W/8) x ceil(H/8) flag-tile target where a pixel of tile (tx, ty) has
-// flags; u_stage 1 writes 1 where pixel (i, j) is on a contour or crease line, else 0
+// flags; stage 1 writes 1 where pixel (i, j) is on a contour or crease line, else 0
 // (docs/rendering.md, "Lines"), reading the flags of its neighbourhood. So each pixel's flags
 // are computed once, not once for every pixel within reach of it (21 at --line-width 2), and
 // the pixels with no flag tile within reach (most of the image) skip the search.
-// Compiled after "#version 450" and camera and edges.glsl. C++ twin:
+// Compiled after "#version 450", the stage's "const int k_stage = <stage>;", and camera and
+// edges.glsl: one program per stage, since llvmpipe runs every side of a branch (masked), so a
+// stage chosen by a uniform would pay for the code of all three. C++ twin:
 // host/cpu_reference/edges.cpp (edge_flags, is_line_pixel).
 
 // The pixel pass's surface target: (n, t) per pixel, t < 0 for a miss.
 layout(binding = 0) uniform sampler2D u_surface;
 
-// The flags target (u_stage 1 and 2) and the flag-tile target (u_stage 1); an R32F texture
-// that is not read where a stage does not read them, so that every draw has textures of the
-// same formats bound (one llvmpipe shader variant).
+// The flags target (stages 1 and 2) and the flag-tile target (stage 1).
 layout(binding = 1) uniform sampler2D u_flags;
 layout(binding = 2) uniform sampler2D u_flag_tiles;
-uniform int u_stage;
 
 const int k_stage_flags = 0;
 const int k_stage_mask = 1;
@@ -145,9 +144,9 @@ bool is_line_pixel(ivec2 p) {
 
 void main() {
     ivec2 p = ivec2(gl_FragCoord.xy);
-    if (u_stage == k_stage_flags) {
+    if (k_stage == k_stage_flags) {
         o_line = float(edge_flags(p));
-    } else if (u_stage == k_stage_flag_tiles) {
+    } else if (k_stage == k_stage_flag_tiles) {
         o_line = tile_has_flags(p) ? 1.0 : 0.0;
     } else {
         o_line = is_line_pixel(p) ? 1.0 : 0.0;

@@ -66,10 +66,12 @@ constexpr int k_pass_megapixels = 0;
 constexpr int k_pass_pixels = 1;
 constexpr int k_pass_tiles = 2;
 
-// lines.frag's u_stage values, and the side of its flag tiles.
+// lines.frag's k_stage values (one program each, GpuRenderer::line_stages_), and the side of
+// its flag tiles.
 constexpr int k_line_stage_flags = 0;
 constexpr int k_line_stage_mask = 1;
 constexpr int k_line_stage_flag_tiles = 2;
+constexpr int k_line_stages = 3;
 constexpr int k_flag_tile_size = 8;
 
 // Channels of the pixel target's texels (styles.glsl's encode_pixel): grey + 256 class, steps,
@@ -266,11 +268,12 @@ std::size_t texel_count(int width, int height) {
 } // namespace
 
 GpuRenderer::GpuRenderer(const host::GlFunctions& gl, host::GlProgram trace,
-                         host::GlProgram strokes, host::GlProgram lines, host::GlProgram composite,
-                         host::GlVertexArray vertex_array, int param_count)
-    : gl_(&gl), trace_(std::move(trace)), strokes_(std::move(strokes)), lines_(std::move(lines)),
-      composite_(std::move(composite)), vertex_array_(std::move(vertex_array)),
-      param_count_(param_count) {
+                         host::GlProgram strokes, std::vector<host::GlProgram> line_stages,
+                         host::GlProgram composite, host::GlVertexArray vertex_array,
+                         int param_count)
+    : gl_(&gl), trace_(std::move(trace)), strokes_(std::move(strokes)),
+      line_stages_(std::move(line_stages)), composite_(std::move(composite)),
+      vertex_array_(std::move(vertex_array)), param_count_(param_count) {
     GLint texture_size = 0;
     GLint viewport[2] = {0, 0};
     GLuint ray_progress = 0;
@@ -294,7 +297,7 @@ std::optional<GpuRenderer> GpuRenderer::create(const host::GlFunctions& gl,
     StageText stroke_vertex;
     StageText stroke_fragment;
     StageText colour_stroke_fragment;
-    StageText lines;
+    StageText line_stages[k_line_stages];
     StageText composite;
     StageText surface_colour;
     StageText colour;
@@ -307,7 +310,11 @@ std::optional<GpuRenderer> GpuRenderer::create(const host::GlFunctions& gl,
         stroke_vertex.add_files(k_stroke_vertex_files);
         stroke_fragment.add_files(k_stroke_fragment_files);
         colour_stroke_fragment.add_files(k_colour_stroke_fragment_files);
-        lines.add_files(k_lines_files);
+        for (int stage = 0; stage < k_line_stages; ++stage) {
+            line_stages[stage].add("the line stage",
+                                   "const int k_stage = " + std::to_string(stage) + ";\n");
+            line_stages[stage].add_files(k_lines_files);
+        }
         composite.add_files(k_composite_files);
         // A model without s is drawn in colour only in the colour styles, in u_colour.
         surface_colour.add(has_colour ? "the model" : "the uniform colour",
@@ -328,10 +335,14 @@ std::optional<GpuRenderer> GpuRenderer::create(const host::GlFunctions& gl,
     if (!stroke_program) {
         return std::nullopt;
     }
-    std::optional<host::GlProgram> lines_program =
-        build(gl, fullscreen, lines, "line", nullptr, error);
-    if (!lines_program) {
-        return std::nullopt;
+    std::vector<host::GlProgram> line_programs;
+    for (const StageText& stage : line_stages) {
+        std::optional<host::GlProgram> program =
+            build(gl, fullscreen, stage, "line", nullptr, error);
+        if (!program) {
+            return std::nullopt;
+        }
+        line_programs.push_back(std::move(*program));
     }
     std::optional<host::GlProgram> composite_program =
         build(gl, fullscreen, composite, "composite", nullptr, error);
@@ -356,7 +367,7 @@ std::optional<GpuRenderer> GpuRenderer::create(const host::GlFunctions& gl,
     GLuint vertex_array = 0;
     gl.glCreateVertexArrays(1, &vertex_array);
     GpuRenderer renderer(gl, std::move(*trace_program), std::move(*stroke_program),
-                         std::move(*lines_program), std::move(*composite_program),
+                         std::move(line_programs), std::move(*composite_program),
                          host::GlVertexArray(gl, vertex_array), model.info.param_count);
     renderer.surface_colour_ = std::move(surface_colour_program);
     renderer.colour_ = std::move(colour_program);
@@ -499,11 +510,13 @@ void GpuRenderer::set_uniforms(const RenderOptions& options, const ImageRegion& 
     strokes.set("u_seed", options.seed);
     strokes.set("u_crosshatch", options.crosshatch);
 
-    const Uniforms lines(*gl_, lines_.id());
-    lines.set("u_origin", window.x, window.y);
-    set_camera_uniforms(lines, camera);
-    lines.set("u_line_width", options.line_width);
-    lines.set("u_cos_crease", cos_crease(options));
+    for (const host::GlProgram& stage : line_stages_) {
+        const Uniforms lines(*gl_, stage.id());
+        lines.set("u_origin", window.x, window.y);
+        set_camera_uniforms(lines, camera);
+        lines.set("u_line_width", options.line_width);
+        lines.set("u_cos_crease", cos_crease(options));
+    }
 
     set_style_uniforms(Uniforms(*gl_, composite_.id()), options);
 }
@@ -692,22 +705,16 @@ bool GpuRenderer::draw_window(const RenderOptions& picture_options, const ImageR
         end_pass("colour strokes");
     }
     // (e) Lines (--lines contour), from the pixel pass's surface texels.
-    // Three draws with R32F textures on units 1 and 2 (one llvmpipe shader variant): each
-    // pixel's edge flags, then which 8x8 tiles hold any (lines.frag), then the line mask, whose
-    // pixels skip the search of their neighbourhood where no tile within reach has flags.
+    // Three draws, one program each: each pixel's edge flags, then which 8x8 tiles hold any
+    // (lines.frag), then the line mask, whose pixels skip the search of their neighbourhood
+    // where no tile within reach has flags.
     if (options.lines == Lines::Contour) {
-        const Uniforms lines(*gl_, lines_.id());
         gl_->glBindTextureUnit(0, pixels_->texture(1));
-        gl_->glBindTextureUnit(1, line_mask_->texture());
-        gl_->glBindTextureUnit(2, line_mask_->texture());
-        lines.set("u_stage", k_line_stage_flags);
-        draw_fullscreen(lines_.id(), *edge_flags_);
+        draw_fullscreen(line_stages_[k_line_stage_flags].id(), *edge_flags_);
         gl_->glBindTextureUnit(1, edge_flags_->texture());
-        lines.set("u_stage", k_line_stage_flag_tiles);
-        draw_fullscreen(lines_.id(), *flag_tiles_);
+        draw_fullscreen(line_stages_[k_line_stage_flag_tiles].id(), *flag_tiles_);
         gl_->glBindTextureUnit(2, flag_tiles_->texture());
-        lines.set("u_stage", k_line_stage_mask);
-        draw_fullscreen(lines_.id(), *line_mask_);
+        draw_fullscreen(line_stages_[k_line_stage_mask].id(), *line_mask_);
         end_pass("lines");
     }
     // (f) Composite.

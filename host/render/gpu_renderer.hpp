@@ -87,8 +87,8 @@ class GpuRenderer {
 
   private:
     GpuRenderer(const host::GlFunctions& gl, host::GlProgram trace, host::GlProgram strokes,
-                host::GlProgram lines, host::GlProgram composite, host::GlVertexArray vertex_array,
-                int param_count);
+                std::vector<host::GlProgram> line_stages, host::GlProgram composite,
+                host::GlVertexArray vertex_array, int param_count);
 
     /// Drops every render target.
     void release_targets();
@@ -128,7 +128,8 @@ class GpuRenderer {
     const host::GlFunctions* gl_;
     host::GlProgram trace_;
     host::GlProgram strokes_;
-    host::GlProgram lines_;
+    /// The line pass (lines.frag), one program per stage, indexed by its k_stage.
+    std::vector<host::GlProgram> line_stages_;
     host::GlProgram composite_;
     /// The surface colour pass (surface_colour.frag): with the model for a model with s, else
     /// in u_colour; and the colour pass (colour.frag).
@@ -155,7 +156,7 @@ class GpuRenderer {
     /// which a resumed draw reads (W x H, the mega-pixel target's texels at its top left).
     std::optional<host::FloatTarget> resume_;
     std::optional<host::FloatTarget> ink_;
-    /// The line pass's edge flags of every pixel (lines.frag, u_stage 0).
+    /// The line pass's edge flags of every pixel (lines.frag, stage 0).
     std::optional<host::FloatTarget> edge_flags_;
     /// Per k_flag_tile_size tile of the image: 1 where a pixel of it has edge flags (lines.frag).
     std::optional<host::FloatTarget> flag_tiles_;
