@@ -12,8 +12,7 @@ FloatTarget::FloatTarget(const GlFunctions& gl, std::vector<GlTexture> textures,
       height_(height), channels_(channels) {}
 
 std::optional<FloatTarget> FloatTarget::create(const GlFunctions& gl, int width, int height,
-                                               int channels, std::string& error,
-                                               int attachments) {
+                                               int channels, std::string& error, int attachments) {
     if (channels == 3) {
         error = "float target: GL_RGB32F is not colour-renderable; use 4 channels";
         return std::nullopt;
@@ -37,8 +36,7 @@ std::optional<FloatTarget> FloatTarget::create(const GlFunctions& gl, int width,
     std::vector<GLenum> buffers;
     for (int k = 0; k < attachments; ++k) {
         const GLenum attachment = GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(k);
-        gl.glNamedFramebufferTexture(id, attachment, textures[static_cast<std::size_t>(k)].id(),
-                                     0);
+        gl.glNamedFramebufferTexture(id, attachment, textures[static_cast<std::size_t>(k)].id(), 0);
         buffers.push_back(attachment);
     }
     gl.glNamedFramebufferDrawBuffers(id, attachments, buffers.data());
@@ -58,9 +56,13 @@ void FloatTarget::bind() const {
     gl_->glViewport(0, 0, width_, height_);
 }
 
-std::optional<std::vector<float>> FloatTarget::read_back(std::string& error,
-                                                        int attachment) const {
+std::optional<std::vector<float>> FloatTarget::read_back(std::string& error, int attachment) const {
     return read_float_texture(*gl_, texture(attachment), width_, height_, channels_, error);
+}
+
+bool FloatTarget::read_channel(int attachment, int channel, std::span<float> out,
+                               std::string& error) const {
+    return read_float_channel(*gl_, texture(attachment), width_, height_, channel, out, error);
 }
 
 } // namespace hf::host

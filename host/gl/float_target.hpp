@@ -2,6 +2,7 @@
 // A framebuffer that renders into one float texture, and its read-back.
 
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -18,8 +19,7 @@ class FloatTarget {
     /// out of range, the format is not colour-renderable (3 channels), `attachments` is not 1
     /// to 4 or the framebuffer is incomplete.
     static std::optional<FloatTarget> create(const GlFunctions& gl, int width, int height,
-                                             int channels, std::string& error,
-                                             int attachments = 1);
+                                             int channels, std::string& error, int attachments = 1);
 
     /// Binds the framebuffer for drawing and sets the viewport to the whole texture.
     void bind() const;
@@ -27,6 +27,10 @@ class FloatTarget {
     /// Every texel of attachment `attachment`: width * height * channels floats, rows bottom-up
     /// (row y = 0 first).
     std::optional<std::vector<float>> read_back(std::string& error, int attachment = 0) const;
+
+    /// Channel `channel` of every texel of attachment `attachment` into `out` (width * height
+    /// floats, rows as read_back): read_float_channel.
+    bool read_channel(int attachment, int channel, std::span<float> out, std::string& error) const;
 
     /// A colour texture (sample it in a later pass) and the framebuffer it is attached to.
     GLuint texture(int attachment = 0) const {

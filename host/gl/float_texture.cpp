@@ -71,4 +71,17 @@ std::optional<std::vector<float>> read_float_texture(const GlFunctions& gl, GLui
     return texels;
 }
 
+bool read_float_channel(const GlFunctions& gl, GLuint texture, int width, int height, int channel,
+                        std::span<float> out, std::string& error) {
+    constexpr GLenum k_channel_formats[] = {GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA};
+    if (channel < 0 || channel > 3 || width < 1 || height < 1 ||
+        out.size() != float_count(width, height, 1)) {
+        error = "float texture channel read-back: bad size or channel";
+        return false;
+    }
+    gl.glGetTextureImage(texture, 0, k_channel_formats[channel], GL_FLOAT,
+                         static_cast<GLsizei>(out.size() * sizeof(float)), out.data());
+    return check_gl_errors(gl, "float texture channel read-back", error);
+}
+
 } // namespace hf::host

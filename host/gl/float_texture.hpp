@@ -25,4 +25,10 @@ std::optional<std::vector<float>> read_float_texture(const GlFunctions& gl, GLui
                                                      int width, int height, int channels,
                                                      std::string& error);
 
+/// Channel `channel` (0 to 3) of every texel of level 0 of a width x height texture made by
+/// create_float_texture into `out` (width * height floats, rows bottom-up). Returns false and
+/// sets `error` when the sizes or the channel are out of range or GL reports an error.
+bool read_float_channel(const GlFunctions& gl, GLuint texture, int width, int height, int channel,
+                        std::span<float> out, std::string& error);
+
 } // namespace hf::host

@@ -415,10 +415,9 @@ bool GpuRenderer::ensure_targets(int width, int height, int block, bool colour,
     if (megapixels_) {
         pixels_ = host::FloatTarget::create(*gl_, width, height, k_pixel_channels, error, 3);
     }
+    // resume_ is made by the first resumed draw (draw_resumed): most pictures need none, and
+    // on llvmpipe every byte of a new texture costs (it is cleared, and its pages are new).
     if (pixels_) {
-        resume_ = host::FloatTarget::create(*gl_, width, height, k_pixel_channels, error, 2);
-    }
-    if (resume_) {
         ink_ = host::FloatTarget::create(*gl_, width, height, 1, error);
     }
     if (ink_) {
@@ -579,15 +578,25 @@ void GpuRenderer::draw_fullscreen(GLuint program, const host::FloatTarget& targe
 }
 
 int GpuRenderer::draw_resumed(const RenderOptions& options, const host::FloatTarget& target,
-                              int state_attachment) {
+                              int state_attachment, std::string& error) {
     const Uniforms trace(*gl_, trace_.id());
     const RayProgress none;
     RayProgress progress;
     int resumed = 0;
     for (; resumed <= k_max_resumed_draws; ++resumed) {
         if (resumed > 0) {
+            if (!resume_) {
+                resume_ = host::FloatTarget::create(*gl_, pixels_->width(), pixels_->height(),
+                                                    k_pixel_channels, error, 2);
+                if (!resume_) {
+                    error = "cannot make the target of the resumed draws: " + error;
+                    return 0;
+                }
+            }
             // The rays cut short go on from their texels (trace.frag reads the copies on units 2
             // and 3; the others discard, keeping their texels).
+            gl_->glBindTextureUnit(2, resume_->texture(0));
+            gl_->glBindTextureUnit(3, resume_->texture(1));
             const int attachments[] = {0, state_attachment};
             for (int unit = 0; unit < 2; ++unit) {
                 gl_->glCopyImageSubData(target.texture(attachments[unit]), GL_TEXTURE_2D, 0, 0, 0,
@@ -644,9 +653,11 @@ bool GpuRenderer::draw_window(const RenderOptions& picture_options, const ImageR
     gl_->glDisable(GL_BLEND);
     gl_->glBindVertexArray(vertex_array_.id());
     gl_->glBindBufferBase(GL_SHADER_STORAGE_BUFFER, k_ray_progress_binding, ray_progress_.id());
-    // Units 2 and 3 hold a resumed draw's input in every trace pass (the variant).
-    gl_->glBindTextureUnit(2, resume_->texture(0));
-    gl_->glBindTextureUnit(3, resume_->texture(1));
+    // Units 2 and 3 hold a resumed draw's input (resume_, draw_resumed); the other draws of the
+    // trace program have RGBA32F textures bound there too (the variant, below): attachments of
+    // a target the pass does not draw to, which it does not read.
+    gl_->glBindTextureUnit(2, pixels_->texture(1));
+    gl_->glBindTextureUnit(3, pixels_->texture(2));
     // Every pass waits for the GPU before its time is taken (glFinish), so each time is the
     // pass's own.
     Clock::time_point start = Clock::now();
@@ -674,13 +685,21 @@ bool GpuRenderer::draw_window(const RenderOptions& picture_options, const ImageR
     if (uses_megapixels(options.style)) {
         trace_uniforms.set("u_pass", k_pass_megapixels);
         gl_->glBindTextureUnit(0, pixels_->texture());
-        megapixel_draws_ = draw_resumed(options, *megapixels_, k_megapixel_state_attachment);
+        megapixel_draws_ = draw_resumed(options, *megapixels_, k_megapixel_state_attachment, error);
+        if (megapixel_draws_ == 0) {
+            return false;
+        }
         end_pass("megapixels");
     }
     // (c) Pixels, reading the mega-pixels of the dithering styles.
     trace_uniforms.set("u_pass", k_pass_pixels);
     gl_->glBindTextureUnit(0, megapixels_->texture());
-    pixel_draws_ = draw_resumed(options, *pixels_, k_pixel_state_attachment);
+    gl_->glBindTextureUnit(2, tiles_->texture(1));
+    gl_->glBindTextureUnit(3, tiles_->texture(2));
+    pixel_draws_ = draw_resumed(options, *pixels_, k_pixel_state_attachment, error);
+    if (pixel_draws_ == 0) {
+        return false;
+    }
     end_pass("pixels");
     // The colour of every pixel's surface, for the passes after it of a picture in colour.
     if (in_colour) {
@@ -774,35 +793,14 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options,
     const bool in_colour = picture_in_colour(options.style);
     const RenderOptions grey = grey_pass_options(options);
     const Clock::time_point readback_start = Clock::now();
-    std::optional<std::vector<float>> image = image_->read_back(error);
-    std::optional<std::vector<float>> pixels = image ? pixels_->read_back(error) : std::nullopt;
-    std::optional<std::vector<float>> surface =
-        pixels ? pixels_->read_back(error, 1) : std::nullopt;
     std::optional<std::vector<float>> blocks;
     std::optional<std::vector<float>> particles_01;
     std::optional<std::vector<float>> particles_2;
-    if (surface && uses_megapixels(grey.style)) {
+    if (uses_megapixels(grey.style)) {
         blocks = megapixels_->read_back(error);
         particles_01 = blocks ? megapixels_->read_back(error, 1) : std::nullopt;
         particles_2 = particles_01 ? megapixels_->read_back(error, 2) : std::nullopt;
         if (!particles_2) {
-            return std::nullopt;
-        }
-    }
-    if (!surface) {
-        return std::nullopt;
-    }
-    std::optional<std::vector<float>> line_mask;
-    if (options.lines == Lines::Contour) {
-        line_mask = line_mask_->read_back(error);
-        if (!line_mask) {
-            return std::nullopt;
-        }
-    }
-    std::optional<std::vector<float>> colour;
-    if (in_colour) {
-        colour = colour_target_->read_back(error);
-        if (!colour) {
             return std::nullopt;
         }
     }
@@ -894,38 +892,98 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options,
         });
     }
 
-    // The picture, the hit mask, the hits' t and the per-pixel counters of the region.
+    // The picture, the hit mask, the hits' t and the per-pixel counters of the region, read one
+    // channel of the window at a time into `scratch`: on llvmpipe a read-back costs by the new
+    // memory it fills (a page fault per 4 KiB), which the window-sized targets' whole texels
+    // made most of the frame's read-back time.
     const std::size_t count = region.pixel_count();
+    std::vector<float> scratch(window.pixel_count());
+    auto read = [&](const host::FloatTarget& target, int attachment, int channel) {
+        return target.read_channel(attachment, channel, scratch, error);
+    };
+    // Calls visit(k, at) for pixel k of the region, texel `at` of the window.
+    auto for_region = [&](auto&& visit) {
+        for (int y = 0; y < region.height; ++y) {
+            for (int x = 0; x < region.width; ++x) {
+                visit(texel_count(region.width, y) + static_cast<std::size_t>(x),
+                      texel_count(window.width, region.y - window.y + y) +
+                          static_cast<std::size_t>(region.x - window.x + x));
+            }
+        }
+    };
     result.image.width = region.width;
     result.image.height = region.height;
     result.image.pixels.resize(count);
+    if (!read(*image_, 0, 0)) {
+        return std::nullopt;
+    }
+    for_region([&](std::size_t k, std::size_t at) {
+        result.image.pixels[k] = static_cast<std::uint8_t>(scratch[at]);
+    });
+    if (in_colour) {
+        result.colour.resize(3 * count);
+        for (int c = 0; c < 3; ++c) {
+            if (!read(*colour_target_, 0, c)) {
+                return std::nullopt;
+            }
+            for_region([&](std::size_t k, std::size_t at) {
+                result.colour[3 * k + static_cast<std::size_t>(c)] = colour_byte(scratch[at]);
+            });
+        }
+    }
+    // Channel 0 of the pixel texels: grey, class and status (styles.glsl's encode_pixel).
     result.hit_mask.assign(count, 0);
     result.line_ink.assign(count, 0);
-    result.hit_t.resize(count);
-    if (colour) {
-        result.colour.resize(3 * count);
+    if (!read(*pixels_, 0, 0)) {
+        return std::nullopt;
     }
-    for (int y = 0; y < region.height; ++y) {
-        for (int x = 0; x < region.width; ++x) {
-            const std::size_t k = texel_count(region.width, y) + static_cast<std::size_t>(x);
-            const std::size_t at = texel_count(window.width, region.y - window.y + y) +
-                                   static_cast<std::size_t>(region.x - window.x + x);
-            result.hit_t[k] = (*surface)[k_pixel_channels * at + 3];
-            result.image.pixels[k] = static_cast<std::uint8_t>((*image)[at]);
-            for (std::size_t c = 0; colour && c < 3; ++c) {
-                result.colour[3 * k + c] = colour_byte((*colour)[k_colour_channels * at + c]);
-            }
-            const float* texel = pixels->data() + k_pixel_channels * at;
-            result.hit_mask[k] = texel_hit(texel) ? 1 : 0;
-            // As composite.frag inks them.
-            if (grey.style != Style::Shaded) {
-                result.line_ink[k] = line_mask ? ((*line_mask)[at] > 0.5f ? 1 : 0)
-                                               : (texel_class(texel) == k_class_silhouette ? 1 : 0);
-            }
-            stats.cut_short += texel_status(texel) == k_status_cut_short ? 1 : 0;
-            add_ray(static_cast<long long>(texel[1]), static_cast<long long>(texel[2]),
-                    static_cast<long long>(texel[3]));
+    const bool line_mask = options.lines == Lines::Contour;
+    for_region([&](std::size_t k, std::size_t at) {
+        const float* texel = &scratch[at];
+        result.hit_mask[k] = texel_hit(texel) ? 1 : 0;
+        // As composite.frag inks them.
+        if (grey.style != Style::Shaded && !line_mask) {
+            result.line_ink[k] = texel_class(texel) == k_class_silhouette ? 1 : 0;
         }
+        stats.cut_short += texel_status(texel) == k_status_cut_short ? 1 : 0;
+    });
+    if (line_mask) {
+        if (!read(*line_mask_, 0, 0)) {
+            return std::nullopt;
+        }
+        if (grey.style != Style::Shaded) {
+            for_region([&](std::size_t k, std::size_t at) {
+                result.line_ink[k] = scratch[at] > 0.5f ? 1 : 0;
+            });
+        }
+    }
+    // Channels 1 to 3: the ray's steps, field and interval evaluations.
+    stats.rays += static_cast<long long>(count);
+    for (int c = 1; c <= 3; ++c) {
+        if (!read(*pixels_, 0, c)) {
+            return std::nullopt;
+        }
+        long long total = 0;
+        for_region([&](std::size_t, std::size_t at) {
+            const auto value = static_cast<long long>(scratch[at]);
+            total += value;
+            if (c == 1) {
+                stats.max_steps = std::max(stats.max_steps, value);
+            }
+        });
+        (c == 1   ? stats.total_steps
+         : c == 2 ? stats.field_evaluations
+                  : stats.interval_evaluations) += total;
+    }
+    // t of the surface texels, last: a whole window's scratch becomes hit_t.
+    if (!read(*pixels_, 1, 3)) {
+        return std::nullopt;
+    }
+    if (region == window) {
+        result.hit_t = std::move(scratch);
+    } else {
+        result.hit_t.resize(count);
+        for_region([&](std::size_t k, std::size_t at) { result.hit_t[k] = scratch[at]; });
     }
     stats.pixels = static_cast<long long>(count);
     stats.hits = std::count(result.hit_mask.begin(), result.hit_mask.end(), std::uint8_t{1});

@@ -121,9 +121,10 @@ class GpuRenderer {
     /// Draws the mega-pixel or the pixel pass (u_pass set) into `target`, then continues the
     /// rays llvmpipe's loop limit cut short in further draws while they get further (interval
     /// and dense marching), from copies of the target's first attachment and of
-    /// `state_attachment` (trace.frag's u_resume_state). Returns the number of draws.
+    /// `state_attachment` (trace.frag's u_resume_state) in resume_, which the first of them
+    /// makes. Returns the number of draws; 0 with `error` when resume_ cannot be made.
     int draw_resumed(const RenderOptions& options, const host::FloatTarget& target,
-                     int state_attachment);
+                     int state_attachment, std::string& error);
 
     const host::GlFunctions* gl_;
     host::GlProgram trace_;
@@ -153,7 +154,8 @@ class GpuRenderer {
     std::optional<host::FloatTarget> megapixels_;
     std::optional<host::FloatTarget> pixels_;
     /// A copy of the first and the state attachment of the pixel or the mega-pixel target,
-    /// which a resumed draw reads (W x H, the mega-pixel target's texels at its top left).
+    /// which a resumed draw reads (W x H, the mega-pixel target's texels at its top left); made
+    /// by the first resumed draw.
     std::optional<host::FloatTarget> resume_;
     std::optional<host::FloatTarget> ink_;
     /// The line pass's edge flags of every pixel (lines.frag, stage 0).
