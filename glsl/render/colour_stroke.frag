@@ -1,5 +1,5 @@
 // The colour stroke pass of the GPU renderer (colour-pencil, brush): inks the pixels of one
-// stroke (stroke.vert with u_colour_strokes) in its colour into the colour ink target, an RGBA32F
+// stroke (stroke.vert with k_colour_strokes) in its colour into the colour ink target, an RGBA32F
 // texture cleared to 1 and blended with GL_MIN per channel, so strokes of different colours that
 // cross mix subtractively; alpha 0 where a stroke passed. Compiled after "#version 450" and
 // hash, stroke_rules, pencil_colour and brush.glsl. C++ twin:

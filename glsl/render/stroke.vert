@@ -1,6 +1,8 @@
 // Pass (c) of the GPU renderer: the pencil strokes, drawn as one quad per possible stroke, and
-// with u_colour_strokes the colour stroke pass of colour-pencil and brush (colour_stroke.frag).
-// Compiled after "#version 450" and hash, stroke_rules, shading, megapixels, strokes,
+// with k_colour_strokes the colour stroke pass of colour-pencil and brush (colour_stroke.frag).
+// Compiled after "#version 450", "const bool k_colour_strokes = <pass>;" (the colour stroke
+// pass; a program each, since llvmpipe runs every side of a branch, so the grey strokes would
+// pay for the colour ones), and hash, stroke_rules, shading, megapixels, strokes,
 // pencil_colour, brush and colour_strokes.glsl.
 // Drawn with glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, blocks * k_max_block_strokes) and
 // an empty vertex array: instance b * k_max_block_strokes + k is stroke k of block b (row-major). A
@@ -19,7 +21,6 @@ uniform uint u_seed;
 // The colour stroke pass: each stroke's pencil from the surface colour target (the image pixel
 // u_origin at its texel (0, 0)) of the u_image_size image, u_colour where it has none; with
 // u_brush the brush's shapes.
-uniform bool u_colour_strokes;
 uniform bool u_brush;
 uniform ivec2 u_image_size;
 uniform vec3 u_colour;
@@ -59,7 +60,7 @@ void main() {
     v_pencil = vec3(1.0);
     v_shape = vec3(0.0);
     float half_width = k_stroke_half_width;
-    if (u_colour_strokes) {
+    if (k_colour_strokes) {
         vec3 local = stroke_local_colour(u_surface_colour, u_origin, u_image_size,
                                          0.5 * (segment.from + segment.to), image_block.x,
                                          image_block.y, u_colour);

@@ -295,6 +295,7 @@ std::optional<GpuRenderer> GpuRenderer::create(const host::GlFunctions& gl,
     StageText fullscreen;
     StageText trace;
     StageText stroke_vertex;
+    StageText colour_stroke_vertex;
     StageText stroke_fragment;
     StageText colour_stroke_fragment;
     StageText line_stages[k_line_stages];
@@ -307,7 +308,11 @@ std::optional<GpuRenderer> GpuRenderer::create(const host::GlFunctions& gl,
             StageText::whole("render/fullscreen.vert", glsl_source("render/fullscreen.vert"));
         trace.add("the model", model.glsl);
         trace.add_files(k_trace_files);
+        // stroke.vert's k_colour_strokes: the grey and the colour stroke pass are a program each.
+        stroke_vertex.add("the stroke pass", "const bool k_colour_strokes = false;\n");
         stroke_vertex.add_files(k_stroke_vertex_files);
+        colour_stroke_vertex.add("the stroke pass", "const bool k_colour_strokes = true;\n");
+        colour_stroke_vertex.add_files(k_stroke_vertex_files);
         stroke_fragment.add_files(k_stroke_fragment_files);
         colour_stroke_fragment.add_files(k_colour_stroke_fragment_files);
         for (int stage = 0; stage < k_line_stages; ++stage) {
@@ -360,7 +365,7 @@ std::optional<GpuRenderer> GpuRenderer::create(const host::GlFunctions& gl,
         return std::nullopt;
     }
     std::optional<host::GlProgram> colour_stroke_program =
-        build(gl, stroke_vertex, colour_stroke_fragment, "colour stroke", nullptr, error);
+        build(gl, colour_stroke_vertex, colour_stroke_fragment, "colour stroke", nullptr, error);
     if (!colour_stroke_program) {
         return std::nullopt;
     }
@@ -552,7 +557,6 @@ void GpuRenderer::set_colour_uniforms(const RenderOptions& options,
     strokes.set("u_stroke_length", options.stroke_length * (brush ? k_brush_length : 1.0));
     strokes.set("u_seed", options.seed);
     strokes.set("u_crosshatch", grey_pass_options(options).crosshatch);
-    strokes.set("u_colour_strokes", true);
     strokes.set("u_brush", brush);
     strokes.set("u_image_size", options.width, options.height);
     strokes.set("u_colour", fallback);
