@@ -98,6 +98,17 @@ bool flags_within(ivec2 p, int reach) {
     return false;
 }
 
+// The largest dx >= 0 with float(dx * dx + dy * dy) < r2 (is_line_pixel's test), -1 where
+// there is none: is_line_pixel's rows visit only the offsets of the disc, since llvmpipe runs a
+// loop body it skips with `continue` too (masked), and the square has more than twice as many.
+int disc_half_width(int dy, float r2) {
+    int m = -1;
+    while (float((m + 1) * (m + 1) + dy * dy) < r2) {
+        ++m;
+    }
+    return m;
+}
+
 // Pixel p is on a line when it hit and some pixel a of one surface with p (p itself, or one
 // without a depth break to p) owns an edge near p: a contour whose site (the midpoint of the
 // pixel edge between a and its neighbour) is closer than w to p's centre, a crease whose site
@@ -116,7 +127,8 @@ bool is_line_pixel(ivec2 p) {
     }
     float owner_r2 = (w + 0.5) * (w + 0.5);
     for (int dy = -reach; dy <= reach; ++dy) {
-        for (int dx = -reach; dx <= reach; ++dx) {
+        int half_width = disc_half_width(dy, owner_r2);
+        for (int dx = -half_width; dx <= half_width; ++dx) {
             ivec2 a = p + ivec2(dx, dy);
             float d2 = float(dx * dx + dy * dy);
             if (d2 >= owner_r2 || !inside_target(a)) {
