@@ -67,10 +67,12 @@ constexpr int k_pass_megapixels = 0;
 constexpr int k_pass_pixels = 1;
 constexpr int k_pass_tiles = 2;
 
-// lines.frag's u_stage values, and the side of its flag tiles.
+// lines.frag's k_stage values (one program each, GpuRenderer::line_stages_), and the side of
+// its flag tiles.
 constexpr int k_line_stage_flags = 0;
 constexpr int k_line_stage_mask = 1;
 constexpr int k_line_stage_flag_tiles = 2;
+constexpr int k_line_stages = 3;
 constexpr int k_flag_tile_size = 8;
 
 // Channels of the pixel target's texels (styles.glsl's encode_pixel): grey + 256 class, steps,
@@ -267,11 +269,12 @@ std::size_t texel_count(int width, int height) {
 } // namespace
 
 GpuRenderer::GpuRenderer(const host::GlFunctions& gl, host::GlProgram trace,
-                         host::GlProgram strokes, host::GlProgram lines, host::GlProgram composite,
-                         host::GlVertexArray vertex_array, int param_count)
-    : gl_(&gl), trace_(std::move(trace)), strokes_(std::move(strokes)), lines_(std::move(lines)),
-      composite_(std::move(composite)), vertex_array_(std::move(vertex_array)),
-      param_count_(param_count) {
+                         host::GlProgram strokes, std::vector<host::GlProgram> line_stages,
+                         host::GlProgram composite, host::GlVertexArray vertex_array,
+                         int param_count)
+    : gl_(&gl), trace_(std::move(trace)), strokes_(std::move(strokes)),
+      line_stages_(std::move(line_stages)), composite_(std::move(composite)),
+      vertex_array_(std::move(vertex_array)), param_count_(param_count) {
     GLint texture_size = 0;
     GLint viewport[2] = {0, 0};
     GLuint ray_progress = 0;
@@ -293,9 +296,10 @@ std::optional<GpuRenderer> GpuRenderer::create(const host::GlFunctions& gl,
     StageText fullscreen;
     StageText trace;
     StageText stroke_vertex;
+    StageText colour_stroke_vertex;
     StageText stroke_fragment;
     StageText colour_stroke_fragment;
-    StageText lines;
+    StageText line_stages[k_line_stages];
     StageText composite;
     StageText surface_colour;
     StageText colour;
@@ -305,10 +309,18 @@ std::optional<GpuRenderer> GpuRenderer::create(const host::GlFunctions& gl,
             StageText::whole("render/fullscreen.vert", glsl_source("render/fullscreen.vert"));
         trace.add("the model", model.glsl);
         trace.add_files(k_trace_files);
+        // stroke.vert's k_colour_strokes: the grey and the colour stroke pass are a program each.
+        stroke_vertex.add("the stroke pass", "const bool k_colour_strokes = false;\n");
         stroke_vertex.add_files(k_stroke_vertex_files);
+        colour_stroke_vertex.add("the stroke pass", "const bool k_colour_strokes = true;\n");
+        colour_stroke_vertex.add_files(k_stroke_vertex_files);
         stroke_fragment.add_files(k_stroke_fragment_files);
         colour_stroke_fragment.add_files(k_colour_stroke_fragment_files);
-        lines.add_files(k_lines_files);
+        for (int stage = 0; stage < k_line_stages; ++stage) {
+            line_stages[stage].add("the line stage",
+                                   "const int k_stage = " + std::to_string(stage) + ";\n");
+            line_stages[stage].add_files(k_lines_files);
+        }
         composite.add_files(k_composite_files);
         // A model without s is drawn in colour only in the colour styles, in u_colour.
         surface_colour.add(has_colour ? "the model" : "the uniform colour",
@@ -329,10 +341,14 @@ std::optional<GpuRenderer> GpuRenderer::create(const host::GlFunctions& gl,
     if (!stroke_program) {
         return std::nullopt;
     }
-    std::optional<host::GlProgram> lines_program =
-        build(gl, fullscreen, lines, "line", nullptr, error);
-    if (!lines_program) {
-        return std::nullopt;
+    std::vector<host::GlProgram> line_programs;
+    for (const StageText& stage : line_stages) {
+        std::optional<host::GlProgram> program =
+            build(gl, fullscreen, stage, "line", nullptr, error);
+        if (!program) {
+            return std::nullopt;
+        }
+        line_programs.push_back(std::move(*program));
     }
     std::optional<host::GlProgram> composite_program =
         build(gl, fullscreen, composite, "composite", nullptr, error);
@@ -350,14 +366,14 @@ std::optional<GpuRenderer> GpuRenderer::create(const host::GlFunctions& gl,
         return std::nullopt;
     }
     std::optional<host::GlProgram> colour_stroke_program =
-        build(gl, stroke_vertex, colour_stroke_fragment, "colour stroke", nullptr, error);
+        build(gl, colour_stroke_vertex, colour_stroke_fragment, "colour stroke", nullptr, error);
     if (!colour_stroke_program) {
         return std::nullopt;
     }
     GLuint vertex_array = 0;
     gl.glCreateVertexArrays(1, &vertex_array);
     GpuRenderer renderer(gl, std::move(*trace_program), std::move(*stroke_program),
-                         std::move(*lines_program), std::move(*composite_program),
+                         std::move(line_programs), std::move(*composite_program),
                          host::GlVertexArray(gl, vertex_array), model.info.param_count);
     renderer.surface_colour_ = std::move(surface_colour_program);
     renderer.colour_ = std::move(colour_program);
@@ -405,10 +421,9 @@ bool GpuRenderer::ensure_targets(int width, int height, int block, bool colour,
     if (megapixels_) {
         pixels_ = host::FloatTarget::create(*gl_, width, height, k_pixel_channels, error, 3);
     }
+    // resume_ is made by the first resumed draw (draw_resumed): most pictures need none, and
+    // on llvmpipe every byte of a new texture costs (it is cleared, and its pages are new).
     if (pixels_) {
-        resume_ = host::FloatTarget::create(*gl_, width, height, k_pixel_channels, error, 2);
-    }
-    if (resume_) {
         ink_ = host::FloatTarget::create(*gl_, width, height, 1, error);
     }
     if (ink_) {
@@ -500,11 +515,13 @@ void GpuRenderer::set_uniforms(const RenderOptions& options, const ImageRegion& 
     strokes.set("u_seed", options.seed);
     strokes.set("u_crosshatch", options.crosshatch);
 
-    const Uniforms lines(*gl_, lines_.id());
-    lines.set("u_origin", window.x, window.y);
-    set_camera_uniforms(lines, camera);
-    lines.set("u_line_width", options.line_width);
-    lines.set("u_cos_crease", cos_crease(options));
+    for (const host::GlProgram& stage : line_stages_) {
+        const Uniforms lines(*gl_, stage.id());
+        lines.set("u_origin", window.x, window.y);
+        set_camera_uniforms(lines, camera);
+        lines.set("u_line_width", options.line_width);
+        lines.set("u_cos_crease", cos_crease(options));
+    }
 
     set_style_uniforms(Uniforms(*gl_, composite_.id()), options);
 }
@@ -541,7 +558,6 @@ void GpuRenderer::set_colour_uniforms(const RenderOptions& options,
     strokes.set("u_stroke_length", options.stroke_length * (brush ? k_brush_length : 1.0));
     strokes.set("u_seed", options.seed);
     strokes.set("u_crosshatch", grey_pass_options(options).crosshatch);
-    strokes.set("u_colour_strokes", true);
     strokes.set("u_brush", brush);
     strokes.set("u_image_size", options.width, options.height);
     strokes.set("u_colour", fallback);
@@ -567,15 +583,25 @@ void GpuRenderer::draw_fullscreen(GLuint program, const host::FloatTarget& targe
 }
 
 int GpuRenderer::draw_resumed(const RenderOptions& options, const host::FloatTarget& target,
-                              int state_attachment) {
+                              int state_attachment, std::string& error) {
     const Uniforms trace(*gl_, trace_.id());
     const RayProgress none;
     RayProgress progress;
     int resumed = 0;
     for (; resumed <= k_max_resumed_draws; ++resumed) {
         if (resumed > 0) {
+            if (!resume_) {
+                resume_ = host::FloatTarget::create(*gl_, pixels_->width(), pixels_->height(),
+                                                    k_pixel_channels, error, 2);
+                if (!resume_) {
+                    error = "cannot make the target of the resumed draws: " + error;
+                    return 0;
+                }
+            }
             // The rays cut short go on from their texels (trace.frag reads the copies on units 2
             // and 3; the others discard, keeping their texels).
+            gl_->glBindTextureUnit(2, resume_->texture(0));
+            gl_->glBindTextureUnit(3, resume_->texture(1));
             const int attachments[] = {0, state_attachment};
             for (int unit = 0; unit < 2; ++unit) {
                 gl_->glCopyImageSubData(target.texture(attachments[unit]), GL_TEXTURE_2D, 0, 0, 0,
@@ -635,9 +661,11 @@ bool GpuRenderer::draw_window(const RenderOptions& picture_options, const ImageR
     if (!prepare_tape(options, window, error)) {
         return false;
     }
-    // Units 2 and 3 hold a resumed draw's input in every trace pass (the variant).
-    gl_->glBindTextureUnit(2, resume_->texture(0));
-    gl_->glBindTextureUnit(3, resume_->texture(1));
+    // Units 2 and 3 hold a resumed draw's input (resume_, draw_resumed); the other draws of the
+    // trace program have RGBA32F textures bound there too (the variant, below): attachments of
+    // a target the pass does not draw to, which it does not read.
+    gl_->glBindTextureUnit(2, pixels_->texture(1));
+    gl_->glBindTextureUnit(3, pixels_->texture(2));
     // Every pass waits for the GPU before its time is taken (glFinish), so each time is the
     // pass's own.
     Clock::time_point start = Clock::now();
@@ -665,13 +693,21 @@ bool GpuRenderer::draw_window(const RenderOptions& picture_options, const ImageR
     if (uses_megapixels(options.style)) {
         trace_uniforms.set("u_pass", k_pass_megapixels);
         gl_->glBindTextureUnit(0, pixels_->texture());
-        megapixel_draws_ = draw_resumed(options, *megapixels_, k_megapixel_state_attachment);
+        megapixel_draws_ = draw_resumed(options, *megapixels_, k_megapixel_state_attachment, error);
+        if (megapixel_draws_ == 0) {
+            return false;
+        }
         end_pass("megapixels");
     }
     // (c) Pixels, reading the mega-pixels of the dithering styles.
     trace_uniforms.set("u_pass", k_pass_pixels);
     gl_->glBindTextureUnit(0, megapixels_->texture());
-    pixel_draws_ = draw_resumed(options, *pixels_, k_pixel_state_attachment);
+    gl_->glBindTextureUnit(2, tiles_->texture(1));
+    gl_->glBindTextureUnit(3, tiles_->texture(2));
+    pixel_draws_ = draw_resumed(options, *pixels_, k_pixel_state_attachment, error);
+    if (pixel_draws_ == 0) {
+        return false;
+    }
     end_pass("pixels");
     // The colour of every pixel's surface, for the passes after it of a picture in colour.
     if (in_colour) {
@@ -696,22 +732,16 @@ bool GpuRenderer::draw_window(const RenderOptions& picture_options, const ImageR
         end_pass("colour strokes");
     }
     // (e) Lines (--lines contour), from the pixel pass's surface texels.
-    // Three draws with R32F textures on units 1 and 2 (one llvmpipe shader variant): each
-    // pixel's edge flags, then which 8x8 tiles hold any (lines.frag), then the line mask, whose
-    // pixels skip the search of their neighbourhood where no tile within reach has flags.
+    // Three draws, one program each: each pixel's edge flags, then which 8x8 tiles hold any
+    // (lines.frag), then the line mask, whose pixels skip the search of their neighbourhood
+    // where no tile within reach has flags.
     if (options.lines == Lines::Contour) {
-        const Uniforms lines(*gl_, lines_.id());
         gl_->glBindTextureUnit(0, pixels_->texture(1));
-        gl_->glBindTextureUnit(1, line_mask_->texture());
-        gl_->glBindTextureUnit(2, line_mask_->texture());
-        lines.set("u_stage", k_line_stage_flags);
-        draw_fullscreen(lines_.id(), *edge_flags_);
+        draw_fullscreen(line_stages_[k_line_stage_flags].id(), *edge_flags_);
         gl_->glBindTextureUnit(1, edge_flags_->texture());
-        lines.set("u_stage", k_line_stage_flag_tiles);
-        draw_fullscreen(lines_.id(), *flag_tiles_);
+        draw_fullscreen(line_stages_[k_line_stage_flag_tiles].id(), *flag_tiles_);
         gl_->glBindTextureUnit(2, flag_tiles_->texture());
-        lines.set("u_stage", k_line_stage_mask);
-        draw_fullscreen(lines_.id(), *line_mask_);
+        draw_fullscreen(line_stages_[k_line_stage_mask].id(), *line_mask_);
         end_pass("lines");
     }
     // (f) Composite.
@@ -771,35 +801,14 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options,
     const bool in_colour = picture_in_colour(options.style);
     const RenderOptions grey = grey_pass_options(options);
     const Clock::time_point readback_start = Clock::now();
-    std::optional<std::vector<float>> image = image_->read_back(error);
-    std::optional<std::vector<float>> pixels = image ? pixels_->read_back(error) : std::nullopt;
-    std::optional<std::vector<float>> surface =
-        pixels ? pixels_->read_back(error, 1) : std::nullopt;
     std::optional<std::vector<float>> blocks;
     std::optional<std::vector<float>> particles_01;
     std::optional<std::vector<float>> particles_2;
-    if (surface && uses_megapixels(grey.style)) {
+    if (uses_megapixels(grey.style)) {
         blocks = megapixels_->read_back(error);
         particles_01 = blocks ? megapixels_->read_back(error, 1) : std::nullopt;
         particles_2 = particles_01 ? megapixels_->read_back(error, 2) : std::nullopt;
         if (!particles_2) {
-            return std::nullopt;
-        }
-    }
-    if (!surface) {
-        return std::nullopt;
-    }
-    std::optional<std::vector<float>> line_mask;
-    if (options.lines == Lines::Contour) {
-        line_mask = line_mask_->read_back(error);
-        if (!line_mask) {
-            return std::nullopt;
-        }
-    }
-    std::optional<std::vector<float>> colour;
-    if (in_colour) {
-        colour = colour_target_->read_back(error);
-        if (!colour) {
             return std::nullopt;
         }
     }
@@ -897,38 +906,98 @@ std::optional<RenderResult> GpuRenderer::render(const RenderOptions& options,
         });
     }
 
-    // The picture, the hit mask, the hits' t and the per-pixel counters of the region.
+    // The picture, the hit mask, the hits' t and the per-pixel counters of the region, read one
+    // channel of the window at a time into `scratch`: on llvmpipe a read-back costs by the new
+    // memory it fills (a page fault per 4 KiB), which the window-sized targets' whole texels
+    // made most of the frame's read-back time.
     const std::size_t count = region.pixel_count();
+    std::vector<float> scratch(window.pixel_count());
+    auto read = [&](const host::FloatTarget& target, int attachment, int channel) {
+        return target.read_channel(attachment, channel, scratch, error);
+    };
+    // Calls visit(k, at) for pixel k of the region, texel `at` of the window.
+    auto for_region = [&](auto&& visit) {
+        for (int y = 0; y < region.height; ++y) {
+            for (int x = 0; x < region.width; ++x) {
+                visit(texel_count(region.width, y) + static_cast<std::size_t>(x),
+                      texel_count(window.width, region.y - window.y + y) +
+                          static_cast<std::size_t>(region.x - window.x + x));
+            }
+        }
+    };
     result.image.width = region.width;
     result.image.height = region.height;
     result.image.pixels.resize(count);
+    if (!read(*image_, 0, 0)) {
+        return std::nullopt;
+    }
+    for_region([&](std::size_t k, std::size_t at) {
+        result.image.pixels[k] = static_cast<std::uint8_t>(scratch[at]);
+    });
+    if (in_colour) {
+        result.colour.resize(3 * count);
+        for (int c = 0; c < 3; ++c) {
+            if (!read(*colour_target_, 0, c)) {
+                return std::nullopt;
+            }
+            for_region([&](std::size_t k, std::size_t at) {
+                result.colour[3 * k + static_cast<std::size_t>(c)] = colour_byte(scratch[at]);
+            });
+        }
+    }
+    // Channel 0 of the pixel texels: grey, class and status (styles.glsl's encode_pixel).
     result.hit_mask.assign(count, 0);
     result.line_ink.assign(count, 0);
-    result.hit_t.resize(count);
-    if (colour) {
-        result.colour.resize(3 * count);
+    if (!read(*pixels_, 0, 0)) {
+        return std::nullopt;
     }
-    for (int y = 0; y < region.height; ++y) {
-        for (int x = 0; x < region.width; ++x) {
-            const std::size_t k = texel_count(region.width, y) + static_cast<std::size_t>(x);
-            const std::size_t at = texel_count(window.width, region.y - window.y + y) +
-                                   static_cast<std::size_t>(region.x - window.x + x);
-            result.hit_t[k] = (*surface)[k_pixel_channels * at + 3];
-            result.image.pixels[k] = static_cast<std::uint8_t>((*image)[at]);
-            for (std::size_t c = 0; colour && c < 3; ++c) {
-                result.colour[3 * k + c] = colour_byte((*colour)[k_colour_channels * at + c]);
-            }
-            const float* texel = pixels->data() + k_pixel_channels * at;
-            result.hit_mask[k] = texel_hit(texel) ? 1 : 0;
-            // As composite.frag inks them.
-            if (grey.style != Style::Shaded) {
-                result.line_ink[k] = line_mask ? ((*line_mask)[at] > 0.5f ? 1 : 0)
-                                               : (texel_class(texel) == k_class_silhouette ? 1 : 0);
-            }
-            stats.cut_short += texel_status(texel) == k_status_cut_short ? 1 : 0;
-            add_ray(static_cast<long long>(texel[1]), static_cast<long long>(texel[2]),
-                    static_cast<long long>(texel[3]));
+    const bool line_mask = options.lines == Lines::Contour;
+    for_region([&](std::size_t k, std::size_t at) {
+        const float* texel = &scratch[at];
+        result.hit_mask[k] = texel_hit(texel) ? 1 : 0;
+        // As composite.frag inks them.
+        if (grey.style != Style::Shaded && !line_mask) {
+            result.line_ink[k] = texel_class(texel) == k_class_silhouette ? 1 : 0;
         }
+        stats.cut_short += texel_status(texel) == k_status_cut_short ? 1 : 0;
+    });
+    if (line_mask) {
+        if (!read(*line_mask_, 0, 0)) {
+            return std::nullopt;
+        }
+        if (grey.style != Style::Shaded) {
+            for_region([&](std::size_t k, std::size_t at) {
+                result.line_ink[k] = scratch[at] > 0.5f ? 1 : 0;
+            });
+        }
+    }
+    // Channels 1 to 3: the ray's steps, field and interval evaluations.
+    stats.rays += static_cast<long long>(count);
+    for (int c = 1; c <= 3; ++c) {
+        if (!read(*pixels_, 0, c)) {
+            return std::nullopt;
+        }
+        long long total = 0;
+        for_region([&](std::size_t, std::size_t at) {
+            const auto value = static_cast<long long>(scratch[at]);
+            total += value;
+            if (c == 1) {
+                stats.max_steps = std::max(stats.max_steps, value);
+            }
+        });
+        (c == 1   ? stats.total_steps
+         : c == 2 ? stats.field_evaluations
+                  : stats.interval_evaluations) += total;
+    }
+    // t of the surface texels, last: a whole window's scratch becomes hit_t.
+    if (!read(*pixels_, 1, 3)) {
+        return std::nullopt;
+    }
+    if (region == window) {
+        result.hit_t = std::move(scratch);
+    } else {
+        result.hit_t.resize(count);
+        for_region([&](std::size_t k, std::size_t at) { result.hit_t[k] = scratch[at]; });
     }
     stats.pixels = static_cast<long long>(count);
     stats.hits = std::count(result.hit_mask.begin(), result.hit_mask.end(), std::uint8_t{1});

@@ -107,8 +107,8 @@ class GpuRenderer {
 
   private:
     GpuRenderer(const host::GlFunctions& gl, host::GlProgram trace, host::GlProgram strokes,
-                host::GlProgram lines, host::GlProgram composite, host::GlVertexArray vertex_array,
-                int param_count);
+                std::vector<host::GlProgram> line_stages, host::GlProgram composite,
+                host::GlVertexArray vertex_array, int param_count);
 
     /// Drops every render target.
     void release_targets();
@@ -141,14 +141,16 @@ class GpuRenderer {
     /// Draws the mega-pixel or the pixel pass (u_pass set) into `target`, then continues the
     /// rays llvmpipe's loop limit cut short in further draws while they get further (interval
     /// and dense marching), from copies of the target's first attachment and of
-    /// `state_attachment` (trace.frag's u_resume_state). Returns the number of draws.
+    /// `state_attachment` (trace.frag's u_resume_state) in resume_, which the first of them
+    /// makes. Returns the number of draws; 0 with `error` when resume_ cannot be made.
     int draw_resumed(const RenderOptions& options, const host::FloatTarget& target,
-                     int state_attachment);
+                     int state_attachment, std::string& error);
 
     const host::GlFunctions* gl_;
     host::GlProgram trace_;
     host::GlProgram strokes_;
-    host::GlProgram lines_;
+    /// The line pass (lines.frag), one program per stage, indexed by its k_stage.
+    std::vector<host::GlProgram> line_stages_;
     host::GlProgram composite_;
     /// The surface colour pass (surface_colour.frag): with the model for a model with s, else
     /// in u_colour; and the colour pass (colour.frag).
@@ -190,10 +192,11 @@ class GpuRenderer {
     std::optional<host::FloatTarget> megapixels_;
     std::optional<host::FloatTarget> pixels_;
     /// A copy of the first and the state attachment of the pixel or the mega-pixel target,
-    /// which a resumed draw reads (W x H, the mega-pixel target's texels at its top left).
+    /// which a resumed draw reads (W x H, the mega-pixel target's texels at its top left); made
+    /// by the first resumed draw.
     std::optional<host::FloatTarget> resume_;
     std::optional<host::FloatTarget> ink_;
-    /// The line pass's edge flags of every pixel (lines.frag, u_stage 0).
+    /// The line pass's edge flags of every pixel (lines.frag, stage 0).
     std::optional<host::FloatTarget> edge_flags_;
     /// Per k_flag_tile_size tile of the image: 1 where a pixel of it has edge flags (lines.frag).
     std::optional<host::FloatTarget> flag_tiles_;
