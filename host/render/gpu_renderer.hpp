@@ -163,7 +163,8 @@ class GpuRenderer {
     /// trace.frag's RayProgress: rays of the last draw still cut short, and rays it got
     /// further.
     host::GlBuffer ray_progress_;
-    /// Lowers the tape again when `options` has other parameters than the tape, and builds,
+    /// Lowers the tape again when `options` has other parameters than the tape (a renderer of
+    /// create_for; one of create_from_tape keeps its tape), and builds,
     /// uploads and binds the tapes of `window`'s tiles (tile_tapes.hpp; with interval or dense
     /// marching: the Lipschitz stepping reads the field's value). Returns false and sets
     /// `error` when the new parameters' tape cannot be made.

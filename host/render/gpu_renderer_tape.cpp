@@ -78,7 +78,6 @@ std::optional<GpuRenderer> GpuRenderer::create_for(const host::GlFunctions& gl,
         std::optional<GpuRenderer> renderer = create_from_tape(gl, model, *lowered.tape, why);
         if (renderer) {
             renderer->tape_program_ = model.program;
-            renderer->tape_ = std::move(lowered.tape);
             renderer->tape_params_ = options.params;
             return renderer;
         }
@@ -95,7 +94,7 @@ bool GpuRenderer::prepare_tape(const RenderOptions& options, const ImageRegion& 
         return true;
     }
     const Clock::time_point start = Clock::now();
-    if (options.params != tape_params_) {
+    if (tape_program_ && options.params != tape_params_) {
         tape::LowerResult lowered = tape::lower(*tape_program_, options.params);
         if (!lowered.tape) {
             error =
@@ -173,7 +172,7 @@ std::optional<GpuRenderer> GpuRenderer::create_from_tape(const host::GlFunctions
         k_no_source_offset);
     std::optional<GpuRenderer> renderer = create(gl, interpreted, error);
     if (renderer) {
-        renderer->tape_buffer_ = host::create_tape_buffer(gl, words->words);
+        renderer->tape_ = tape;
     }
     return renderer;
 }

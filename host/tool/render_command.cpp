@@ -120,7 +120,9 @@ CLI::App* add_render_command(CLI::App& app, RenderArguments& arguments) {
                      "field_evaluations, interval_evaluations, cut_short (pixel rays the GL "
                      "driver ended early), pixel_draws (draws of the pixel pass, more where rays "
                      "cut short are continued), tiles (how many the picture was drawn in), "
-                     "peak_rss_mib (the most memory the process held, MiB), the milliseconds "
+                     "evaluation (glsl or tape; with tape also tape_instructions and "
+                     "tile_tape_instructions_mean, what a tile's rays evaluate), peak_rss_mib (the "
+                     "most memory the process held, MiB), the milliseconds "
                      "of each pass (ms) and the GL it ran on (gl: backend, vendor, renderer, "
                      "version; null on the cpu)");
     render->add_flag("--verbose", arguments.verbose,

@@ -35,7 +35,7 @@ check "the SVG has the lines as pen paths" grep -qE '<polyline stroke-width="[0-
     "$work/render.svg"
 check "--stats prints one line" test "$(lines "$work/stats.err")" -eq 1
 check "--stats prints a JSON object with the counters" grep -Eq \
-    '^\{"backend":"gpu","pixels":4800,"hits":[0-9]+,"mean_steps":[0-9.]+,"max_steps":[0-9]+,"field_evaluations":[0-9]+,"interval_evaluations":[0-9]+,"cut_short":0,"pixel_draws":1,"tiles":1,"peak_rss_mib":[0-9.]+,"ms":\{"context":[0-9.]+,"shaders":[0-9.]+,"tiles":[0-9.]+,"megapixels":[0-9.]+,"pixels":[0-9.]+,"strokes":[0-9.]+,"lines":[0-9.]+,"composite":[0-9.]+,"readback":[0-9.]+,"outlines":[0-9.]+\},"gl":\{"backend":"EGL, [^"]+","vendor":"[^"]+","renderer":"[^"]+","version":"[0-9]\.[0-9][^"]*"\}\}$' \
+    '^\{"backend":"gpu","pixels":4800,"hits":[0-9]+,"mean_steps":[0-9.]+,"max_steps":[0-9]+,"field_evaluations":[0-9]+,"interval_evaluations":[0-9]+,"cut_short":0,"pixel_draws":1,"tiles":1,"evaluation":"glsl","peak_rss_mib":[0-9.]+,"ms":\{"context":[0-9.]+,"shaders":[0-9.]+,"tiles":[0-9.]+,"megapixels":[0-9.]+,"pixels":[0-9.]+,"strokes":[0-9.]+,"lines":[0-9.]+,"composite":[0-9.]+,"readback":[0-9.]+,"outlines":[0-9.]+\},"gl":\{"backend":"EGL, [^"]+","vendor":"[^"]+","renderer":"[^"]+","version":"[0-9]\.[0-9][^"]*"\}\}$' \
     "$work/stats.err"
 for style in shaded silhouette dither8 dither4 random; do
     "$hfsketch" render "$sphere" -o "$work/$style.png" --style "$style" --size 40x40 2> "$work/$style.err"
@@ -241,7 +241,7 @@ check "--size 16384x1 writes a PNG" test "$(png_size "$work/widest.png")" = "163
 for option in --style --size --bbox --threshold --light --sub-light --variation --seed \
     --marching --lipschitz -a --object --view --perspective --backend --gl --stroke-length --svg \
     --stats --lines --line-width --crease-angle --stroke-direction --stroke-anchor --crosshatch \
-    --turntable --frames --quiet --gl-device --verbose; do
+    --turntable --frames --quiet --gl-device --verbose --eval; do
     check "--help describes $option" grep -q -- "$option" "$work/help.txt"
 done
 check "--help names the styles" grep -q "dither4" "$work/help.txt"
@@ -425,6 +425,20 @@ for backend in gpu cpu; do
     check "a loop that never ends stops at the budget, outside ($backend)" \
         cmp -s "$work/endless.$backend.png" "$work/ball.$backend.png"
 done
+
+# --eval tape: the same picture as the GLSL (one grey level apart at most, so the hit masks
+# of the two PNGs are compared through their sizes only here; tests/render_gpu/tape_render_test
+# compares the pixels), and a model the tape cannot express refused before anything is written.
+"$hfsketch" render "$sphere" -o "$work/taped.png" --size 24x24 --eval tape --stats \
+    2> "$work/taped.err"
+check "--eval tape writes a PNG" test "$(png_size "$work/taped.png")" = "24 24"
+check "--eval tape says so in --stats" grep -q '"evaluation":"tape"' "$work/taped.err"
+expect_failure "--eval tape on a model without a tape" 1 \
+    "^hfsketch render: the model cannot be evaluated as a tape: a while loop whose condition depends on the point \(line 4\)$" \
+    "$work/endless.hf" -o "$work/keep.png" --svg "$work/new.svg" --eval tape
+expect_failure "an unknown evaluation" 2 \
+    "^hfsketch render: unknown --eval 'jit' \(one of glsl, tape\)$" \
+    "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --eval jit
 
 printf 'm(x[3], a[1]) {\n  m = hfSphere(x);\n}\n' > "$work/bad.hf"
 "$hfsketch" render "$work/bad.hf" -o "$work/keep.png" --svg "$work/new.svg" 2> "$work/bad.err"

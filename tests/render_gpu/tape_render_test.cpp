@@ -45,5 +45,63 @@ TEST(TapeRender, sphere_tape_draws_the_glsl_picture) {
     }
 }
 
+// hfsketch render --eval tape (GpuRenderer::create_for): models lowered with their parameters,
+// drawn with per-tile tapes, against their GLSL: the same hits, and pictures a grey level apart
+// at most (the tape's float constants round once where the GLSL computes them). The chair and
+// the CSG model (unions and intersections, so their tiles' tapes are shorter than the whole),
+// loops.hf (loops and a point-dependent if) and sample.hf (blends and hfSuperell).
+class TapeModels : public testing::TestWithParam<const char*> {};
+
+TEST_P(TapeModels, eval_tape_draws_the_glsl_picture) {
+    std::string error;
+    std::optional<CompileResult> model = compile_project_model(GetParam(), error);
+    ASSERT_TRUE(model) << error;
+    const std::unique_ptr<host::GlContext> context = host::create_egl_surfaceless_context(error);
+    ASSERT_NE(context, nullptr) << error;
+    RenderOptions options = options_for(*model, Style::Strokes, 96);
+    std::optional<GpuRenderer> glsl =
+        GpuRenderer::create_for(context->gl(), *model, options, error);
+    ASSERT_TRUE(glsl) << error;
+    EXPECT_EQ(glsl->evaluation(), Evaluation::Glsl);
+    options.evaluation = Evaluation::Tape;
+    std::optional<GpuRenderer> taped =
+        GpuRenderer::create_for(context->gl(), *model, options, error);
+    ASSERT_TRUE(taped) << error;
+    EXPECT_EQ(taped->evaluation(), Evaluation::Tape);
+    const std::optional<RenderResult> want = glsl->render(options, error);
+    ASSERT_TRUE(want) << error;
+    const std::optional<RenderResult> got = taped->render(options, error);
+    ASSERT_TRUE(got) << error;
+    EXPECT_EQ(got->stats.evaluation, "tape");
+    EXPECT_GT(got->stats.tape_instructions, 0);
+    EXPECT_EQ(got->stats.cut_short, 0);
+    EXPECT_EQ(got->hit_mask, want->hit_mask);
+    EXPECT_TRUE(images_match(got->image, want->image, {1, 0.002},
+                             diff_folder(diff_root()) + "_" + GetParam()));
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, TapeModels, testing::Values("chair", "loops", "sample", "cube"),
+                         [](const testing::TestParamInfo<const char*>& param) {
+                             return std::string(param.param);
+                         });
+
+// A model the tape cannot express is refused with the lowering's reason.
+TEST(TapeRender, a_model_without_a_tape_is_refused) {
+    std::string error;
+    const std::unique_ptr<host::GlContext> context = host::create_egl_surfaceless_context(error);
+    ASSERT_NE(context, nullptr) << error;
+    const std::optional<CompileResult> endless = compile_source(
+        SourceFile{"endless.hf",
+                   "m(x[3], a[1]) {\n  t = x[1];\n  while t < 2 loop\n    t = t + 1;\n  endloop;\n"
+                   "  m = t - 3;\n}\n"},
+        error);
+    ASSERT_TRUE(endless) << error;
+    RenderOptions options = options_for(*endless, Style::Strokes, 32);
+    options.evaluation = Evaluation::Tape;
+    EXPECT_FALSE(GpuRenderer::create_for(context->gl(), *endless, options, error));
+    EXPECT_EQ(error, "the model cannot be evaluated as a tape: a while loop whose condition "
+                     "depends on the point (line 3)");
+}
+
 } // namespace
 } // namespace hf::render::test
