@@ -251,7 +251,9 @@ CompileResult ellipsoid_model(double a, double b, double c) {
 // below: its value is then no distance (0.132 where the distance is 0.107), so no Lipschitz bound
 // holds and its boxes are unknown; with every half-axis at least 1 the value is the distance and
 // boxes are bounded.
-TEST(DistanceEllipsoid, OnlyAxesOfAtLeastOneGetTheLipschitzBound) {
+// Below a half-axis of 1 the value is no distance (the Lipschitz bound would be wrong), and the
+// interval is bounded by where the box is instead (docs/interval.md): here a box outside.
+TEST(DistanceEllipsoid, SmallAxesGetTheReachBoundLargeOnesTheLipschitzBound) {
     const CompileResult small = ellipsoid_model(0.25, 0.32, 0.25);
     ASSERT_TRUE(small.ok);
     Evaluator small_eval(small.program, {});
@@ -260,7 +262,10 @@ TEST(DistanceEllipsoid, OnlyAxesOfAtLeastOneGetTheLipschitzBound) {
     EXPECT_GT(std::abs(-small_value - small_distance), 0.05 * small_distance)
         << "the small ellipsoid's value became a distance: its interval could be bounded again";
     const Interval small_box = small_eval.interval(dvec3(0.3, 0.2, 0.1), dvec3(0.35, 0.25, 0.15));
-    EXPECT_TRUE(std::isinf(small_box.lo) && std::isinf(small_box.hi));
+    EXPECT_LE(small_box.lo, small_value);
+    EXPECT_GE(small_box.hi, small_value);
+    // -(min |d| - max axis): the box's nearest corner is 0.374 from the centre.
+    EXPECT_LT(small_box.hi, -0.05);
 
     const CompileResult large = ellipsoid_model(2.5, 3.2, 2.5);
     ASSERT_TRUE(large.ok);

@@ -40,10 +40,10 @@ TEST(StatsJson, IsOneLineWithTheCountersInOrder) {
     const std::string text = stats_json(gpu_result().stats, gpu_result().gl, "gpu", 4, 123.456);
     EXPECT_EQ(text.find('\n'), std::string::npos) << text;
     const Json json = Json::parse(text);
-    EXPECT_EQ(keys(json),
-              (std::vector<std::string>{"backend", "pixels", "hits", "mean_steps", "max_steps",
-                                        "field_evaluations", "interval_evaluations", "cut_short",
-                                        "pixel_draws", "tiles", "peak_rss_mib", "ms", "gl"}));
+    EXPECT_EQ(keys(json), (std::vector<std::string>{
+                              "backend", "pixels", "hits", "mean_steps", "max_steps",
+                              "field_evaluations", "interval_evaluations", "cut_short",
+                              "pixel_draws", "tiles", "evaluation", "peak_rss_mib", "ms", "gl"}));
     EXPECT_EQ(json["backend"], "gpu");
     EXPECT_EQ(json["pixels"], 4800);
     EXPECT_EQ(json["field_evaluations"], 12345678901LL);
