@@ -94,17 +94,12 @@ check "--help describes --dump-tape" grep -q -- "--dump-tape" "$work/help.txt"
 
 # --dump-tape: the tape, one instruction a line; a model without one exits 1 with the reason.
 "$hf2glsl" "$others/sphere.hf" --dump-tape > "$work/sphere.tape"
-check "--dump-tape prints the sphere's tape" test "$(cat "$work/sphere.tape")" = "r0 = x
-r1 = y
-r2 = z
-r3 = square r0
-r4 = square r1
-r5 = square r2
-r6 = add r3 r4
-r7 = add r5 r6
-r8 = const 25
-r9 = sub r8 r7
-field r9"
+# The instructions' order among independent operands follows the order the compiler evaluates a
+# call's arguments in (GCC and clang differ): the operations are compared, not the numbering.
+check "--dump-tape prints the sphere's tape" test \
+    "$(sed -E 's/^r[0-9]+ = //; s/ r[0-9]+//g' "$work/sphere.tape" | sort | tr '\n' ,)" = \
+    "add,add,const 25,field,square,square,square,sub,x,y,z,"
+check "--dump-tape's field is the last instruction" test "$(tail -1 "$work/sphere.tape")" = "field r9"
 printf 'my_model(x[3], a[1]) {\n    i = 0;\n    while x[1] > i loop\n        i = i + 1;\n    endloop;\n    my_model = i;\n}\n' > "$work/loop.hf"
 "$hf2glsl" "$work/loop.hf" --dump-tape > "$work/none.tape" 2> "$work/none.err"
 check "--dump-tape of a model without a tape exits 1" test $? -eq 1
