@@ -10,6 +10,7 @@ add_library(hf2glsl_core STATIC
     checker.cpp
     assignment_analysis.cpp
     evaluator.cpp
+    tape_backend.cpp
     interval.cpp
     squares.cpp
     glsl_emitter.cpp

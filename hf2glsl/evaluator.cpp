@@ -4,9 +4,12 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <utility>
 
 #include "hf2glsl/builtins.hpp"
 #include "hf2glsl/checked_program.hpp"
+#include "hf2glsl/tape_backend.hpp"
 
 namespace hf {
 
@@ -529,10 +532,53 @@ Evaluator::~Evaluator() = default;
 Evaluator::Evaluator(const Evaluator& other)
     : program_(other.program_), params_(other.params_),
       frames_(std::make_unique<EvaluatorFrames>(*program_)),
-      interval_frames_(std::make_unique<IntervalFrames>(*program_)) {}
+      interval_frames_(std::make_unique<IntervalFrames>(*program_)) {
+    if (other.tape_) {
+        tape_ = std::make_unique<TapeBackend>(other.tape_->tape());
+    }
+}
+
+void Evaluator::use_tape(std::shared_ptr<const tape::Tape> tape) {
+    tape_ = std::make_unique<TapeBackend>(std::move(tape));
+}
+
+const tape::Tape* Evaluator::tape() const { return tape_ ? tape_->tape().get() : nullptr; }
+
+void Evaluator::focus(const tape::Tape& shorter) {
+    if (!tape_) {
+        throw std::logic_error("Evaluator::focus needs use_tape first");
+    }
+    tape_->focus(shorter);
+}
+
+void Evaluator::unfocus() {
+    if (tape_) {
+        tape_->unfocus();
+    }
+}
+
+double Evaluator::sign_value(const glm::dvec3& p) {
+    if (!tape_) {
+        return value(p);
+    }
+    ++evaluations_;
+    last_error_ = nullptr;
+    return tape_->sign_value(p);
+}
+
+Interval Evaluator::sign_interval(const glm::dvec3& box_min, const glm::dvec3& box_max) {
+    if (!tape_) {
+        return interval(box_min, box_max);
+    }
+    ++intervals_;
+    return tape_->sign_interval(box_min, box_max);
+}
 
 double Evaluator::value(const glm::dvec3& p) {
     ++evaluations_;
+    if (tape_) {
+        return tape_->value(p, last_error_);
+    }
     EvalStatus status;
     const double result = frames_->run({p.x, p.y, p.z}, params_, status);
     last_error_ = status.error;
@@ -540,6 +586,9 @@ double Evaluator::value(const glm::dvec3& p) {
 }
 
 std::span<const double> Evaluator::attributes() const {
+    if (tape_) {
+        return tape_->attributes();
+    }
     const Object& object =
         program_->program.objects[static_cast<std::size_t>(program_->main_object)];
     if (!object.has_s) {
@@ -550,6 +599,9 @@ std::span<const double> Evaluator::attributes() const {
 
 Interval Evaluator::interval(const glm::dvec3& box_min, const glm::dvec3& box_max) {
     ++intervals_;
+    if (tape_) {
+        return tape_->interval(box_min, box_max);
+    }
     IntervalStatus status;
     const Interval result =
         interval_frames_->run({Interval{box_min.x, box_max.x}, Interval{box_min.y, box_max.y},

@@ -16,6 +16,10 @@ namespace hf {
 struct CheckedProgram;
 class EvaluatorFrames;
 class IntervalFrames;
+class TapeBackend;
+namespace tape {
+struct Tape;
+}
 
 /// Evaluates one checked program. Not thread-safe: give each thread its own Evaluator (they are
 /// cheap to copy-construct from the same program).
@@ -48,6 +52,32 @@ class Evaluator {
     /// when nothing is known (docs/interval.md says when that happens).
     Interval interval(const glm::dvec3& box_min, const glm::dvec3& box_max);
 
+    /// From now on value(), gradient(), attributes() and interval() evaluate `tape`, the
+    /// program lowered at this evaluator's parameters (tape::lower), instead of walking the
+    /// tree: the same values and failures (docs/tape.md, "Lowering"), a few times faster; the
+    /// intervals are the tape's (docs/tape.md, "Interval evaluation"). Copies share the tape.
+    void use_tape(std::shared_ptr<const tape::Tape> tape);
+
+    /// The tape use_tape() gave; nullptr while the tree is walked.
+    const tape::Tape* tape() const;
+
+    /// Makes sign_value() and sign_interval() evaluate `shorter` instead of the whole field: a
+    /// tape with the field's sign at every point of a box (tape::Simplifier), in which the
+    /// caller then evaluates them. `shorter` must outlive this evaluator or an unfocus() call.
+    /// Needs use_tape() first; a copy is not focused.
+    void focus(const tape::Tape& shorter);
+
+    /// sign_value() and sign_interval() evaluate the whole field again.
+    void unfocus();
+
+    /// value(p), or while focused the value of the focused tape, which has the field's sign
+    /// (>= 0 and not failed, or not) but not its value. Counted as value() is.
+    double sign_value(const glm::dvec3& p);
+
+    /// interval(), or while focused the bounds of the focused tape over the box: its bounds
+    /// decide the field's sign where they exclude 0. Counted as interval() is.
+    Interval sign_interval(const glm::dvec3& box_min, const glm::dvec3& box_max);
+
     /// Number of calls of value() so far (gradient() counts its six); interval() calls are
     /// not counted here but in interval_count().
     long long evaluation_count() const { return evaluations_; }
@@ -60,6 +90,7 @@ class Evaluator {
     std::vector<double> params_;
     std::unique_ptr<EvaluatorFrames> frames_;
     std::unique_ptr<IntervalFrames> interval_frames_;
+    std::unique_ptr<TapeBackend> tape_;
     const char* last_error_ = nullptr;
     long long evaluations_ = 0;
     long long intervals_ = 0;

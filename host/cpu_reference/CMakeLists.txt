@@ -10,4 +10,5 @@ target_sources(hfsketch_render_core PRIVATE
     edges.cpp
     outline.cpp
     parallel_rows.cpp
+    tile_focus.cpp
     cpu_renderer.cpp)

@@ -12,6 +12,7 @@
 #include <glm/geometric.hpp>
 
 #include "hf2glsl/evaluator.hpp"
+#include "hf2glsl/tape/lower.hpp"
 #include "host/cpu_reference/colour_strokes.hpp"
 #include "host/cpu_reference/edges.hpp"
 #include "host/cpu_reference/megapixels.hpp"
@@ -20,6 +21,7 @@
 #include "host/cpu_reference/shading.hpp"
 #include "host/cpu_reference/strokes.hpp"
 #include "host/cpu_reference/styles.hpp"
+#include "host/cpu_reference/tile_focus.hpp"
 #include "host/render/brush.hpp"
 #include "host/render/colour.hpp"
 #include "host/render/stopwatch.hpp"
@@ -134,7 +136,8 @@ struct TileGrid {
 /// that a pixel of `window` or the centre of one of its blocks lies in; tallies the tiles that
 /// `region` owns.
 TileGrid tile_pass(const RenderSetup& setup, const ImageRegion& window, const ImageRegion& region,
-                   const hf::Evaluator& prototype, int threads, RenderStats& stats, Tally& tally) {
+                   const hf::Evaluator& prototype, const TileFocus& focus, int threads,
+                   RenderStats& stats, Tally& tally) {
     TileGrid grid;
     if (setup.march_.marching != Marching::Interval) {
         return grid;
@@ -160,6 +163,7 @@ TileGrid tile_pass(const RenderSetup& setup, const ImageRegion& window, const Im
         for (int x = 0; x < grid.tiles_x; ++x) {
             const int tx = grid.first_x + x;
             const EvaluationCounts before = counts_of(f);
+            focus.focus(f, k_tile_size * (tx + 0.5), k_tile_size * (ty + 0.5));
             grid.tiles[index_of(x, y, grid.tiles_x)] =
                 tile_bound(f, setup.camera_, setup.march_, tx, ty);
             if (owns_cell(region, k_tile_size, tx, ty)) {
@@ -175,8 +179,9 @@ TileGrid tile_pass(const RenderSetup& setup, const ImageRegion& window, const Im
 /// Pass "megapixels": the centre ray of every block that `window` touches (styles that use
 /// blocks only); tallies the blocks that `region` owns.
 BlockGrid megapixel_pass(const RenderSetup& setup, const ImageRegion& window,
-                         const ImageRegion& region, const hf::Evaluator& prototype, int threads,
-                         const TileGrid& tiles, RenderStats& stats, Tally& tally) {
+                         const ImageRegion& region, const hf::Evaluator& prototype,
+                         const TileFocus& focus, int threads, const TileGrid& tiles,
+                         RenderStats& stats, Tally& tally) {
     const RenderOptions& options = setup.options_;
     BlockGrid grid;
     grid.n = megapixel_size(options.style);
@@ -197,9 +202,10 @@ BlockGrid megapixel_pass(const RenderSetup& setup, const ImageRegion& window,
             const int bx = grid.first_x + x;
             const EvaluationCounts before = counts_of(f);
             const std::size_t k = index_of(x, y, grid.blocks_x);
-            grid.blocks[k] = shade_megapixel(f, setup, grid.n, bx, by,
-                                             tiles.at(static_cast<double>(grid.n * bx) + half,
-                                                      static_cast<double>(grid.n * by) + half));
+            const double cx = static_cast<double>(grid.n * bx) + half;
+            const double cy = static_cast<double>(grid.n * by) + half;
+            focus.focus(f, cx, cy);
+            grid.blocks[k] = shade_megapixel(f, setup, grid.n, bx, by, tiles.at(cx, cy));
             if (owns_cell(region, grid.n, bx, by)) {
                 rows[static_cast<std::size_t>(y)].add_ray(
                     cost_since(f, before, grid.blocks[k].steps));
@@ -223,9 +229,9 @@ struct WindowPixels {
 
 /// Pass "pixels": every pixel's own ray over `window`; tallies the rays of `region`'s pixels.
 WindowPixels pixel_pass(const RenderSetup& setup, const ImageRegion& window,
-                        const ImageRegion& region, const hf::Evaluator& prototype, int threads,
-                        const TileGrid& tiles, const BlockGrid& grid, RenderStats& stats,
-                        Tally& tally) {
+                        const ImageRegion& region, const hf::Evaluator& prototype,
+                        const TileFocus& focus, int threads, const TileGrid& tiles,
+                        const BlockGrid& grid, RenderStats& stats, Tally& tally) {
     Clock::time_point start = Clock::now();
     WindowPixels pixels;
     const std::size_t count = window.pixel_count();
@@ -244,6 +250,7 @@ WindowPixels pixel_pass(const RenderSetup& setup, const ImageRegion& window,
             const double px = static_cast<double>(i) + 0.5;
             const double py = static_cast<double>(j) + 0.5;
             const EvaluationCounts before = counts_of(f);
+            focus.focus(f, px, py);
             RaySample pixel = trace_ray(f, setup, px, py, tiles.at(px, py));
             const std::size_t k = index_of(x, y, window.width);
             if (region.contains(i, j)) {
@@ -522,6 +529,41 @@ void colour_strokes_colour_pass(const RenderOptions& options, const ImageRegion&
     result.stats.pass_ms.emplace_back("colour", milliseconds_since(start));
 }
 
+/// The evaluator the passes copy: on the model's tape (options.evaluation Automatic where the
+/// program has one, or Tape), else walking the tree; with the tape and a marching that reads
+/// only signs, `focus` gets the window's tile tapes ("tapes" pass).
+hf::Evaluator cpu_evaluator(const CompileResult& model, const RenderOptions& options,
+                            const RenderSetup& setup, const ImageRegion& window, int threads,
+                            TileFocus& focus, RenderStats& stats) {
+    hf::Evaluator evaluator(model.program, options.params);
+    if (options.evaluation == Evaluation::Glsl) {
+        throw std::invalid_argument("the cpu back end evaluates the tape or the tree, not GLSL");
+    }
+    stats.evaluation = "tree";
+    if (options.evaluation == Evaluation::Tree) {
+        return evaluator;
+    }
+    Clock::time_point start = Clock::now();
+    tape::LowerResult lowered = tape::lower(*model.program, options.params);
+    if (!lowered.tape) {
+        if (options.evaluation == Evaluation::Tape) {
+            throw std::runtime_error("the model cannot be evaluated as a tape: " + lowered.reason);
+        }
+        return evaluator;
+    }
+    auto tape = std::make_shared<const tape::Tape>(std::move(*lowered.tape));
+    evaluator.use_tape(tape);
+    stats.evaluation = "tape";
+    stats.tape_instructions = static_cast<long long>(tape->instructions.size());
+    if (setup.march_.marching != Marching::Lipschitz) {
+        focus = TileFocus(*tape, setup.camera_, window, resolve_thread_count(threads));
+        stats.tile_tape_instructions = focus.instructions_over_tiles();
+        stats.tape_tiles = focus.tile_count();
+    }
+    stats.pass_ms.emplace_back("tapes", milliseconds_since(start));
+    return evaluator;
+}
+
 /// Writes the tally of a region's rays, blocks and tiles into its counters.
 void write_counts(const Tally& tally, RenderStats& stats) {
     stats.rays = tally.rays;
@@ -556,19 +598,21 @@ RenderResult render_cpu(const CompileResult& model, const RenderOptions& picture
                                     "inside the image");
     }
     const RenderSetup setup(options);
-    const hf::Evaluator prototype(model.program, options.params);
     // The window of the picture's own style (the brush reaches further than the pencil,
     // watercolour reads around its pixels).
     const ImageRegion window = render_window(region, picture_options);
     RenderResult result;
     Tally tally;
+    TileFocus focus;
+    const hf::Evaluator prototype =
+        cpu_evaluator(model, options, setup, window, threads, focus, result.stats);
 
     const TileGrid tiles =
-        tile_pass(setup, window, region, prototype, threads, result.stats, tally);
-    const BlockGrid grid =
-        megapixel_pass(setup, window, region, prototype, threads, tiles, result.stats, tally);
-    WindowPixels pixels =
-        pixel_pass(setup, window, region, prototype, threads, tiles, grid, result.stats, tally);
+        tile_pass(setup, window, region, prototype, focus, threads, result.stats, tally);
+    const BlockGrid grid = megapixel_pass(setup, window, region, prototype, focus, threads, tiles,
+                                          result.stats, tally);
+    WindowPixels pixels = pixel_pass(setup, window, region, prototype, focus, threads, tiles, grid,
+                                     result.stats, tally);
     const bool in_colour = model_has_colour(model) || is_colour_style(picture_options.style);
     WindowColours colours;
     if (in_colour) {

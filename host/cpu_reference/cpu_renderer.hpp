@@ -18,7 +18,11 @@ RenderResult render_cpu(const CompileResult& model, const RenderOptions& options
 /// The passes draw render_window(region, options) only, at the whole image's pixel, block and
 /// tile coordinates, so memory grows with the window, not the image. Deterministic: the result
 /// does not depend on the thread count.
-/// Passes, in order (each listed in stats.pass_ms when it ran): "tiles" (the tile bounds of
+/// The field: options.evaluation (Automatic: the model's tape where it has one, else the tree;
+/// Tape; Tree); on the tape, the marching of the interval and dense methods evaluates the tape
+/// of the ray's 16-pixel tile (TileFocus), the normals and colours the whole tape.
+/// Passes, in order (each listed in stats.pass_ms when it ran): "tapes" (the lowering and the
+/// tile tapes; on the tape only), "tiles" (the tile bounds of
 /// the interval marching), "megapixels" (block centre rays; dither, random and strokes styles),
 /// "pixels", "lines" (--lines contour), "strokes" (strokes style), "outlines".
 /// The result (the GPU renderer's region render gives the same):
@@ -37,7 +41,8 @@ RenderResult render_cpu(const CompileResult& model, const RenderOptions& options
 ///   counts with 0 steps; field_evaluations also counts gradients, and interval_evaluations
 ///   the interval evaluations of the rays and the tiles.
 /// Throws std::invalid_argument when `model` is not a successful compile, the image size is
-/// not positive, or `region` is empty or not inside the image.
+/// not positive, `region` is empty or not inside the image or options.evaluation is Glsl, and
+/// std::runtime_error (the reason in a sentence) when it is Tape and the model has no tape.
 RenderResult render_cpu(const CompileResult& model, const RenderOptions& options,
                         const ImageRegion& region, int threads = 0);
 

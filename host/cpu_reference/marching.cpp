@@ -89,10 +89,10 @@ int tile_level_for(const Camera& camera, double h) {
     return static_cast<int>(std::clamp(level, 0.0, static_cast<double>(k_top_level - 1)));
 }
 
-double field(hf::Evaluator& f, const glm::dvec3& p) { return f.value(p); }
+double field(hf::Evaluator& f, const glm::dvec3& p) { return f.sign_value(p); }
 
 hf::Interval field_interval(hf::Evaluator& f, const glm::dvec3& lo, const glm::dvec3& hi) {
-    return f.interval(lo, hi);
+    return f.sign_interval(lo, hi);
 }
 
 double lipschitz_step(double f, const MarchSettings& settings) {
@@ -210,7 +210,7 @@ MarchResult march_lipschitz(hf::Evaluator& f, const Ray& ray, double t0, double 
                             const MarchSettings& settings) {
     MarchResult result;
     double t = t0;
-    double ft = field(f, point_at(ray, t));
+    double ft = f.value(point_at(ray, t));
     result.steps = 1;
     if (ft >= 0.0) {
         result.hit = true;
@@ -220,7 +220,7 @@ MarchResult march_lipschitz(hf::Evaluator& f, const Ray& ray, double t0, double 
     }
     while (t < t1 && result.steps < k_max_steps) {
         double t_next = std::min(t + lipschitz_step(ft, settings), t1);
-        double f_next = field(f, point_at(ray, t_next));
+        double f_next = f.value(point_at(ray, t_next));
         ++result.steps;
         if (f_next >= 0.0) {
             result.hit = true;

@@ -83,10 +83,13 @@ void box_depth_range(const Camera& camera, double& lo, double& hi);
 bool tile_box(const Camera& camera, double x0, double y0, double x1, double y1, double sa,
               double sb, double pad, glm::dvec3& lo, glm::dvec3& hi);
 
-/// f at `p`; NaN when the evaluation fails (counts as outside: NaN >= 0 is false).
+/// f at `p`, or while `f` is focused on a tile's tape a value with f's sign there
+/// (Evaluator::sign_value): what the sign-only marching reads; NaN when the evaluation fails
+/// (counts as outside: NaN >= 0 is false).
 double field(hf::Evaluator& f, const glm::dvec3& p);
 
-/// Bounds of f over the box [lo, hi] (hf::Evaluator::interval).
+/// Bounds of f over the box [lo, hi], or of the focused tile's tape
+/// (Evaluator::sign_interval): they decide f's sign where they exclude 0.
 hf::Interval field_interval(hf::Evaluator& f, const glm::dvec3& lo, const glm::dvec3& hi);
 
 /// The paper's step max(|f| / L, h); h when f failed.
@@ -125,7 +128,7 @@ MarchResult march_interval(hf::Evaluator& f, const Ray& ray, double t0, double t
                            const MarchSettings& settings);
 
 /// The paper's: steps max(|f| / L, h) from t0 until the sign changes (then bisects), t1 or
-/// k_max_steps.
+/// k_max_steps. The steps read f's value (Evaluator::value, never a focused tape's).
 MarchResult march_lipschitz(hf::Evaluator& f, const Ray& ray, double t0, double t1,
                             const MarchSettings& settings);
 

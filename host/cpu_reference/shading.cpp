@@ -14,16 +14,17 @@ RenderSetup::RenderSetup(const RenderOptions& options)
       march_(make_march_settings(options, camera_)),
       gradient_step_(camera_.diagonal_ * std::ldexp(1.0, -13)),
       particle_size_(k_particle_pixels * camera_.diagonal_ /
-                 (std::sqrt(3.0) * static_cast<double>(std::max(options.width, options.height)) *
-                  options.zoom)),
+                     (std::sqrt(3.0) *
+                      static_cast<double>(std::max(options.width, options.height)) * options.zoom)),
       hatch_(hatch_screen_direction(options.hatch_angle)) {}
 
 glm::dvec3 field_gradient(hf::Evaluator& f, const glm::dvec3& p, double e) {
     glm::dvec3 dx(e, 0.0, 0.0);
     glm::dvec3 dy(0.0, e, 0.0);
     glm::dvec3 dz(0.0, 0.0, e);
-    return glm::dvec3(field(f, p + dx) - field(f, p - dx), field(f, p + dy) - field(f, p - dy),
-                      field(f, p + dz) - field(f, p - dz)) /
+    // The exact field's values, also while `f` is focused on a tile's tape for the marching.
+    return glm::dvec3(f.value(p + dx) - f.value(p - dx), f.value(p + dy) - f.value(p - dy),
+                      f.value(p + dz) - f.value(p - dz)) /
            (2.0 * e);
 }
 

@@ -69,7 +69,7 @@ std::optional<GpuRenderer> GpuRenderer::create_for(const host::GlFunctions& gl,
                                                    const CompileResult& model,
                                                    const RenderOptions& options,
                                                    std::string& error) {
-    if (options.evaluation == Evaluation::Glsl || !model.ok || !model.program) {
+    if (options.evaluation != Evaluation::Tape || !model.ok || !model.program) {
         return create(gl, model, error);
     }
     tape::LowerResult lowered = tape::lower(*model.program, options.params);

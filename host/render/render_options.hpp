@@ -84,8 +84,14 @@ enum class Marching {
 
 /// How the model's field is evaluated (docs/tape.md).
 enum class Evaluation {
-    Glsl, ///< the model transpiled to a GLSL function (hf2glsl), compiled per model
-    Tape, ///< the model lowered to a tape that one interpreter shader runs, pruned per tile
+    /// The back end's default: Glsl on the GPU; on the CPU Tape where the model has a tape,
+    /// else Tree
+    Automatic,
+    Glsl, ///< GPU: the model transpiled to a GLSL function (hf2glsl), compiled per model
+    /// GPU: the model lowered to a tape that one interpreter shader runs, pruned per tile; CPU:
+    /// the tape's evaluators, the marching on tapes pruned per tile
+    Tape,
+    Tree, ///< CPU: the tree evaluator walks the checked program (hf::Evaluator)
 };
 
 /// How outlines are found (docs/rendering.md, "Lines").
@@ -143,7 +149,7 @@ struct RenderOptions {
     double variation = 10;
     std::uint32_t seed = 1;
     Marching marching = Marching::Interval;
-    Evaluation evaluation = Evaluation::Glsl;
+    Evaluation evaluation = Evaluation::Automatic;
     double lipschitz = 1;
     /// Camera orbit around the bbox centre, degrees; 0,0 looks along -z.
     double azimuth = 0;

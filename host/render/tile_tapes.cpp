@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <thread>
@@ -87,6 +88,12 @@ TileTapes build_tile_tapes(const tape::Tape& tape, const Camera& camera, const I
     const int coarse_x = (result.tiles_x + factor - 1) / factor;
     const int coarse_y = (result.tiles_y + factor - 1) / factor;
     TapeSet set(tape);
+    // A tape shorter than the one it was simplified from by less than min_saving is not kept:
+    // the tile evaluates the longer one, which has the sign over a larger box.
+    const auto saves_enough = [&](const tape::Tape& shorter, const tape::Tape& longer) {
+        return static_cast<double>(shorter.instructions.size()) <=
+               (1.0 - settings.min_saving) * static_cast<double>(longer.instructions.size());
+    };
     // The box of tiles [tx0, tx1) x [ty0, ty1), in image pixels.
     const auto box_of = [&](int tx0, int ty0, int tx1, int ty1, glm::dvec3& lo, glm::dvec3& hi) {
         const double x0 = window.x + tx0 * settings.tile_size;
@@ -109,12 +116,24 @@ TileTapes build_tile_tapes(const tape::Tape& tape, const Camera& camera, const I
                 continue;
             }
             const tape::Tape coarse = whole.simplify(lo, hi);
+            if (!saves_enough(coarse, tape)) {
+                continue;
+            }
             tape::Simplifier fine(coarse);
+            std::optional<std::uint32_t> coarse_index;
             for (int ty = ty0; ty < ty1; ++ty) {
                 for (int tx = tx0; tx < tx1; ++tx) {
                     std::uint32_t index = 0;
                     if (box_of(tx, ty, tx + 1, ty + 1, lo, hi)) {
-                        index = set.add(fine.simplify(lo, hi));
+                        const tape::Tape& shorter = fine.simplify(lo, hi);
+                        if (saves_enough(shorter, coarse)) {
+                            index = set.add(shorter);
+                        } else {
+                            if (!coarse_index) {
+                                coarse_index = set.add(coarse);
+                            }
+                            index = *coarse_index;
+                        }
                     }
                     result.tape_of_tile[static_cast<std::size_t>(ty) *
                                             static_cast<std::size_t>(result.tiles_x) +

@@ -40,6 +40,10 @@ struct TileTapeSettings {
     /// Every box is widened by this on each side (model units): the marching's boxes reach
     /// beyond the rays by its own pad (MarchSettings::pad), which this must cover.
     double pad = 0.0;
+    /// A simplified tape is kept only where it has at most (1 - min_saving) times the
+    /// instructions of the tape it was simplified from; elsewhere the tile gets that tape (0:
+    /// every shorter tape is kept).
+    double min_saving = 0.0;
     /// Threads that simplify (at least 1).
     int threads = 1;
 };

@@ -104,8 +104,14 @@ std::optional<TiledResult> render_tiled(const CompileResult& model, const Render
     if (backend == Backend::Cpu) {
         return draw_tiles(
             options, tile_size, channels, output,
-            [&](const ImageRegion& region, std::string&) -> std::optional<RenderResult> {
-                return render_cpu(model, options, region);
+            [&](const ImageRegion& region,
+                std::string& region_error) -> std::optional<RenderResult> {
+                try {
+                    return render_cpu(model, options, region);
+                } catch (const std::runtime_error& refused) {
+                    region_error = refused.what();
+                    return std::nullopt;
+                }
             },
             TiledResult{}, error);
     }

@@ -160,7 +160,17 @@ int run_render(const RenderArguments& arguments) {
                         k_exit_usage);
         }
         // Every option that does not depend on the model, before any work.
-        make_render_options(arguments, ModelInfo{});
+        const render::RenderOptions checked = make_render_options(arguments, ModelInfo{});
+        if (backend == render::Backend::Gpu && checked.evaluation == render::Evaluation::Tree) {
+            return fail("--eval tree needs --backend cpu (the gpu back end evaluates glsl or "
+                        "tape)",
+                        k_exit_usage);
+        }
+        if (backend == render::Backend::Cpu && checked.evaluation == render::Evaluation::Glsl) {
+            return fail("--eval glsl needs --backend gpu (the cpu back end evaluates tape or "
+                        "tree)",
+                        k_exit_usage);
+        }
     } catch (const UsageError& e) {
         return fail(e.message, k_exit_usage);
     }

@@ -42,6 +42,7 @@ constexpr Named<render::Marching> k_marchings[] = {
 constexpr Named<render::Evaluation> k_evaluations[] = {
     {"glsl", render::Evaluation::Glsl},
     {"tape", render::Evaluation::Tape},
+    {"tree", render::Evaluation::Tree},
 };
 
 /// The value named `text` in `table`; throws a UsageError naming every choice otherwise.
@@ -221,10 +222,14 @@ void add_render_options(CLI::App& command, RenderOptionArguments& arguments) {
                        "paper's step |f|/L; --lipschitz gives L) or dense (f at every grid "
                        "point: the slow reference)");
     command.add_option("--eval", arguments.evaluation,
-                       "How the field is evaluated: glsl (default: the model transpiled to a GLSL "
-                       "function, compiled per model) or tape (the model lowered to a tape that "
-                       "one interpreter shader runs, pruned per tile: no compile per model, but "
-                       "slower frames on llvmpipe; a model the tape cannot express is refused)");
+                       "How the field is evaluated. --backend gpu: glsl (default: the model "
+                       "transpiled to a GLSL function, compiled per model) or tape (the model "
+                       "lowered to a tape that one interpreter shader runs, pruned per tile: no "
+                       "compile per model, but slower frames on llvmpipe). --backend cpu: tape "
+                       "(default where the model has a tape: its evaluators, the marching on "
+                       "tapes pruned per 16-pixel tile) or tree (the tree evaluator: default for "
+                       "a model without a tape). A model the tape cannot express is refused "
+                       "with --eval tape");
     command.add_option("--lipschitz", arguments.lipschitz,
                        "March with the paper's step |f| / L (a larger L: smaller, safer steps); "
                        "implies --marching lipschitz");

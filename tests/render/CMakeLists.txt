@@ -22,6 +22,7 @@ add_executable(render_tests
     region_render_test.cpp
     driver_log_test.cpp
     tile_tapes_test.cpp
+    cpu_tape_test.cpp
     watercolour_test.cpp)
 target_link_libraries(render_tests
     PRIVATE render_test_support hfsketch_render_core GTest::gtest_main hfsketch_warnings)

@@ -437,8 +437,35 @@ expect_failure "--eval tape on a model without a tape" 1 \
     "^hfsketch render: the model cannot be evaluated as a tape: a while loop whose condition depends on the point \(line 4\)$" \
     "$work/endless.hf" -o "$work/keep.png" --svg "$work/new.svg" --eval tape
 expect_failure "an unknown evaluation" 2 \
-    "^hfsketch render: unknown --eval 'jit' \(one of glsl, tape\)$" \
+    "^hfsketch render: unknown --eval 'jit' \(one of glsl, tape, tree\)$" \
     "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --eval jit
+expect_failure "--eval tree on the gpu" 2 \
+    "^hfsketch render: --eval tree needs --backend cpu \(the gpu back end evaluates glsl or tape\)$" \
+    "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --eval tree
+expect_failure "--eval glsl on the cpu" 2 \
+    "^hfsketch render: --eval glsl needs --backend gpu \(the cpu back end evaluates tape or tree\)$" \
+    "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --eval glsl --backend cpu
+expect_failure "--eval tape on the cpu for a model without a tape" 1 \
+    "^hfsketch render: the model cannot be evaluated as a tape: a while loop whose condition depends on the point \(line 4\)$" \
+    "$work/endless.hf" -o "$work/keep.png" --svg "$work/new.svg" --eval tape --backend cpu
+# The cpu back end: the tape by default where the model has one, the tree on --eval tree or
+# where it has none; the same picture.
+for eval in tape tree; do
+    "$hfsketch" render "$sphere" -o "$work/cpu_$eval.png" --size 24x24 --backend cpu \
+        --eval "$eval" --stats 2> "$work/cpu_$eval.err"
+    check "--backend cpu --eval $eval says so in --stats" \
+        grep -q "\"evaluation\":\"$eval\"" "$work/cpu_$eval.err"
+done
+check "--backend cpu: the tape draws the tree's picture" \
+    cmp -s "$work/cpu_tape.png" "$work/cpu_tree.png"
+"$hfsketch" render "$sphere" -o "$work/cpu_default.png" --size 24x24 --backend cpu --stats \
+    2> "$work/cpu_default.err"
+check "--backend cpu evaluates the tape by default" \
+    grep -q '"evaluation":"tape"' "$work/cpu_default.err"
+"$hfsketch" render "$work/endless.hf" -o "$work/cpu_endless.png" --size 8x8 --backend cpu \
+    --stats 2> "$work/cpu_endless.err"
+check "--backend cpu walks the tree for a model without a tape" \
+    grep -q '"evaluation":"tree"' "$work/cpu_endless.err"
 
 printf 'm(x[3], a[1]) {\n  m = hfSphere(x);\n}\n' > "$work/bad.hf"
 "$hfsketch" render "$work/bad.hf" -o "$work/keep.png" --svg "$work/new.svg" 2> "$work/bad.err"
