@@ -10,8 +10,17 @@ namespace {
 
 constexpr std::uint32_t k_no_guard = 255;
 
+/// glsl/tape/tape_buffer.glsl's header: instruction count, field slot, number of s, index of
+/// instruction 0 in the code (after the s slots, two a pair).
+constexpr std::size_t k_header_words = 4;
+
 std::uint32_t first_word(Op op, std::uint32_t slot, std::uint32_t guard) {
     return static_cast<std::uint32_t>(op) | slot << 8 | guard << 16;
+}
+
+/// Index in `words` (a GpuTape's words, maybe with more code after them) of instruction 0.
+std::size_t code_start(const std::vector<std::uint32_t>& words) {
+    return k_header_words + 2 * static_cast<std::size_t>(words[3]);
 }
 
 } // namespace
@@ -115,6 +124,28 @@ std::optional<GpuTape> encode_for_gpu(const Tape& tape, std::string& error, int 
         out.words.push_back(0u);
     }
     return out;
+}
+
+void GpuTapeEntry::append_to(std::vector<std::uint32_t>& table) const {
+    table.insert(table.end(), {first, instructions, field_slot, 0u});
+}
+
+GpuTapeEntry whole_tape_entry(const GpuTape& whole) {
+    return {0u, whole.instructions, whole.words[1]};
+}
+
+std::optional<GpuTapeEntry> append_tape_code(const Tape& tape, std::vector<std::uint32_t>& buffer,
+                                             std::string& error, int registers) {
+    const std::optional<GpuTape> own = encode_for_gpu(tape, error, registers);
+    if (!own) {
+        return std::nullopt;
+    }
+    const GpuTapeEntry entry{static_cast<std::uint32_t>((buffer.size() - code_start(buffer)) / 2),
+                             own->instructions, own->words[1]};
+    buffer.insert(buffer.end(),
+                  own->words.begin() + static_cast<std::ptrdiff_t>(code_start(own->words)),
+                  own->words.end());
+    return entry;
 }
 
 } // namespace hf::tape

@@ -47,10 +47,32 @@ struct GpuTape {
     std::uint32_t op_groups = 0;
 };
 
+/// A part of a tape buffer the interpreter runs (glsl/tape/tape_tiles.glsl's table entry).
+struct GpuTapeEntry {
+    /// Index in the buffer's code of its first instruction.
+    std::uint32_t first = 0;
+    /// Instructions after padding.
+    std::uint32_t instructions = 0;
+    /// The slot of its field.
+    std::uint32_t field_slot = 0;
+
+    /// Appends the entry's four words (first, instructions, field slot, 0) to `table`.
+    void append_to(std::vector<std::uint32_t>& table) const;
+};
+
 /// The words of `tape` for an interpreter of `registers` slots (a power of two from 8 to 128).
 /// Returns nullopt and sets `error` when the tape needs more slots (the caller then keeps the
 /// GLSL path) or is malformed (allocate_registers).
 std::optional<GpuTape> encode_for_gpu(const Tape& tape, std::string& error,
                                       int registers = k_gpu_registers);
+
+/// The entry of the whole tape `whole` (its code from instruction 0).
+GpuTapeEntry whole_tape_entry(const GpuTape& whole);
+
+/// Encodes `tape` as encode_for_gpu does and appends its instructions (not its header or s
+/// slots) to `buffer`, which holds the words of a GpuTape and whatever was appended after them.
+/// Returns where they lie; nullopt, with `error` set and `buffer` unchanged, as encode_for_gpu.
+std::optional<GpuTapeEntry> append_tape_code(const Tape& tape, std::vector<std::uint32_t>& buffer,
+                                             std::string& error, int registers = k_gpu_registers);
 
 } // namespace hf::tape

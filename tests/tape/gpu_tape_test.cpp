@@ -1,6 +1,8 @@
 // encode_for_gpu: the words, read back by a CPU twin of the interpreter's loop (slots instead of
-// registers), give PointEvaluator's values, so no slot is overwritten while it is live.
+// registers), give PointEvaluator's values, so no slot is overwritten while it is live; and
+// append_tape_code's parts of one buffer (the per-tile tapes) run from their table entries.
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <string>
@@ -18,14 +20,15 @@ namespace {
 
 using tape::Op;
 
-// glsl/tape/tape_point.glsl's hf_model on the CPU, in double, with `registers` slots.
-double run_words(const tape::GpuTape& gpu, int registers, const glm::dvec3& p) {
-    const std::vector<std::uint32_t>& w = gpu.words;
+// glsl/tape/tape_point.glsl's hf_model on the CPU, in double, with `registers` slots: the part
+// `part` of the buffer `w`.
+double run_words(const std::vector<std::uint32_t>& w, const tape::GpuTapeEntry& part, int registers,
+                 const glm::dvec3& p) {
     std::vector<double> r(static_cast<std::size_t>(registers), 0.0);
     const std::uint32_t mask = static_cast<std::uint32_t>(registers - 1);
-    const std::size_t code = 4 + 2 * static_cast<std::size_t>(w[3]);
+    const std::size_t code = 4 + 2 * static_cast<std::size_t>(w[3] + part.first);
     bool failed = false;
-    for (std::uint32_t i = 0; i < w[0]; ++i) {
+    for (std::uint32_t i = 0; i < part.instructions; ++i) {
         const std::uint32_t x = w[code + 2 * i];
         const std::uint32_t y = w[code + 2 * i + 1];
         const Op op = static_cast<Op>(x & 255u);
@@ -43,7 +46,17 @@ double run_words(const tape::GpuTape& gpu, int registers, const glm::dvec3& p) {
         }
         r[(x >> 8) & mask] = v;
     }
-    return failed ? std::nan("") : r[w[1] & mask];
+    return failed ? std::nan("") : r[part.field_slot & mask];
+}
+
+double run_words(const tape::GpuTape& gpu, int registers, const glm::dvec3& p) {
+    return run_words(gpu.words, tape::whole_tape_entry(gpu), registers, p);
+}
+
+// A hashed point of the cube [-1.5, 1.5]^3.
+glm::dvec3 hashed_point(int k) {
+    return glm::dvec3(std::sin(1.7 * k) * 1.5, std::cos(2.3 * k) * 1.5,
+                      std::sin(0.37 * k + 1.0) * 1.5);
 }
 
 // The tape's values at hashed points by PointEvaluator and by its words.
@@ -53,8 +66,7 @@ void expect_words_agree(const tape::Tape& t, int registers) {
     ASSERT_TRUE(gpu) << error;
     tape::PointEvaluator reference(t);
     for (int k = 0; k < 200; ++k) {
-        const glm::dvec3 p(std::sin(1.7 * k) * 1.5, std::cos(2.3 * k) * 1.5,
-                           std::sin(0.37 * k + 1.0) * 1.5);
+        const glm::dvec3 p = hashed_point(k);
         const double want = reference.value(p);
         const double got = run_words(*gpu, registers, p);
         if (std::isnan(want)) {
@@ -153,6 +165,59 @@ TEST(GpuTape, malformed_tapes_are_reported) {
     EXPECT_EQ(error, "instruction 1 reads register 5, which is not defined before it");
     EXPECT_FALSE(tape::encode_for_gpu(b.finish(x), error, 48));
     EXPECT_EQ(error, "the interpreter's register file must be a power of two from 8 to 128");
+}
+
+TEST(GpuTape, appended_code_runs_from_its_entry) {
+    std::string error;
+    const std::optional<tape::GpuTape> whole = tape::encode_for_gpu(sphere_union(12), error, 8);
+    ASSERT_TRUE(whole) << error;
+    const tape::GpuTapeEntry whole_entry = tape::whole_tape_entry(*whole);
+    EXPECT_EQ(whole_entry.first, 0u);
+    EXPECT_EQ(whole_entry.instructions, whole->instructions);
+    EXPECT_EQ(whole_entry.field_slot, whole->words[1]);
+    std::vector<std::uint32_t> buffer = whole->words;
+    const tape::Tape parts[] = {sphere_union(3), sphere_union(5)};
+    std::vector<tape::GpuTapeEntry> entries;
+    for (const tape::Tape& part : parts) {
+        const std::optional<tape::GpuTapeEntry> entry =
+            tape::append_tape_code(part, buffer, error, 8);
+        ASSERT_TRUE(entry) << error;
+        const std::optional<tape::GpuTape> own = tape::encode_for_gpu(part, error, 8);
+        ASSERT_TRUE(own) << error;
+        EXPECT_EQ(entry->instructions, own->instructions);
+        EXPECT_EQ(entry->field_slot, own->words[1]);
+        entries.push_back(*entry);
+    }
+    // One after the other behind the whole tape's code, which stays as it was.
+    EXPECT_EQ(entries[0].first, whole->instructions);
+    EXPECT_EQ(entries[1].first, whole->instructions + entries[0].instructions);
+    EXPECT_EQ(buffer.size(),
+              whole->words.size() +
+                  2 * static_cast<std::size_t>(entries[0].instructions + entries[1].instructions));
+    EXPECT_TRUE(std::equal(whole->words.begin(), whole->words.end(), buffer.begin()));
+    for (std::size_t t = 0; t < 2; ++t) {
+        tape::PointEvaluator reference(parts[t]);
+        for (int k = 0; k < 50; ++k) {
+            const glm::dvec3 p = hashed_point(k);
+            const double want = reference.value(p);
+            EXPECT_NEAR(run_words(buffer, entries[t], 8, p), want, 1e-6 * (1.0 + std::abs(want)))
+                << "part " << t << ", point " << k;
+        }
+    }
+    std::vector<std::uint32_t> table;
+    entries[1].append_to(table);
+    EXPECT_EQ(table, (std::vector<std::uint32_t>{entries[1].first, entries[1].instructions,
+                                                 entries[1].field_slot, 0u}));
+}
+
+TEST(GpuTape, a_tape_that_cannot_be_encoded_appends_nothing) {
+    std::string error;
+    const std::optional<tape::GpuTape> whole = tape::encode_for_gpu(sphere_union(2), error, 8);
+    ASSERT_TRUE(whole) << error;
+    std::vector<std::uint32_t> buffer = whole->words;
+    EXPECT_FALSE(tape::append_tape_code(sphere_union(2), buffer, error, 12));
+    EXPECT_EQ(error, "the interpreter's register file must be a power of two from 8 to 128");
+    EXPECT_EQ(buffer, whole->words);
 }
 
 } // namespace
