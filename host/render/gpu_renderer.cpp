@@ -24,6 +24,7 @@
 #include "host/render/renderer.hpp"
 #include "host/render/stopwatch.hpp"
 #include "host/render/stroke_rules.hpp"
+#include "host/render/uniforms.hpp"
 #include "host/render/watercolour.hpp"
 
 namespace hf::render {
@@ -191,45 +192,6 @@ std::optional<host::GlProgram> build(const host::GlFunctions& gl, const StageTex
     }
     return program;
 }
-
-/// Sets the uniforms of one program by name; names the compiler removed are skipped (GL
-/// ignores location -1).
-class Uniforms {
-  public:
-    Uniforms(const host::GlFunctions& gl, GLuint program) : gl_(gl), program_(program) {}
-
-    void set(const char* name, int value) const {
-        gl_.glProgramUniform1i(program_, location(name), value);
-    }
-    void set(const char* name, bool value) const { set(name, value ? 1 : 0); }
-    void set(const char* name, std::uint32_t value) const {
-        gl_.glProgramUniform1ui(program_, location(name), value);
-    }
-    void set(const char* name, double value) const {
-        gl_.glProgramUniform1f(program_, location(name), static_cast<float>(value));
-    }
-    void set(const char* name, const glm::dvec3& value) const {
-        gl_.glProgramUniform3f(program_, location(name), static_cast<float>(value.x),
-                               static_cast<float>(value.y), static_cast<float>(value.z));
-    }
-    void set(const char* name, int x, int y) const {
-        gl_.glProgramUniform2i(program_, location(name), x, y);
-    }
-    void set(const char* name, double x, double y) const {
-        gl_.glProgramUniform2f(program_, location(name), static_cast<float>(x),
-                               static_cast<float>(y));
-    }
-    void set(const char* name, const std::vector<float>& values) const {
-        gl_.glProgramUniform1fv(program_, location(name), static_cast<GLsizei>(values.size()),
-                                values.data());
-    }
-
-  private:
-    GLint location(const char* name) const { return gl_.glGetUniformLocation(program_, name); }
-
-    const host::GlFunctions& gl_;
-    GLuint program_;
-};
 
 /// The uniforms every program that includes styles.glsl reads.
 void set_style_uniforms(const Uniforms& uniforms, const RenderOptions& options) {

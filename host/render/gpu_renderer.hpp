@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "hf2glsl/compile.hpp"
+#include "hf2glsl/tape/gpu_tape.hpp"
 #include "hf2glsl/tape/tape.hpp"
 #include "host/gl/float_target.hpp"
 #include "host/gl/gl_object.hpp"
@@ -178,6 +179,9 @@ class GpuRenderer {
     /// tape).
     std::shared_ptr<const CheckedProgram> tape_program_;
     std::optional<tape::Tape> tape_;
+    /// tape_ encoded for the interpreter (registers allocated), again only when it is lowered
+    /// again.
+    std::optional<tape::GpuTape> gpu_tape_;
     std::vector<double> tape_params_;
     /// Instructions the last window's tiles evaluate, summed over the tiles (RenderStats).
     std::size_t tile_tape_instructions_ = 0;

@@ -2,7 +2,6 @@
 // gpu_renderer.cpp, which only binds the tape's buffer.
 
 #include <algorithm>
-#include <array>
 #include <stdexcept>
 #include <thread>
 
@@ -16,6 +15,7 @@
 #include "host/render/gpu_renderer.hpp"
 #include "host/render/stopwatch.hpp"
 #include "host/render/tile_tapes.hpp"
+#include "host/render/uniforms.hpp"
 
 namespace hf::render {
 
@@ -28,9 +28,8 @@ constexpr int k_tape_tile_size = 16;
 /// diagonal: more than the marching's own pad (D / 2^20) and the interval form's widening.
 constexpr double k_tape_tile_pad = 0x1p-16;
 
-/// The words of `whole` followed by each tile tape's instructions, and per tile its
-/// (first instruction, count, field slot, 0) entry. A tile tape that does not fit the
-/// interpreter's registers runs the whole tape.
+/// The words of `whole` followed by each tile tape's instructions, and per tile its table
+/// entry. A tile tape that does not fit the interpreter's registers runs the whole tape.
 struct PackedTileTapes {
     std::vector<std::uint32_t> words;
     std::vector<std::uint32_t> table;
@@ -39,26 +38,17 @@ struct PackedTileTapes {
 PackedTileTapes pack_tile_tapes(const tape::GpuTape& whole, const TileTapes& tiles) {
     PackedTileTapes packed;
     packed.words = whole.words;
-    const std::uint32_t code_start = 4u + 2u * whole.words[3];
-    std::vector<std::array<std::uint32_t, 3>> entries(tiles.tapes.size(),
-                                                      {0u, whole.instructions, whole.words[1]});
+    std::vector<tape::GpuTapeEntry> entries(tiles.tapes.size(), tape::whole_tape_entry(whole));
     for (std::size_t t = 1; t < tiles.tapes.size(); ++t) {
         std::string unused;
-        const std::optional<tape::GpuTape> words = tape::encode_for_gpu(tiles.tapes[t], unused);
-        if (!words) {
-            continue;
+        if (const std::optional<tape::GpuTapeEntry> entry =
+                tape::append_tape_code(tiles.tapes[t], packed.words, unused)) {
+            entries[t] = *entry;
         }
-        const std::uint32_t first =
-            static_cast<std::uint32_t>((packed.words.size() - code_start) / 2);
-        const std::uint32_t own_start = 4u + 2u * words->words[3];
-        packed.words.insert(packed.words.end(), words->words.begin() + own_start,
-                            words->words.end());
-        entries[t] = {first, words->instructions, words->words[1]};
     }
     packed.table.reserve(4 * tiles.tape_of_tile.size());
     for (const std::uint32_t index : tiles.tape_of_tile) {
-        const std::array<std::uint32_t, 3>& entry = entries[index];
-        packed.table.insert(packed.table.end(), {entry[0], entry[1], entry[2], 0u});
+        entries[index].append_to(packed.table);
     }
     return packed;
 }
@@ -103,20 +93,21 @@ bool GpuRenderer::prepare_tape(const RenderOptions& options, const ImageRegion& 
         }
         tape_ = std::move(lowered.tape);
         tape_params_ = options.params;
+        gpu_tape_.reset();
     }
-    const std::optional<tape::GpuTape> whole = tape::encode_for_gpu(*tape_, error);
-    if (!whole) {
-        return false;
+    if (!gpu_tape_) {
+        gpu_tape_ = tape::encode_for_gpu(*tape_, error);
+        if (!gpu_tape_) {
+            return false;
+        }
     }
-    const auto set_uniform = [&](const char* name, int value) {
-        gl_->glProgramUniform1i(trace_.id(), gl_->glGetUniformLocation(trace_.id(), name), value);
-    };
+    const Uniforms uniforms(*gl_, trace_.id());
     PackedTileTapes packed;
+    const std::vector<std::uint32_t>* words = &gpu_tape_->words;
     if (options.marching == Marching::Lipschitz) {
         // The Lipschitz stepping reads the field's value, which only the whole tape has.
-        packed.words = whole->words;
-        packed.table = {0u, whole->instructions, whole->words[1], 0u};
-        set_uniform("u_tape_tile_size", 0);
+        tape::whole_tape_entry(*gpu_tape_).append_to(packed.table);
+        uniforms.set("u_tape_tile_size", 0);
         tile_tape_instructions_ = 0;
         tape_tiles_ = 0;
     } else {
@@ -126,14 +117,15 @@ bool GpuRenderer::prepare_tape(const RenderOptions& options, const ImageRegion& 
         settings.pad = camera.diagonal_ * k_tape_tile_pad;
         settings.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
         const TileTapes tiles = build_tile_tapes(*tape_, camera, window, settings);
-        packed = pack_tile_tapes(*whole, tiles);
-        set_uniform("u_tape_tile_size", tiles.tile_size);
-        set_uniform("u_tape_tiles_x", tiles.tiles_x);
-        set_uniform("u_tape_tiles_y", tiles.tiles_y);
+        packed = pack_tile_tapes(*gpu_tape_, tiles);
+        words = &packed.words;
+        uniforms.set("u_tape_tile_size", tiles.tile_size);
+        uniforms.set("u_tape_tiles_x", tiles.tiles_x);
+        uniforms.set("u_tape_tiles_y", tiles.tiles_y);
         tile_tape_instructions_ = tiles.instructions_over_tiles();
         tape_tiles_ = static_cast<long long>(tiles.tape_of_tile.size());
     }
-    tape_buffer_ = host::create_tape_buffer(*gl_, packed.words);
+    tape_buffer_ = host::create_tape_buffer(*gl_, *words);
     tape_tiles_buffer_ = host::create_tape_buffer(*gl_, packed.table);
     host::bind_tape_buffer(*gl_, tape_buffer_);
     host::bind_tape_tiles_buffer(*gl_, tape_tiles_buffer_);
@@ -149,7 +141,7 @@ std::optional<GpuRenderer> GpuRenderer::create_from_tape(const host::GlFunctions
         error = "the GPU renderer needs a model that compiled";
         return std::nullopt;
     }
-    const std::optional<tape::GpuTape> words = tape::encode_for_gpu(tape, error);
+    std::optional<tape::GpuTape> words = tape::encode_for_gpu(tape, error);
     if (!words) {
         return std::nullopt;
     }
@@ -173,6 +165,7 @@ std::optional<GpuRenderer> GpuRenderer::create_from_tape(const host::GlFunctions
     std::optional<GpuRenderer> renderer = create(gl, interpreted, error);
     if (renderer) {
         renderer->tape_ = tape;
+        renderer->gpu_tape_ = std::move(words);
     }
     return renderer;
 }
