@@ -38,6 +38,7 @@ add_library(hf2glsl_core STATIC
     tape/register_allocation.cpp
     tape/gpu_tape.cpp
     tape/interpreter_glsl.cpp
+    tape/interpreter_ops.cpp
     tape/expand_distance.cpp
     tape/expand_attribute_patterns.cpp
     ${HF2GLSL_LIBRARY_SOURCES})

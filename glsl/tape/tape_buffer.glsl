@@ -1,8 +1,8 @@
 // The tape interpreter's input (docs/tape.md): the words hf::tape::encode_for_gpu writes, in a
 // shader storage buffer. Preceded by the defines of hf::tape::interpreter_glsl: HF_TAPE_BINDING,
 // HF_TAPE_REGISTERS (K, a power of two up to 256), HF_TAPE_UNROLL and HF_TAPE_INTERVAL_UNROLL
-// (instructions per loop iteration, powers of two up to HF_TAPE_PAD), HF_TAPE_PAD and
-// HF_OP_<name> (the op codes of HF_TAPE_OPS).
+// (instructions per loop iteration, powers of two up to HF_TAPE_PAD), HF_TAPE_PAD,
+// HF_OP_<name> (the op codes of HF_TAPE_OPS) and the steps' case lists (tape_dispatch.glsl).
 
 // header: (instruction count, a multiple of HF_TAPE_PAD; the field's slot; the number of s;
 // the index in hf_tape_code of instruction 0). hf_tape_code[k / 2] holds s[k + 1]'s slot in

@@ -12,7 +12,8 @@ vec2 hf_tape_box_x;
 vec2 hf_tape_box_y;
 vec2 hf_tape_box_z;
 
-// Instruction i over the box: its interval into its slot.
+// Instruction i over the box: its interval into its slot. The operations' statements are the case list
+// (tape_dispatch.glsl), from hf2glsl/tape/interpreter_ops.cpp.
 void hf_tape_interval_step(uint i) {
     uvec2 w = hf_tape_code[hf_tape_header.w + i];
     uint op = w.x & 255u;
@@ -23,64 +24,7 @@ void hf_tape_interval_step(uint i) {
     hf_failed = false;
     hf_gave_up = false;
     HF_TAPE_BEGIN
-    HF_TAPE_CASE(HF_OP_Constant) v = vec2(uintBitsToFloat(w.y));
-    HF_TAPE_CASE(HF_OP_X) v = hf_tape_box_x;
-    HF_TAPE_CASE(HF_OP_Y) v = hf_tape_box_y;
-    HF_TAPE_CASE(HF_OP_Z) v = hf_tape_box_z;
-    HF_TAPE_CASE(HF_OP_Neg) v = hf_iv_neg(a);
-    HF_TAPE_CASE(HF_OP_Square) v = hf_iv_square(a);
-    HF_TAPE_CASE(HF_OP_Sqrt) v = hf_sqrt_iv(a);
-    HF_TAPE_CASE(HF_OP_Abs) v = hf_abs_iv(a);
-    HF_TAPE_CASE(HF_OP_Add) v = hf_iv_add(a, b);
-    HF_TAPE_CASE(HF_OP_Sub) v = hf_iv_sub(a, b);
-    HF_TAPE_CASE(HF_OP_Mul) v = hf_iv_mul(a, b);
-    HF_TAPE_CASE(HF_OP_Div) v = hf_iv_divide(a, b);
-    HF_TAPE_CASE(HF_OP_Min) v = hf_min_iv(a, b);
-    HF_TAPE_CASE(HF_OP_Max) v = hf_max_iv(a, b);
-    HF_TAPE_CASE(HF_OP_Union) v = hf_iv_set_union(a, b);
-    HF_TAPE_CASE(HF_OP_Intersection) v = hf_iv_set_intersection(a, b);
-    HF_TAPE_CASE(HF_OP_Subtraction) v = hf_iv_set_subtraction(a, b);
-#if HF_TAPE_LOGIC
-    HF_TAPE_CASE(HF_OP_Not) v = hf_iv_not(a);
-    HF_TAPE_CASE(HF_OP_Sign) v = hf_sign_iv(a);
-    HF_TAPE_CASE(HF_OP_Less) v = hf_iv_less(a, b);
-    HF_TAPE_CASE(HF_OP_LessEqual) v = hf_iv_less_equal(a, b);
-    HF_TAPE_CASE(HF_OP_Equal) v = hf_iv_equal(a, b);
-    HF_TAPE_CASE(HF_OP_NotEqual) v = hf_iv_not_equal(a, b);
-    HF_TAPE_CASE(HF_OP_And) v = hf_iv_and(a, b);
-    HF_TAPE_CASE(HF_OP_Or) v = hf_iv_or(a, b);
-    HF_TAPE_CASE(HF_OP_Select) {
-        int truth = hf_iv_truth(a);
-        v = truth > 0 ? b : (truth == 0 ? c : hf_iv_hull(b, c));
-    }
-    HF_TAPE_CASE(HF_OP_FailIf) if (hf_iv_truth(a) > 0) { hf_fail(); }
-#endif
-#if HF_TAPE_ROUNDING
-    HF_TAPE_CASE(HF_OP_Ceil) v = hf_ceil_iv(a);
-    HF_TAPE_CASE(HF_OP_Floor) v = hf_floor_iv(a);
-    HF_TAPE_CASE(HF_OP_Int) v = hf_int_iv(a);
-    HF_TAPE_CASE(HF_OP_Frac) v = hf_frac_iv(a);
-    HF_TAPE_CASE(HF_OP_RoundHalfUp) v = hf_iv_round_half_up(a);
-    HF_TAPE_CASE(HF_OP_Mod) v = hf_mod_iv(a, b);
-#endif
-#if HF_TAPE_EXPONENTIAL
-    HF_TAPE_CASE(HF_OP_Exp) v = hf_exp_iv(a);
-    HF_TAPE_CASE(HF_OP_Log) v = hf_log_iv(a);
-    HF_TAPE_CASE(HF_OP_Logd) v = hf_logd_iv(a);
-    HF_TAPE_CASE(HF_OP_Sinh) v = hf_sinh_iv(a);
-    HF_TAPE_CASE(HF_OP_Cosh) v = hf_cosh_iv(a);
-    HF_TAPE_CASE(HF_OP_Tanh) v = hf_tanh_iv(a);
-    HF_TAPE_CASE(HF_OP_Pow) v = hf_iv_power(a, b);
-#endif
-#if HF_TAPE_TRIGONOMETRY
-    HF_TAPE_CASE(HF_OP_Sin) v = hf_sin_iv(a);
-    HF_TAPE_CASE(HF_OP_Cos) v = hf_cos_iv(a);
-    HF_TAPE_CASE(HF_OP_Tan) v = hf_tan_iv(a);
-    HF_TAPE_CASE(HF_OP_Asin) v = hf_asin_iv(a);
-    HF_TAPE_CASE(HF_OP_Acos) v = hf_acos_iv(a);
-    HF_TAPE_CASE(HF_OP_Atan) v = hf_atan_iv(a);
-    HF_TAPE_CASE(HF_OP_Atan2) v = hf_atan2_iv(a, b);
-#endif
+    HF_TAPE_INTERVAL_CASES
     HF_TAPE_END
     if (hf_gave_up) {
         v = hf_interval_unknown();

@@ -6,7 +6,8 @@
 // Set by a step whose error counts.
 bool hf_tape_point_failed;
 
-// Instruction i at p: its value into its slot.
+// Instruction i at p: its value into its slot. The operations' statements are the case list
+// (tape_dispatch.glsl), from hf2glsl/tape/interpreter_ops.cpp.
 void hf_tape_point_step(uint i, vec3 p) {
     uvec2 w = hf_tape_code[hf_tape_header.w + i];
     uint op = w.x & 255u;
@@ -16,61 +17,7 @@ void hf_tape_point_step(uint i, vec3 p) {
     float v = 0.0;
     hf_failed = false;
     HF_TAPE_BEGIN
-    HF_TAPE_CASE(HF_OP_Constant) v = uintBitsToFloat(w.y);
-    HF_TAPE_CASE(HF_OP_X) v = p.x;
-    HF_TAPE_CASE(HF_OP_Y) v = p.y;
-    HF_TAPE_CASE(HF_OP_Z) v = p.z;
-    HF_TAPE_CASE(HF_OP_Neg) v = -a;
-    HF_TAPE_CASE(HF_OP_Square) v = a * a;
-    HF_TAPE_CASE(HF_OP_Sqrt) v = hf_sqrt(a);
-    HF_TAPE_CASE(HF_OP_Abs) v = hf_abs(a);
-    HF_TAPE_CASE(HF_OP_Add) v = a + b;
-    HF_TAPE_CASE(HF_OP_Sub) v = a - b;
-    HF_TAPE_CASE(HF_OP_Mul) v = a * b;
-    HF_TAPE_CASE(HF_OP_Div) v = hf_divide(a, b);
-    HF_TAPE_CASE(HF_OP_Min) v = hf_min(a, b);
-    HF_TAPE_CASE(HF_OP_Max) v = hf_max(a, b);
-    HF_TAPE_CASE(HF_OP_Union) v = hf_set_union(a, b);
-    HF_TAPE_CASE(HF_OP_Intersection) v = hf_set_intersection(a, b);
-    HF_TAPE_CASE(HF_OP_Subtraction) v = hf_set_subtraction(a, b);
-#if HF_TAPE_LOGIC
-    HF_TAPE_CASE(HF_OP_Not) v = hf_truthy(a) ? 0.0 : 1.0;
-    HF_TAPE_CASE(HF_OP_Sign) v = hf_sign(a);
-    HF_TAPE_CASE(HF_OP_Less) v = a < b ? 1.0 : 0.0;
-    HF_TAPE_CASE(HF_OP_LessEqual) v = a <= b ? 1.0 : 0.0;
-    HF_TAPE_CASE(HF_OP_Equal) v = hf_equal(a, b);
-    HF_TAPE_CASE(HF_OP_NotEqual) v = hf_not_equal(a, b);
-    HF_TAPE_CASE(HF_OP_And) v = hf_truthy(a) && hf_truthy(b) ? 1.0 : 0.0;
-    HF_TAPE_CASE(HF_OP_Or) v = hf_truthy(a) || hf_truthy(b) ? 1.0 : 0.0;
-    HF_TAPE_CASE(HF_OP_Select) v = hf_truthy(a) ? b : c;
-    HF_TAPE_CASE(HF_OP_FailIf) if (hf_truthy(a)) { hf_fail(); }
-#endif
-#if HF_TAPE_ROUNDING
-    HF_TAPE_CASE(HF_OP_Ceil) v = hf_ceil(a);
-    HF_TAPE_CASE(HF_OP_Floor) v = hf_floor(a);
-    HF_TAPE_CASE(HF_OP_Int) v = hf_int(a);
-    HF_TAPE_CASE(HF_OP_Frac) v = hf_frac(a);
-    HF_TAPE_CASE(HF_OP_RoundHalfUp) v = hf_round_half_up(a);
-    HF_TAPE_CASE(HF_OP_Mod) v = hf_mod(a, b);
-#endif
-#if HF_TAPE_EXPONENTIAL
-    HF_TAPE_CASE(HF_OP_Exp) v = hf_exp(a);
-    HF_TAPE_CASE(HF_OP_Log) v = hf_log(a);
-    HF_TAPE_CASE(HF_OP_Logd) v = hf_logd(a);
-    HF_TAPE_CASE(HF_OP_Sinh) v = hf_sinh(a);
-    HF_TAPE_CASE(HF_OP_Cosh) v = hf_cosh(a);
-    HF_TAPE_CASE(HF_OP_Tanh) v = hf_tanh(a);
-    HF_TAPE_CASE(HF_OP_Pow) v = hf_tape_power(a, b);
-#endif
-#if HF_TAPE_TRIGONOMETRY
-    HF_TAPE_CASE(HF_OP_Sin) v = hf_sin(a);
-    HF_TAPE_CASE(HF_OP_Cos) v = hf_cos(a);
-    HF_TAPE_CASE(HF_OP_Tan) v = hf_tan(a);
-    HF_TAPE_CASE(HF_OP_Asin) v = hf_asin(a);
-    HF_TAPE_CASE(HF_OP_Acos) v = hf_acos(a);
-    HF_TAPE_CASE(HF_OP_Atan) v = hf_atan(a);
-    HF_TAPE_CASE(HF_OP_Atan2) v = hf_atan2(a, b);
-#endif
+    HF_TAPE_POINT_CASES
     HF_TAPE_END
     if (hf_failed) {
         uint guard = (w.x >> 16u) & 255u;

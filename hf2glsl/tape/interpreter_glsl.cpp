@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "hf2glsl/glsl_sources.hpp"
+#include "hf2glsl/tape/interpreter_ops.hpp"
 
 namespace hf::tape {
 
@@ -15,13 +16,6 @@ std::string interpreter_glsl(int s_length, const InterpreterOptions& options) {
         << "#define HF_TAPE_UNROLL " << options.unroll << "\n"
         << "#define HF_TAPE_INTERVAL_UNROLL " << options.interval_unroll << "\n"
         << "#define HF_TAPE_DISPATCH " << static_cast<int>(options.dispatch) << "\n";
-    const auto group = [&](const char* name, std::uint32_t bit) {
-        out << "#define " << name << " " << ((options.op_groups & bit) != 0 ? 1 : 0) << "\n";
-    };
-    group("HF_TAPE_LOGIC", k_logic_ops);
-    group("HF_TAPE_ROUNDING", k_rounding_ops);
-    group("HF_TAPE_EXPONENTIAL", k_exponential_ops);
-    group("HF_TAPE_TRIGONOMETRY", k_trigonometry_ops);
     if (options.tile_tapes) {
         out << "#define HF_TAPE_TILES_BINDING " << k_gpu_tape_tiles_binding << "\n";
     }
@@ -34,6 +28,18 @@ std::string interpreter_glsl(int s_length, const InterpreterOptions& options) {
     out << "const uint HF_OP_" #name " = " << code++ << "u;\n";
     HF_TAPE_OPS(HF_TAPE_CODE)
 #undef HF_TAPE_CODE
+    // The steps' case lists from the one table (interpreter_ops.cpp), only the operations of
+    // options.op_groups: llvmpipe runs every compiled case at every step.
+    const auto cases = [&](const char* name, bool interval) {
+        out << "#define " << name;
+        std::istringstream lines(interpreter_cases(interval, options.op_groups));
+        for (std::string line; std::getline(lines, line);) {
+            out << " \\\n    " << line;
+        }
+        out << "\n";
+    };
+    cases("HF_TAPE_POINT_CASES", false);
+    cases("HF_TAPE_INTERVAL_CASES", true);
     out << "\n";
     for (const char* file :
          {"library/core.glsl", "library/interval_core.glsl", "library/math.glsl",

@@ -35,7 +35,8 @@ target_compile_definitions(tape_interval_tests PRIVATE
     HFSKETCH_SPEC_VALID_DIR="${PROJECT_SOURCE_DIR}/tests/spec/valid")
 gtest_discover_tests(tape_interval_tests TEST_PREFIX "tape_interval." NO_PRETTY_VALUES)
 
-# The tape's encoding for the interpreter shader, on the CPU: register allocation and words.
-add_executable(gpu_tape_tests gpu_tape_test.cpp)
+# The tape's encoding for the interpreter shader, on the CPU: register allocation and words, and
+# the interpreter's case lists (interpreter_ops).
+add_executable(gpu_tape_tests gpu_tape_test.cpp interpreter_ops_test.cpp)
 target_link_libraries(gpu_tape_tests PRIVATE hf2glsl_core GTest::gtest_main hfsketch_warnings)
 gtest_discover_tests(gpu_tape_tests TEST_PREFIX "gpu_tape.")
