@@ -47,7 +47,7 @@ struct UsageError {
 };
 
 /// Adds the shared options (--style, --size, --bbox, --threshold, --lines, --line-width,
-/// --crease-angle, --light, --sub-light, --variation, --seed, --marching, --lipschitz, -a,
+/// --crease-angle, --light, --sub-light, --variation, --seed, --marching, --eval, --lipschitz, -a,
 /// --object, --view, --perspective, --stroke-length, --stroke-direction, --stroke-anchor,
 /// --crosshatch) to `command`, filling `arguments` when it is parsed.
 void add_render_options(CLI::App& command, RenderOptionArguments& arguments);

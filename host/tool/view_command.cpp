@@ -48,7 +48,8 @@ CLI::App* add_view_command(CLI::App& app, ViewArguments& arguments) {
                      "frame is drawn without waiting for input")
         ->capture_default_str();
     view->footer("Exit status: 0 closed (Esc, Q, the close button, SIGINT or SIGTERM) or the "
-                 "frames were drawn, 1 the model has errors at start, no window can be opened "
+                 "frames were drawn, 1 the model has errors at start (or no tape, with --eval "
+                 "tape), no window can be opened "
                  "or a frame failed, 2 bad options or an unreadable model file. Later errors "
                  "of the model file are printed and the last good model stays on screen.");
     return view;

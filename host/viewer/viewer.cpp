@@ -244,13 +244,16 @@ void Viewer::poll_model() {
         std::cerr << "hfsketch view: " << load->read_error << "\n";
     }
     if (load->model) {
+        const render::RenderOptions model_options = settings_.model_options(load->model->info);
+        // The renderer of the new model's parameters, the viewed options' evaluation.
+        render::RenderOptions wanted = options_;
+        wanted.params = model_options.params;
         std::string error;
         std::optional<render::GpuRenderer> renderer =
-            render::GpuRenderer::create(window_->gl(), *load->model, error);
+            render::GpuRenderer::create_for(window_->gl(), *load->model, wanted, error);
         if (renderer) {
             renderer_.reset();
             renderer_.emplace(std::move(*renderer));
-            const render::RenderOptions model_options = settings_.model_options(load->model->info);
             options_.bbox = model_options.bbox;
             options_.params = model_options.params;
             title_.error = false;
@@ -426,7 +429,7 @@ int run_viewer(const ViewerSettings& settings) {
     }
     std::cerr << "hfsketch view: " << window->describe() << "\n";
     std::optional<render::GpuRenderer> renderer =
-        render::GpuRenderer::create(window->gl(), *first.model, error);
+        render::GpuRenderer::create_for(window->gl(), *first.model, options, error);
     std::optional<Presenter> presenter;
     std::optional<KeyOverlay> overlay;
     if (renderer) {

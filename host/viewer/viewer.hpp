@@ -38,8 +38,10 @@ struct ViewerSettings {
 /// SIGTERM) or `frames` frames were drawn. Prints diagnostics and one line per event
 /// ("hfsketch view: frame F: reloaded M", "... M has errors; still showing the last good
 /// model", "wrote FILE") on standard error. Returns the exit status: 0 closed, 1 the model
-/// has errors at start, no window or GL context can be made, a frame or the last screenshot
-/// fails, 2 the model file cannot be read at start.
+/// has errors at start or cannot be drawn with the options' evaluation (Tape: the model has no
+/// tape, GpuRenderer::create_for), no window or GL context can be made, a frame or the last
+/// screenshot fails, 2 the model file cannot be read at start. A reloaded model is drawn with
+/// the same evaluation, or is reported as having errors.
 int run_viewer(const ViewerSettings& settings);
 
 } // namespace hf::viewer

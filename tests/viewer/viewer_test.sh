@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # End-to-end checks of `hfsketch view` under an Xvfb of its own (a free display picked by
 # Xvfb -displayfd, stopped at the end): the screenshot of --frames 3 matches `hfsketch render`
-# of the same view for several styles and options, hot reload follows good, broken and good
-# edits of the model file without stopping, mouse and keys (sent through XTEST) do what
-# README.md says, and bad input fails with a one-line reason.
+# of the same view for several styles and options (--eval tape too), hot reload follows good,
+# broken and good edits of the model file without stopping (with --eval tape, a model without a
+# tape is such an error), mouse and keys (sent through XTEST) do what README.md says, and bad
+# input fails with a one-line reason (a model without a tape as `hfsketch render` says it).
 # Nothing here waits for a fixed time: every wait is for an observable event (a line on the
 # viewer's standard error, a screenshot file, the window title) with a generous timeout.
 # Usage: viewer_test.sh HFSKETCH IMAGE_COMPARE FAKE_INPUT MODELS_DIR DIFF_DIR
@@ -67,6 +68,9 @@ same_picture torus_options "$models/torus.hf" --style strokes --size 128x144 --v
     --perspective 40 --threshold 0.3 --seed 3 --stroke-length 6 --light 40,80,100
 same_picture blobs_random "$models/blobs.hf" --style random --size 120x120 --variation 20 \
     --seed 9 --lipschitz 4 --sub-light none
+# On the tape interpreter (per-tile tapes; the whole tape with the Lipschitz marching).
+same_picture tape_torus "$models/torus.hf" --eval tape --style strokes --size 128x96 --view 30,20
+same_picture tape_sphere_lipschitz "$sphere" --eval tape --style shaded --size 96x96 --lipschitz 4
 check "the viewer prints its GL context" \
     grep -q "^hfsketch view: GLFW .*OpenGL 4\.5" "$work/sphere_shaded.view.err"
 check "the viewer prints the draw times" \
@@ -98,7 +102,9 @@ every=2
 "$hfsketch" view "$live" "${live_options[@]}" --screenshot "$work/live_%d.png" \
     --screenshot-every "$every" 2> "$work/live.err" &
 viewer_pid=$!
-# The frame number of the COUNT-th line "hfsketch view: frame F: <what>" (empty until then).
+# The frame number of the COUNT-th line "hfsketch view: frame F: <what>" of the viewer's
+# standard error, $events (empty until then).
+events=$work/live.err
 event_frame() { # what, count
     local prefix="hfsketch view: frame " line frame count=0
     while IFS= read -r line; do
@@ -112,11 +118,13 @@ event_frame() { # what, count
             fi
             ;;
         esac
-    done < "$work/live.err"
+    done < "$events"
 }
 has_event() { test -n "$(event_frame "$1" "$2")"; }
-# The first screenshot at or after frame F.
-shot_after() { echo "$work/live_$(((($1 + every - 1) / every) * every)).png"; }
+# The first screenshot at or after frame F, of the screenshots NAME_N.png (default live).
+shot_after() { # F, NAME
+    echo "$work/${2:-live}_$(((($1 + every - 1) / every) * every)).png"
+}
 
 wait_for "the viewer writes its first screenshot" test -e "$work/live_$every.png"
 check "the first screenshot shows the model" \
@@ -159,6 +167,35 @@ fi
 kill -TERM "$viewer_pid"
 wait "$viewer_pid"
 check "the viewer exits 0 on SIGTERM" test $? -eq 0
+viewer_pid=""
+
+# With --eval tape a reloaded model is drawn on the tape: one without a tape (a point-dependent
+# while, as in tests/render_gpu/hfsketch_cli_test.sh) is an error of the file.
+printf -- '-- bbox: 4\nm(x[3], a[1]) {\n  i = 0;\n  while x[3] < -3.9 loop\n    i = i + 1;\n  endloop;\n  m = 4 - x[1] * x[1] - x[2] * x[2] - x[3] * x[3] - i;\n}\n' > "$work/endless.hf"
+no_tape="the model cannot be evaluated as a tape: a while loop whose condition depends on the point (line 4)"
+cp "$sphere" "$live"
+"$hfsketch" render "$models/torus.hf" -o "$work/tape_d.png" --eval tape "${live_options[@]}" \
+    2> /dev/null
+events=$work/tape_live.err
+"$hfsketch" view "$live" --eval tape "${live_options[@]}" --screenshot "$work/tape_live_%d.png" \
+    --screenshot-every "$every" 2> "$events" &
+viewer_pid=$!
+wait_for "the tape viewer writes its first screenshot" test -e "$work/tape_live_$every.png"
+save_model < "$work/endless.hf"
+if wait_for "a model without a tape is reported" has_event "$errors" 1; then
+    check "the viewer says why" grep -qxF "hfsketch view: $no_tape" "$events"
+    check "the tape viewer keeps running" kill -0 "$viewer_pid"
+fi
+save_model < "$models/torus.hf"
+if wait_for "the next good model is reloaded" has_event "reloaded $live" 1; then
+    shot=$(shot_after "$(event_frame "reloaded $live" 1)" tape_live)
+    wait_for "a screenshot after the reload" test -e "$shot"
+    check "the reloaded model is drawn on the tape" \
+        "$image_compare" "$shot" "$work/tape_d.png" 64 0.005 "$diffs/tape_live_d"
+fi
+kill -TERM "$viewer_pid"
+wait "$viewer_pid"
+check "the tape viewer exits 0 on SIGTERM" test $? -eq 0
 viewer_pid=""
 
 # (3) Mouse and keys, with the viewer waiting for input as when a person uses it. Each step
@@ -252,14 +289,24 @@ broken_sphere > "$work/broken.hf"
 expect_failure "a model with errors at start" 1 \
     "^$work/broken.hf:7:14: error: hfSphere takes 3 arguments but 2 were given$" \
     "$work/broken.hf" --frames 1
+expect_failure "--eval tape on a model without a tape" 1 \
+    "^hfsketch view: the model cannot be evaluated as a tape: a while loop whose condition depends on the point \(line 4\)$" \
+    "$work/endless.hf" --eval tape --frames 1 --screenshot "$work/never.png"
+check "a model refused with --eval tape leaves no screenshot" test ! -e "$work/never.png"
+expect_failure "an unknown --eval" 2 "^hfsketch view: unknown --eval 'jit' \(one of glsl, tape" \
+    "$sphere" --eval jit --frames 1
 run_with=(env -u DISPLAY -u WAYLAND_DISPLAY)
 expect_failure "no display" 1 "^hfsketch view: cannot open a window: " "$sphere" --frames 1
 run_with=()
 "$hfsketch" view --help > "$work/help.txt"
 for option in --style --size --bbox --threshold --light --sub-light --variation --seed \
-    --marching --lipschitz -a --object --view --perspective --stroke-length --screenshot \
-    --frames --screenshot-every; do
+    --marching --eval --lipschitz -a --object --view --perspective --stroke-length \
+    --screenshot --frames --screenshot-every; do
     check "--help describes $option" grep -q -- "$option" "$work/help.txt"
 done
+"$hfsketch" render --help > "$work/render_help.txt"
+eval_help() { grep -- '^ *--eval ' "$1"; }
+check "--help describes --eval as render's does" \
+    test "$(eval_help "$work/help.txt")" = "$(eval_help "$work/render_help.txt")"
 
 finish_checks "all hfsketch view checks passed"
