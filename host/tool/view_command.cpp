@@ -58,7 +58,10 @@ CLI::App* add_view_command(CLI::App& app, ViewArguments& arguments) {
 int run_view(const ViewArguments& arguments) {
     try {
         // Every option that does not depend on the model, before any work.
-        make_render_options(arguments, ModelInfo{});
+        if (make_render_options(arguments, ModelInfo{}).evaluation == render::Evaluation::Tree) {
+            return fail("--eval tree is the cpu back end's (the viewer evaluates glsl or tape)",
+                        k_exit_usage);
+        }
     } catch (const UsageError& e) {
         return fail(e.message, k_exit_usage);
     }

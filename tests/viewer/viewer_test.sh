@@ -295,6 +295,9 @@ expect_failure "--eval tape on a model without a tape" 1 \
 check "a model refused with --eval tape leaves no screenshot" test ! -e "$work/never.png"
 expect_failure "an unknown --eval" 2 "^hfsketch view: unknown --eval 'jit' \(one of glsl, tape" \
     "$sphere" --eval jit --frames 1
+expect_failure "--eval tree" 2 \
+    "^hfsketch view: --eval tree is the cpu back end's \(the viewer evaluates glsl or tape\)$" \
+    "$sphere" --eval tree --frames 1
 run_with=(env -u DISPLAY -u WAYLAND_DISPLAY)
 expect_failure "no display" 1 "^hfsketch view: cannot open a window: " "$sphere" --frames 1
 run_with=()
