@@ -183,6 +183,8 @@ class GpuRenderer {
     /// again.
     std::optional<tape::GpuTape> gpu_tape_;
     std::vector<double> tape_params_;
+    /// The op groups the interpreter was compiled with (tape::InterpreterOptions::op_groups).
+    std::uint32_t interpreter_op_groups_ = 0;
     /// Instructions the last window's tiles evaluate, summed over the tiles (RenderStats).
     std::size_t tile_tape_instructions_ = 0;
     long long tape_tiles_ = 0;

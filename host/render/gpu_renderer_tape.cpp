@@ -100,6 +100,14 @@ bool GpuRenderer::prepare_tape(const RenderOptions& options, const ImageRegion& 
         if (!gpu_tape_) {
             return false;
         }
+        // The interpreter has no case for an op group it was not compiled with: refused
+        // rather than drawn with those operations' values left 0.
+        if ((gpu_tape_->op_groups & ~interpreter_op_groups_) != 0) {
+            error = "the model's tape with these parameters needs operations that the tape "
+                    "interpreter was not built with: render with these parameters from the start";
+            gpu_tape_.reset();
+            return false;
+        }
     }
     const Uniforms uniforms(*gl_, trace_.id());
     PackedTileTapes packed;
@@ -165,6 +173,7 @@ std::optional<GpuRenderer> GpuRenderer::create_from_tape(const host::GlFunctions
     std::optional<GpuRenderer> renderer = create(gl, interpreted, error);
     if (renderer) {
         renderer->tape_ = tape;
+        renderer->interpreter_op_groups_ = options.op_groups;
         renderer->gpu_tape_ = std::move(words);
     }
     return renderer;

@@ -103,5 +103,39 @@ TEST(TapeRender, a_model_without_a_tape_is_refused) {
                      "depends on the point (line 3)");
 }
 
+// The interpreter is compiled with the op groups of the first lowering; parameters whose tape
+// needs another group are refused, not drawn with that group's values left 0.
+TEST(TapeRefusal, parameters_that_need_operations_the_interpreter_lacks) {
+    std::string error;
+    const std::unique_ptr<host::GlContext> context = host::create_egl_surfaceless_context(error);
+    ASSERT_NE(context, nullptr) << error;
+    const std::optional<CompileResult> model = compile_source(
+        SourceFile{"switch.hf",
+                   "m(x[3], a[1]) {\n  v = 1 - x[1] * x[1] - x[2] * x[2] - x[3] * x[3];\n"
+                   "  if a[1] > 0 then\n    v = sin(x[1]) - x[2];\n  endif;\n"
+                   "  m = v;\n}\n"},
+        error);
+    ASSERT_TRUE(model) << error;
+    RenderOptions options = options_for(*model, Style::Shaded, 16);
+    options.bbox = Bbox{{-2, -2, -2}, {2, 2, 2}};
+    options.evaluation = Evaluation::Tape;
+    options.params = {0.0};
+    std::optional<GpuRenderer> renderer =
+        GpuRenderer::create_for(context->gl(), *model, options, error);
+    ASSERT_TRUE(renderer) << error;
+    const std::optional<RenderResult> ball = renderer->render(options, error);
+    ASSERT_TRUE(ball) << error;
+    EXPECT_GT(ball->stats.hits, 0);
+    options.params = {1.0};
+    EXPECT_FALSE(renderer->render(options, error));
+    EXPECT_NE(error.find("needs operations that the tape interpreter was not built with"),
+              std::string::npos)
+        << error;
+    options.params = {0.0};
+    const std::optional<RenderResult> again = renderer->render(options, error);
+    ASSERT_TRUE(again) << error;
+    EXPECT_EQ(again->hit_mask, ball->hit_mask);
+}
+
 } // namespace
 } // namespace hf::render::test
