@@ -4,11 +4,6 @@
 
 namespace hf::ops {
 
-double round_half_up(double d) {
-    const double c = std::ceil(d);
-    return (c - d > 0.5) ? c - 1.0 : c;
-}
-
 double divide(double a, double b, EvalStatus& status) {
     if (std::abs(b) < k_eps) {
         status.fail("division by zero");
@@ -69,27 +64,6 @@ double power(double a, double b, EvalStatus& status) {
     }
     return std::exp(b * std::log(a));
 }
-
-// The R-functions f1 + f2 +- sqrt(f1^2 + f2^2) cancel catastrophically when the sum and the
-// root nearly cancel (far from a surface, in float on the GPU). Where they would, the same
-// value is computed as -2 f1 f2 / (root - sum) (union) or 2 f1 f2 / (sum + root)
-// (intersection): (sum + root)(root - sum) = -2 f1 f2, and the denominators add two numbers
-// of the same sign.
-double set_union(double f1, double f2) {
-    const double sum = f1 + f2;
-    const double root = std::sqrt(f1 * f1 + f2 * f2);
-    return sum >= 0.0 ? sum + root : -2.0 * f1 * f2 / (root - sum);
-}
-
-double set_intersection(double f1, double f2) {
-    const double sum = f1 + f2;
-    const double root = std::sqrt(f1 * f1 + f2 * f2);
-    return sum <= 0.0 ? sum - root : 2.0 * f1 * f2 / (sum + root);
-}
-
-double set_subtraction(double f1, double f2) { return set_intersection(f1, -f2); }
-
-bool truthy(double v) { return std::abs(v) >= k_eps; }
 
 double equal(double a, double b) { return std::abs(a - b) < k_eps ? 1.0 : 0.0; }
 

@@ -43,18 +43,37 @@ struct EvalStatus {
 
 namespace ops {
 
+// The rules the evaluators' loops call for every operation are inline.
+
 /// The reference's HF_round: round half up (c = ceil(d); c - d > 0.5 ? c - 1 : c).
-double round_half_up(double d);
+inline double round_half_up(double d) {
+    const double c = std::ceil(d);
+    return (c - d > 0.5) ? c - 1.0 : c;
+}
 /// a / b; fails with "division by zero" when |b| < EPS.
 double divide(double a, double b, EvalStatus& status);
 /// a ^ b with the reference's rules (LIBRARY.md section 1).
 double power(double a, double b, EvalStatus& status);
+
+// The R-functions f1 + f2 +- sqrt(f1^2 + f2^2) cancel catastrophically when the sum and the
+// root nearly cancel (far from a surface, in float on the GPU). Where they would, the same
+// value is computed as -2 f1 f2 / (root - sum) (union) or 2 f1 f2 / (sum + root)
+// (intersection): (sum + root)(root - sum) = -2 f1 f2, and the denominators add two numbers
+// of the same sign.
 /// R-function union, intersection (also @), subtraction with alpha = 0.
-double set_union(double f1, double f2);
-double set_intersection(double f1, double f2);
-double set_subtraction(double f1, double f2);
+inline double set_union(double f1, double f2) {
+    const double sum = f1 + f2;
+    const double root = std::sqrt(f1 * f1 + f2 * f2);
+    return sum >= 0.0 ? sum + root : -2.0 * f1 * f2 / (root - sum);
+}
+inline double set_intersection(double f1, double f2) {
+    const double sum = f1 + f2;
+    const double root = std::sqrt(f1 * f1 + f2 * f2);
+    return sum <= 0.0 ? sum - root : 2.0 * f1 * f2 / (sum + root);
+}
+inline double set_subtraction(double f1, double f2) { return set_intersection(f1, -f2); }
 /// Truth of a condition value: |v| >= EPS.
-bool truthy(double v);
+inline bool truthy(double v) { return std::abs(v) >= k_eps; }
 /// Relational operators as the reference computes them (1 or 0); `=` and `/=` use EPS.
 double equal(double a, double b);
 double not_equal(double a, double b);

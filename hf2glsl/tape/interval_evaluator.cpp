@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <span>
 
+#include "hf2glsl/builtins.hpp"
 #include "hf2glsl/runtime.hpp"
 #include "hf2glsl/tape/builtin_ops.hpp"
 
@@ -12,58 +14,11 @@ namespace hf::tape {
 namespace {
 
 constexpr Interval k_no_value{-k_inf, -k_inf};
+constexpr std::uint8_t k_no_value_bit = RegisterFile::k_no_value;
 
-/// `op`'s bounds over operands a, b (their values' bounds); `status` as the interval forms
-/// report it (fail: the error hits every point, give_up: nothing known).
-Interval bound(const Instruction& in, const Builtin* builtin, Interval a, Interval b,
-               IntervalStatus& status) {
-    switch (in.op) {
-    case Op::Constant:
-        return std::isnan(in.constant) ? k_unknown_interval : iv::point(in.constant);
-    case Op::Neg:
-        return iv::neg(a);
-    case Op::Not:
-        return iv::logical_not(a);
-    case Op::Square:
-        return iv::square(a);
-    case Op::RoundHalfUp:
-        return iv::round_half_up(a);
-    case Op::Add:
-        return iv::add(a, b);
-    case Op::Sub:
-        return iv::sub(a, b);
-    case Op::Mul:
-        return iv::mul(a, b);
-    case Op::Div:
-        return iv::divide(a, b, status);
-    case Op::Pow:
-        return iv::power(a, b, status);
-    case Op::Union:
-        return iv::set_union(a, b);
-    case Op::Intersection:
-        return iv::set_intersection(a, b);
-    case Op::Subtraction:
-        return iv::set_subtraction(a, b);
-    case Op::Less:
-        return iv::less(a, b);
-    case Op::LessEqual:
-        return iv::less_equal(a, b);
-    case Op::Equal:
-        return iv::equal(a, b);
-    case Op::NotEqual:
-        return iv::not_equal(a, b);
-    case Op::And:
-        return iv::logical_and(a, b);
-    case Op::Or:
-        return iv::logical_or(a, b);
-    case Op::FailIf:
-        if (iv::truth(a) == 1) {
-            status.fail("a variable was read before it was assigned");
-        }
-        return iv::point(0.0);
-    default:
-        break;
-    }
+/// The bounds of an operation without an inline form below: its built-in's interval form.
+Interval builtin_bound(Op op, Interval a, Interval b, IntervalStatus& status) {
+    const Builtin* builtin = builtin_of(op);
     const std::array<IntervalArg, 2> args{IntervalArg{a, nullptr, 0}, IntervalArg{b, nullptr, 0}};
     return builtin->interval(std::span<const IntervalArg>(args.data(), builtin->params.size()),
                              status);
@@ -94,9 +49,9 @@ bool power_may_fail(Interval a, Interval b) {
     return !(std::pow(smallest, ops::round_half_up(-e)) > 1e-290);
 }
 
-/// Whether `in`'s run-time error is possible for some operand values of the intervals.
-bool error_possible(const Instruction& in, Interval a, Interval b) {
-    switch (in.op) {
+/// Whether `op`'s run-time error is possible for some operand values of the intervals.
+bool error_possible(Op op, Interval a, Interval b) {
+    switch (op) {
     case Op::Sqrt:
         return a.lo < 0.0;
     case Op::Log:
@@ -122,99 +77,214 @@ bool error_possible(const Instruction& in, Interval a, Interval b) {
     }
 }
 
+/// The flags of an instruction that can fail, from what its operands' flags say
+/// (`reads_no_value`), what its bounds' form reported and the truth of its guard.
+std::uint8_t failure_flags(Op op, Interval a, Interval b, bool reads_no_value,
+                           const IntervalStatus& status, int guard) {
+    const bool no_value = reads_no_value || status.all_failed;
+    const bool may_err = no_value || error_possible(op, a, b);
+    const bool may_fail = may_err && guard != 0;
+    const bool surely_fails = guard == 1 && !reads_no_value && status.all_failed;
+    return static_cast<std::uint8_t>((no_value ? RegisterFile::k_no_value : 0) |
+                                     (may_err ? RegisterFile::k_may_err : 0) |
+                                     (may_fail ? RegisterFile::k_may_fail : 0) |
+                                     (surely_fails ? RegisterFile::k_surely_fails : 0));
+}
+
 } // namespace
 
-int guard_truth(std::span<const RegisterBounds> registers, std::uint32_t guard) {
+int guard_truth(const RegisterFile& registers, std::uint32_t guard) {
     if (guard == k_none) {
         return 1;
     }
-    const RegisterBounds& g = registers[guard];
-    return g.no_value ? -1 : iv::truth(g.value);
+    return registers.no_value(guard) ? -1 : iv::truth(registers.value(guard));
 }
 
+// The constants' registers are set here once; the steps are the other instructions, with every
+// missing operand pointing at a register that holds [0, 0] and every missing guard at one that
+// holds [1, 1], so the loop reads operands without a test.
 IntervalEvaluator::IntervalEvaluator(const Tape& tape)
-    : tape_(tape), registers_(tape.instructions.size()) {
-    // The operations' table rows once, not per box (8% of the instructions executed on the
-    // 100-sphere union, callgrind).
-    for (const Instruction& in : tape.instructions) {
-        steps_.push_back(
-            {builtin_of(in.op), static_cast<std::uint8_t>(operand_count(in.op)), can_fail(in.op)});
+    : tape_(tape), values_(tape.instructions.size() + 2, iv::point(0.0)),
+      flags_(tape.instructions.size() + 2, 0) {
+    const auto zero = static_cast<std::uint32_t>(tape.instructions.size());
+    const std::uint32_t one = zero + 1;
+    values_[one] = iv::point(1.0);
+    steps_.reserve(tape.instructions.size());
+    for (std::uint32_t i = 0; i < zero; ++i) {
+        const Instruction& in = tape.instructions[i];
+        if (in.op == Op::Constant) {
+            values_[i] = std::isnan(in.constant) ? k_unknown_interval : iv::point(in.constant);
+            continue;
+        }
+        const int operands = operand_count(in.op);
+        const auto operand = [&](int k, std::uint32_t r) {
+            return k < operands && r != k_none ? r : zero;
+        };
+        steps_.push_back({i, operand(0, in.a), operand(1, in.b), operand(2, in.c),
+                          in.guard == k_none ? one : in.guard, in.op, can_fail(in.op)});
     }
 }
 
+// One switch over the operations with the iv:: forms inline (interval.hpp), the flags'
+// bookkeeping only for the operations that can fail. The bounds and flags are those of the
+// former loop through RegisterBounds and the built-ins' function pointers, bit for bit.
 Interval IntervalEvaluator::interval(const glm::dvec3& lo, const glm::dvec3& hi) {
-    all_failed_ = false;
-    static const RegisterBounds k_zero{iv::point(0.0)};
-    const auto reg = [&](std::uint32_t r) -> const RegisterBounds& {
-        return r == k_none ? k_zero : registers_[r];
-    };
-    for (std::size_t i = 0; i < tape_.instructions.size(); ++i) {
-        const Instruction& in = tape_.instructions[i];
-        const Step& step = steps_[i];
-        RegisterBounds out;
-        const RegisterBounds& a = reg(in.a);
-        const RegisterBounds& b = reg(in.b);
-        switch (in.op) {
+    Interval* const v = values_.data();
+    std::uint8_t* const f = flags_.data();
+    const RegisterFile file = registers();
+    std::uint8_t any = 0;
+    for (const Step& s : steps_) {
+        const Interval a = v[s.a];
+        const Interval b = v[s.b];
+        // An operation reading a register without a value has none; its bounds are computed
+        // anyway (no form has side effects) and replaced below.
+        const auto reads_no_value = static_cast<std::uint8_t>((f[s.a] | f[s.b]) & k_no_value_bit);
+        std::uint8_t flags = reads_no_value;
+        IntervalStatus status;
+        Interval out;
+        switch (s.op) {
         case Op::X:
-            out.value = {lo.x, hi.x};
+            out = {lo.x, hi.x};
             break;
         case Op::Y:
-            out.value = {lo.y, hi.y};
+            out = {lo.y, hi.y};
             break;
         case Op::Z:
-            out.value = {lo.z, hi.z};
+            out = {lo.z, hi.z};
+            break;
+        case Op::Neg:
+            out = iv::neg(a);
+            break;
+        case Op::Not:
+            out = iv::logical_not(a);
+            break;
+        case Op::Square:
+            out = iv::square(a);
+            break;
+        case Op::Sqrt:
+            out = iv::sqrt(a, status);
+            break;
+        case Op::Abs:
+            out = iv::abs(a);
+            break;
+        case Op::Exp:
+            out = iv::exp(a);
+            break;
+        case Op::Sin:
+            out = iv::sin(a);
+            break;
+        case Op::Cos:
+            out = iv::cos(a);
+            break;
+        case Op::RoundHalfUp:
+            out = iv::round_half_up(a);
+            break;
+        case Op::Add:
+            out = iv::add(a, b);
+            break;
+        case Op::Sub:
+            out = iv::sub(a, b);
+            break;
+        case Op::Mul:
+            out = iv::mul(a, b);
+            break;
+        case Op::Div:
+            out = iv::divide(a, b, status);
+            break;
+        case Op::Pow:
+            out = iv::power(a, b, status);
+            break;
+        case Op::Min:
+            out = iv::min(a, b);
+            break;
+        case Op::Max:
+            out = iv::max(a, b);
+            break;
+        case Op::Union:
+            out = iv::set_union(a, b);
+            break;
+        case Op::Intersection:
+            out = iv::set_intersection(a, b);
+            break;
+        case Op::Subtraction:
+            out = iv::set_subtraction(a, b);
+            break;
+        case Op::Less:
+            out = iv::less(a, b);
+            break;
+        case Op::LessEqual:
+            out = iv::less_equal(a, b);
+            break;
+        case Op::Equal:
+            out = iv::equal(a, b);
+            break;
+        case Op::NotEqual:
+            out = iv::not_equal(a, b);
+            break;
+        case Op::And:
+            out = iv::logical_and(a, b);
+            break;
+        case Op::Or:
+            out = iv::logical_or(a, b);
+            break;
+        case Op::FailIf:
+            if (iv::truth(a) == 1) {
+                status.fail("a variable was read before it was assigned");
+            }
+            out = iv::point(0.0);
             break;
         case Op::Select: {
-            const RegisterBounds& c = reg(in.c);
-            const int truth = a.no_value ? -1 : iv::truth(a.value);
-            if (a.no_value) {
-                out.no_value = true;
-            } else if (truth == 1 || c.no_value) {
+            // The operand the condition takes (or the only one with a value), its bounds and
+            // whether it has none; both: their hull. A Select never fails.
+            const std::uint8_t fa = f[s.a];
+            const std::uint8_t fb = f[s.b] & k_no_value_bit;
+            const std::uint8_t fc = f[s.c] & k_no_value_bit;
+            const int truth = (fa & k_no_value_bit) != 0 ? -1 : iv::truth(a);
+            if ((fa & k_no_value_bit) != 0) {
+                out = k_no_value;
+                flags = k_no_value_bit;
+            } else if (truth == 1 || fc != 0) {
                 out = b;
-            } else if (truth == 0 || b.no_value) {
-                out = c;
+                flags = fb;
+            } else if (truth == 0 || fb != 0) {
+                out = v[s.c];
+                flags = fc;
             } else {
-                out.value = iv::hull(b.value, c.value);
+                out = iv::hull(b, v[s.c]);
+                flags = 0;
             }
-            out.may_err = false;
-            out.may_fail = false;
-            out.surely_fails = false;
+            v[s.out] = out;
+            f[s.out] = flags;
+            continue;
+        }
+        default:
+            out = builtin_bound(s.op, a, b, status);
             break;
         }
-        default: {
-            const int operands = step.operands;
-            const bool reads_no_value =
-                (operands >= 1 && a.no_value) || (operands >= 2 && b.no_value);
-            IntervalStatus status;
-            if (!reads_no_value) {
-                out.value = bound(in, step.builtin, a.value, b.value, status);
-            }
-            out.no_value = reads_no_value || status.all_failed;
-            if (status.gave_up) {
-                out.value = k_unknown_interval;
-            }
-            if (step.can_fail) {
-                const int guard = guard_truth(registers_, in.guard);
-                out.may_err =
-                    reads_no_value || status.all_failed || error_possible(in, a.value, b.value);
-                out.may_fail = out.may_err && guard != 0;
-                out.surely_fails = guard == 1 && !reads_no_value && status.all_failed;
-            }
+        if (status.gave_up) [[unlikely]] {
+            out = k_unknown_interval;
         }
+        if (s.can_fail) [[unlikely]] {
+            flags =
+                failure_flags(s.op, a, b, reads_no_value != 0, status, guard_truth(file, s.guard));
+            any |= flags;
+        } else if (status.all_failed) [[unlikely]] {
+            flags = k_no_value_bit;
         }
-        if (out.no_value) {
-            out.value = k_no_value;
-        } else if (std::isnan(out.value.lo) || std::isnan(out.value.hi)) {
-            out.value = k_unknown_interval;
+        if (flags & k_no_value_bit) {
+            out = k_no_value;
+        } else if (std::isnan(out.lo) || std::isnan(out.hi)) [[unlikely]] {
+            out = k_unknown_interval;
         }
-        all_failed_ = all_failed_ || out.surely_fails;
-        registers_[i] = out;
+        v[s.out] = out;
+        f[s.out] = flags;
     }
-    if (all_failed_ || registers_[tape_.field].no_value) {
+    all_failed_ = (any & RegisterFile::k_surely_fails) != 0;
+    if (all_failed_ || (f[tape_.field] & k_no_value_bit) != 0) {
         all_failed_ = true;
         return k_no_value;
     }
-    return registers_[tape_.field].value;
+    return v[tape_.field];
 }
 
 } // namespace hf::tape

@@ -11,12 +11,12 @@
 // that does not take it there, and an instruction whose error counts reads it only where its
 // guard is false): guards are the path conditions of the branches.
 
-#include <span>
+#include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
-#include "hf2glsl/builtins.hpp"
 #include "hf2glsl/interval.hpp"
 #include "hf2glsl/tape/tape.hpp"
 
@@ -40,6 +40,42 @@ struct RegisterBounds {
     bool no_value = false;
 };
 
+/// The registers of an interval evaluation, as the evaluator keeps them: the bounds in one
+/// array, the four flags of RegisterBounds as bits of another. Valid until the evaluator's next
+/// interval() call.
+class RegisterFile {
+  public:
+    /// Bits of flags().
+    static constexpr std::uint8_t k_no_value = 1;
+    static constexpr std::uint8_t k_may_err = 2;
+    static constexpr std::uint8_t k_may_fail = 4;
+    static constexpr std::uint8_t k_surely_fails = 8;
+
+    RegisterFile(const Interval* values, const std::uint8_t* flags, std::size_t size)
+        : values_(values), flags_(flags), size_(size) {}
+
+    /// Register i (i < size()).
+    RegisterBounds operator[](std::size_t i) const {
+        const std::uint8_t f = flags_[i];
+        return {values_[i], (f & k_may_err) != 0, (f & k_may_fail) != 0, (f & k_surely_fails) != 0,
+                (f & k_no_value) != 0};
+    }
+    /// The number of registers (the tape's instructions).
+    std::size_t size() const { return size_; }
+    /// RegisterBounds::value of register i.
+    Interval value(std::size_t i) const { return values_[i]; }
+    /// The flags of register i (k_no_value ...).
+    std::uint8_t flags(std::size_t i) const { return flags_[i]; }
+    bool no_value(std::size_t i) const { return (flags_[i] & k_no_value) != 0; }
+    bool may_err(std::size_t i) const { return (flags_[i] & k_may_err) != 0; }
+    bool may_fail(std::size_t i) const { return (flags_[i] & k_may_fail) != 0; }
+
+  private:
+    const Interval* values_;
+    const std::uint8_t* flags_;
+    std::size_t size_;
+};
+
 /// Evaluates one tape over boxes. Keeps a register file: give each thread its own.
 class IntervalEvaluator {
   public:
@@ -52,27 +88,37 @@ class IntervalEvaluator {
     Interval interval(const glm::dvec3& lo, const glm::dvec3& hi);
 
     /// Every register after the last interval() call.
-    std::span<const RegisterBounds> registers() const { return registers_; }
+    RegisterFile registers() const {
+        return RegisterFile(values_.data(), flags_.data(), tape_.instructions.size());
+    }
 
     /// True when the last interval() call proved that every point of its box fails.
     bool all_failed() const { return all_failed_; }
 
   private:
-    /// What the evaluation needs of each instruction's row of the operation tables.
+    /// One instruction that is not a constant (the constants' registers are set once): its
+    /// register, its operands (a missing one is the register holding 0) and guard (missing:
+    /// the register holding 1).
     struct Step {
-        const Builtin* builtin;
-        std::uint8_t operands;
+        std::uint32_t out;
+        std::uint32_t a;
+        std::uint32_t b;
+        std::uint32_t c;
+        std::uint32_t guard;
+        Op op;
         bool can_fail;
     };
 
     const Tape& tape_;
     std::vector<Step> steps_;
-    std::vector<RegisterBounds> registers_;
+    /// A register each, then [0, 0] and [1, 1] (the missing operands and guards).
+    std::vector<Interval> values_;
+    std::vector<std::uint8_t> flags_;
     bool all_failed_ = false;
 };
 
 /// Truth of a guard register over the box (iv::truth: 1, 0 or -1); k_none is always true, a
 /// guard without a value undecided.
-int guard_truth(std::span<const RegisterBounds> registers, std::uint32_t guard);
+int guard_truth(const RegisterFile& registers, std::uint32_t guard);
 
 } // namespace hf::tape

@@ -12,7 +12,7 @@ bool is_constant(std::uint32_t r) { return r == k_minus_one || r == k_plus_one; 
 
 // An instruction whose error is possible keeps a guard that is not surely true, even a surely
 // false one (it may stay for its value: without the guard its error would count).
-bool keeps_guard(std::span<const RegisterBounds> regs, std::uint32_t i, std::uint32_t guard) {
+bool keeps_guard(const RegisterFile& regs, std::uint32_t i, std::uint32_t guard) {
     return regs[i].may_err && guard != k_none && guard_truth(regs, guard) != 1;
 }
 
@@ -30,7 +30,7 @@ void Simplifier::use(std::uint32_t r, Use how) {
 
 void Simplifier::decide(std::uint32_t i) {
     const Instruction& in = tape_.instructions[i];
-    const std::span<const RegisterBounds> regs = evaluator_.registers();
+    const RegisterFile regs = evaluator_.registers();
     const Use how = uses_[i];
     const bool sign = how == Use::Sign || how == Use::SignPositive;
     // In a sign use: the value is surely outside (< 0; <= 0 for SignPositive) or inside.
@@ -149,7 +149,7 @@ const Tape& Simplifier::simplify(const glm::dvec3& lo, const glm::dvec3& hi) {
         result_.field = 0;
         return result_;
     }
-    const std::span<const RegisterBounds> regs = evaluator_.registers();
+    const RegisterFile regs = evaluator_.registers();
     const std::size_t n = tape_.instructions.size();
     std::fill(uses_.begin(), uses_.end(), Use::None);
     use(tape_.field, Use::Sign);
