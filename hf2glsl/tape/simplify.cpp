@@ -10,6 +10,15 @@ constexpr std::uint32_t k_plus_one = 0xFFFFFFF1u;
 
 bool is_constant(std::uint32_t r) { return r == k_minus_one || r == k_plus_one; }
 
+/// operand_count of each operation, inline in the loops.
+constexpr std::uint8_t k_operand_counts[] = {
+#define HF_TAPE_OPERANDS(name, spelling, operands, fails) operands,
+    HF_TAPE_OPS(HF_TAPE_OPERANDS)
+#undef HF_TAPE_OPERANDS
+};
+
+int operands_of(Op op) { return k_operand_counts[static_cast<std::size_t>(op)]; }
+
 // An instruction whose error is possible keeps a guard that is not surely true, even a surely
 // false one (it may stay for its value: without the guard its error would count).
 bool keeps_guard(const RegisterFile& regs, std::uint32_t i, std::uint32_t guard) {
@@ -21,7 +30,9 @@ bool keeps_guard(const RegisterFile& regs, std::uint32_t i, std::uint32_t guard)
 Simplifier::Simplifier(const Tape& tape)
     : tape_(tape), evaluator_(tape), uses_(tape.instructions.size()),
       replacement_(tape.instructions.size()), stays_(tape.instructions.size()),
-      renumbered_(tape.instructions.size()) {}
+      renumbered_(tape.instructions.size()) {
+    result_.instructions.reserve(tape.instructions.size() + 2);
+}
 
 void Simplifier::use(std::uint32_t r, Use how) {
     Use& u = uses_[r];
@@ -45,7 +56,10 @@ void Simplifier::decide(std::uint32_t i) {
     const Interval b = in.b == k_none ? Interval{} : regs[in.b].value;
     const auto replace = [&](std::uint32_t r) {
         replacement_[i] = r;
-        if (!is_constant(r)) {
+        if (is_constant(r)) {
+            minus_one_ = minus_one_ || r == k_minus_one;
+            plus_one_ = plus_one_ || r == k_plus_one;
+        } else {
             use(r, how);
         }
     };
@@ -129,7 +143,7 @@ void Simplifier::decide(std::uint32_t i) {
         break;
     default: {
         const std::uint32_t operands[3] = {in.a, in.b, in.c};
-        for (int k = 0; k < operand_count(in.op); ++k) {
+        for (int k = 0; k < operands_of(in.op); ++k) {
             use(operands[k], Use::Value);
         }
     }
@@ -152,65 +166,79 @@ const Tape& Simplifier::simplify(const glm::dvec3& lo, const glm::dvec3& hi) {
     const RegisterFile regs = evaluator_.registers();
     const std::size_t n = tape_.instructions.size();
     std::fill(uses_.begin(), uses_.end(), Use::None);
+    minus_one_ = false;
+    plus_one_ = false;
     use(tape_.field, Use::Sign);
+    // The common case inline: an instruction read for its value (or unread, staying for its
+    // failure) whose operation has no rule of a value use stays and reads its operands as
+    // values; decide() the rest.
+    const Instruction* const code = tape_.instructions.data();
+    Use* const uses = uses_.data();
+    std::uint32_t* const replacement = replacement_.data();
+    char* const stays = stays_.data();
     for (std::size_t k = n; k-- > 0;) {
         const auto i = static_cast<std::uint32_t>(k);
-        replacement_[i] = i;
-        stays_[i] = 0;
-        if (uses_[i] != Use::None || regs[i].may_fail) {
+        replacement[i] = i;
+        stays[i] = 0;
+        const Use how = uses[i];
+        if (how == Use::None && !regs.may_fail(i)) {
+            continue;
+        }
+        const Instruction& in = code[i];
+        if ((how == Use::Value || how == Use::None) && in.op != Op::Select && in.op != Op::Max &&
+            in.op != Op::Min) {
+            stays[i] = 1;
+            const std::uint32_t operands[3] = {in.a, in.b, in.c};
+            for (int j = 0; j < operands_of(in.op); ++j) {
+                uses[operands[j]] = Use::Value;
+            }
+            if (keeps_guard(regs, i, in.guard)) {
+                uses[in.guard] = Use::Value;
+            }
+        } else {
             decide(i);
         }
     }
-    // Each replacement reads a register decided after it (a smaller one): resolve in order.
-    for (std::uint32_t i = 0; i < n; ++i) {
-        const std::uint32_t r = replacement_[i];
-        if (r != i && !is_constant(r)) {
-            replacement_[i] = replacement_[r];
-        }
-    }
 
-    const auto resolved = [&](std::uint32_t r) { return r == k_none ? k_none : replacement_[r]; };
-    bool minus_one = resolved(tape_.field) == k_minus_one;
-    bool plus_one = resolved(tape_.field) == k_plus_one;
-    for (std::uint32_t i = 0; i < n; ++i) {
-        if (stays_[i]) {
-            const Instruction& in = tape_.instructions[i];
-            for (const std::uint32_t r : {in.a, in.b, in.c}) {
-                minus_one = minus_one || resolved(r) == k_minus_one;
-                plus_one = plus_one || resolved(r) == k_plus_one;
-            }
-        }
-    }
+    // A constant that replaces a register with a use is read by what stays (replace() notes
+    // it): the constants come first, then what stays, in one forward pass that resolves the
+    // replacements (each reads a register decided after it, a smaller one).
+    std::vector<Instruction>& out = result_.instructions;
     std::uint32_t next = 0;
-    const std::uint32_t minus_index = minus_one ? next++ : k_none;
-    const std::uint32_t plus_index = plus_one ? next++ : k_none;
-    if (minus_one) {
-        result_.instructions.push_back({Op::Constant, k_none, k_none, k_none, k_none, -1.0});
+    const std::uint32_t minus_index = minus_one_ ? next++ : k_none;
+    const std::uint32_t plus_index = plus_one_ ? next++ : k_none;
+    if (minus_one_) {
+        out.push_back({Op::Constant, k_none, k_none, k_none, k_none, -1.0});
     }
-    if (plus_one) {
-        result_.instructions.push_back({Op::Constant, k_none, k_none, k_none, k_none, 1.0});
+    if (plus_one_) {
+        out.push_back({Op::Constant, k_none, k_none, k_none, k_none, 1.0});
     }
+    std::uint32_t* const renumbered = renumbered_.data();
     const auto renumber = [&](std::uint32_t r) {
-        const std::uint32_t to = resolved(r);
+        const std::uint32_t to = r == k_none ? k_none : replacement[r];
         return to == k_none        ? k_none
                : to == k_minus_one ? minus_index
                : to == k_plus_one  ? plus_index
-                                   : renumbered_[to];
+                                   : renumbered[to];
     };
     for (std::uint32_t i = 0; i < n; ++i) {
-        if (!stays_[i]) {
+        const std::uint32_t r = replacement[i];
+        if (r != i && !is_constant(r)) {
+            replacement[i] = replacement[r];
+        }
+        if (!stays[i]) {
             continue;
         }
-        Instruction in = tape_.instructions[i];
-        const int operands = operand_count(in.op);
+        Instruction in = code[i];
+        const int operands = operands_of(in.op);
         in.a = operands >= 1 ? renumber(in.a) : k_none;
         in.b = operands >= 2 ? renumber(in.b) : k_none;
         in.c = operands >= 3 ? renumber(in.c) : k_none;
         in.guard = keeps_guard(regs, i, in.guard) ? renumber(in.guard) : k_none;
-        renumbered_[i] = next++;
-        result_.instructions.push_back(in);
-        ++kept_;
+        renumbered[i] = next++;
+        out.push_back(in);
     }
+    kept_ = out.size() - (minus_one_ ? 1 : 0) - (plus_one_ ? 1 : 0);
     result_.field = renumber(tape_.field);
     return result_;
 }

@@ -55,6 +55,9 @@ class Simplifier {
     std::vector<std::uint32_t> replacement_;
     std::vector<char> stays_;
     std::vector<std::uint32_t> renumbered_;
+    /// A register with a use was replaced by -1 (by 1): the result starts with that constant.
+    bool minus_one_ = false;
+    bool plus_one_ = false;
     Tape result_;
     std::size_t kept_ = 0;
 };
