@@ -5,8 +5,10 @@
 // twins are in glsl/library/interval_core.glsl.
 
 #include <algorithm>
+#include <bit>
 #include <cfloat>
 #include <cmath>
+#include <cstdint>
 #include <initializer_list>
 #include <limits>
 #include <span>
@@ -96,6 +98,11 @@ inline double up(double v, double m) {
     return v + step;
 }
 
+/// True when both are the same double, bit for bit.
+inline bool same_bits(double a, double b) {
+    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+
 /// Smallest and largest of the numbers that are not NaN; unknown when all are NaN or any is.
 inline Interval corners(std::initializer_list<double> values) {
     double lo = k_inf;
@@ -143,6 +150,14 @@ inline Interval mul(Interval a, Interval b) {
     if (is_point(a) && is_point(b)) {
         return detail::exact(a.lo * b.lo);
     }
+    // A factor that is one number (the same bits: not -0 and +0) gives each product twice;
+    // corners keeps the first of equal values, so two of them give the same bounds.
+    if (detail::same_bits(a.lo, a.hi)) {
+        return widen(detail::corners({a.lo * b.lo, a.lo * b.hi}));
+    }
+    if (detail::same_bits(b.lo, b.hi)) {
+        return widen(detail::corners({a.lo * b.lo, a.hi * b.lo}));
+    }
     return widen(detail::corners({a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi}));
 }
 /// a * a: [0, max^2] when a holds 0.
@@ -170,6 +185,10 @@ namespace detail {
 inline Interval divide_one_sign(Interval a, Interval b) {
     if (is_point(a) && is_point(b)) {
         return exact(a.lo / b.lo);
+    }
+    // A divisor that is one number: each quotient twice (as in mul).
+    if (same_bits(b.lo, b.hi)) {
+        return widen(corners({a.lo / b.lo, a.hi / b.lo}));
     }
     return widen(corners({a.lo / b.lo, a.lo / b.hi, a.hi / b.lo, a.hi / b.hi}));
 }
