@@ -278,6 +278,26 @@ TEST(TapeSimplify, AUnionOfManySpheresOverABoxThatMeetsOneIsShort) {
     EXPECT_EQ(empty.instructions[0].constant, -1.0);
 }
 
+TEST(TapeSimplify, ReusesItsResultBetweenCalls) {
+    // The tile tapes and the CPU marching simplify once per tile: no call allocates, the result
+    // of every call is the same buffer, from the whole tape down to one constant.
+    std::vector<glm::dvec3> centres;
+    const Tape tape = grid_union(&centres);
+    Simplifier simplifier(tape);
+    const Instruction* const buffer =
+        simplifier.simplify(glm::dvec3(-1.2), glm::dvec3(1.2)).instructions.data();
+    for (const glm::dvec3& c : centres) {
+        EXPECT_EQ(simplifier.simplify(c - 0.2, c + 0.2).instructions.data(), buffer);
+    }
+    // A box inside a sphere: the field is the constant 1, the only instruction.
+    const Tape& inside = simplifier.simplify(centres[0] - 0.05, centres[0] + 0.05);
+    EXPECT_EQ(inside.instructions.data(), buffer);
+    ASSERT_EQ(inside.instructions.size(), 1u) << dump(inside);
+    EXPECT_EQ(inside.instructions[0].constant, 1.0);
+    EXPECT_EQ(inside.field, 0u);
+    EXPECT_EQ(simplifier.simplify(glm::dvec3(-1.2), glm::dvec3(1.2)).instructions.data(), buffer);
+}
+
 TEST(TapeSimplify, KeepsAFailureThatMayCountAndDropsAGuardThatIsDecided) {
     // union(sphere, if (x > 0) sqrt(x - 0.5) - 2 else -1): over x in [0.1, 0.3] the guard is
     // true and sqrt fails everywhere; over x in [-1, -0.5] it is false; over [0.6, 0.9] the
