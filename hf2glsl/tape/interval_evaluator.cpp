@@ -123,6 +123,51 @@ IntervalEvaluator::IntervalEvaluator(const Tape& tape)
         steps_.push_back({i, operand(0, in.a), operand(1, in.b), operand(2, in.c),
                           in.guard == k_none ? one : in.guard, in.op, can_fail(in.op)});
     }
+    schedule_by_operation();
+}
+
+// The loop's cost on a real tape is mostly the switch's jump, mispredicted where the operations
+// change from one step to the next (a tape of one operation runs at 2 to 7 ns a step, the same
+// operations mixed at random at 10.4). Any order in which every step comes after the steps it
+// reads (operands and guard) computes the same registers, bit for bit: the steps are ordered by
+// their depth (1 + the largest depth of what they read; the coordinates 0), and within a depth
+// by operation, so that the steps of one depth, which do not read each other, run in runs of one
+// operation.
+void IntervalEvaluator::schedule_by_operation() {
+    const std::size_t size = values_.size();
+    const std::size_t count = steps_.size();
+    std::vector<std::uint32_t> depth(size, 0);
+    std::uint32_t deepest = 0;
+    for (const Step& s : steps_) {
+        std::uint32_t d = 0;
+        for (const std::uint32_t r : {s.a, s.b, s.c, s.guard}) {
+            if (r >= s.out && r < size - 2) {
+                return; // not SSA (a hand-made tape): keep the order
+            }
+            d = std::max(d, depth[r]);
+        }
+        depth[s.out] = d + 1;
+        deepest = std::max(deepest, d + 1);
+    }
+    // Two stable counting sorts (the constructor runs per tile tape): by operation, then by
+    // depth.
+    const auto sorted = [&](const std::vector<Step>& from, std::size_t buckets, auto key) {
+        std::vector<std::uint32_t> start(buckets + 1, 0);
+        for (const Step& s : from) {
+            ++start[key(s) + 1];
+        }
+        for (std::size_t b = 1; b <= buckets; ++b) {
+            start[b] += start[b - 1];
+        }
+        std::vector<Step> to(count);
+        for (const Step& s : from) {
+            to[start[key(s)]++] = s;
+        }
+        return to;
+    };
+    const std::vector<Step> by_op =
+        sorted(steps_, 256, [](const Step& s) { return static_cast<std::size_t>(s.op); });
+    steps_ = sorted(by_op, deepest + 1, [&](const Step& s) { return depth[s.out]; });
 }
 
 // One switch over the operations with the iv:: forms inline (interval.hpp), the flags'

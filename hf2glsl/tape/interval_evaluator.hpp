@@ -109,6 +109,9 @@ class IntervalEvaluator {
         bool can_fail;
     };
 
+    /// Orders the steps by depth and operation (interval_evaluator.cpp).
+    void schedule_by_operation();
+
     const Tape& tape_;
     std::vector<Step> steps_;
     /// A register each, then [0, 0] and [1, 1] (the missing operands and guards).
