@@ -130,9 +130,9 @@ IntervalEvaluator::IntervalEvaluator(const Tape& tape)
 // change from one step to the next (a tape of one operation runs at 2 to 7 ns a step, the same
 // operations mixed at random at 10.4). Any order in which every step comes after the steps it
 // reads (operands and guard) computes the same registers, bit for bit: the steps are ordered by
-// their depth (1 + the largest depth of what they read; the coordinates 0), and within a depth
-// by operation, so that the steps of one depth, which do not read each other, run in runs of one
-// operation.
+// their depth (1 + the largest depth of what they read; the constants and the [0, 0] and [1, 1]
+// registers have depth 0), and within a depth by operation, so that the steps of one depth,
+// which do not read each other, come in runs of one operation.
 void IntervalEvaluator::schedule_by_operation() {
     const std::size_t size = values_.size();
     const std::size_t count = steps_.size();
