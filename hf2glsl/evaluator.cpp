@@ -585,6 +585,17 @@ double Evaluator::value(const glm::dvec3& p) {
     return status.failed() ? k_nan : result;
 }
 
+void Evaluator::values(std::span<const glm::dvec3> points, std::span<double> out) {
+    if (!tape_) {
+        for (std::size_t k = 0; k < points.size(); ++k) {
+            out[k] = value(points[k]);
+        }
+        return;
+    }
+    evaluations_ += static_cast<long long>(points.size());
+    tape_->values(points, out);
+}
+
 std::span<const double> Evaluator::attributes() const {
     if (tape_) {
         return tape_->attributes();

@@ -34,6 +34,11 @@ class Evaluator {
     /// f at `p`; NaN when the evaluation fails (`last_error()` then says why).
     double value(const glm::dvec3& p);
 
+    /// value() at each of `points` into `out` (as long), counted as that many value() calls;
+    /// on the tape in passes of up to tape::PointEvaluator::k_batch points. attributes() and
+    /// last_error() are left unspecified.
+    void values(std::span<const glm::dvec3> points, std::span<double> out);
+
     /// Central-difference gradient: (f(p + h e_i) - f(p - h e_i)) / 2h per axis. NaN components
     /// when an evaluation fails.
     glm::dvec3 gradient(const glm::dvec3& p, double h = 1e-5);

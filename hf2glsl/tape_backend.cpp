@@ -1,5 +1,6 @@
 #include "hf2glsl/tape_backend.hpp"
 
+#include <algorithm>
 #include <utility>
 
 namespace hf {
@@ -11,6 +12,14 @@ double TapeBackend::value(const glm::dvec3& p, const char*& error) {
     const double result = points_.value(p);
     error = points_.last_error();
     return result;
+}
+
+void TapeBackend::values(std::span<const glm::dvec3> points, std::span<double> out) {
+    constexpr std::size_t batch = tape::PointEvaluator::k_batch;
+    for (std::size_t first = 0; first < points.size(); first += batch) {
+        const std::size_t n = std::min(batch, points.size() - first);
+        points_.values(points.subspan(first, n), out.subspan(first, n));
+    }
 }
 
 Interval TapeBackend::interval(const glm::dvec3& lo, const glm::dvec3& hi) {

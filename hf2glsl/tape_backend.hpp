@@ -22,6 +22,8 @@ class TapeBackend {
 
     /// The whole tape's value at `p` (NaN on failure, `error` then says why).
     double value(const glm::dvec3& p, const char*& error);
+    /// The whole tape's values at `points` into `out` (PointEvaluator::values, in batches).
+    void values(std::span<const glm::dvec3> points, std::span<double> out);
     std::span<const double> attributes() const { return points_.attributes(); }
     Interval interval(const glm::dvec3& lo, const glm::dvec3& hi);
 

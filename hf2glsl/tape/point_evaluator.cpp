@@ -1,7 +1,9 @@
 #include "hf2glsl/tape/point_evaluator.hpp"
 
+#include <array>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "hf2glsl/runtime.hpp"
 
@@ -199,6 +201,7 @@ double apply(Op op, double constant, double a, double b, double c, const char*& 
 PointEvaluator::PointEvaluator(const Tape& tape)
     : tape_(tape), code_(tape.instructions), registers_(tape.instructions.size() + 2, 0.0),
       attributes_(tape.attributes.size(), 0.0) {
+    // The batch's rows of the 0 and 1 registers are set once, in values().
     const auto zero = static_cast<std::uint32_t>(code_.size());
     const std::uint32_t one = zero + 1;
     registers_[one] = 1.0;
@@ -245,6 +248,60 @@ double PointEvaluator::value(const glm::dvec3& p) {
         attributes_[k] = r[tape_.attributes[k]];
     }
     return failure != nullptr ? k_nan : r[tape_.field];
+}
+
+void PointEvaluator::values(std::span<const glm::dvec3> points, std::span<double> out) {
+    const std::size_t lanes = points.size();
+    if (lanes > k_batch || out.size() < lanes) {
+        throw std::invalid_argument("PointEvaluator::values takes at most k_batch points");
+    }
+    const std::size_t count = code_.size();
+    if (batch_.empty()) {
+        batch_.assign((count + 2) * k_batch, 0.0);
+        for (std::size_t l = 0; l < k_batch; ++l) {
+            batch_[(count + 1) * k_batch + l] = 1.0;
+        }
+    }
+    std::array<bool, k_batch> failed{};
+    double* const r = batch_.data();
+    const Instruction* const code = code_.data();
+    for (std::size_t i = 0; i < count; ++i) {
+        const Instruction& in = code[i];
+        double* const row = r + i * k_batch;
+        const double* const a = r + in.a * k_batch;
+        const double* const b = r + in.b * k_batch;
+        const double* const c = r + in.c * k_batch;
+        const double* const guard = r + in.guard * k_batch;
+        switch (in.op) {
+        case Op::X:
+            for (std::size_t l = 0; l < lanes; ++l) {
+                row[l] = points[l].x;
+            }
+            break;
+        case Op::Y:
+            for (std::size_t l = 0; l < lanes; ++l) {
+                row[l] = points[l].y;
+            }
+            break;
+        case Op::Z:
+            for (std::size_t l = 0; l < lanes; ++l) {
+                row[l] = points[l].z;
+            }
+            break;
+        default:
+            for (std::size_t l = 0; l < lanes; ++l) {
+                const char* error = nullptr;
+                row[l] = compute(in.op, in.constant, a[l], b[l], c[l], error);
+                if (error != nullptr) [[unlikely]] {
+                    failed[l] = failed[l] || truthy(guard[l]);
+                }
+            }
+        }
+    }
+    const double* const field = r + tape_.field * k_batch;
+    for (std::size_t l = 0; l < lanes; ++l) {
+        out[l] = failed[l] ? k_nan : field[l];
+    }
 }
 
 } // namespace hf::tape

@@ -20,6 +20,14 @@ class PointEvaluator {
     /// The field at `p`; NaN when the evaluation fails (`last_error()` then says why).
     double value(const glm::dvec3& p);
 
+    /// Most points of one values() call.
+    static constexpr std::size_t k_batch = 8;
+
+    /// The field at each of `points` (at most k_batch) into `out`, as value() gives it point by
+    /// point (NaN where it fails), in one pass over the tape; attributes() and last_error() are
+    /// not set. Throws std::invalid_argument for more points than k_batch or a shorter `out`.
+    void values(std::span<const glm::dvec3> points, std::span<double> out);
+
     /// s[1], s[2], ... after the last value() call (empty when the tape has none).
     std::span<const double> attributes() const { return attributes_; }
 
@@ -38,6 +46,8 @@ class PointEvaluator {
     /// One a register, then a 0 and a 1 (the missing operands and guards).
     std::vector<double> registers_;
     std::vector<double> attributes_;
+    /// values()'s registers: k_batch lanes a register, made on its first call.
+    std::vector<double> batch_;
     const char* last_error_ = nullptr;
 };
 

@@ -1,6 +1,7 @@
 #include "host/cpu_reference/shading.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -19,13 +20,14 @@ RenderSetup::RenderSetup(const RenderOptions& options)
       hatch_(hatch_screen_direction(options.hatch_angle)) {}
 
 glm::dvec3 field_gradient(hf::Evaluator& f, const glm::dvec3& p, double e) {
-    glm::dvec3 dx(e, 0.0, 0.0);
-    glm::dvec3 dy(0.0, e, 0.0);
-    glm::dvec3 dz(0.0, 0.0, e);
-    // The exact field's values, also while `f` is focused on a tile's tape for the marching.
-    return glm::dvec3(f.value(p + dx) - f.value(p - dx), f.value(p + dy) - f.value(p - dy),
-                      f.value(p + dz) - f.value(p - dz)) /
-           (2.0 * e);
+    const std::array<glm::dvec3, 6> samples{
+        p + glm::dvec3(e, 0.0, 0.0), p - glm::dvec3(e, 0.0, 0.0), p + glm::dvec3(0.0, e, 0.0),
+        p - glm::dvec3(0.0, e, 0.0), p + glm::dvec3(0.0, 0.0, e), p - glm::dvec3(0.0, 0.0, e)};
+    // The exact field's values (one pass over the tape for the six), also while `f` is focused
+    // on a tile's tape for the marching.
+    std::array<double, 6> v{};
+    f.values(samples, v);
+    return glm::dvec3(v[0] - v[1], v[2] - v[3], v[4] - v[5]) / (2.0 * e);
 }
 
 glm::dvec3 surface_normal(const glm::dvec3& grad, const glm::dvec3& v) {

@@ -1,10 +1,14 @@
 // Every model of the repository that lowers: its tape against the tree evaluator at the model's
 // reference points and at hashed points of its bounding box.
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <span>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -149,6 +153,19 @@ TEST_P(TapeModel, TapeMatchesTheEvaluator) {
               << comparison.points << " points, " << comparison.failed << " failing, "
               << comparison.not_bit_equal << " not bit-equal\n";
     EXPECT_EQ(comparison.mismatches, 0) << name << " " << comparison.first_mismatch;
+    // The batch form gives value()'s numbers and failures, in batches of 7 (one lane short).
+    int batch_mismatches = 0;
+    for (std::size_t first = 0; first < points.size(); first += 7) {
+        const std::size_t n = std::min<std::size_t>(7, points.size() - first);
+        std::array<double, tape::PointEvaluator::k_batch> batch{};
+        tape.values(std::span<const glm::dvec3>(points).subspan(first, n), batch);
+        for (std::size_t l = 0; l < n; ++l) {
+            const double single = tape.value(points[first + l]);
+            const bool same = std::isnan(single) ? std::isnan(batch[l]) : batch[l] == single;
+            batch_mismatches += same ? 0 : 1;
+        }
+    }
+    EXPECT_EQ(batch_mismatches, 0) << name << ": PointEvaluator::values against value()";
     // models/, models/others/ and tests/spec/valid/ have reference points for every model (the
     // corpus has none, tests/attributes/ for some).
     if (file.parent_path() == k_models || file.parent_path() == k_models / "others" ||
