@@ -142,8 +142,57 @@ IntervalEvaluator::IntervalEvaluator(const Tape& tape)
     }
 }
 
+// The built-in's form bounds its CPU value, which is the register's value wherever that has one
+// (the hinted expansions compute it exactly and fail where it fails), at every combination of
+// operand values: the intersection stays a bound. Not where an operand has no value or the form
+// fails or gives up.
+void IntervalEvaluator::apply_hints(std::uint32_t i) {
+    const std::vector<IntervalHint>& hints = tape_.hints;
+    for (; next_hint_ < hints.size() && hints[next_hint_].result == i; ++next_hint_) {
+        const IntervalHint& hint = hints[next_hint_];
+        RegisterBounds& out = registers_[i];
+        if (out.no_value) {
+            continue;
+        }
+        hint_values_.clear();
+        bool known = true;
+        for (const HintOperand& operand : hint.operands) {
+            if (operand.reg == k_none) {
+                hint_values_.push_back(std::isnan(operand.constant) ? k_unknown_interval
+                                                                    : iv::point(operand.constant));
+            } else {
+                known = known && !registers_[operand.reg].no_value;
+                hint_values_.push_back(registers_[operand.reg].value);
+            }
+        }
+        if (!known) {
+            continue;
+        }
+        hint_args_.clear();
+        std::size_t at = 0;
+        for (std::size_t k = 0; k < hint.lengths.size(); ++k) {
+            const auto length = static_cast<int>(hint.lengths[k]);
+            hint_args_.push_back(hint.builtin->params[k].kind == ArgKind::Real
+                                     ? IntervalArg{hint_values_[at], nullptr, 0}
+                                     : IntervalArg{{0.0, 0.0}, hint_values_.data() + at, length});
+            at += hint.lengths[k];
+        }
+        IntervalStatus status;
+        const Interval form = hint.builtin->interval(hint_args_, status);
+        if (status.failed() || std::isnan(form.lo) || std::isnan(form.hi)) {
+            continue;
+        }
+        const Interval narrowed{std::max(out.value.lo, form.lo), std::min(out.value.hi, form.hi)};
+        // Empty only where no point gives the register a value; the old bound says as much.
+        if (narrowed.lo <= narrowed.hi) {
+            out.value = narrowed;
+        }
+    }
+}
+
 Interval IntervalEvaluator::interval(const glm::dvec3& lo, const glm::dvec3& hi) {
     all_failed_ = false;
+    next_hint_ = 0;
     static const RegisterBounds k_zero{iv::point(0.0)};
     const auto reg = [&](std::uint32_t r) -> const RegisterBounds& {
         return r == k_none ? k_zero : registers_[r];
@@ -209,6 +258,7 @@ Interval IntervalEvaluator::interval(const glm::dvec3& lo, const glm::dvec3& hi)
         }
         all_failed_ = all_failed_ || out.surely_fails;
         registers_[i] = out;
+        apply_hints(static_cast<std::uint32_t>(i));
     }
     if (all_failed_ || registers_[tape_.field].no_value) {
         all_failed_ = true;

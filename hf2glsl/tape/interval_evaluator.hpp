@@ -65,10 +65,19 @@ class IntervalEvaluator {
         bool can_fail;
     };
 
+    /// Narrows register i by the tape's hints for it (docs/tape.md "Interval hints"); called
+    /// once per register, in order.
+    void apply_hints(std::uint32_t i);
+
     const Tape& tape_;
     std::vector<Step> steps_;
     std::vector<RegisterBounds> registers_;
     bool all_failed_ = false;
+    /// The first hint of a register not yet reached.
+    std::size_t next_hint_ = 0;
+    /// A hint's operand bounds and arguments (buffers).
+    std::vector<Interval> hint_values_;
+    std::vector<IntervalArg> hint_args_;
 };
 
 /// Truth of a guard register over the box (iv::truth: 1, 0 or -1); k_none is always true, a

@@ -36,6 +36,19 @@ const std::unordered_map<std::string_view, Op>& direct_ops() {
     return ops;
 }
 
+// Whether a call's expansion gets an interval hint (docs/tape.md "Interval hints"): the built-in
+// has an interval form and writes into no array. Not the space transformations and attributes
+// (they write into arrays), nor the convolutions, whose expansions divide by exact_divide, which
+// differs from the CPU's quotient for divisors below 2^-60 EPS: a hint bounds the CPU's value.
+bool has_hint(const Builtin& builtin) {
+    if (builtin.interval == nullptr || builtin.group == BuiltinGroup::Transformation ||
+        builtin.group == BuiltinGroup::Attribute || builtin.group == BuiltinGroup::Convolution) {
+        return false;
+    }
+    return std::none_of(builtin.params.begin(), builtin.params.end(),
+                        [](const ParamSpec& p) { return p.mutated; });
+}
+
 // The tree evaluator's walk (hf2glsl/evaluator.cpp) over registers instead of numbers. A walk
 // of its own rather than a third domain of Frames<Domain>: a point-dependent `if` here takes
 // both branches under path conditions and merges them with Selects, and "assigned" is a value,
@@ -426,7 +439,29 @@ class Tracer {
             unsupported(std::string(builtin.display_name) + " " + call.reason, expr.offset);
             return nan();
         }
+        if (!t_.dead() && !t_.is_constant(value) && has_hint(builtin)) {
+            t_.hint(hint(value, builtin, args));
+        }
         return value;
+    }
+
+    IntervalHint hint(Reg value, const Builtin& builtin, const std::vector<ExpandArg>& args) const {
+        IntervalHint hint{value, &builtin, {}, {}};
+        const auto operand = [&](Reg r) {
+            return t_.is_constant(r) ? HintOperand{k_none, t_.value(r)} : HintOperand{r, 0.0};
+        };
+        for (const ExpandArg& arg : args) {
+            if (arg.array == nullptr) {
+                hint.operands.push_back(operand(arg.real));
+                hint.lengths.push_back(1);
+                continue;
+            }
+            for (const Reg r : *arg.array) {
+                hint.operands.push_back(operand(r));
+            }
+            hint.lengths.push_back(static_cast<std::uint32_t>(arg.array->size()));
+        }
+        return hint;
     }
 
     bool all_constant(const std::vector<ExpandArg>& args) const {

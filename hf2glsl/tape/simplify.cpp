@@ -139,6 +139,37 @@ void Simplifier::decide(std::uint32_t i) {
     }
 }
 
+void Simplifier::keep_hints() {
+    result_.hints.clear();
+    for (const IntervalHint& hint : tape_.hints) {
+        if (!stays_[hint.result] || replacement_[hint.result] != hint.result) {
+            continue;
+        }
+        // The result may hold only its sign now (a sign use): the hint's bound still has its
+        // sign. An operand must hold its value (a sign use may have replaced parts of it).
+        IntervalHint kept = hint;
+        kept.result = renumbered_[hint.result];
+        bool stays = true;
+        for (HintOperand& operand : kept.operands) {
+            if (operand.reg == k_none) {
+                continue;
+            }
+            const Use how = uses_[operand.reg];
+            const std::uint32_t to = replacement_[operand.reg];
+            stays =
+                stays && (how == Use::Value || how == Use::None) && !is_constant(to) && stays_[to];
+            if (!stays) {
+                break;
+            }
+            operand.reg = renumbered_[to];
+        }
+        if (stays) {
+            result_.hints.push_back(std::move(kept));
+        }
+    }
+    // Renumbering keeps the order of the registers, so the hints stay sorted.
+}
+
 const Tape& Simplifier::simplify(const glm::dvec3& lo, const glm::dvec3& hi) {
     evaluator_.interval(lo, hi);
     result_.instructions.clear();
@@ -147,6 +178,7 @@ const Tape& Simplifier::simplify(const glm::dvec3& lo, const glm::dvec3& hi) {
     if (evaluator_.all_failed()) {
         result_.instructions.push_back({Op::Constant, k_none, k_none, k_none, k_none, -1.0});
         result_.field = 0;
+        result_.hints.clear();
         return result_;
     }
     const std::span<const RegisterBounds> regs = evaluator_.registers();
@@ -212,6 +244,7 @@ const Tape& Simplifier::simplify(const glm::dvec3& lo, const glm::dvec3& hi) {
         ++kept_;
     }
     result_.field = renumber(tape_.field);
+    keep_hints();
     return result_;
 }
 

@@ -47,6 +47,9 @@ class Simplifier {
     /// Decides register i (its users' rules are decided): what its users read instead, and
     /// how it reads its operands when it stays.
     void decide(std::uint32_t i);
+    /// The hints whose result stays itself and whose operands stay with their values,
+    /// renumbered, into the result.
+    void keep_hints();
 
     const Tape& tape_;
     IntervalEvaluator evaluator_;

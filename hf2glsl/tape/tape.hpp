@@ -8,6 +8,10 @@
 #include <string>
 #include <vector>
 
+namespace hf {
+struct Builtin;
+}
+
 namespace hf::tape {
 
 /// No register (an instruction without a guard, an unused operand).
@@ -118,6 +122,27 @@ struct Instruction {
     double constant = 0.0;
 };
 
+/// One argument value of an IntervalHint: a register, or (`reg` k_none) a constant.
+struct HintOperand {
+    std::uint32_t reg = k_none;
+    double constant = 0.0;
+    bool operator==(const HintOperand&) const = default;
+};
+
+/// A library call the lowering expanded into operations (docs/tape.md "Interval hints"): its
+/// value is register `result`, exactly the built-in's CPU value of the operands, so the interval
+/// evaluator intersects the result's bounds with the built-in's own interval form. Only the
+/// interval evaluator reads hints (the point evaluators and the GPU ignore them).
+struct IntervalHint {
+    std::uint32_t result = k_none;
+    const Builtin* builtin = nullptr;
+    /// The arguments in call order; an array argument's elements one after another.
+    std::vector<HintOperand> operands;
+    /// Operands of each parameter: 1 for a real, the array's length for an array.
+    std::vector<std::uint32_t> lengths;
+    bool operator==(const IntervalHint&) const = default;
+};
+
 /// A lowered program: the field and the attributes as registers of one instruction list.
 struct Tape {
     std::vector<Instruction> instructions;
@@ -125,6 +150,8 @@ struct Tape {
     std::uint32_t field = k_none;
     /// s[1], s[2], ... of the main object (empty when its header has no s).
     std::vector<std::uint32_t> attributes;
+    /// Interval hints, sorted by result register (several may share one).
+    std::vector<IntervalHint> hints;
 };
 
 /// Number of operands (0 to 3) an operation reads.

@@ -1,5 +1,6 @@
 #include "hf2glsl/tape/tape_builder.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <limits>
@@ -174,6 +175,26 @@ Tape TapeBuilder::finish(Reg field, const std::vector<Reg>& attributes) const {
     for (const Reg r : attributes) {
         tape.attributes.push_back(renumbered[r]);
     }
+    // A hint whose operand no output needs goes (keeping the operand would lengthen the tape).
+    for (const IntervalHint& hint : hints_) {
+        IntervalHint kept = hint;
+        bool stays = live[hint.result] != 0;
+        kept.result = renumbered[hint.result];
+        for (HintOperand& operand : kept.operands) {
+            if (operand.reg != k_none) {
+                stays = stays && live[operand.reg] != 0;
+                operand.reg = renumbered[operand.reg];
+            }
+        }
+        if (stays) {
+            tape.hints.push_back(std::move(kept));
+        }
+    }
+    std::stable_sort(
+        tape.hints.begin(), tape.hints.end(),
+        [](const IntervalHint& x, const IntervalHint& y) { return x.result < y.result; });
+    // The same call twice shares its registers: one hint.
+    tape.hints.erase(std::unique(tape.hints.begin(), tape.hints.end()), tape.hints.end());
     return tape;
 }
 

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "hf2glsl/tape/tape.hpp"
@@ -34,6 +35,8 @@ class TapeBuilder {
     Reg emit_unchecked(Op op, Reg a, Reg b = k_none);
     /// Fails the current path (a constant index out of range, the loop budget).
     void fail();
+    /// Records an interval hint (its operands registers of this builder, constants inline).
+    void hint(IntervalHint hint) { hints_.push_back(std::move(hint)); }
 
     bool is_constant(Reg r) const { return instructions_[r].op == Op::Constant; }
     /// The value of a Constant register.
@@ -49,7 +52,8 @@ class TapeBuilder {
     bool overflowed() const { return instructions_.size() > k_max_instructions; }
 
     /// The tape with these outputs, without the instructions that neither an output nor a
-    /// run-time error that can still happen needs, renumbered in order.
+    /// run-time error that can still happen needs, renumbered in order; with the hints whose
+    /// registers all stay.
     Tape finish(Reg field, const std::vector<Reg>& attributes) const;
 
   private:
@@ -67,6 +71,7 @@ class TapeBuilder {
     Reg fold(Op op, Reg a, Reg b, Reg c, Reg guard);
 
     std::vector<Instruction> instructions_;
+    std::vector<IntervalHint> hints_;
     std::unordered_map<Key, Reg, KeyHash> index_;
     Reg guard_ = k_none;
     bool dead_ = false;

@@ -23,7 +23,7 @@ template <class T> void append(std::string& key, const T& value) {
     key.append(bytes, sizeof(T));
 }
 
-// A tape's instructions and field as bytes: equal keys, equal tapes.
+// A tape's instructions, field and hints as bytes: equal keys, equal tapes.
 std::string tape_key(const tape::Tape& t) {
     std::string key;
     key.reserve(t.instructions.size() * 25 + 4);
@@ -36,6 +36,19 @@ std::string tape_key(const tape::Tape& t) {
         append(key, in.constant);
     }
     append(key, t.field);
+    append(key, t.hints.size());
+    for (const tape::IntervalHint& hint : t.hints) {
+        append(key, hint.result);
+        append(key, hint.builtin);
+        append(key, hint.operands.size());
+        for (const tape::HintOperand& operand : hint.operands) {
+            append(key, operand.reg);
+            append(key, operand.constant);
+        }
+        for (const std::uint32_t length : hint.lengths) {
+            append(key, length);
+        }
+    }
     return key;
 }
 
