@@ -38,11 +38,13 @@ const std::unordered_map<std::string_view, Op>& direct_ops() {
 
 // Whether a call's expansion gets an interval hint (docs/tape.md "Interval hints"): the built-in
 // has an interval form and writes into no array. Not the space transformations and attributes
-// (they write into arrays), nor the convolutions, whose expansions divide by exact_divide, which
-// differs from the CPU's quotient for divisors below 2^-60 EPS: a hint bounds the CPU's value.
+// (they write into arrays), nor hfConvTriangle and hfConvMesh, whose expansions divide by
+// exact_divide, which differs from the CPU's quotient for divisors below 2^-60 EPS: a hint
+// bounds the CPU's value.
 bool has_hint(const Builtin& builtin) {
     if (builtin.interval == nullptr || builtin.group == BuiltinGroup::Transformation ||
-        builtin.group == BuiltinGroup::Attribute || builtin.group == BuiltinGroup::Convolution) {
+        builtin.group == BuiltinGroup::Attribute || builtin.name == "hfconvtriangle" ||
+        builtin.name == "hfconvmesh") {
         return false;
     }
     return std::none_of(builtin.params.begin(), builtin.params.end(),

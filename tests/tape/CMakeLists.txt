@@ -26,6 +26,7 @@ add_executable(tape_interval_tests
     interval_evaluator_test.cpp
     simplify_test.cpp
     interval_models_test.cpp
+    interval_hints_test.cpp
     ${PROJECT_SOURCE_DIR}/tests/gpu/model_cases.cpp)
 target_link_libraries(tape_interval_tests
     PRIVATE hf2glsl_core hfsketch_test_boxes GTest::gtest_main hfsketch_warnings)

@@ -1,6 +1,6 @@
 // Every model that lowers (the models' folders, the valid spec programs, models/corpus/): its
 // tape's interval evaluator and per-box simplification over random boxes of its bounding box,
-// against the tape's point values.
+// against the tape's point values; its interval hints never loosen a bound.
 
 #include <cmath>
 #include <filesystem>
@@ -44,15 +44,25 @@ TEST_P(TapeIntervalModel, BoundsAndSimplifiedSignsHoldThePointValues) {
     const Tape& tape = *lowered.tape;
     PointEvaluator points(tape);
     IntervalEvaluator boxes(tape);
+    Tape bare = tape;
+    bare.hints.clear();
+    IntervalEvaluator unhinted(bare);
     Simplifier simplifier(tape);
     test::HashStream hash(5);
     int outside = 0;
     int signs = 0;
+    int looser = 0;
     std::size_t kept = 0;
     std::string first;
     const auto model_boxes = test::random_boxes(result.info.bbox.value_or(Bbox{}), 120, 17);
     for (const test::Box& box : model_boxes) {
         const Interval r = boxes.interval(box.lo, box.hi);
+        const Interval without = unhinted.interval(box.lo, box.hi);
+        if (!(without.lo <= r.lo && r.hi <= without.hi) && looser++ == 0 && first.empty()) {
+            first = "hints looser: [" + std::to_string(r.lo) + ", " + std::to_string(r.hi) +
+                    "] against [" + std::to_string(without.lo) + ", " + std::to_string(without.hi) +
+                    "]";
+        }
         const Tape simplified = simplifier.simplify(box.lo, box.hi);
         kept += simplifier.kept();
         PointEvaluator short_points(simplified);
@@ -81,6 +91,7 @@ TEST_P(TapeIntervalModel, BoundsAndSimplifiedSignsHoldThePointValues) {
               << "% kept on average\n";
     EXPECT_EQ(outside, 0) << first;
     EXPECT_EQ(signs, 0) << first;
+    EXPECT_EQ(looser, 0) << first;
 }
 
 std::string case_name(const testing::TestParamInfo<test::ModelCase>& info) {
