@@ -48,7 +48,7 @@ INSTANTIATE_TEST_SUITE_P(
     testing::Values(Case{"sphere", Style::Strokes}, Case{"chair", Style::Strokes},
                     Case{"loops", Style::Dither8}, Case{"sample", Style::Shaded},
                     Case{"gimbal", Style::Dither4}, Case{"still_life", Style::ColourPencil}),
-    [](const testing::TestParamInfo<Case>& info) { return std::string(info.param.model); });
+    [](const testing::TestParamInfo<Case>& c) { return std::string(c.param.model); });
 
 TEST(CpuTapeTiles, shorten_the_marching_of_a_union_model) {
     const CompileResult model = compile_model("chair.hf");
