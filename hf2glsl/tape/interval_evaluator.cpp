@@ -121,7 +121,18 @@ IntervalEvaluator::IntervalEvaluator(const Tape& tape)
             return k < operands && r != k_none ? r : zero;
         };
         steps_.push_back({i, operand(0, in.a), operand(1, in.b), operand(2, in.c),
-                          in.guard == k_none ? one : in.guard, in.op, can_fail(in.op)});
+                          in.guard == k_none ? one : in.guard, in.op, can_fail(in.op), k_none});
+    }
+    // The hints are sorted by register, the steps (not yet scheduled) too.
+    std::size_t step = 0;
+    for (std::size_t h = 0; h < tape.hints.size(); ++h) {
+        const std::uint32_t result = tape.hints[h].result;
+        while (step < steps_.size() && steps_[step].out < result) {
+            ++step;
+        }
+        if (step < steps_.size() && steps_[step].out == result && steps_[step].hint == k_none) {
+            steps_[step].hint = static_cast<std::uint32_t>(h);
+        }
     }
     schedule_by_operation();
 }
@@ -146,6 +157,19 @@ void IntervalEvaluator::schedule_by_operation() {
             }
             d = std::max(d, depth[r]);
         }
+        // A hint reads its arguments' registers as well.
+        for (std::uint32_t h = s.hint;
+             h != k_none && h < tape_.hints.size() && tape_.hints[h].result == s.out; ++h) {
+            for (const HintOperand& operand : tape_.hints[h].operands) {
+                if (operand.reg == k_none) {
+                    continue;
+                }
+                if (operand.reg >= s.out) {
+                    return;
+                }
+                d = std::max(d, depth[operand.reg]);
+            }
+        }
         depth[s.out] = d + 1;
         deepest = std::max(deepest, d + 1);
     }
@@ -168,6 +192,54 @@ void IntervalEvaluator::schedule_by_operation() {
     const std::vector<Step> by_op =
         sorted(steps_, 256, [](const Step& s) { return static_cast<std::size_t>(s.op); });
     steps_ = sorted(by_op, deepest + 1, [&](const Step& s) { return depth[s.out]; });
+}
+
+// The built-in's form bounds its CPU value, which is the register's value wherever that has one
+// (the hinted expansions compute it exactly and fail where it fails), at every combination of
+// operand values: the intersection stays a bound. Not where an operand has no value or the form
+// fails or gives up.
+void IntervalEvaluator::apply_hints(const Step& s) {
+    const std::vector<IntervalHint>& hints = tape_.hints;
+    if ((flags_[s.out] & k_no_value_bit) != 0) {
+        return;
+    }
+    for (std::size_t h = s.hint; h < hints.size() && hints[h].result == s.out; ++h) {
+        const IntervalHint& hint = hints[h];
+        hint_values_.clear();
+        bool known = true;
+        for (const HintOperand& operand : hint.operands) {
+            if (operand.reg == k_none) {
+                hint_values_.push_back(std::isnan(operand.constant) ? k_unknown_interval
+                                                                    : iv::point(operand.constant));
+            } else {
+                known = known && (flags_[operand.reg] & k_no_value_bit) == 0;
+                hint_values_.push_back(values_[operand.reg]);
+            }
+        }
+        if (!known) {
+            continue;
+        }
+        hint_args_.clear();
+        std::size_t at = 0;
+        for (std::size_t k = 0; k < hint.lengths.size(); ++k) {
+            const auto length = static_cast<int>(hint.lengths[k]);
+            hint_args_.push_back(hint.builtin->params[k].kind == ArgKind::Real
+                                     ? IntervalArg{hint_values_[at], nullptr, 0}
+                                     : IntervalArg{{0.0, 0.0}, hint_values_.data() + at, length});
+            at += hint.lengths[k];
+        }
+        IntervalStatus status;
+        const Interval form = hint.builtin->interval(hint_args_, status);
+        if (status.failed() || std::isnan(form.lo) || std::isnan(form.hi)) {
+            continue;
+        }
+        Interval& out = values_[s.out];
+        const Interval narrowed{std::max(out.lo, form.lo), std::min(out.hi, form.hi)};
+        // Empty only where no point gives the register a value; the old bound says as much.
+        if (narrowed.lo <= narrowed.hi) {
+            out = narrowed;
+        }
+    }
 }
 
 // One switch over the operations with the iv:: forms inline (interval.hpp), the flags'
@@ -300,6 +372,9 @@ Interval IntervalEvaluator::interval(const glm::dvec3& lo, const glm::dvec3& hi)
             }
             v[s.out] = out;
             f[s.out] = flags;
+            if (s.hint != k_none) [[unlikely]] {
+                apply_hints(s);
+            }
             continue;
         }
         default:
@@ -323,6 +398,9 @@ Interval IntervalEvaluator::interval(const glm::dvec3& lo, const glm::dvec3& hi)
         }
         v[s.out] = out;
         f[s.out] = flags;
+        if (s.hint != k_none) [[unlikely]] {
+            apply_hints(s);
+        }
     }
     all_failed_ = (any & RegisterFile::k_surely_fails) != 0;
     if (all_failed_ || (f[tape_.field] & k_no_value_bit) != 0) {

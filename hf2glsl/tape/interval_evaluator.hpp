@@ -107,10 +107,17 @@ class IntervalEvaluator {
         std::uint32_t guard;
         Op op;
         bool can_fail;
+        /// The first of the tape's hints for `out` (docs/tape.md "Interval hints"); k_none
+        /// when it has none.
+        std::uint32_t hint;
     };
 
     /// Orders the steps by depth and operation (interval_evaluator.cpp).
     void schedule_by_operation();
+
+    /// Narrows step s's register by the tape's hints for it; after the registers the hints
+    /// read (the scheduling keeps them before s).
+    void apply_hints(const Step& s);
 
     const Tape& tape_;
     std::vector<Step> steps_;
@@ -118,6 +125,9 @@ class IntervalEvaluator {
     std::vector<Interval> values_;
     std::vector<std::uint8_t> flags_;
     bool all_failed_ = false;
+    /// A hint's operand bounds and arguments (buffers).
+    std::vector<Interval> hint_values_;
+    std::vector<IntervalArg> hint_args_;
 };
 
 /// Truth of a guard register over the box (iv::truth: 1, 0 or -1); k_none is always true, a
