@@ -11,4 +11,5 @@ target_sources(hfsketch_render_core PRIVATE
     outline.cpp
     parallel_rows.cpp
     tile_focus.cpp
+    evaluation_choice.cpp
     cpu_renderer.cpp)

@@ -15,6 +15,7 @@
 #include "hf2glsl/tape/lower.hpp"
 #include "host/cpu_reference/colour_strokes.hpp"
 #include "host/cpu_reference/edges.hpp"
+#include "host/cpu_reference/evaluation_choice.hpp"
 #include "host/cpu_reference/megapixels.hpp"
 #include "host/cpu_reference/outline.hpp"
 #include "host/cpu_reference/parallel_rows.hpp"
@@ -529,9 +530,9 @@ void colour_strokes_colour_pass(const RenderOptions& options, const ImageRegion&
     result.stats.pass_ms.emplace_back("colour", milliseconds_since(start));
 }
 
-/// The evaluator the passes copy: on the model's tape (options.evaluation Automatic where the
-/// program has one, or Tape), else walking the tree; with the tape and a marching that reads
-/// only signs, `focus` gets the window's tile tapes ("tapes" pass).
+/// The evaluator the passes copy: on the model's tape (options.evaluation Tape, or Automatic
+/// where choose_cpu_evaluation picks it), else walking the tree; with the tape and a marching that
+/// reads only signs, `focus` gets the window's tile tapes ("tapes" pass).
 hf::Evaluator cpu_evaluator(const CompileResult& model, const RenderOptions& options,
                             const RenderSetup& setup, const ImageRegion& window, int threads,
                             TileFocus& focus, RenderStats& stats) {
@@ -539,14 +540,17 @@ hf::Evaluator cpu_evaluator(const CompileResult& model, const RenderOptions& opt
     if (options.evaluation == Evaluation::Glsl) {
         throw std::invalid_argument("the cpu back end evaluates the tape or the tree, not GLSL");
     }
+    Clock::time_point start = Clock::now();
+    const Evaluation evaluation = options.evaluation == Evaluation::Automatic
+                                      ? choose_cpu_evaluation(model, options)
+                                      : options.evaluation;
     stats.evaluation = "tree";
-    if (options.evaluation == Evaluation::Tree) {
+    if (evaluation == Evaluation::Tree) {
         return evaluator;
     }
-    Clock::time_point start = Clock::now();
     tape::LowerResult lowered = tape::lower(*model.program, options.params);
     if (!lowered.tape) {
-        if (options.evaluation == Evaluation::Tape) {
+        if (evaluation == Evaluation::Tape) {
             throw std::runtime_error("the model cannot be evaluated as a tape: " + lowered.reason);
         }
         return evaluator;

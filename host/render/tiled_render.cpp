@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "host/cpu_reference/cpu_renderer.hpp"
+#include "host/cpu_reference/evaluation_choice.hpp"
 #include "host/render/colour.hpp"
 #include "host/render/image_region.hpp"
 #include "host/render/renderer.hpp"
@@ -102,12 +103,17 @@ std::optional<TiledResult> render_tiled(const CompileResult& model, const Render
     }
     const int channels = colour_channels(model, options.style);
     if (backend == Backend::Cpu) {
+        // Chosen once, not per tile.
+        RenderOptions chosen = options;
+        if (chosen.evaluation == Evaluation::Automatic) {
+            chosen.evaluation = choose_cpu_evaluation(model, options);
+        }
         return draw_tiles(
             options, tile_size, channels, output,
             [&](const ImageRegion& region,
                 std::string& region_error) -> std::optional<RenderResult> {
                 try {
-                    return render_cpu(model, options, region);
+                    return render_cpu(model, chosen, region);
                 } catch (const std::runtime_error& refused) {
                     region_error = refused.what();
                     return std::nullopt;

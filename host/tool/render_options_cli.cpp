@@ -226,10 +226,11 @@ void add_render_options(CLI::App& command, RenderOptionArguments& arguments) {
                        "transpiled to a GLSL function, compiled per model) or tape (the model "
                        "lowered to a tape that one interpreter shader runs, pruned per tile: no "
                        "compile per model, but slower frames on llvmpipe). --backend cpu: tape "
-                       "(default where the model has a tape: its evaluators, the marching on "
-                       "tapes pruned per 16-pixel tile) or tree (the tree evaluator: default for "
-                       "a model without a tape). A model the tape cannot express is refused "
-                       "with --eval tape");
+                       "(the tape's evaluators, the marching on tapes pruned per 16-pixel tile) "
+                       "or tree (the tree evaluator); default: whichever evaluates the model's "
+                       "points faster (timed on 64 points; the same picture either way), the "
+                       "tree for a model without a tape. A model the tape cannot express is "
+                       "refused with --eval tape");
     command.add_option("--lipschitz", arguments.lipschitz,
                        "March with the paper's step |f| / L (a larger L: smaller, safer steps); "
                        "implies --marching lipschitz");

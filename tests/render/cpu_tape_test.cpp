@@ -14,6 +14,7 @@
 #include "hf2glsl/tape/lower.hpp"
 #include "hf2glsl/tape/simplify.hpp"
 #include "host/cpu_reference/cpu_renderer.hpp"
+#include "host/cpu_reference/evaluation_choice.hpp"
 #include "tests/render/render_test_util.hpp"
 
 namespace hf::render::test {
@@ -52,8 +53,10 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(CpuTapeTiles, shorten_the_marching_of_a_union_model) {
     const CompileResult model = compile_model("chair.hf");
-    const RenderResult result = render_cpu(model, options_for(model, Style::Strokes, 64), 2);
-    EXPECT_EQ(result.stats.evaluation, "tape") << "a model with a tape is drawn on it";
+    RenderOptions options = options_for(model, Style::Strokes, 64);
+    options.evaluation = Evaluation::Tape;
+    const RenderResult result = render_cpu(model, options, 2);
+    EXPECT_EQ(result.stats.evaluation, "tape");
     ASSERT_GT(result.stats.tape_tiles, 0);
     const double mean = static_cast<double>(result.stats.tile_tape_instructions) /
                         static_cast<double>(result.stats.tape_tiles);
@@ -63,6 +66,7 @@ TEST(CpuTapeTiles, shorten_the_marching_of_a_union_model) {
 TEST(CpuTapeTiles, are_not_made_for_the_lipschitz_marching) {
     const CompileResult model = compile_model("chair.hf");
     RenderOptions options = options_for(model, Style::Shaded, 32);
+    options.evaluation = Evaluation::Tape;
     options.marching = Marching::Lipschitz;
     options.lipschitz = 5;
     const RenderResult result = render_cpu(model, options, 1);
@@ -100,6 +104,20 @@ TEST(CpuTapeRefusal, names_why_a_model_has_no_tape) {
     EXPECT_GT(result.stats.hits, 0);
     options.evaluation = Evaluation::Glsl;
     EXPECT_THROW(render_cpu(model, options, 1), std::invalid_argument);
+}
+
+// Automatic picks by timing: only models far apart are asserted (loops.hf's tape is about 13
+// times faster than its tree, sardef.hf's SARDEF bisections about 29 times slower).
+TEST(CpuEvaluationChoice, takes_the_faster_evaluator) {
+    const CompileResult loops = compile_model("loops.hf");
+    EXPECT_EQ(choose_cpu_evaluation(loops, options_for(loops, Style::Shaded, 16)),
+              Evaluation::Tape);
+    const CompileResult sardef = compile_model("sardef.hf");
+    EXPECT_EQ(choose_cpu_evaluation(sardef, options_for(sardef, Style::Shaded, 16)),
+              Evaluation::Tree);
+    const CompileResult no_tape = compile_text(k_point_loop_model);
+    EXPECT_EQ(choose_cpu_evaluation(no_tape, options_for(no_tape, Style::Shaded, 16)),
+              Evaluation::Tree);
 }
 
 TEST(EvaluatorFocus, gives_the_sign_in_the_box_and_the_value_outside_sign_calls) {

@@ -448,8 +448,8 @@ expect_failure "--eval glsl on the cpu" 2 \
 expect_failure "--eval tape on the cpu for a model without a tape" 1 \
     "^hfsketch render: the model cannot be evaluated as a tape: a while loop whose condition depends on the point \(line 4\)$" \
     "$work/endless.hf" -o "$work/keep.png" --svg "$work/new.svg" --eval tape --backend cpu
-# The cpu back end: the tape by default where the model has one, the tree on --eval tree or
-# where it has none; the same picture.
+# The cpu back end: by default the tape or the tree, whichever is faster on the model (timed),
+# the tree where it has no tape; the same picture.
 for eval in tape tree; do
     "$hfsketch" render "$sphere" -o "$work/cpu_$eval.png" --size 24x24 --backend cpu \
         --eval "$eval" --stats 2> "$work/cpu_$eval.err"
@@ -460,8 +460,10 @@ check "--backend cpu: the tape draws the tree's picture" \
     cmp -s "$work/cpu_tape.png" "$work/cpu_tree.png"
 "$hfsketch" render "$sphere" -o "$work/cpu_default.png" --size 24x24 --backend cpu --stats \
     2> "$work/cpu_default.err"
-check "--backend cpu evaluates the tape by default" \
-    grep -q '"evaluation":"tape"' "$work/cpu_default.err"
+check "--backend cpu picks the tape or the tree by default" \
+    grep -Eq '"evaluation":"(tape|tree)"' "$work/cpu_default.err"
+check "--backend cpu: the default draws the tape's picture" \
+    cmp -s "$work/cpu_default.png" "$work/cpu_tape.png"
 "$hfsketch" render "$work/endless.hf" -o "$work/cpu_endless.png" --size 8x8 --backend cpu \
     --stats 2> "$work/cpu_endless.err"
 check "--backend cpu walks the tree for a model without a tape" \
