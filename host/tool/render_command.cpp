@@ -81,7 +81,8 @@ CLI::App* add_render_command(CLI::App& app, RenderArguments& arguments) {
     add_render_options(*render, arguments);
     render
         ->add_option("--backend", arguments.backend,
-                     "gpu (OpenGL 4.5 shaders) or cpu (the reference renderer, slow)")
+                     "gpu (OpenGL 4.5 shaders) or cpu (the reference renderer on every core: the "
+                     "tape or the tree evaluator, --eval)")
         ->capture_default_str();
     render
         ->add_option("--gl", arguments.gl,
