@@ -12,7 +12,6 @@
 #include <glm/geometric.hpp>
 
 #include "hf2glsl/evaluator.hpp"
-#include "hf2glsl/tape/lower.hpp"
 #include "host/cpu_reference/colour_strokes.hpp"
 #include "host/cpu_reference/edges.hpp"
 #include "host/cpu_reference/evaluation_choice.hpp"
@@ -530,37 +529,26 @@ void colour_strokes_colour_pass(const RenderOptions& options, const ImageRegion&
     result.stats.pass_ms.emplace_back("colour", milliseconds_since(start));
 }
 
-/// The evaluator the passes copy: on the model's tape (options.evaluation Tape, or Automatic
-/// where choose_cpu_evaluation picks it), else walking the tree; with the tape and a marching that
-/// reads only signs, `focus` gets the window's tile tapes ("tapes" pass).
-hf::Evaluator cpu_evaluator(const CompileResult& model, const RenderOptions& options,
-                            const RenderSetup& setup, const ImageRegion& window, int threads,
-                            TileFocus& focus, RenderStats& stats) {
+/// The evaluator the passes copy: on `field`'s tape, else walking the tree; with the tape and a
+/// marching that reads only signs, `focus` gets the window's tile tapes ("tapes" pass).
+hf::Evaluator cpu_evaluator(const CompileResult& model, const CpuField& field,
+                            const RenderOptions& options, const RenderSetup& setup,
+                            const ImageRegion& window, int threads, TileFocus& focus,
+                            RenderStats& stats) {
     hf::Evaluator evaluator(model.program, options.params);
-    if (options.evaluation == Evaluation::Glsl) {
-        throw std::invalid_argument("the cpu back end evaluates the tape or the tree, not GLSL");
+    stats.evaluation = "tree";
+    if (field.evaluation != Evaluation::Tape) {
+        return evaluator;
+    }
+    if (!field.tape) {
+        throw std::invalid_argument("render_cpu: a tape field without its tape");
     }
     Clock::time_point start = Clock::now();
-    const Evaluation evaluation = options.evaluation == Evaluation::Automatic
-                                      ? choose_cpu_evaluation(model, options)
-                                      : options.evaluation;
-    stats.evaluation = "tree";
-    if (evaluation == Evaluation::Tree) {
-        return evaluator;
-    }
-    tape::LowerResult lowered = tape::lower(*model.program, options.params);
-    if (!lowered.tape) {
-        if (evaluation == Evaluation::Tape) {
-            throw std::runtime_error("the model cannot be evaluated as a tape: " + lowered.reason);
-        }
-        return evaluator;
-    }
-    auto tape = std::make_shared<const tape::Tape>(std::move(*lowered.tape));
-    evaluator.use_tape(tape);
+    evaluator.use_tape(field.tape);
     stats.evaluation = "tape";
-    stats.tape_instructions = static_cast<long long>(tape->instructions.size());
+    stats.tape_instructions = static_cast<long long>(field.tape->instructions.size());
     if (setup.march_.marching != Marching::Lipschitz) {
-        focus = TileFocus(*tape, setup.camera_, window, resolve_thread_count(threads));
+        focus = TileFocus(*field.tape, setup.camera_, window, resolve_thread_count(threads));
         stats.tile_tape_instructions = focus.instructions_over_tiles();
         stats.tape_tiles = focus.tile_count();
     }
@@ -586,8 +574,17 @@ RenderResult render_cpu(const CompileResult& model, const RenderOptions& options
     return render_cpu(model, options, whole_image(options), threads);
 }
 
-RenderResult render_cpu(const CompileResult& model, const RenderOptions& picture_options,
+RenderResult render_cpu(const CompileResult& model, const RenderOptions& options,
                         const ImageRegion& region, int threads) {
+    if (!model.ok || !model.program) {
+        throw std::invalid_argument("render_cpu needs a successful compile");
+    }
+    return render_cpu(model, prepare_cpu_field(model, options), options, region, threads);
+}
+
+RenderResult render_cpu(const CompileResult& model, const CpuField& field,
+                        const RenderOptions& picture_options, const ImageRegion& region,
+                        int threads) {
     // Every pass but the colour pass draws the grey picture of the style's grey style.
     const RenderOptions options = grey_pass_options(picture_options);
     if (!model.ok || !model.program) {
@@ -609,7 +606,7 @@ RenderResult render_cpu(const CompileResult& model, const RenderOptions& picture
     Tally tally;
     TileFocus focus;
     const hf::Evaluator prototype =
-        cpu_evaluator(model, options, setup, window, threads, focus, result.stats);
+        cpu_evaluator(model, field, options, setup, window, threads, focus, result.stats);
 
     const TileGrid tiles =
         tile_pass(setup, window, region, prototype, focus, threads, result.stats, tally);

@@ -3,6 +3,7 @@
 // with GLM to read like glsl/render/. It proves the shaders right and is the speed baseline.
 
 #include "hf2glsl/compile.hpp"
+#include "host/cpu_reference/evaluation_choice.hpp"
 #include "host/render/image.hpp"
 #include "host/render/image_region.hpp"
 #include "host/render/render_options.hpp"
@@ -45,5 +46,11 @@ RenderResult render_cpu(const CompileResult& model, const RenderOptions& options
 /// std::runtime_error (the reason in a sentence) when it is Tape and the model has no tape.
 RenderResult render_cpu(const CompileResult& model, const RenderOptions& options,
                         const ImageRegion& region, int threads = 0);
+
+/// render_cpu on `field` (prepare_cpu_field(model, options), made once for the regions of one
+/// picture: the lowering and the timed choice are not repeated per region); options.evaluation
+/// is not read.
+RenderResult render_cpu(const CompileResult& model, const CpuField& field,
+                        const RenderOptions& options, const ImageRegion& region, int threads = 0);
 
 } // namespace hf::render

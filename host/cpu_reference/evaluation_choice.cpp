@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -37,33 +38,66 @@ std::vector<glm::dvec3> sample_points(const Bbox& box) {
     return points;
 }
 
-/// Seconds `f` takes for the points.
-double seconds_for(hf::Evaluator& f, const std::vector<glm::dvec3>& points) {
+/// Seconds `f` takes for the points; infinity once they pass `limit`.
+double seconds_for(hf::Evaluator& f, const std::vector<glm::dvec3>& points, double limit) {
     const Clock::time_point start = Clock::now();
     for (const glm::dvec3& p : points) {
         f.value(p);
+        if (std::chrono::duration<double>(Clock::now() - start).count() > limit) {
+            return std::numeric_limits<double>::infinity();
+        }
     }
     return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-} // namespace
-
-Evaluation choose_cpu_evaluation(const CompileResult& model, const RenderOptions& options) {
-    tape::LowerResult lowered = tape::lower(*model.program, options.params);
-    if (!lowered.tape) {
-        return Evaluation::Tree;
-    }
+/// Whether the tape's point evaluator is not slower than the tree's on the sample points.
+bool tape_is_faster(const CompileResult& model, const RenderOptions& options,
+                    const std::shared_ptr<const tape::Tape>& tape) {
     hf::Evaluator tree(model.program, options.params);
     hf::Evaluator taped(model.program, options.params);
-    taped.use_tape(std::make_shared<const tape::Tape>(std::move(*lowered.tape)));
+    taped.use_tape(tape);
     const std::vector<glm::dvec3> points = sample_points(options.bbox);
     double best_tree = std::numeric_limits<double>::infinity();
     double best_tape = std::numeric_limits<double>::infinity();
     for (int round = 0; round < k_rounds; ++round) {
-        best_tree = std::min(best_tree, seconds_for(tree, points));
-        best_tape = std::min(best_tape, seconds_for(taped, points));
+        best_tape = std::min(best_tape, seconds_for(taped, points, best_tape));
+        // A round of the tree slower than the best of the tape cannot make it the choice:
+        // cut short (the text model's tree takes 26 ms a round).
+        best_tree = std::min(best_tree, seconds_for(tree, points, best_tape));
     }
-    return best_tape <= best_tree ? Evaluation::Tape : Evaluation::Tree;
+    return best_tape <= best_tree;
+}
+
+} // namespace
+
+CpuField prepare_cpu_field(const CompileResult& model, const RenderOptions& options) {
+    if (options.evaluation == Evaluation::Glsl) {
+        throw std::invalid_argument("the cpu back end evaluates the tape or the tree, not GLSL");
+    }
+    CpuField field;
+    if (options.evaluation == Evaluation::Tree) {
+        return field;
+    }
+    tape::LowerResult lowered = tape::lower(*model.program, options.params);
+    if (!lowered.tape) {
+        if (options.evaluation == Evaluation::Tape) {
+            throw std::runtime_error("the model cannot be evaluated as a tape: " + lowered.reason);
+        }
+        return field;
+    }
+    auto tape = std::make_shared<const tape::Tape>(std::move(*lowered.tape));
+    if (options.evaluation == Evaluation::Automatic && !tape_is_faster(model, options, tape)) {
+        return field;
+    }
+    field.evaluation = Evaluation::Tape;
+    field.tape = std::move(tape);
+    return field;
+}
+
+Evaluation choose_cpu_evaluation(const CompileResult& model, const RenderOptions& options) {
+    RenderOptions automatic = options;
+    automatic.evaluation = Evaluation::Automatic;
+    return prepare_cpu_field(model, automatic).evaluation;
 }
 
 } // namespace hf::render

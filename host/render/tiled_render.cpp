@@ -1,12 +1,14 @@
 #include "host/render/tiled_render.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "host/cpu_reference/cpu_renderer.hpp"
 #include "host/cpu_reference/evaluation_choice.hpp"
 #include "host/render/colour.hpp"
 #include "host/render/image_region.hpp"
 #include "host/render/renderer.hpp"
+#include "host/render/stopwatch.hpp"
 
 namespace hf::render {
 
@@ -103,23 +105,29 @@ std::optional<TiledResult> render_tiled(const CompileResult& model, const Render
     }
     const int channels = colour_channels(model, options.style);
     if (backend == Backend::Cpu) {
-        // Chosen once, not per tile.
-        RenderOptions chosen = options;
-        if (chosen.evaluation == Evaluation::Automatic) {
-            chosen.evaluation = choose_cpu_evaluation(model, options);
+        // Lowered and chosen once, not per tile.
+        Clock::time_point start = Clock::now();
+        CpuField field;
+        try {
+            field = prepare_cpu_field(model, options);
+        } catch (const std::runtime_error& refused) {
+            error = refused.what();
+            return std::nullopt;
         }
+        TiledResult result;
+        result.stats.pass_ms = {{"field", milliseconds_since(start)}};
         return draw_tiles(
             options, tile_size, channels, output,
             [&](const ImageRegion& region,
                 std::string& region_error) -> std::optional<RenderResult> {
                 try {
-                    return render_cpu(model, chosen, region);
-                } catch (const std::runtime_error& refused) {
-                    region_error = refused.what();
+                    return render_cpu(model, field, options, region);
+                } catch (const std::runtime_error& failed) {
+                    region_error = failed.what();
                     return std::nullopt;
                 }
             },
-            TiledResult{}, error);
+            std::move(result), error);
     }
     std::optional<GpuSession> session = open_gpu_session(model, gl, options, error);
     if (!session) {
