@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "hf2glsl/checker.hpp"
@@ -20,6 +21,20 @@ namespace {
 
 // Largest model file read (a bigger one is refused before it is parsed).
 constexpr std::streamoff k_max_source_bytes = 64 << 20;
+
+/// glslang's complaint about the emitted model GLSL `glsl` in a fragment shader that calls it, as
+/// the internal error to report; nothing when it compiles.
+std::optional<std::string> glsl_complaint(const std::string& glsl) {
+    const GlslCheck validation = validate_glsl_fragment(
+        "#version 450\n" + glsl +
+        "\nout vec4 hf_color;\nvoid main() { hf_color = vec4(hf_model(vec3(0.0)), "
+        "hf_model_interval(vec3(-1.0), vec3(1.0)), 0.0); }\n");
+    if (validation.ok) {
+        return std::nullopt;
+    }
+    return "internal error: the generated GLSL does not compile (please report this model):\n" +
+           validation.log;
+}
 
 /// Whether a "-- params:" value is the word "none" (any case).
 bool is_none(std::string text) {
@@ -143,22 +158,16 @@ CompileResult compile(const SourceFile& source, const CompileOptions& options) {
             result.glsl = std::move(glsl.text);
             result.glsl_line_offsets = std::move(glsl.line_offsets);
             if (options.validate_glsl) {
-                const GlslCheck validation = validate_glsl_fragment(
-                    "#version 450\n" + result.glsl +
-                    "\nout vec4 hf_color;\nvoid main() { hf_color = vec4(hf_model(vec3(0.0)), "
-                    "hf_model_interval(vec3(-1.0), vec3(1.0)), 0.0); }\n");
-                if (!validation.ok) {
-                    sink.error(0, "internal error: the generated GLSL does not compile "
-                                  "(please report this model):\n" + validation.log);
+                if (std::optional<std::string> complaint = glsl_complaint(result.glsl)) {
+                    sink.error(0, std::move(*complaint));
                 }
             }
         }
     }
     result.diagnostics = sink.diagnostics();
     if (sink.dropped_errors() > 0) {
-        result.diagnostics.push_back({Severity::Note, 0,
-                                      std::to_string(sink.dropped_errors()) +
-                                          " more errors not shown"});
+        result.diagnostics.push_back(
+            {Severity::Note, 0, std::to_string(sink.dropped_errors()) + " more errors not shown"});
     }
     result.ok = !sink.has_errors();
     if (result.ok) {
@@ -168,6 +177,22 @@ CompileResult compile(const SourceFile& source, const CompileOptions& options) {
         result.glsl_line_offsets.clear();
     }
     return result;
+}
+
+bool validate_compiled_glsl(CompileResult& result) {
+    if (!result.ok) {
+        return false;
+    }
+    std::optional<std::string> complaint = glsl_complaint(result.glsl);
+    if (!complaint) {
+        return true;
+    }
+    result.diagnostics.push_back({Severity::Error, 0, std::move(*complaint)});
+    result.ok = false;
+    result.program.reset();
+    result.glsl.clear();
+    result.glsl_line_offsets.clear();
+    return false;
 }
 
 } // namespace hf

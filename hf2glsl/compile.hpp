@@ -45,6 +45,11 @@ struct CompileResult {
 /// Lex, parse, check and (optionally) emit GLSL for `source`.
 CompileResult compile(const SourceFile& source, const CompileOptions& options);
 
+/// The glslang check that compile() makes with CompileOptions::validate_glsl, for a result
+/// compiled without it (whose GLSL turns out to be needed): on failure the internal error is
+/// added to result.diagnostics, result.ok becomes false and false is returned.
+bool validate_compiled_glsl(CompileResult& result);
+
 /// Reads a model file; on failure returns nullopt and sets `error` to a plain sentence.
 std::optional<SourceFile> read_source_file(const std::string& path, std::string& error);
 

@@ -33,6 +33,7 @@ target_include_directories(hfsketch_render_core SYSTEM PRIVATE ${HFSKETCH_STB_IN
 # The GPU renderer (glsl/render/ in OpenGL 4.5 core), the headless front door that picks a
 # context (EGL, OSMesa) or the CPU reference, and the SVG output.
 add_library(hfsketch_renderer STATIC
+    backend_choice.cpp
     gpu_renderer.cpp
     gpu_renderer_tape.cpp
     renderer.cpp

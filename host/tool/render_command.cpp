@@ -11,6 +11,7 @@
 
 #include "hf2glsl/atomic_write.hpp"
 #include "hf2glsl/compile.hpp"
+#include "host/render/backend_choice.hpp"
 #include "host/render/png_rows.hpp"
 #include "host/render/renderer.hpp"
 #include "host/render/svg.hpp"
@@ -81,8 +82,11 @@ CLI::App* add_render_command(CLI::App& app, RenderArguments& arguments) {
     add_render_options(*render, arguments);
     render
         ->add_option("--backend", arguments.backend,
-                     "gpu (OpenGL 4.5 shaders) or cpu (the reference renderer on every core: the "
-                     "tape or the tree evaluator, --eval)")
+                     "gpu (OpenGL 4.5 shaders), cpu (the reference renderer on every core: the "
+                     "tape or the tree evaluator, --eval) or auto: the gpu, but the cpu where the "
+                     "GL is a software rasteriser (llvmpipe) and the model's GLSL is over 256 KiB "
+                     "(minutes of shader compile there); --eval tree means the cpu, --eval glsl "
+                     "the gpu; --verbose says which and why")
         ->capture_default_str();
     render
         ->add_option("--gl", arguments.gl,
@@ -136,14 +140,18 @@ CLI::App* add_render_command(CLI::App& app, RenderArguments& arguments) {
 }
 
 int run_render(const RenderArguments& arguments) {
-    if (arguments.backend != "gpu" && arguments.backend != "cpu") {
-        return fail("unknown --backend '" + arguments.backend + "' (gpu or cpu)", k_exit_usage);
+    if (arguments.backend != "gpu" && arguments.backend != "cpu" && arguments.backend != "auto") {
+        return fail("unknown --backend '" + arguments.backend + "' (gpu, cpu or auto)",
+                    k_exit_usage);
     }
     if (arguments.gl != "egl" && arguments.gl != "osmesa") {
         return fail("unknown --gl '" + arguments.gl + "' (egl or osmesa)", k_exit_usage);
     }
-    const render::Backend backend =
-        arguments.backend == "gpu" ? render::Backend::Gpu : render::Backend::Cpu;
+    // With auto: nullopt until the model's GLSL is known, unless --eval decides.
+    std::optional<render::Backend> backend;
+    if (arguments.backend != "auto") {
+        backend = arguments.backend == "gpu" ? render::Backend::Gpu : render::Backend::Cpu;
+    }
     render::GlChoice gl(arguments.gl == "egl" ? render::GlApi::Egl : render::GlApi::Osmesa);
     try {
         const GlDeviceChoice device = parse_gl_device(arguments.gl_device);
@@ -162,6 +170,11 @@ int run_render(const RenderArguments& arguments) {
         }
         // Every option that does not depend on the model, before any work.
         const render::RenderOptions checked = make_render_options(arguments, ModelInfo{});
+        if (!backend && checked.evaluation == render::Evaluation::Tree) {
+            backend = render::Backend::Cpu;
+        } else if (!backend && checked.evaluation == render::Evaluation::Glsl) {
+            backend = render::Backend::Gpu;
+        }
         if (backend == render::Backend::Gpu && checked.evaluation == render::Evaluation::Tree) {
             return fail("--eval tree needs --backend cpu (the gpu back end evaluates glsl or "
                         "tape)",
@@ -211,8 +224,22 @@ int run_render(const RenderArguments& arguments) {
     }
     CompileOptions compile_options;
     compile_options.object = arguments.object;
-    compile_options.emit_glsl = backend == render::Backend::Gpu;
-    const CompileResult model = compile(*source, compile_options);
+    compile_options.emit_glsl = backend != render::Backend::Cpu;
+    // With auto the GLSL is checked once the gpu is chosen: glslang takes 0.5 s over the
+    // corpus's text model, which then goes to the cpu.
+    compile_options.validate_glsl = backend.has_value();
+    CompileResult model = compile(*source, compile_options);
+    std::string backend_reason;
+    bool backend_probed = false;
+    if (!backend && model.ok) {
+        render::BackendChoice choice = render::choose_backend(model, gl);
+        backend = choice.backend;
+        backend_reason = std::move(choice.reason);
+        backend_probed = choice.probed;
+        if (*backend == render::Backend::Gpu) {
+            validate_compiled_glsl(model);
+        }
+    }
     std::cerr << format_diagnostics(*source, model.diagnostics);
     if (!model.ok) {
         return k_exit_failed;
@@ -262,7 +289,7 @@ int run_render(const RenderArguments& arguments) {
         tiled_output.keep_svg_parts = !svg.empty();
         std::optional<render::TiledResult> result;
         try {
-            result = render::render_tiled(model, options, backend, gl, arguments.tile_size,
+            result = render::render_tiled(model, options, *backend, gl, arguments.tile_size,
                                           tiled_output, error);
         } catch (const std::bad_alloc&) {
             return failed("not enough memory to render the " + std::to_string(options.width) + "x" +
@@ -276,6 +303,11 @@ int run_render(const RenderArguments& arguments) {
             return failed(error);
         }
         if (frame == range->first) {
+            // The gpu is what a user expects; the cpu is said (the gpu where it asked the GL).
+            if (arguments.verbose && !backend_reason.empty() &&
+                (*backend == render::Backend::Cpu || backend_probed)) {
+                progress.message("hfsketch render: --backend auto: " + backend_reason);
+            }
             say_gl(result->gl, arguments.verbose, progress);
         }
         // The SVG first: when the PNG then fails, the SVG is removed again if it is new.
@@ -295,8 +327,9 @@ int run_render(const RenderArguments& arguments) {
             return failed(error);
         }
         if (arguments.stats) {
-            progress.message(stats_json(result->stats, result->gl, arguments.backend, result->tiles,
-                                        peak_rss_mib()));
+            progress.message(stats_json(result->stats, result->gl,
+                                        *backend == render::Backend::Gpu ? "gpu" : "cpu",
+                                        result->tiles, peak_rss_mib()));
         }
         progress.frame_done();
     }

@@ -16,7 +16,7 @@ struct RenderArguments : RenderOptionArguments {
     std::string model;
     std::string output;
     std::string svg;
-    std::string backend = "gpu";
+    std::string backend = "auto";
     std::string gl = "egl";
     /// --gl-device as typed: empty (not given), "list" or a device number.
     std::string gl_device;

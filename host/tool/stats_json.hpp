@@ -7,7 +7,7 @@
 
 namespace hf::tool {
 
-/// One JSON object on one line (no newline): `backend` (as typed: gpu or cpu), the counters of
+/// One JSON object on one line (no newline): `backend` (the one that drew: gpu or cpu), the counters of
 /// `stats`, "tiles" (how many the picture was drawn in), "peak_rss_mib" (the process's peak
 /// resident memory so far, MiB), "ms" with each pass's milliseconds in pass order, and "gl",
 /// the GL the render ran on (backend, vendor, renderer, version), null on the CPU.

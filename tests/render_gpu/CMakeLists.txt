@@ -1,7 +1,8 @@
 # GPU renderer tests through Mesa's software GL (EGL surfaceless / llvmpipe, OSMesa):
 # render_gpu_test compares every style on every project model with the CPU reference and tests
 # the GpuRenderer itself; hfsketch_cli checks the command end to end.
-add_executable(render_gpu_test gpu_vs_cpu_test.cpp gpu_renderer_test.cpp lines_test.cpp
+add_executable(render_gpu_test backend_choice_test.cpp gpu_vs_cpu_test.cpp gpu_renderer_test.cpp
+    lines_test.cpp
     hatching_test.cpp face_on_test.cpp swim_test.cpp resumed_blocks_test.cpp svg_lines_test.cpp
     region_render_gpu_test.cpp colour_test.cpp colour_strokes_test.cpp watercolour_test.cpp)
 target_link_libraries(render_gpu_test

@@ -140,6 +140,36 @@ fi
     2> "$work/cpu_verbose.err"
 check "--verbose on the cpu says there is no GL" \
     test "$(cat "$work/cpu_verbose.err")" = "hfsketch render: the CPU reference, no GL"
+# --backend auto (the default): 6,000 statements make over 256 KiB of GLSL, which a software
+# rasteriser would compile for minutes: the cpu draws it there, the gpu elsewhere.
+large=$work/large.hf
+{
+    echo "large(x[3], a[1])"
+    echo "{"
+    echo "  f = -1;"
+    for i in $(seq 1 6000); do
+        echo "  f = max(f, 0.3 - abs(x[1] - $i * 0.0001) - abs(x[2]) - abs(x[3]));"
+    done
+    echo "  large = f;"
+    echo "}"
+} > "$large"
+"$hfsketch" render "$large" -o "$work/large.png" --size 16x16 --stats --verbose \
+    2> "$work/large.err"
+check "a 6,000-statement model renders with --backend auto" \
+    test "$(png_size "$work/large.png")" = "16 16"
+if grep -q 'llvmpipe\|softpipe' "$work/default.err"; then
+    check "on a software rasteriser it is drawn on the cpu" grep -q '^{"backend":"cpu"' \
+        "$work/large.err"
+    check "--verbose says why" grep -Eq \
+        "^hfsketch render: --backend auto: the cpu: the model's GLSL is [0-9]+ KiB, which llvmpipe .* would take minutes to compile \(--backend gpu to insist\)$" \
+        "$work/large.err"
+else
+    check "on a hardware GL it is drawn on the gpu" grep -q '^{"backend":"gpu"' "$work/large.err"
+fi
+"$hfsketch" render "$large" -o "$work/large_tree.png" --size 16x16 --eval tree --stats \
+    2> "$work/large_tree.err"
+check "--eval tree with --backend auto draws on the cpu" grep -q '^{"backend":"cpu"' \
+    "$work/large_tree.err"
 "$hfsketch" render "$sphere" -o "$work/turn.png" --svg "$work/turn.svg" --size 24x24 \
     --turntable 3 --crosshatch --stroke-anchor surface 2> "$work/turn.err"
 check "--turntable 3 exits 0" test $? -eq 0
@@ -436,12 +466,15 @@ check "--eval tape says so in --stats" grep -q '"evaluation":"tape"' "$work/tape
 expect_failure "--eval tape on a model without a tape" 1 \
     "^hfsketch render: the model cannot be evaluated as a tape: a while loop whose condition depends on the point \(line 4\)$" \
     "$work/endless.hf" -o "$work/keep.png" --svg "$work/new.svg" --eval tape
+expect_failure "an unknown back end" 2 \
+    "^hfsketch render: unknown --backend 'vulkan' \(gpu, cpu or auto\)$" \
+    "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --backend vulkan
 expect_failure "an unknown evaluation" 2 \
     "^hfsketch render: unknown --eval 'jit' \(one of glsl, tape, tree\)$" \
     "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --eval jit
 expect_failure "--eval tree on the gpu" 2 \
     "^hfsketch render: --eval tree needs --backend cpu \(the gpu back end evaluates glsl or tape\)$" \
-    "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --eval tree
+    "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --eval tree --backend gpu
 expect_failure "--eval glsl on the cpu" 2 \
     "^hfsketch render: --eval glsl needs --backend gpu \(the cpu back end evaluates tape or tree\)$" \
     "$sphere" -o "$work/keep.png" --svg "$work/new.svg" --eval glsl --backend cpu
