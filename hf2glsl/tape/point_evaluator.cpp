@@ -189,6 +189,37 @@ inline double set_intersection(double f1, double f2) {
     return k_nan;
 }
 
+/// One instruction of PointEvaluator::values over its lanes: compute() of one operation, whose
+/// switch the constant `op` folds away, so the lanes share one dispatch (the values are
+/// compute()'s, bit for bit).
+template <Op op>
+[[gnu::always_inline]] inline void
+run_lanes(double constant, std::span<const glm::dvec3> points, double* row, const double* a,
+          const double* b, const double* c, const double* guard, std::span<bool> failed) {
+    const std::size_t lanes = points.size();
+    if constexpr (op == Op::X) {
+        for (std::size_t l = 0; l < lanes; ++l) {
+            row[l] = points[l].x;
+        }
+    } else if constexpr (op == Op::Y) {
+        for (std::size_t l = 0; l < lanes; ++l) {
+            row[l] = points[l].y;
+        }
+    } else if constexpr (op == Op::Z) {
+        for (std::size_t l = 0; l < lanes; ++l) {
+            row[l] = points[l].z;
+        }
+    } else {
+        for (std::size_t l = 0; l < lanes; ++l) {
+            const char* error = nullptr;
+            row[l] = compute(op, constant, a[l], b[l], c[l], error);
+            if (error != nullptr) [[unlikely]] {
+                failed[l] = failed[l] || truthy(guard[l]);
+            }
+        }
+    }
+}
+
 } // namespace
 
 double apply(Op op, double constant, double a, double b, double c, const char*& error) {
@@ -273,29 +304,12 @@ void PointEvaluator::values(std::span<const glm::dvec3> points, std::span<double
         const double* const c = r + in.c * k_batch;
         const double* const guard = r + in.guard * k_batch;
         switch (in.op) {
-        case Op::X:
-            for (std::size_t l = 0; l < lanes; ++l) {
-                row[l] = points[l].x;
-            }
-            break;
-        case Op::Y:
-            for (std::size_t l = 0; l < lanes; ++l) {
-                row[l] = points[l].y;
-            }
-            break;
-        case Op::Z:
-            for (std::size_t l = 0; l < lanes; ++l) {
-                row[l] = points[l].z;
-            }
-            break;
-        default:
-            for (std::size_t l = 0; l < lanes; ++l) {
-                const char* error = nullptr;
-                row[l] = compute(in.op, in.constant, a[l], b[l], c[l], error);
-                if (error != nullptr) [[unlikely]] {
-                    failed[l] = failed[l] || truthy(guard[l]);
-                }
-            }
+#define HF_TAPE_LANES(name, spelling, operands, fails)                                             \
+    case Op::name:                                                                                 \
+        run_lanes<Op::name>(in.constant, points, row, a, b, c, guard, failed);                     \
+        break;
+            HF_TAPE_OPS(HF_TAPE_LANES)
+#undef HF_TAPE_LANES
         }
     }
     const double* const field = r + tape_.field * k_batch;
