@@ -33,6 +33,7 @@ inline bench::ModelRow model_row(bool paper_found) {
     style.command_warm_ms = 700;
     style.commands_warm = {700};
     style.cpu_ms_scaled = 400;
+    style.cpu_evaluation = "tape";
     style.paper_frame_ms = 60;
     style.paper_measured = true;
     style.paper_counts = {40, 0, 0.5};

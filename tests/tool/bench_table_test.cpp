@@ -27,7 +27,7 @@ TEST(BenchTable, HasAHeaderAndARowPerModelAndStyle) {
     EXPECT_EQ(line_of(text, 1),
               "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
     EXPECT_EQ(line_of(text, 2), "| sphere | strokes | 20.0 | 12.0 | 9.6 | 4.3 | 900 | 1800 / 700 "
-                                "| 400 | 10 | 60 | 30.0 / 15.0 | 2.0 | 3.0 | 20.0 |");
+                                "| 400 tape | 10 | 60 | 30.0 / 15.0 | 2.0 | 3.0 | 20.0 |");
     EXPECT_EQ(line_of(text, 3), "");
     EXPECT_EQ(line_of(text, 4).rfind("GPU frame: median of 5 frames after 1 warm-up", 0), 0u);
 }
@@ -39,9 +39,9 @@ TEST(BenchTable, MarksAnEstimateAndWhatWasNotFound) {
     capped.search_capped = true;
     const std::string text = bench::table({estimated, capped}, BenchArguments{});
     EXPECT_EQ(line_of(text, 2), "| sphere | strokes | 20.0 | 12.0 | 9.6 | 4.3 | 900 | 1800 / 700 "
-                                "| 400 | 10 | 60 (est.) | 30.0 / 15.0 | 2.0 | 3.0 | 20.0 |");
+                                "| 400 tape | 10 | 60 (est.) | 30.0 / 15.0 | 2.0 | 3.0 | 20.0 |");
     EXPECT_EQ(line_of(text, 3), "| sphere | strokes | 20.0 | 12.0 | 9.6 | 4.3 | 900 | 1800 / 700 "
-                                "| 400 | capped | - | - | - | - | 20.0 |");
+                                "| 400 tape | capped | - | - | - | - | 20.0 |");
 }
 
 TEST(BenchTable, TargetsSayMetOrMissedByHowMuch) {

@@ -89,6 +89,7 @@ TEST(BenchJson, ModelHasItsMembersInOrder) {
     EXPECT_EQ(keys(style["pass_ms_median"]),
               (std::vector<std::string>{"tiles", "pixels", "strokes"}));
     EXPECT_EQ(style["paper"]["frame_measured"], true);
+    EXPECT_EQ(style["cpu_reference"]["evaluation"], "tape");
     EXPECT_EQ(style["ratios"]["paper_evaluations_over_ours_at_search_size"], 2.0);
     EXPECT_EQ(style["ratios"]["paper_frame_over_ours"], 3.0);
     EXPECT_EQ(style["ratios"]["cpu_over_gpu"], 20.0);

@@ -110,6 +110,7 @@ StyleRow run_style(const BenchArguments& arguments, render::GpuRenderer& rendere
     result.cpu_ms_scaled =
         result.cpu_ms * full_pixels / (static_cast<double>(cpu.width) * cpu.height);
     result.cpu_counts = counts_of(cpu_result);
+    result.cpu_evaluation = cpu_result.stats.evaluation;
 
     // The whole command, as a user runs it.
     time_commands(arguments, row.path, style, result);

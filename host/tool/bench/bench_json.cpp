@@ -67,6 +67,7 @@ Json style_json(const ModelRow& row, const StyleRow& style) {
             {"cpu_reference",
              {{"ms", json_number(style.cpu_ms)},
               {"ms_scaled_to_full_size", json_number(style.cpu_ms_scaled)},
+              {"evaluation", style.cpu_evaluation},
               {"counts", counts_json(style.cpu_counts)}}},
             {"paper", paper_json},
             {"ratios", ratios}};

@@ -40,6 +40,8 @@ struct StyleRow {
     double cpu_ms = 0;
     double cpu_ms_scaled = 0;
     Counts cpu_counts;
+    /// What the CPU reference evaluated: "tape" or "tree" (its timed choice).
+    std::string cpu_evaluation;
     /// The paper's marching at L* (when found): frame ms at the full size, measured or scaled
     /// from the search size, and its counts.
     bool paper_measured = false;

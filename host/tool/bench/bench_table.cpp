@@ -55,8 +55,9 @@ std::string table(const std::vector<ModelRow>& rows, const BenchArguments& argum
                 << number(style.counts.points_per_pixel, 1) << " | "
                 << number(style.counts.intervals_per_pixel, 1) << " | " << number(row.compile_ms, 0)
                 << " | " << number(style.command_ms, 0) << " / " << number(style.command_warm_ms, 0)
-                << " | " << number(style.cpu_ms_scaled, 0) << " | " << lipschitz_text(row) << " | "
-                << paper_frame << " | "
+                << " | " << number(style.cpu_ms_scaled, 0)
+                << (style.cpu_evaluation.empty() ? "" : " " + style.cpu_evaluation) << " | "
+                << lipschitz_text(row) << " | " << paper_frame << " | "
                 << (paper ? number(paper_search_evaluations(row), 1) + " / " +
                                 number(our_search_evaluations(row), 1)
                           : "-")
@@ -79,7 +80,7 @@ std::string table(const std::vector<ModelRow>& rows, const BenchArguments& argum
            "off. command: the whole `hfsketch render MODEL -o OUT.png --style S` (median of "
         << arguments.command_runs
         << "), cold: the shader cache off, warm: on and filled by a run before. CPU ref: the "
-           "CPU reference (interval marching) at "
+           "CPU reference (interval marching, on the evaluator it chose: tape or tree) at "
         << arguments.cpu_size << "x" << arguments.cpu_size
         << ", scaled by the pixel count. paper L: the smallest Lipschitz value of the list whose "
            "hit mask agrees with the dense reference at "
