@@ -22,7 +22,11 @@ source "$(dirname "${BASH_SOURCE[0]}")/xvfb_harness.sh"
 viewer_window() {
     xwininfo -root -tree 2> /dev/null | awk '/"hfsketch view/ { print $1; exit }'
 }
-window_title() { xprop -id "$1" WM_NAME 2> /dev/null | sed 's/^[^"]*"//; s/"$//'; }
+# Without a window id xprop and xwininfo wait for a click on a window: never called so.
+window_title() {
+    [ -n "$1" ] || return 0
+    xprop -id "$1" WM_NAME 2> /dev/null | sed 's/^[^"]*"//; s/"$//'
+}
 title_has() { window_title "$1" | grep -qF -- "$2"; }
 title_lacks() { ! window_title "$1" | grep -qF -- "$2"; }
 
@@ -223,7 +227,7 @@ if [ "$have_x_tools" = yes ]; then
     wait_for "the title shows the frame time" title_has "$window" " ms"
     check "the title shows the style and its settings" title_has "$window" \
         "hfsketch view: sphere.hf | strokes | view 0,0 | threshold 0.20 | variation 10 | seed 1 | stroke 8 px | "
-    read -r x0 y0 <<< "$(xwininfo -id "$window" |
+    read -r x0 y0 <<< "$([ -n "$window" ] && xwininfo -id "$window" |
         awk '/Absolute upper-left X/ { x = $NF } /Absolute upper-left Y/ { y = $NF } END { print x, y }')"
     "$fake_input" move $((x0 + 80)) $((y0 + 60)) key 1
     wait_for "key 1 selects shaded" title_has "$window" "| shaded |"
