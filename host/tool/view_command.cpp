@@ -1,6 +1,7 @@
 #include "host/tool/view_command.hpp"
 
 #include <iostream>
+#include <optional>
 
 #ifdef HFSKETCH_HAVE_GLFW
 #include "host/viewer/viewer.hpp"
@@ -35,6 +36,13 @@ CLI::App* add_view_command(CLI::App& app, ViewArguments& arguments) {
                      "HyperFun model file (.hf), reloaded when it changes")
         ->required();
     add_render_options(*view, arguments);
+    view->add_option("--backend", arguments.backend,
+                     "gpu (the GPU renderer in the window's GL), cpu (the CPU reference on every "
+                     "core, each picture uploaded: no shader compile, for a model too large for a "
+                     "software rasteriser) or auto: the gpu, but the cpu where the window's GL is "
+                     "a software rasteriser (llvmpipe) and the model's GLSL is over 256 KiB; "
+                     "--eval tree means the cpu, --eval glsl the gpu")
+        ->capture_default_str();
     view->add_option("--screenshot", arguments.screenshot,
                      "PNG file for screenshots (the last of --frames, every --screenshot-every, "
                      "the C and F12 keys); '%d' in the name is replaced by the frame number; "
@@ -56,10 +64,31 @@ CLI::App* add_view_command(CLI::App& app, ViewArguments& arguments) {
 }
 
 int run_view(const ViewArguments& arguments) {
+    if (arguments.backend != "gpu" && arguments.backend != "cpu" && arguments.backend != "auto") {
+        return fail("unknown --backend '" + arguments.backend + "' (gpu, cpu or auto)",
+                    k_exit_usage);
+    }
+    std::optional<render::Backend> backend;
+    if (arguments.backend != "auto") {
+        backend = arguments.backend == "gpu" ? render::Backend::Gpu : render::Backend::Cpu;
+    }
     try {
         // Every option that does not depend on the model, before any work.
-        if (make_render_options(arguments, ModelInfo{}).evaluation == render::Evaluation::Tree) {
-            return fail("--eval tree is the cpu back end's (the viewer evaluates glsl or tape)",
+        const render::Evaluation evaluation =
+            make_render_options(arguments, ModelInfo{}).evaluation;
+        if (!backend && evaluation == render::Evaluation::Tree) {
+            backend = render::Backend::Cpu;
+        } else if (!backend && evaluation == render::Evaluation::Glsl) {
+            backend = render::Backend::Gpu;
+        }
+        if (backend == render::Backend::Gpu && evaluation == render::Evaluation::Tree) {
+            return fail("--eval tree needs --backend cpu (the gpu back end evaluates glsl or "
+                        "tape)",
+                        k_exit_usage);
+        }
+        if (backend == render::Backend::Cpu && evaluation == render::Evaluation::Glsl) {
+            return fail("--eval glsl needs --backend gpu (the cpu back end evaluates tape or "
+                        "tree)",
                         k_exit_usage);
         }
     } catch (const UsageError& e) {
@@ -87,6 +116,7 @@ int run_view(const ViewArguments& arguments) {
     settings.model_options = [&arguments](const ModelInfo& info) {
         return make_render_options(arguments, info);
     };
+    settings.backend = backend;
     settings.screenshot = arguments.screenshot;
     settings.frames = arguments.frames;
     settings.screenshot_every = arguments.screenshot_every;

@@ -14,6 +14,7 @@ namespace hf::tool {
 struct ViewArguments : RenderOptionArguments {
     std::string model;
     std::string screenshot;
+    std::string backend = "auto";
     long long frames = 0;
     long long screenshot_every = 0;
 };

@@ -1,9 +1,12 @@
-# The real-time viewer (`hfsketch view`): a GLFW window that shows the GpuRenderer's picture,
+# The real-time viewer (`hfsketch view`): a GLFW window that shows the GpuRenderer's (or the CPU
+# reference's) picture,
 # mouse and key controls, hot reload of the model file and screenshots. Built when GLFW is
 # found (host/CMakeLists.txt).
 add_library(hfsketch_viewer STATIC
     viewer.cpp
     camera_controls.cpp
+    cpu_pictures.cpp
+    picture_source.cpp
     key_bindings.cpp
     key_overlay.cpp
     key_overlay_geometry.cpp

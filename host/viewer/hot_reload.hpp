@@ -25,8 +25,16 @@ struct ModelLoad {
 /// The model file of one viewer and what was last read from it.
 class ModelWatcher {
   public:
-    /// Watches `path`, compiled with `options` (the object to pick; GLSL is always emitted).
+    /// Watches `path`, compiled with `options` (the object to pick; GLSL is emitted unless
+    /// set_glsl says otherwise).
     ModelWatcher(std::string path, CompileOptions options);
+
+    /// Compiles from now on with GLSL emitted or not (the CPU reference's pictures need none),
+    /// and checked by glslang or not.
+    void set_glsl(bool emit, bool validate) {
+        options_.emit_glsl = emit;
+        options_.validate_glsl = validate;
+    }
 
     /// Reads and compiles the file now, and remembers its stamp and text.
     ModelLoad load();

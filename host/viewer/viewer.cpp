@@ -14,11 +14,12 @@
 #include <glm/vec2.hpp>
 
 #include "host/context/glfw_window.hpp"
-#include "host/render/gpu_renderer.hpp"
+#include "host/render/backend_choice.hpp"
 #include "host/viewer/camera_controls.hpp"
 #include "host/viewer/hot_reload.hpp"
 #include "host/viewer/key_bindings.hpp"
 #include "host/viewer/key_overlay.hpp"
+#include "host/viewer/picture_source.hpp"
 #include "host/viewer/presenter.hpp"
 #include "host/viewer/screenshot.hpp"
 #include "host/viewer/window_title.hpp"
@@ -159,11 +160,11 @@ void on_refresh(GLFWwindow* window) { input_of(window).present = true; }
 class Viewer {
   public:
     Viewer(const ViewerSettings& settings, ModelWatcher watcher, render::RenderOptions options,
-           std::unique_ptr<host::GlfwWindow> window, render::GpuRenderer renderer,
-           Presenter presenter, KeyOverlay overlay)
+           std::unique_ptr<host::GlfwWindow> window, render::Backend backend,
+           std::unique_ptr<PictureSource> pictures, Presenter presenter, KeyOverlay overlay)
         : settings_(settings), watcher_(std::move(watcher)), options_(std::move(options)),
           input_(options_, options_.perspective_fov.value_or(k_default_fov)),
-          window_(std::move(window)), renderer_(std::move(renderer)),
+          window_(std::move(window)), backend_(backend), renderer_(std::move(pictures)),
           presenter_(std::move(presenter)), overlay_(std::move(overlay)) {
         title_.model = std::filesystem::path(settings.model_path).filename().string();
     }
@@ -201,13 +202,16 @@ class Viewer {
     render::RenderOptions options_;
     InputState input_;
     std::unique_ptr<host::GlfwWindow> window_;
-    std::optional<render::GpuRenderer> renderer_;
+    render::Backend backend_;
+    std::unique_ptr<PictureSource> renderer_;
     std::optional<Presenter> presenter_;
     std::optional<KeyOverlay> overlay_;
 
     host::PixelSize size_;
     /// Frames shown so far; the frame being made is frame_ after the increment in run().
     long long frame_ = 0;
+    /// The next draw is a half-resolution one: a model just reloaded on the cpu.
+    bool preview_reload_ = false;
     /// Framebuffer pixels per picture pixel of the last draw (2: half resolution).
     int shown_scale_ = 1;
     /// Whether the last draw was in colour (a model with s, a colour style).
@@ -249,15 +253,17 @@ void Viewer::poll_model() {
         render::RenderOptions wanted = options_;
         wanted.params = model_options.params;
         std::string error;
-        std::optional<render::GpuRenderer> renderer =
-            render::GpuRenderer::create_for(window_->gl(), *load->model, wanted, error);
+        std::unique_ptr<PictureSource> renderer =
+            make_picture_source(backend_, window_->gl(), *load->model, wanted, error);
         if (renderer) {
-            renderer_.reset();
-            renderer_.emplace(std::move(*renderer));
+            renderer_ = std::move(renderer);
             options_.bbox = model_options.bbox;
             options_.params = model_options.params;
             title_.error = false;
             input_.redraw = true;
+            // The cpu shows the edit at half resolution first (a quarter of the rays), then
+            // refines it, as while the camera moves.
+            preview_reload_ = backend_ == render::Backend::Cpu;
             std::cerr << "hfsketch view: frame " << frame << ": reloaded " << watcher_.path()
                       << "\n";
             return;
@@ -363,7 +369,9 @@ int Viewer::run() {
             size_ = size;
             input_.redraw = true;
         }
-        const bool preview = !continuous() && input_.camera.moving(glfwGetTime());
+        const bool preview =
+            !continuous() && (input_.camera.moving(glfwGetTime()) || preview_reload_);
+        preview_reload_ = false;
         const bool redraw = continuous() || input_.redraw || (shown_scale_ > 1 && !preview);
         if (!redraw && !input_.present && !input_.screenshot) {
             update_title();
@@ -410,6 +418,11 @@ int Viewer::run() {
 
 int run_viewer(const ViewerSettings& settings) {
     ModelWatcher watcher(settings.model_path, settings.compile);
+    // --backend auto checks the GLSL once the gpu is chosen (glslang takes 0.5 s over a model
+    // that goes to the cpu); the cpu needs none.
+    if (settings.backend != render::Backend::Gpu) {
+        watcher.set_glsl(!settings.backend.has_value(), false);
+    }
     ModelLoad first = watcher.load();
     std::cerr << first.diagnostics;
     if (!first.read_error.empty()) {
@@ -428,8 +441,26 @@ int run_viewer(const ViewerSettings& settings) {
         return k_exit_failed;
     }
     std::cerr << "hfsketch view: " << window->describe() << "\n";
-    std::optional<render::GpuRenderer> renderer =
-        render::GpuRenderer::create_for(window->gl(), *first.model, options, error);
+    render::Backend backend = render::Backend::Gpu;
+    if (settings.backend) {
+        backend = *settings.backend;
+    } else {
+        const render::BackendChoice choice =
+            render::choose_backend(first.model->glsl.size(), window->gl_string(GL_RENDERER));
+        backend = choice.backend;
+        if (backend == render::Backend::Cpu) {
+            std::cerr << "hfsketch view: --backend auto: " << choice.reason << "\n";
+            watcher.set_glsl(false, false);
+        } else {
+            watcher.set_glsl(true, settings.compile.validate_glsl);
+            if (settings.compile.validate_glsl && !validate_compiled_glsl(*first.model)) {
+                std::cerr << "hfsketch view: " << first.model->diagnostics.back().message << "\n";
+                return k_exit_failed;
+            }
+        }
+    }
+    std::unique_ptr<PictureSource> renderer =
+        make_picture_source(backend, window->gl(), *first.model, options, error);
     std::optional<Presenter> presenter;
     std::optional<KeyOverlay> overlay;
     if (renderer) {
@@ -442,8 +473,8 @@ int run_viewer(const ViewerSettings& settings) {
         std::cerr << "hfsketch view: " << error << "\n";
         return k_exit_failed;
     }
-    Viewer viewer(settings, std::move(watcher), std::move(options), std::move(window),
-                  std::move(*renderer), std::move(*presenter), std::move(*overlay));
+    Viewer viewer(settings, std::move(watcher), std::move(options), std::move(window), backend,
+                  std::move(renderer), std::move(*presenter), std::move(*overlay));
     return viewer.run();
 }
 

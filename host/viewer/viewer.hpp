@@ -1,10 +1,12 @@
 #pragma once
-// `hfsketch view`: the real-time viewer. A GLFW window shows the GPU renderer's picture of a
+// `hfsketch view`: the real-time viewer. A GLFW window shows the GPU renderer's (or the CPU
+// reference's, --backend) picture of a
 // model, redrawn when the camera, the style or the model file changes (hot reload); the mouse
 // and keys are camera_controls.hpp and key_bindings.hpp. README.md, "The viewer", is the
 // user's page.
 
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "hf2glsl/compile.hpp"
@@ -25,6 +27,10 @@ struct ViewerSettings {
     /// parameters where the command line gives none); called again after each reload. Must not
     /// throw: the command line is checked before the viewer starts. The size is the window's.
     std::function<render::RenderOptions(const ModelInfo&)> model_options;
+    /// Where the pictures are drawn: the GPU renderer or the CPU reference; none (--backend
+    /// auto): the gpu, but the cpu where the window's GL is a software rasteriser and the
+    /// model's GLSL is over render::k_software_glsl_limit (render::choose_backend).
+    std::optional<render::Backend> backend;
     /// Screenshot file, "%d" replaced by the frame number; empty: k_default_screenshot.
     std::string screenshot;
     /// Draw this many frames, write the last to `screenshot` and exit; 0: run until closed.

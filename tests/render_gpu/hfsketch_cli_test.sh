@@ -143,16 +143,9 @@ check "--verbose on the cpu says there is no GL" \
 # --backend auto (the default): 6,000 statements make over 256 KiB of GLSL, which a software
 # rasteriser would compile for minutes: the cpu draws it there, the gpu elsewhere.
 large=$work/large.hf
-{
-    echo "large(x[3], a[1])"
-    echo "{"
-    echo "  f = -1;"
-    for i in $(seq 1 6000); do
-        echo "  f = max(f, 0.3 - abs(x[1] - $i * 0.0001) - abs(x[2]) - abs(x[3]));"
-    done
-    echo "  large = f;"
-    echo "}"
-} > "$large"
+# shellcheck source=tests/large_model.sh
+source "$(dirname "${BASH_SOURCE[0]}")/../large_model.sh"
+write_large_model "$large"
 "$hfsketch" render "$large" -o "$work/large.png" --size 16x16 --stats --verbose \
     2> "$work/large.err"
 check "a 6,000-statement model renders with --backend auto" \

@@ -75,6 +75,24 @@ same_picture blobs_random "$models/blobs.hf" --style random --size 120x120 --var
 # On the tape interpreter (per-tile tapes; the whole tape with the Lipschitz marching).
 same_picture tape_torus "$models/torus.hf" --eval tape --style strokes --size 128x96 --view 30,20
 same_picture tape_sphere_lipschitz "$sphere" --eval tape --style shaded --size 96x96 --lipschitz 4
+# On the CPU reference (its pictures uploaded), in grey and in colour.
+same_picture cpu_torus "$models/torus.hf" --backend cpu --style strokes --size 128x96 --view 30,20
+same_picture cpu_sphere_brush "$sphere" --backend cpu --style brush --size 96x80
+same_picture cpu_tree_sphere "$sphere" --eval tree --style dither8 --size 96x96
+check "--eval tree draws on the cpu" grep -q "^hfsketch view: 3 frames" \
+    "$work/cpu_tree_sphere.view.err"
+# --backend auto (the default): a model with over 256 KiB of GLSL goes to the cpu on a software
+# rasteriser (llvmpipe would compile it for minutes), and the viewer says so.
+large=$work/large.hf
+# shellcheck source=tests/large_model.sh
+source "$(dirname "${BASH_SOURCE[0]}")/../large_model.sh"
+write_large_model "$large"
+same_picture large_auto "$large" --style shaded --size 64x64
+if grep -q 'llvmpipe\|softpipe' "$work/sphere_shaded.view.err"; then
+    check "the large model is drawn on the cpu, and the viewer says why" grep -Eq \
+        "^hfsketch view: --backend auto: the cpu: the model's GLSL is [0-9]+ KiB" \
+        "$work/large_auto.view.err"
+fi
 check "the viewer prints its GL context" \
     grep -q "^hfsketch view: GLFW .*OpenGL 4\.5" "$work/sphere_shaded.view.err"
 check "the viewer prints the draw times" \
@@ -299,16 +317,21 @@ expect_failure "--eval tape on a model without a tape" 1 \
 check "a model refused with --eval tape leaves no screenshot" test ! -e "$work/never.png"
 expect_failure "an unknown --eval" 2 "^hfsketch view: unknown --eval 'jit' \(one of glsl, tape" \
     "$sphere" --eval jit --frames 1
-expect_failure "--eval tree" 2 \
-    "^hfsketch view: --eval tree is the cpu back end's \(the viewer evaluates glsl or tape\)$" \
-    "$sphere" --eval tree --frames 1
+expect_failure "--eval tree on the gpu" 2 \
+    "^hfsketch view: --eval tree needs --backend cpu \(the gpu back end evaluates glsl or tape\)$" \
+    "$sphere" --eval tree --backend gpu --frames 1
+expect_failure "--eval glsl on the cpu" 2 \
+    "^hfsketch view: --eval glsl needs --backend gpu \(the cpu back end evaluates tape or tree\)$" \
+    "$sphere" --eval glsl --backend cpu --frames 1
+expect_failure "an unknown --backend" 2 "^hfsketch view: unknown --backend 'vulkan' \(gpu, cpu or auto\)$" \
+    "$sphere" --backend vulkan --frames 1
 run_with=(env -u DISPLAY -u WAYLAND_DISPLAY)
 expect_failure "no display" 1 "^hfsketch view: cannot open a window: " "$sphere" --frames 1
 run_with=()
 "$hfsketch" view --help > "$work/help.txt"
 for option in --style --size --bbox --threshold --light --sub-light --variation --seed \
     --marching --eval --lipschitz -a --object --view --perspective --stroke-length \
-    --screenshot --frames --screenshot-every; do
+    --backend --screenshot --frames --screenshot-every; do
     check "--help describes $option" grep -q -- "$option" "$work/help.txt"
 done
 "$hfsketch" render --help > "$work/render_help.txt"
