@@ -161,8 +161,10 @@ bool can_fail(Op op);
 /// Lower-case name ("union"), for dumps and messages.
 const char* op_name(Op op);
 
-/// The tape as text, one instruction a line ("r12 = union r10 r11"), for `hf2glsl --dump-tape`
-/// and test messages.
+/// The tape as text, one instruction a line ("r12 = union r10 r11"), then "field r12", the s
+/// registers ("s[1] r20") and the interval hints ("hint r9 = hfSphere([r0 r1 r2], [0 0 0], 5)":
+/// the result register and the built-in's arguments, an array's in brackets), for `hf2glsl
+/// --dump-tape` and test messages.
 std::string dump(const Tape& tape);
 
 } // namespace hf::tape

@@ -97,9 +97,12 @@ check "--help describes --dump-tape" grep -q -- "--dump-tape" "$work/help.txt"
 # The instructions' order among independent operands follows the order the compiler evaluates a
 # call's arguments in (GCC and clang differ): the operations are compared, not the numbering.
 check "--dump-tape prints the sphere's tape" test \
-    "$(sed -E 's/^r[0-9]+ = //; s/ r[0-9]+//g' "$work/sphere.tape" | sort | tr '\n' ,)" = \
+    "$(grep -v '^hint ' "$work/sphere.tape" | sed -E 's/^r[0-9]+ = //; s/ r[0-9]+//g' | sort | tr '\n' ,)" = \
     "add,add,const 25,field,square,square,square,sub,x,y,z,"
-check "--dump-tape's field is the last instruction" test "$(tail -1 "$work/sphere.tape")" = "field r9"
+check "--dump-tape's field follows the last instruction" \
+    test "$(grep -v '^hint ' "$work/sphere.tape" | tail -1)" = "field r9"
+check "--dump-tape prints the interval hint of the hfSphere call" grep -Eqx \
+    'hint r9 = hfSphere\(\[r[0-9]+ r[0-9]+ r[0-9]+\], \[0 0 0\], 5\)' "$work/sphere.tape"
 printf 'my_model(x[3], a[1]) {\n    i = 0;\n    while x[1] > i loop\n        i = i + 1;\n    endloop;\n    my_model = i;\n}\n' > "$work/loop.hf"
 "$hf2glsl" "$work/loop.hf" --dump-tape > "$work/none.tape" 2> "$work/none.err"
 check "--dump-tape of a model without a tape exits 1" test $? -eq 1

@@ -218,6 +218,27 @@ TEST(TapeLowering, SharesCommonSubexpressionsAndDropsDeadCode) {
                                          "field r3\n");
 }
 
+TEST(TapeLowering, DumpsTheIntervalHints) {
+    const auto program = checked("my_model(x[3], a[1]) { array c[3]; c = [1, 2, 3];\n"
+                                 "my_model = hfSphere(x, c, 0.5); }");
+    const tape::LowerResult lowered = tape::lower(*program, {});
+    ASSERT_TRUE(lowered.tape) << lowered.reason;
+    ASSERT_EQ(lowered.tape->hints.size(), 1u);
+    // x's registers, wherever the lowering put them.
+    std::string x;
+    for (const tape::Op axis : {tape::Op::X, tape::Op::Y, tape::Op::Z}) {
+        for (std::size_t i = 0; i < lowered.tape->instructions.size(); ++i) {
+            if (lowered.tape->instructions[i].op == axis) {
+                x += (x.empty() ? "r" : " r") + std::to_string(i);
+            }
+        }
+    }
+    const std::string dump = tape::dump(*lowered.tape);
+    const std::string hint =
+        "hint r" + std::to_string(lowered.tape->field) + " = hfSphere([" + x + "], [1 2 3], 0.5)\n";
+    EXPECT_NE(dump.find(hint), std::string::npos) << dump;
+}
+
 TEST(TapeLowering, ParametersAreConstants) {
     const auto program = checked("my_model(x[3], a[2]) { my_model = a[1] * x[1] + a[2] * a[2]; }");
     const std::vector<double> params{2.0, 3.0};
