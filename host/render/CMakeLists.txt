@@ -30,9 +30,24 @@ find_package(PNG REQUIRED)
 target_link_libraries(hfsketch_render_core PRIVATE PNG::PNG)
 target_include_directories(hfsketch_render_core SYSTEM PRIVATE ${HFSKETCH_STB_INCLUDE_DIR})
 
-# The GPU renderer (glsl/render/ in OpenGL 4.5 core), the headless front door that picks a
-# context (EGL, OSMesa) or the CPU reference, and the SVG output.
+# The GPU renderer (glsl/render/ in OpenGL 4.5 core; its programs, targets, uniforms, passes and
+# read-back one file each in gpu_passes/), the headless front door that picks a context (EGL,
+# OSMesa) or the CPU reference, and the SVG output.
 add_library(hfsketch_renderer STATIC
+    gpu_passes/programs.cpp
+    gpu_passes/targets.cpp
+    gpu_passes/pass_uniforms.cpp
+    gpu_passes/resumed_draws.cpp
+    gpu_passes/tiles_pass.cpp
+    gpu_passes/megapixels_pass.cpp
+    gpu_passes/pixels_pass.cpp
+    gpu_passes/surface_colour_pass.cpp
+    gpu_passes/strokes_pass.cpp
+    gpu_passes/colour_strokes_pass.cpp
+    gpu_passes/lines_pass.cpp
+    gpu_passes/composite_pass.cpp
+    gpu_passes/colour_pass.cpp
+    gpu_passes/readback.cpp
     gpu_renderer.cpp
     gpu_renderer_tape.cpp
     renderer.cpp

@@ -13,6 +13,8 @@
 #include "hf2glsl/tape/tape.hpp"
 #include "host/gl/float_target.hpp"
 #include "host/gl/gl_object.hpp"
+#include "host/render/gpu_passes/programs.hpp"
+#include "host/render/gpu_passes/targets.hpp"
 #include "host/render/image.hpp"
 #include "host/render/image_region.hpp"
 #include "host/render/render_options.hpp"
@@ -35,7 +37,9 @@ namespace hf::render {
 /// an R32F target. Every target stores the image's top row first; the targets of (a), (b) and
 /// (c) have two RGBA32F attachments each. Passes (a), (b) and (c) are one program
 /// (glsl/render/trace.frag), in which every field evaluation goes through a single hf_model
-/// call and a single hf_model_interval call, so a model is compiled once.
+/// call and a single hf_model_interval call, so a model is compiled once. Each pass is a file of
+/// host/render/gpu_passes/ (passes.hpp), as the CPU reference's are of host/cpu_reference/;
+/// this class owns the programs and targets and calls the passes in order.
 class GpuRenderer {
   public:
     /// Compiles the programs for `model` (a successful compile) with the functions of the
@@ -90,77 +94,32 @@ class GpuRenderer {
 
     /// The picture of the last draw(): an R32F W x H texture of grey bytes 0..255, row 0 at the
     /// top; 0 before the first draw.
-    GLuint image_texture() const { return image_ ? image_->texture() : 0; }
+    GLuint image_texture() const { return targets_.image ? targets_.image->texture() : 0; }
 
     /// Whether pictures in `style` are in colour (RenderResult::colour): the model's object has
     /// s, or the style is a colour style.
     bool picture_in_colour(Style style) const {
-        return model_has_colour_ || is_colour_style(style);
+        return programs_.model_has_colour || is_colour_style(style);
     }
 
     /// The colour picture of the last draw() when it was in colour: an RGBA32F W x H texture,
     /// channels 0..1, row 0 at the top; 0 otherwise.
-    GLuint colour_texture() const { return colour_target_ ? colour_target_->texture() : 0; }
+    GLuint colour_texture() const { return targets_.colour ? targets_.colour->texture() : 0; }
 
     /// Largest image width and height this context can render: the smallest of
     /// GL_MAX_TEXTURE_SIZE, GL_MAX_VIEWPORT_DIMS and k_max_image_size (renderer.hpp).
     int max_image_size() const { return max_image_size_; }
 
   private:
-    GpuRenderer(const host::GlFunctions& gl, host::GlProgram trace, host::GlProgram strokes,
-                std::vector<host::GlProgram> line_stages, host::GlProgram composite,
-                host::GlVertexArray vertex_array, int param_count);
-
-    /// Drops every render target.
-    void release_targets();
+    GpuRenderer(const host::GlFunctions& gl, gpu_passes::GpuPrograms programs);
 
     /// Draws `window` of the image of `options` (whole_image, or a render_window) into the
-    /// targets, as draw() does.
+    /// targets, as draw() does: sets the uniforms, then draws the passes (gpu_passes/passes.hpp)
+    /// in order.
     bool draw_window(const RenderOptions& options, const ImageRegion& window, std::string& error);
 
-    /// (Re)creates the targets for a W x H window with n x n mega-pixels when they differ, and
-    /// the colour target when `colour` asks for it and there is none.
-    bool ensure_targets(int width, int height, int block, bool colour, std::string& error);
-
-    /// Uploads the uniforms of `options` and of the window whose top-left pixel is `origin` to
-    /// every program.
-    void set_uniforms(const RenderOptions& options, const ImageRegion& window) const;
-
-    /// The colour pass's uniforms for a picture of `options` (its own style, not the grey one).
-    void set_colour_uniforms(const RenderOptions& options, const ImageRegion& window) const;
-
-    /// u_a: the model's parameters of `options`, as many as the model has (at least one).
-    std::vector<float> uniform_params(const RenderOptions& options) const;
-
-    /// Draws up to k_max_block_strokes stroke quads per block (stroke.vert) with `program` into
-    /// `target`, blended with GL_MIN, reading the mega-pixel target on units 0 to 2.
-    void draw_strokes(GLuint program, const host::FloatTarget& target) const;
-
-    /// Draws a fullscreen triangle with `program` into `target`.
-    void draw_fullscreen(GLuint program, const host::FloatTarget& target) const;
-
-    /// Draws the mega-pixel or the pixel pass (u_pass set) into `target`, then continues the
-    /// rays llvmpipe's loop limit cut short in further draws while they get further (interval
-    /// and dense marching), from copies of the target's first attachment and of
-    /// `state_attachment` (trace.frag's u_resume_state) in resume_, which the first of them
-    /// makes. Returns the number of draws; 0 with `error` when resume_ cannot be made.
-    int draw_resumed(const RenderOptions& options, const host::FloatTarget& target,
-                     int state_attachment, std::string& error);
-
     const host::GlFunctions* gl_;
-    host::GlProgram trace_;
-    host::GlProgram strokes_;
-    /// The line pass (lines.frag), one program per stage, indexed by its k_stage.
-    std::vector<host::GlProgram> line_stages_;
-    host::GlProgram composite_;
-    /// The surface colour pass (surface_colour.frag): with the model for a model with s, else
-    /// in u_colour; and the colour pass (colour.frag).
-    std::optional<host::GlProgram> surface_colour_;
-    std::optional<host::GlProgram> colour_;
-    /// The colour stroke pass of colour-pencil and brush (stroke.vert, colour_stroke.frag).
-    std::optional<host::GlProgram> colour_strokes_;
-    bool model_has_colour_ = false;
-    host::GlVertexArray vertex_array_;
+    gpu_passes::GpuPrograms programs_;
     /// trace.frag's RayProgress: rays of the last draw still cut short, and rays it got
     /// further.
     host::GlBuffer ray_progress_;
@@ -188,34 +147,9 @@ class GpuRenderer {
     /// Instructions the last window's tiles evaluate, summed over the tiles (RenderStats).
     std::size_t tile_tape_instructions_ = 0;
     long long tape_tiles_ = 0;
-    /// Length of the model's u_a array.
-    int param_count_;
     int max_image_size_ = 0;
-
-    int width_ = 0;
-    int height_ = 0;
-    int block_ = 0;
-    std::optional<host::FloatTarget> tiles_;
-    std::optional<host::FloatTarget> megapixels_;
-    std::optional<host::FloatTarget> pixels_;
-    /// A copy of the first and the state attachment of the pixel or the mega-pixel target,
-    /// which a resumed draw reads (W x H, the mega-pixel target's texels at its top left); made
-    /// by the first resumed draw.
-    std::optional<host::FloatTarget> resume_;
-    std::optional<host::FloatTarget> ink_;
-    /// The line pass's edge flags of every pixel (lines.frag, stage 0).
-    std::optional<host::FloatTarget> edge_flags_;
-    /// Per k_flag_tile_size tile of the image: 1 where a pixel of it has edge flags (lines.frag).
-    std::optional<host::FloatTarget> flag_tiles_;
-    std::optional<host::FloatTarget> line_mask_;
-    std::optional<host::FloatTarget> image_;
-    /// The colour pass's RGBA per pixel (made by the first picture in colour).
-    std::optional<host::FloatTarget> colour_target_;
-    /// The surface colour pass's RGB and hit per pixel (made with colour_target_).
-    std::optional<host::FloatTarget> surface_colour_target_;
-    /// The colour stroke pass's RGB ink per pixel, 1 where no stroke passed (made with
-    /// colour_target_).
-    std::optional<host::FloatTarget> colour_ink_;
+    /// The targets of the last window.
+    gpu_passes::GpuTargets targets_;
     /// Draws of the pixel and of the mega-pixel pass in the last draw().
     int pixel_draws_ = 0;
     int megapixel_draws_ = 0;

@@ -109,7 +109,7 @@ bool GpuRenderer::prepare_tape(const RenderOptions& options, const ImageRegion& 
             return false;
         }
     }
-    const Uniforms uniforms(*gl_, trace_.id());
+    const Uniforms uniforms(*gl_, programs_.trace.id());
     PackedTileTapes packed;
     const std::vector<std::uint32_t>* words = &gpu_tape_->words;
     if (options.marching == Marching::Lipschitz) {

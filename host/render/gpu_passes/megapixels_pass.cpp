@@ -1,0 +1,28 @@
+// (b) The mega-pixel pass (styles dither8, dither4, random, strokes): one ray per n x n block
+// centre into the mega-pixel target, starting from the tiles' bounds.
+
+#include "host/cpu_reference/megapixels.hpp"
+#include "host/render/gpu_passes/passes.hpp"
+#include "host/render/gpu_passes/trace_pass.hpp"
+#include "host/render/uniforms.hpp"
+
+namespace hf::render::gpu_passes {
+
+std::optional<int> draw_megapixels(const Frame& frame, std::string& error) {
+    const host::GlFunctions& gl = frame.gl;
+    const GpuTargets& targets = frame.targets;
+    gl.glBindTextureUnit(1, targets.tiles->texture());
+    if (!uses_megapixels(frame.options.style)) {
+        return 0;
+    }
+    Uniforms(gl, frame.programs.trace.id()).set("u_pass", k_pass_megapixels);
+    gl.glBindTextureUnit(0, targets.pixels->texture());
+    const int draws = draw_resumed(frame, *targets.megapixels, k_megapixel_state_attachment, error);
+    if (draws == 0) {
+        return std::nullopt;
+    }
+    frame.timer.end_pass("megapixels");
+    return draws;
+}
+
+} // namespace hf::render::gpu_passes
