@@ -74,7 +74,7 @@ struct RenderStats {
     /// Always 0 on the CPU.
     long long cut_short = 0;
     /// Draws of the pixel pass: 1, and one more per round of continuing the rays that were cut
-    /// short (GpuRenderer::draw_resumed). Always 1 on the CPU.
+    /// short (gpu_passes/resumed_draws.cpp). Always 1 on the CPU.
     int pixel_draws = 1;
     /// Draws of the mega-pixel pass, likewise (GPU; 0 for the styles without mega-pixels and
     /// on the CPU).

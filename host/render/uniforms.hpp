@@ -1,6 +1,6 @@
 #pragma once
 // Setting one GL program's uniforms by name, for the GPU renderer's passes
-// (gpu_renderer.cpp, gpu_renderer_tape.cpp).
+// (gpu_passes/, gpu_renderer_tape.cpp).
 
 #include <cstdint>
 #include <vector>

@@ -4,7 +4,6 @@
 #include "host/cpu_reference/megapixels.hpp"
 #include "host/render/gpu_passes/passes.hpp"
 #include "host/render/gpu_passes/trace_pass.hpp"
-#include "host/render/uniforms.hpp"
 
 namespace hf::render::gpu_passes {
 
@@ -15,14 +14,9 @@ std::optional<int> draw_megapixels(const Frame& frame, std::string& error) {
     if (!uses_megapixels(frame.options.style)) {
         return 0;
     }
-    Uniforms(gl, frame.programs.trace.id()).set("u_pass", k_pass_megapixels);
     gl.glBindTextureUnit(0, targets.pixels->texture());
-    const int draws = draw_resumed(frame, *targets.megapixels, k_megapixel_state_attachment, error);
-    if (draws == 0) {
-        return std::nullopt;
-    }
-    frame.timer.end_pass("megapixels");
-    return draws;
+    return draw_resumed(frame, k_pass_megapixels, *targets.megapixels, k_megapixel_state_attachment,
+                        "megapixels", error);
 }
 
 } // namespace hf::render::gpu_passes

@@ -61,8 +61,8 @@ struct Frame {
     PassTimer& timer;
 };
 
-/// Uploads the uniforms of `options` and of the window whose top-left pixel is `origin` to
-/// every program but the colour passes' (pass_uniforms.cpp).
+/// Uploads the uniforms of `options` and of `window` (its top-left pixel is u_origin) to every
+/// program but the colour passes' (pass_uniforms.cpp).
 void set_uniforms(const host::GlFunctions& gl, const GpuPrograms& programs,
                   const RenderOptions& options, const ImageRegion& window);
 
@@ -78,13 +78,14 @@ inline void draw_fullscreen(const host::GlFunctions& gl, GLuint program,
     gl.glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
-/// Draws the mega-pixel or the pixel pass (u_pass set) into `target`, then continues the
-/// rays llvmpipe's loop limit cut short in further draws while they get further (interval
-/// and dense marching), from copies of the target's first attachment and of
-/// `state_attachment` (trace.frag's u_resume_state) in the resume target, which the first of
-/// them makes. Returns the number of draws; 0 with `error` when it cannot be made.
-int draw_resumed(const Frame& frame, const host::FloatTarget& target, int state_attachment,
-                 std::string& error);
+/// Draws trace.frag's pass `pass` (u_pass) into `target`, then continues the rays llvmpipe's
+/// loop limit cut short in further draws while they get further (interval and dense marching),
+/// from copies of the target's first attachment and of `state_attachment` (trace.frag's
+/// u_resume_state) in the resume target, which the first of them makes; then ends the pass's
+/// time as `name`. Returns the number of draws; nullopt with `error` when the resume target
+/// cannot be made.
+std::optional<int> draw_resumed(const Frame& frame, int pass, const host::FloatTarget& target,
+                                int state_attachment, const char* name, std::string& error);
 
 /// Draws up to k_max_block_strokes stroke quads per block (stroke.vert) with `program` into
 /// `target`, blended with GL_MIN, reading the mega-pixel target on units 0 to 2.

@@ -17,11 +17,12 @@ constexpr int k_max_resumed_draws = 256;
 
 } // namespace
 
-int draw_resumed(const Frame& frame, const host::FloatTarget& target, int state_attachment,
-                 std::string& error) {
+std::optional<int> draw_resumed(const Frame& frame, int pass, const host::FloatTarget& target,
+                                int state_attachment, const char* name, std::string& error) {
     const host::GlFunctions& gl = frame.gl;
     GpuTargets& targets = frame.targets;
     const Uniforms trace(gl, frame.programs.trace.id());
+    trace.set("u_pass", pass);
     const RayProgress none;
     RayProgress progress;
     int resumed = 0;
@@ -33,7 +34,7 @@ int draw_resumed(const Frame& frame, const host::FloatTarget& target, int state_
                                               k_pixel_channels, error, 2);
                 if (!targets.resume) {
                     error = "cannot make the target of the resumed draws: " + error;
-                    return 0;
+                    return std::nullopt;
                 }
             }
             // The rays cut short go on from their texels (trace.frag reads the copies on units 2
@@ -60,6 +61,7 @@ int draw_resumed(const Frame& frame, const host::FloatTarget& target, int state_
         }
     }
     trace.set("u_resume", 0);
+    frame.timer.end_pass(name);
     return std::min(resumed, k_max_resumed_draws) + 1;
 }
 
