@@ -1,4 +1,4 @@
-// Passes (a) to (c) of the GPU renderer (host/render/gpu_renderer.cpp): one tile or one ray per
+// Passes (a) to (c) of the GPU renderer (host/render/gpu_passes/): one tile or one ray per
 // fragment. Compiled after "#version 450", the model's GLSL (float hf_model(vec3 p),
 // vec2 hf_model_interval(vec3 box_min, vec3 box_max), bool hf_failed) and hash, bayer, camera,
 // lighting, stroke_rules, marching, shading, megapixels, styles and particles.glsl.
@@ -34,7 +34,7 @@ uniform ivec2 u_origin;
 layout(binding = 0) uniform sampler2D u_megapixels;
 layout(binding = 1) uniform sampler2D u_tiles;
 
-// Resumed draws (GpuRenderer::draw_resumed) of the mega-pixel and the pixel pass: with u_resume
+// Resumed draws (gpu_passes/resumed_draws.cpp) of the mega-pixel and pixel pass: with u_resume
 // 1, the pass continues the rays the previous draw cut short, from copies of its first
 // attachment (the counters so far) on unit 2 and of the attachment that holds where a cut-short
 // search goes on (resume_state) on unit 3; every other fragment discards, keeping its texels.
@@ -74,7 +74,7 @@ const int k_phase_done = 6;
 // the bisections and the gradient.
 const int k_max_evaluations = 3 * 4097 + k_top_level + k_bisections + 6;
 
-// 2 (GpuRenderer::set_uniforms): a loop count the compilers cannot see, for loops_intact().
+// 2 (gpu_passes/pass_uniforms.cpp): a loop count the compilers cannot see, for loops_intact().
 uniform int u_loop_probe_count;
 
 // Whether llvmpipe's loop limit (k_status_cut_short) is not yet reached. llvmpipe counts the
