@@ -140,18 +140,11 @@ CLI::App* add_render_command(CLI::App& app, RenderArguments& arguments) {
 }
 
 int run_render(const RenderArguments& arguments) {
-    if (arguments.backend != "gpu" && arguments.backend != "cpu" && arguments.backend != "auto") {
-        return fail("unknown --backend '" + arguments.backend + "' (gpu, cpu or auto)",
-                    k_exit_usage);
-    }
     if (arguments.gl != "egl" && arguments.gl != "osmesa") {
         return fail("unknown --gl '" + arguments.gl + "' (egl or osmesa)", k_exit_usage);
     }
     // With auto: nullopt until the model's GLSL is known, unless --eval decides.
     std::optional<render::Backend> backend;
-    if (arguments.backend != "auto") {
-        backend = arguments.backend == "gpu" ? render::Backend::Gpu : render::Backend::Cpu;
-    }
     render::GlChoice gl(arguments.gl == "egl" ? render::GlApi::Egl : render::GlApi::Osmesa);
     try {
         const GlDeviceChoice device = parse_gl_device(arguments.gl_device);
@@ -169,22 +162,8 @@ int run_render(const RenderArguments& arguments) {
                         k_exit_usage);
         }
         // Every option that does not depend on the model, before any work.
-        const render::RenderOptions checked = make_render_options(arguments, ModelInfo{});
-        if (!backend && checked.evaluation == render::Evaluation::Tree) {
-            backend = render::Backend::Cpu;
-        } else if (!backend && checked.evaluation == render::Evaluation::Glsl) {
-            backend = render::Backend::Gpu;
-        }
-        if (backend == render::Backend::Gpu && checked.evaluation == render::Evaluation::Tree) {
-            return fail("--eval tree needs --backend cpu (the gpu back end evaluates glsl or "
-                        "tape)",
-                        k_exit_usage);
-        }
-        if (backend == render::Backend::Cpu && checked.evaluation == render::Evaluation::Glsl) {
-            return fail("--eval glsl needs --backend gpu (the cpu back end evaluates tape or "
-                        "tree)",
-                        k_exit_usage);
-        }
+        backend = parse_backend(arguments.backend,
+                                make_render_options(arguments, ModelInfo{}).evaluation);
     } catch (const UsageError& e) {
         return fail(e.message, k_exit_usage);
     }

@@ -404,4 +404,25 @@ bool output_writable(const std::string& path, std::string& error) {
     return true;
 }
 
+std::optional<render::Backend> parse_backend(const std::string& backend,
+                                             render::Evaluation evaluation) {
+    if (backend != "gpu" && backend != "cpu" && backend != "auto") {
+        throw UsageError{"unknown --backend '" + backend + "' (gpu, cpu or auto)"};
+    }
+    if (backend == "auto") {
+        return evaluation == render::Evaluation::Tree   ? std::optional(render::Backend::Cpu)
+               : evaluation == render::Evaluation::Glsl ? std::optional(render::Backend::Gpu)
+                                                        : std::nullopt;
+    }
+    if (backend == "gpu" && evaluation == render::Evaluation::Tree) {
+        throw UsageError{"--eval tree needs --backend cpu (the gpu back end evaluates glsl or "
+                         "tape)"};
+    }
+    if (backend == "cpu" && evaluation == render::Evaluation::Glsl) {
+        throw UsageError{"--eval glsl needs --backend gpu (the cpu back end evaluates tape or "
+                         "tree)"};
+    }
+    return backend == "gpu" ? render::Backend::Gpu : render::Backend::Cpu;
+}
+
 } // namespace hf::tool

@@ -4,6 +4,7 @@
 // RenderOptions. Also the check that an output file can be written.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -58,6 +59,13 @@ void add_render_options(CLI::App& command, RenderOptionArguments& arguments);
 /// later call succeeds.
 render::RenderOptions make_render_options(const RenderOptionArguments& arguments,
                                           const ModelInfo& info);
+
+/// `--backend` as typed (gpu, cpu or auto) with the evaluation of --eval: the back end, or
+/// nullopt for auto (chosen once the model is known, render::choose_backend); --eval tree means
+/// the cpu, --eval glsl the gpu. Throws UsageError for an unknown back end or one that does not
+/// evaluate `evaluation`.
+std::optional<render::Backend> parse_backend(const std::string& backend,
+                                             render::Evaluation evaluation);
 
 /// Whether `path` can be written, checked before a long render so that a typo costs no time
 /// (write_file_atomically has the last word). Sets `error` to "cannot write '<path>': <why>"

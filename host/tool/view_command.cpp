@@ -64,33 +64,11 @@ CLI::App* add_view_command(CLI::App& app, ViewArguments& arguments) {
 }
 
 int run_view(const ViewArguments& arguments) {
-    if (arguments.backend != "gpu" && arguments.backend != "cpu" && arguments.backend != "auto") {
-        return fail("unknown --backend '" + arguments.backend + "' (gpu, cpu or auto)",
-                    k_exit_usage);
-    }
     std::optional<render::Backend> backend;
-    if (arguments.backend != "auto") {
-        backend = arguments.backend == "gpu" ? render::Backend::Gpu : render::Backend::Cpu;
-    }
     try {
         // Every option that does not depend on the model, before any work.
-        const render::Evaluation evaluation =
-            make_render_options(arguments, ModelInfo{}).evaluation;
-        if (!backend && evaluation == render::Evaluation::Tree) {
-            backend = render::Backend::Cpu;
-        } else if (!backend && evaluation == render::Evaluation::Glsl) {
-            backend = render::Backend::Gpu;
-        }
-        if (backend == render::Backend::Gpu && evaluation == render::Evaluation::Tree) {
-            return fail("--eval tree needs --backend cpu (the gpu back end evaluates glsl or "
-                        "tape)",
-                        k_exit_usage);
-        }
-        if (backend == render::Backend::Cpu && evaluation == render::Evaluation::Glsl) {
-            return fail("--eval glsl needs --backend gpu (the cpu back end evaluates tape or "
-                        "tree)",
-                        k_exit_usage);
-        }
+        backend = parse_backend(arguments.backend,
+                                make_render_options(arguments, ModelInfo{}).evaluation);
     } catch (const UsageError& e) {
         return fail(e.message, k_exit_usage);
     }
