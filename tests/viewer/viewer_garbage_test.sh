@@ -33,9 +33,8 @@ check "render of the good model exits 0" test $? -eq 0
 # stays small however fast the viewer draws.
 every=10
 mkdir "$work/shots"
-"$hfsketch" view "$live" "${options[@]}" --screenshot "$work/shots/shot_%d.png" \
-    --screenshot-every "$every" 2> "$work/view.err" &
-viewer_pid=$!
+start_viewer "$work/view.err" "$live" "${options[@]}" --screenshot "$work/shots/shot_%d.png" \
+    --screenshot-every "$every"
 # The frame of the newest screenshot (0 before the first); deletes the older ones listed with
 # it (not those written since: the caller may be about to wait for one of them).
 newest_frame() {

@@ -121,9 +121,8 @@ live_options=(--style shaded --size 96x96)
 # The last version is the torus, whose bbox comment (5.7) differs from the sphere's.
 "$hfsketch" render "$models/torus.hf" -o "$work/live_d.png" "${live_options[@]}" 2> /dev/null
 every=2
-"$hfsketch" view "$live" "${live_options[@]}" --screenshot "$work/live_%d.png" \
-    --screenshot-every "$every" 2> "$work/live.err" &
-viewer_pid=$!
+start_viewer "$work/live.err" "$live" "${live_options[@]}" --screenshot "$work/live_%d.png" \
+    --screenshot-every "$every"
 # The frame number of the COUNT-th line "hfsketch view: frame F: <what>" of the viewer's
 # standard error, $events (empty until then).
 events=$work/live.err
@@ -199,9 +198,8 @@ cp "$sphere" "$live"
 "$hfsketch" render "$models/torus.hf" -o "$work/tape_d.png" --eval tape "${live_options[@]}" \
     2> /dev/null
 events=$work/tape_live.err
-"$hfsketch" view "$live" --eval tape "${live_options[@]}" --screenshot "$work/tape_live_%d.png" \
-    --screenshot-every "$every" 2> "$events" &
-viewer_pid=$!
+start_viewer "$events" "$live" --eval tape "${live_options[@]}" \
+    --screenshot "$work/tape_live_%d.png" --screenshot-every "$every"
 wait_for "the tape viewer writes its first screenshot" test -e "$work/tape_live_$every.png"
 save_model < "$work/endless.hf"
 if wait_for "a model without a tape is reported" has_event "$errors" 1; then
@@ -237,9 +235,8 @@ screenshot_matches() { # what, count of screenshots before, name, then the rende
     fi
 }
 if [ "$have_x_tools" = yes ]; then
-    "$hfsketch" view "$sphere" --style strokes --size 160x120 --screenshot "$work/input_%d.png" \
-        2> "$work/input.err" &
-    viewer_pid=$!
+    start_viewer "$work/input.err" "$sphere" --style strokes --size 160x120 \
+        --screenshot "$work/input_%d.png"
     wait_for "the window appears" has_window
     window=$(viewer_window)
     wait_for "the title shows the frame time" title_has "$window" " ms"

@@ -9,7 +9,10 @@
 
 work=$(mktemp -d)
 xvfb_pid=""
+# The viewer under test and the file its standard error goes to (quoted when it exits early).
 viewer_pid=""
+viewer_log=""
+viewer_status=""
 cleanup() {
     if [ -n "$viewer_pid" ]; then
         kill "$viewer_pid" 2> /dev/null
@@ -46,7 +49,8 @@ wait_for() {
             return 1
         fi
         if [ -n "$viewer_pid" ] && ! kill -0 "$viewer_pid" 2> /dev/null; then
-            echo "FAILED: $what (the viewer exited)"
+            note_viewer_exit
+            echo "FAILED: $what (the viewer exited, $viewer_exit)"
             failures=$((failures + 1))
             return 1
         fi
@@ -57,14 +61,39 @@ wait_for() {
     fi
 }
 
+# start_viewer LOG ARGUMENTS...: `hfsketch view ARGUMENTS` in the background, its standard error
+# into LOG (quoted should it exit during a wait).
+start_viewer() {
+    viewer_log=$1
+    shift
+    "$hfsketch" view "$@" 2> "$viewer_log" &
+    viewer_pid=$!
+    viewer_status=""
+}
+# Sets viewer_exit to "status N: the last lines of its standard error" for a viewer that has
+# exited. The status is kept: a second wait for the same process would not know it.
+note_viewer_exit() {
+    if [ -z "$viewer_status" ]; then
+        wait "$viewer_pid"
+        viewer_status=$?
+    fi
+    viewer_exit="status $viewer_status"
+    if [ -s "$viewer_log" ]; then
+        viewer_exit+=": $(tail -n 5 "$viewer_log" | tr '\n' ' ')"
+    fi
+}
+
 # Starts Xvfb and exports its DISPLAY.
 start_xvfb() {
     if ! command -v Xvfb > /dev/null; then
         echo "Xvfb not found (install xvfb): skipped"
         exit 77
     fi
-    # Xvfb writes the display number to fd 3 once it accepts connections.
-    Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp 3> "$work/display" \
+    # Xvfb writes the display number to fd 3 once it accepts connections. -noreset: by
+    # default the server resets when its last client disconnects, and a viewer started just
+    # after the previous one exited could not open the display during the reset ("X11: Failed
+    # to open display", seen once in CI and once in twelve runs here).
+    Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp -noreset 3> "$work/display" \
         2> "$work/xvfb.log" &
     xvfb_pid=$!
     wait_for "Xvfb reports its display" test -s "$work/display" || exit 1
