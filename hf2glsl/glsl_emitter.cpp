@@ -186,7 +186,8 @@ class ObjectEmitter {
         : program_(program), object_(program.program.objects[static_cast<std::size_t>(index)]),
           layout_(program.layouts[static_cast<std::size_t>(index)]), library_(library),
           interval_(interval), is_main_(index == program.main_object),
-          type_(interval ? "vec2" : "float"), dependence_(object_, layout_) {}
+          type_(interval ? "vec2" : "float"), dependence_(object_, layout_),
+          constant_arrays_(find_constant_arrays(object_, layout_)) {}
 
     /// The object's function; its lines' source offsets are appended to `line_offsets`.
     std::string run(std::vector<std::size_t>& line_offsets) {
@@ -229,8 +230,15 @@ class ObjectEmitter {
         case k_slot_s:
             return "hf_s";
         default:
-            return mangle("v_", "w_", array(slot).name);
+            break;
         }
+        const auto version = constant_versions_.find(slot);
+        if (constant_arrays_.count(slot) != 0) {
+            // Every read follows a list (the array is not tracked).
+            return constant_array_name(
+                slot, version == constant_versions_.end() ? 0 : std::max(version->second - 1, 0));
+        }
+        return mangle("v_", "w_", array(slot).name);
     }
     std::string array_flags(int slot) const { return mangle("d_", "e_", array(slot).name); }
     std::string scalar_name(int slot) const {
@@ -261,6 +269,76 @@ class ObjectEmitter {
     // What ends a loop: a failure, or (intervals) giving up.
     const char* stop() const { return interval_ ? "hf_failed || hf_gave_up" : "hf_failed"; }
 
+    // The local arrays written only by lists at the top level of the body (no element
+    // assignment, no built-in writing into them, none in a branch or loop), whose reads all see
+    // assigned elements (not tracked): each list is emitted as a GLSL constant, and a read
+    // names the one of the last list before it. llvmpipe keeps a local array in memory of
+    // every lane, so zeroing and filling one at each evaluation (the 64 centres of an
+    // hfBlobby: 640 stores) cost more than the model's arithmetic.
+    using ConstantArrays = std::map<int, std::vector<const Stmt*>>;
+    static ConstantArrays find_constant_arrays(const Object& object, const ObjectLayout& layout) {
+        std::map<int, int> writes;
+        count_array_writes(object.body, writes);
+        ConstantArrays lists;
+        std::set<int> refused;
+        for (const StmtPtr& stmt : object.body) {
+            if (stmt->kind != StmtKind::AssignList || stmt->slot <= k_slot_s) {
+                continue;
+            }
+            const ArraySlot& slot = layout.arrays[static_cast<std::size_t>(stmt->slot)];
+            if (slot.tracked || stmt->list.size() != static_cast<std::size_t>(slot.length)) {
+                refused.insert(stmt->slot);
+            }
+            lists[stmt->slot].push_back(stmt.get());
+        }
+        ConstantArrays constant;
+        for (auto& [slot, versions] : lists) {
+            if (refused.count(slot) == 0 && writes[slot] == static_cast<int>(versions.size())) {
+                constant[slot] = std::move(versions);
+            }
+        }
+        return constant;
+    }
+    static void count_array_writes(const Expr& expr, std::map<int, int>& writes) {
+        for (std::size_t k = 0; k < expr.operands.size(); ++k) {
+            const Expr& operand = *expr.operands[k];
+            if (expr.builtin != nullptr && k < expr.builtin->params.size() &&
+                expr.builtin->params[k].mutated && operand.kind == ExprKind::Name &&
+                operand.symbol == SymbolKind::Array) {
+                ++writes[operand.slot];
+            }
+            count_array_writes(operand, writes);
+        }
+    }
+    static void count_array_writes(const std::vector<StmtPtr>& body, std::map<int, int>& writes) {
+        for (const StmtPtr& stmt : body) {
+            if (stmt->kind == StmtKind::AssignElement || stmt->kind == StmtKind::AssignList) {
+                ++writes[stmt->slot];
+            }
+            for (const Expr* expr : {stmt->index.get(), stmt->value.get()}) {
+                if (expr != nullptr) {
+                    count_array_writes(*expr, writes);
+                }
+            }
+            count_array_writes(stmt->body, writes);
+            count_array_writes(stmt->orelse, writes);
+        }
+    }
+    // The name of version `version` of a constant array: "k<version>_" cannot begin any
+    // other name of the emitted code.
+    std::string constant_array_name(int slot, int version) const {
+        const std::string k = std::to_string(version);
+        return mangle("k" + k + "_", "q" + k + "_", array(slot).name);
+    }
+    // A constant array's value: the list (the checker makes it as long as the array).
+    std::string constant_array_value(int slot, const Stmt& list) const {
+        std::string value = type_ + "[" + std::to_string(array(slot).length) + "](";
+        for (std::size_t i = 0; i < list.list.size(); ++i) {
+            value += (i > 0 ? ", " : "") + literal(list.list[i]);
+        }
+        return value + ")";
+    }
+
     void declare_locals() {
         for (std::size_t slot = 0; slot < layout_.scalars.size(); ++slot) {
             line(1, type_ + " " + scalar_name(static_cast<int>(slot)) + " = " + literal(0.0) + ";");
@@ -272,6 +350,15 @@ class ObjectEmitter {
             const ArraySlot& local = layout_.arrays[slot];
             const std::string length = std::to_string(local.length);
             const int index = static_cast<int>(slot);
+            const auto constant = constant_arrays_.find(index);
+            if (constant != constant_arrays_.end()) {
+                for (std::size_t k = 0; k < constant->second.size(); ++k) {
+                    line(1, "const " + type_ + " " +
+                                constant_array_name(index, static_cast<int>(k)) + "[" + length +
+                                "] = " + constant_array_value(index, *constant->second[k]) + ";");
+                }
+                continue;
+            }
             line(1, type_ + " " + array_name(index) + "[" + length + "];");
             if (local.tracked) {
                 line(1, "bool " + array_flags(index) + "[" + length + "];");
@@ -320,6 +407,10 @@ class ObjectEmitter {
             return;
         }
         case StmtKind::AssignList: {
+            if (constant_arrays_.count(stmt.slot) != 0) {
+                ++constant_versions_[stmt.slot]; // declared with its value (declare_locals)
+                return;
+            }
             for (std::size_t i = 0; i < stmt.list.size(); ++i) {
                 line(depth, array_name(stmt.slot) + "[" + std::to_string(i) +
                                 "] = " + literal(stmt.list[i]) + ";");
@@ -812,6 +903,9 @@ class ObjectEmitter {
     const bool is_main_;
     const std::string type_;
     const PointDependence dependence_;
+    const ConstantArrays constant_arrays_;
+    /// Lists of each constant array emitted so far: a read names version count - 1.
+    std::map<int, int> constant_versions_;
     std::ostringstream out_;
     std::vector<std::size_t>* line_offsets_ = nullptr;
     std::size_t source_offset_ = 0;

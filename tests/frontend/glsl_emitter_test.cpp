@@ -120,5 +120,29 @@ TEST(GlslEmitter, NamesThatCollideWithGlslAreMangled) {
     EXPECT_NE(result.glsl.find("w_a_0_0b"), std::string::npos);
 }
 
+// llvmpipe keeps local arrays in memory of every lane: an array that only lists at the top
+// level write is a GLSL constant per list (tests/spec/valid/arrays_given_by_lists.hf checks the
+// values on the CPU and the GPU).
+TEST(GlslEmitter, ArraysGivenOnlyByListsAreConstants) {
+    const std::string text = "m(x[3], a[1]) { array c[2], d[2], e[2];\n"
+                             "c = [1, 2]; f = c[1]; c = [3, 4]; g = c[2];\n"
+                             "d = [5, 6]; d[1] = x[1];\n"
+                             "if x[2] > 0 then e = [7, 8]; else e = [9, 10]; endif;\n"
+                             "m = f + g + d[1] + e[1]; }\n";
+    const CompileResult result = compile(SourceFile{"lists.hf", text}, CompileOptions{});
+    ASSERT_TRUE(result.ok) << format_diagnostics(SourceFile{"lists.hf", text}, result.diagnostics);
+    EXPECT_NE(result.glsl.find("const float k0_c[2] = float[2](1.0, 2.0);"), std::string::npos);
+    EXPECT_NE(result.glsl.find("const float k1_c[2] = float[2](3.0, 4.0);"), std::string::npos);
+    EXPECT_NE(result.glsl.find("v_f = k0_c[0];"), std::string::npos);
+    EXPECT_NE(result.glsl.find("v_g = k1_c[1];"), std::string::npos);
+    EXPECT_NE(result.glsl.find("const vec2 k1_c[2] = vec2[2](vec2(3.0), vec2(4.0));"),
+              std::string::npos);
+    // An element assignment, lists in branches: variables.
+    EXPECT_NE(result.glsl.find("float v_d[2];"), std::string::npos);
+    EXPECT_NE(result.glsl.find("float v_e[2];"), std::string::npos);
+    EXPECT_EQ(result.glsl.find("k0_d"), std::string::npos);
+    EXPECT_EQ(result.glsl.find("k0_e"), std::string::npos);
+}
+
 } // namespace
 } // namespace hf

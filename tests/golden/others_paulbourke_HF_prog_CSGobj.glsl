@@ -14,18 +14,11 @@ float hf_o_sphere(float hf_x[3], float hf_a[1], float hf_s[1]) {
 
 float hf_o_csgobj(float hf_x[3], float hf_a[1], float hf_s[1]) {
     float v_block = 0.0;
-    float v_param[6];
-    for (int k = 0; k < 6; ++k) { v_param[k] = 0.0; }
+    const float k0_param[6] = float[6](-9.0, -8.0, -9.0, 18.0, 16.0, 18.0);
     float v_rad[1];
     for (int k = 0; k < 1; ++k) { v_rad[k] = 0.0; }
-    v_param[0] = -9.0;
-    v_param[1] = -8.0;
-    v_param[2] = -9.0;
-    v_param[3] = 18.0;
-    v_param[4] = 16.0;
-    v_param[5] = 18.0;
     v_rad[0] = 10.0;
-    v_block = hf_o_parallelepiped(hf_x, v_param, float[1](0.0));
+    v_block = hf_o_parallelepiped(hf_x, k0_param, float[1](0.0));
     return hf_set_subtraction(v_block, hf_o_sphere(hf_x, v_rad, float[1](0.0)));
 }
 
@@ -39,18 +32,11 @@ vec2 hf_oi_sphere(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
 
 vec2 hf_oi_csgobj(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     vec2 v_block = vec2(0.0);
-    vec2 v_param[6];
-    for (int k = 0; k < 6; ++k) { v_param[k] = vec2(0.0); }
+    const vec2 k0_param[6] = vec2[6](vec2(-9.0), vec2(-8.0), vec2(-9.0), vec2(18.0), vec2(16.0), vec2(18.0));
     vec2 v_rad[1];
     for (int k = 0; k < 1; ++k) { v_rad[k] = vec2(0.0); }
-    v_param[0] = vec2(-9.0);
-    v_param[1] = vec2(-8.0);
-    v_param[2] = vec2(-9.0);
-    v_param[3] = vec2(18.0);
-    v_param[4] = vec2(16.0);
-    v_param[5] = vec2(18.0);
     v_rad[0] = vec2(10.0);
-    v_block = hf_oi_parallelepiped(hf_x, v_param, vec2[1](vec2(0.0)));
+    v_block = hf_oi_parallelepiped(hf_x, k0_param, vec2[1](vec2(0.0)));
     return hf_iv_set_subtraction(v_block, hf_oi_sphere(hf_x, v_rad, vec2[1](vec2(0.0))));
 }
 

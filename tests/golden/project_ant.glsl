@@ -88,18 +88,12 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     for (int k = 0; k < 3; ++k) { v_p[k] = 0.0; }
     float v_c[3];
     for (int k = 0; k < 3; ++k) { v_c[k] = 0.0; }
-    float v_kneex[3];
-    for (int k = 0; k < 3; ++k) { v_kneex[k] = 0.0; }
-    float v_kneey[3];
-    for (int k = 0; k < 3; ++k) { v_kneey[k] = 0.0; }
-    float v_kneez[3];
-    for (int k = 0; k < 3; ++k) { v_kneez[k] = 0.0; }
-    float v_basex[3];
-    for (int k = 0; k < 3; ++k) { v_basex[k] = 0.0; }
-    float v_footx[3];
-    for (int k = 0; k < 3; ++k) { v_footx[k] = 0.0; }
-    float v_footz[3];
-    for (int k = 0; k < 3; ++k) { v_footz[k] = 0.0; }
+    const float k0_kneex[3] = float[3](2.5, 1.05, -0.5);
+    const float k0_kneey[3] = float[3](1.35, 1.45, 1.35);
+    const float k0_kneez[3] = float[3](1.6, 1.95, 1.8);
+    const float k0_basex[3] = float[3](1.55, 0.95, 0.35);
+    const float k0_footx[3] = float[3](3.6, 1.2, -2.0);
+    const float k0_footz[3] = float[3](2.4, 2.9, 2.7);
     float v_lb[54];
     bool d_lb[54];
     for (int k = 0; k < 54; ++k) { v_lb[k] = 0.0; d_lb[k] = false; }
@@ -109,18 +103,12 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     float v_ls[18];
     bool d_ls[18];
     for (int k = 0; k < 18; ++k) { v_ls[k] = 0.0; d_ls[k] = false; }
-    float v_mb[6];
-    for (int k = 0; k < 6; ++k) { v_mb[k] = 0.0; }
-    float v_me[6];
-    for (int k = 0; k < 6; ++k) { v_me[k] = 0.0; }
-    float v_ms[2];
-    for (int k = 0; k < 2; ++k) { v_ms[k] = 0.0; }
-    float v_antl[12];
-    for (int k = 0; k < 12; ++k) { v_antl[k] = 0.0; }
-    float v_antr[12];
-    for (int k = 0; k < 12; ++k) { v_antr[k] = 0.0; }
-    float v_ants[3];
-    for (int k = 0; k < 3; ++k) { v_ants[k] = 0.0; }
+    const float k0_mb[6] = float[6](3.85, 0.85, 0.35, 3.85, 0.85, -0.35);
+    const float k0_me[6] = float[6](4.35, 0.65, 0.08, 4.35, 0.65, -0.08);
+    const float k0_ms[2] = float[2](6.0, 6.0);
+    const float k0_antl[12] = float[12](3.55, 1.75, 0.3, 3.85, 2.75, 0.7, 4.4, 3.05, 1.0, 4.95, 2.75, 1.2);
+    const float k0_antr[12] = float[12](3.55, 1.75, -0.3, 3.85, 2.75, -0.7, 4.4, 3.05, -1.0, 4.95, 2.75, -1.2);
+    const float k0_ants[3] = float[3](7.0, 8.0, 8.0);
     v_xt[0] = hf_x[0];
     v_xt[1] = hf_x[1];
     v_xt[2] = hf_x[2];
@@ -177,39 +165,7 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     v_c[2] = -0.72;
     v_eyes = hf_set_union(v_eyes, hf_ellipsoid_3_3(v_xt, v_c, 0.3, 0.24, 0.14));
     v_head = hf_set_union(v_head, v_eyes);
-    v_mb[0] = 3.85;
-    v_mb[1] = 0.85;
-    v_mb[2] = 0.35;
-    v_mb[3] = 3.85;
-    v_mb[4] = 0.85;
-    v_mb[5] = -0.35;
-    v_me[0] = 4.35;
-    v_me[1] = 0.65;
-    v_me[2] = 0.08;
-    v_me[3] = 4.35;
-    v_me[4] = 0.65;
-    v_me[5] = -0.08;
-    v_ms[0] = 6.0;
-    v_ms[1] = 6.0;
-    v_jaws = (10.0 * hf_convline_3_6_6_2(v_xt, v_mb, v_me, v_ms, 0.1));
-    v_basex[0] = 1.55;
-    v_basex[1] = 0.95;
-    v_basex[2] = 0.35;
-    v_kneex[0] = 2.5;
-    v_kneex[1] = 1.05;
-    v_kneex[2] = -0.5;
-    v_kneey[0] = 1.35;
-    v_kneey[1] = 1.45;
-    v_kneey[2] = 1.35;
-    v_kneez[0] = 1.6;
-    v_kneez[1] = 1.95;
-    v_kneez[2] = 1.8;
-    v_footx[0] = 3.6;
-    v_footx[1] = 1.2;
-    v_footx[2] = -2.0;
-    v_footz[0] = 2.4;
-    v_footz[1] = 2.9;
-    v_footz[2] = 2.7;
+    v_jaws = (10.0 * hf_convline_3_6_6_2(v_xt, k0_mb, k0_me, k0_ms, 0.1));
     v_i = 1.0;
     for (;;) {
         if (!hf_truthy((v_i <= 6.0 ? 1.0 : 0.0)) || hf_failed) break;
@@ -224,7 +180,7 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
         }
         v_j = (9.0 * (v_i - 1.0));
         int i12 = hf_index((v_j + 1.0), 54);
-        v_lb[i12] = v_basex[hf_index(v_k, 3)];
+        v_lb[i12] = k0_basex[hf_index(v_k, 3)];
         d_lb[i12] = true;
         int i13 = hf_index((v_j + 2.0), 54);
         v_lb[i13] = 0.5;
@@ -233,24 +189,24 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
         v_lb[i14] = (v_side * 0.3);
         d_lb[i14] = true;
         int i15 = hf_index((v_j + 1.0), 54);
-        v_le[i15] = v_kneex[hf_index(v_k, 3)];
+        v_le[i15] = k0_kneex[hf_index(v_k, 3)];
         d_le[i15] = true;
         int i16 = hf_index((v_j + 2.0), 54);
-        v_le[i16] = v_kneey[hf_index(v_k, 3)];
+        v_le[i16] = k0_kneey[hf_index(v_k, 3)];
         d_le[i16] = true;
         int i17 = hf_index((v_j + 3.0), 54);
-        v_le[i17] = (v_side * v_kneez[hf_index(v_k, 3)]);
+        v_le[i17] = (v_side * k0_kneez[hf_index(v_k, 3)]);
         d_le[i17] = true;
-        v_ankx = (v_kneex[hf_index(v_k, 3)] + (0.8 * (v_footx[hf_index(v_k, 3)] - v_kneex[hf_index(v_k, 3)])));
-        v_ankz = (v_kneez[hf_index(v_k, 3)] + (0.8 * (v_footz[hf_index(v_k, 3)] - v_kneez[hf_index(v_k, 3)])));
+        v_ankx = (k0_kneex[hf_index(v_k, 3)] + (0.8 * (k0_footx[hf_index(v_k, 3)] - k0_kneex[hf_index(v_k, 3)])));
+        v_ankz = (k0_kneez[hf_index(v_k, 3)] + (0.8 * (k0_footz[hf_index(v_k, 3)] - k0_kneez[hf_index(v_k, 3)])));
         int i18 = hf_index((v_j + 4.0), 54);
-        v_lb[i18] = v_kneex[hf_index(v_k, 3)];
+        v_lb[i18] = k0_kneex[hf_index(v_k, 3)];
         d_lb[i18] = true;
         int i19 = hf_index((v_j + 5.0), 54);
-        v_lb[i19] = v_kneey[hf_index(v_k, 3)];
+        v_lb[i19] = k0_kneey[hf_index(v_k, 3)];
         d_lb[i19] = true;
         int i20 = hf_index((v_j + 6.0), 54);
-        v_lb[i20] = (v_side * v_kneez[hf_index(v_k, 3)]);
+        v_lb[i20] = (v_side * k0_kneez[hf_index(v_k, 3)]);
         d_lb[i20] = true;
         int i21 = hf_index((v_j + 4.0), 54);
         v_le[i21] = v_ankx;
@@ -271,13 +227,13 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
         v_lb[i26] = (v_side * v_ankz);
         d_lb[i26] = true;
         int i27 = hf_index((v_j + 7.0), 54);
-        v_le[i27] = v_footx[hf_index(v_k, 3)];
+        v_le[i27] = k0_footx[hf_index(v_k, 3)];
         d_le[i27] = true;
         int i28 = hf_index((v_j + 8.0), 54);
         v_le[i28] = (-0.9);
         d_le[i28] = true;
         int i29 = hf_index((v_j + 9.0), 54);
-        v_le[i29] = (v_side * v_footz[hf_index(v_k, 3)]);
+        v_le[i29] = (v_side * k0_footz[hf_index(v_k, 3)]);
         d_le[i29] = true;
         v_n = (3.0 * (v_i - 1.0));
         int i30 = hf_index((v_n + 1.0), 18);
@@ -310,42 +266,15 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
             v_k = (v_i - 3.0);
             v_side = (-1.0);
         }
-        v_c[0] = v_kneex[hf_index(v_k, 3)];
-        v_c[1] = v_kneey[hf_index(v_k, 3)];
-        v_c[2] = (v_side * v_kneez[hf_index(v_k, 3)]);
+        v_c[0] = k0_kneex[hf_index(v_k, 3)];
+        v_c[1] = k0_kneey[hf_index(v_k, 3)];
+        v_c[2] = (v_side * k0_kneez[hf_index(v_k, 3)]);
         v_knees = hf_set_union(v_knees, hf_sphere_3_3(v_xt, v_c, 0.24));
         v_i = (v_i + 1.0);
         if (hf_failed) break;
     }
     v_legs = hf_set_union(v_legs, v_knees);
-    v_antl[0] = 3.55;
-    v_antl[1] = 1.75;
-    v_antl[2] = 0.3;
-    v_antl[3] = 3.85;
-    v_antl[4] = 2.75;
-    v_antl[5] = 0.7;
-    v_antl[6] = 4.4;
-    v_antl[7] = 3.05;
-    v_antl[8] = 1.0;
-    v_antl[9] = 4.95;
-    v_antl[10] = 2.75;
-    v_antl[11] = 1.2;
-    v_antr[0] = 3.55;
-    v_antr[1] = 1.75;
-    v_antr[2] = -0.3;
-    v_antr[3] = 3.85;
-    v_antr[4] = 2.75;
-    v_antr[5] = -0.7;
-    v_antr[6] = 4.4;
-    v_antr[7] = 3.05;
-    v_antr[8] = -1.0;
-    v_antr[9] = 4.95;
-    v_antr[10] = 2.75;
-    v_antr[11] = -1.2;
-    v_ants[0] = 7.0;
-    v_ants[1] = 8.0;
-    v_ants[2] = 8.0;
-    v_antennae = hf_set_union((10.0 * hf_convcurve_3_12_3(v_xt, v_antl, v_ants, 0.1)), (10.0 * hf_convcurve_3_12_3(v_xt, v_antr, v_ants, 0.1)));
+    v_antennae = hf_set_union((10.0 * hf_convcurve_3_12_3(v_xt, k0_antl, k0_ants, 0.1)), (10.0 * hf_convcurve_3_12_3(v_xt, k0_antr, k0_ants, 0.1)));
     v_body = hf_blenduni(v_gaster, v_petiole, 0.25, 0.5, 0.5);
     v_body = hf_blenduni(v_body, v_thorax, 0.25, 0.5, 0.5);
     v_front = hf_blenduni(v_head, v_jaws, 0.1, 0.4, 0.4);
@@ -379,18 +308,12 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     for (int k = 0; k < 3; ++k) { v_p[k] = vec2(0.0); }
     vec2 v_c[3];
     for (int k = 0; k < 3; ++k) { v_c[k] = vec2(0.0); }
-    vec2 v_kneex[3];
-    for (int k = 0; k < 3; ++k) { v_kneex[k] = vec2(0.0); }
-    vec2 v_kneey[3];
-    for (int k = 0; k < 3; ++k) { v_kneey[k] = vec2(0.0); }
-    vec2 v_kneez[3];
-    for (int k = 0; k < 3; ++k) { v_kneez[k] = vec2(0.0); }
-    vec2 v_basex[3];
-    for (int k = 0; k < 3; ++k) { v_basex[k] = vec2(0.0); }
-    vec2 v_footx[3];
-    for (int k = 0; k < 3; ++k) { v_footx[k] = vec2(0.0); }
-    vec2 v_footz[3];
-    for (int k = 0; k < 3; ++k) { v_footz[k] = vec2(0.0); }
+    const vec2 k0_kneex[3] = vec2[3](vec2(2.5), vec2(1.05), vec2(-0.5));
+    const vec2 k0_kneey[3] = vec2[3](vec2(1.35), vec2(1.45), vec2(1.35));
+    const vec2 k0_kneez[3] = vec2[3](vec2(1.6), vec2(1.95), vec2(1.8));
+    const vec2 k0_basex[3] = vec2[3](vec2(1.55), vec2(0.95), vec2(0.35));
+    const vec2 k0_footx[3] = vec2[3](vec2(3.6), vec2(1.2), vec2(-2.0));
+    const vec2 k0_footz[3] = vec2[3](vec2(2.4), vec2(2.9), vec2(2.7));
     vec2 v_lb[54];
     bool d_lb[54];
     for (int k = 0; k < 54; ++k) { v_lb[k] = vec2(0.0); d_lb[k] = false; }
@@ -400,18 +323,12 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     vec2 v_ls[18];
     bool d_ls[18];
     for (int k = 0; k < 18; ++k) { v_ls[k] = vec2(0.0); d_ls[k] = false; }
-    vec2 v_mb[6];
-    for (int k = 0; k < 6; ++k) { v_mb[k] = vec2(0.0); }
-    vec2 v_me[6];
-    for (int k = 0; k < 6; ++k) { v_me[k] = vec2(0.0); }
-    vec2 v_ms[2];
-    for (int k = 0; k < 2; ++k) { v_ms[k] = vec2(0.0); }
-    vec2 v_antl[12];
-    for (int k = 0; k < 12; ++k) { v_antl[k] = vec2(0.0); }
-    vec2 v_antr[12];
-    for (int k = 0; k < 12; ++k) { v_antr[k] = vec2(0.0); }
-    vec2 v_ants[3];
-    for (int k = 0; k < 3; ++k) { v_ants[k] = vec2(0.0); }
+    const vec2 k0_mb[6] = vec2[6](vec2(3.85), vec2(0.85), vec2(0.35), vec2(3.85), vec2(0.85), vec2(-0.35));
+    const vec2 k0_me[6] = vec2[6](vec2(4.35), vec2(0.65), vec2(0.08), vec2(4.35), vec2(0.65), vec2(-0.08));
+    const vec2 k0_ms[2] = vec2[2](vec2(6.0), vec2(6.0));
+    const vec2 k0_antl[12] = vec2[12](vec2(3.55), vec2(1.75), vec2(0.3), vec2(3.85), vec2(2.75), vec2(0.7), vec2(4.4), vec2(3.05), vec2(1.0), vec2(4.95), vec2(2.75), vec2(1.2));
+    const vec2 k0_antr[12] = vec2[12](vec2(3.55), vec2(1.75), vec2(-0.3), vec2(3.85), vec2(2.75), vec2(-0.7), vec2(4.4), vec2(3.05), vec2(-1.0), vec2(4.95), vec2(2.75), vec2(-1.2));
+    const vec2 k0_ants[3] = vec2[3](vec2(7.0), vec2(8.0), vec2(8.0));
     v_xt[0] = hf_x[0];
     v_xt[1] = hf_x[1];
     v_xt[2] = hf_x[2];
@@ -468,39 +385,7 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     v_c[2] = vec2(-0.72);
     v_eyes = hf_iv_set_union(v_eyes, hf_ellipsoid_iv_3_3(v_xt, v_c, vec2(0.3), vec2(0.24), vec2(0.14)));
     v_head = hf_iv_set_union(v_head, v_eyes);
-    v_mb[0] = vec2(3.85);
-    v_mb[1] = vec2(0.85);
-    v_mb[2] = vec2(0.35);
-    v_mb[3] = vec2(3.85);
-    v_mb[4] = vec2(0.85);
-    v_mb[5] = vec2(-0.35);
-    v_me[0] = vec2(4.35);
-    v_me[1] = vec2(0.65);
-    v_me[2] = vec2(0.08);
-    v_me[3] = vec2(4.35);
-    v_me[4] = vec2(0.65);
-    v_me[5] = vec2(-0.08);
-    v_ms[0] = vec2(6.0);
-    v_ms[1] = vec2(6.0);
-    v_jaws = hf_iv_mul(vec2(10.0), hf_convline_iv_3_6_6_2(v_xt, v_mb, v_me, v_ms, vec2(0.1)));
-    v_basex[0] = vec2(1.55);
-    v_basex[1] = vec2(0.95);
-    v_basex[2] = vec2(0.35);
-    v_kneex[0] = vec2(2.5);
-    v_kneex[1] = vec2(1.05);
-    v_kneex[2] = vec2(-0.5);
-    v_kneey[0] = vec2(1.35);
-    v_kneey[1] = vec2(1.45);
-    v_kneey[2] = vec2(1.35);
-    v_kneez[0] = vec2(1.6);
-    v_kneez[1] = vec2(1.95);
-    v_kneez[2] = vec2(1.8);
-    v_footx[0] = vec2(3.6);
-    v_footx[1] = vec2(1.2);
-    v_footx[2] = vec2(-2.0);
-    v_footz[0] = vec2(2.4);
-    v_footz[1] = vec2(2.9);
-    v_footz[2] = vec2(2.7);
+    v_jaws = hf_iv_mul(vec2(10.0), hf_convline_iv_3_6_6_2(v_xt, k0_mb, k0_me, k0_ms, vec2(0.1)));
     v_i = vec2(1.0);
     for (;;) {
         if (!hf_iv_truthy(hf_iv_less_equal(v_i, vec2(6.0))) || hf_failed || hf_gave_up) break;
@@ -515,7 +400,7 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
         }
         v_j = hf_iv_mul(vec2(9.0), hf_iv_sub(v_i, vec2(1.0)));
         int i12 = hf_iv_index(hf_iv_add(v_j, vec2(1.0)), 54);
-        v_lb[i12] = v_basex[hf_iv_index(v_k, 3)];
+        v_lb[i12] = k0_basex[hf_iv_index(v_k, 3)];
         d_lb[i12] = true;
         int i13 = hf_iv_index(hf_iv_add(v_j, vec2(2.0)), 54);
         v_lb[i13] = vec2(0.5);
@@ -524,24 +409,24 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
         v_lb[i14] = hf_iv_mul(v_side, vec2(0.3));
         d_lb[i14] = true;
         int i15 = hf_iv_index(hf_iv_add(v_j, vec2(1.0)), 54);
-        v_le[i15] = v_kneex[hf_iv_index(v_k, 3)];
+        v_le[i15] = k0_kneex[hf_iv_index(v_k, 3)];
         d_le[i15] = true;
         int i16 = hf_iv_index(hf_iv_add(v_j, vec2(2.0)), 54);
-        v_le[i16] = v_kneey[hf_iv_index(v_k, 3)];
+        v_le[i16] = k0_kneey[hf_iv_index(v_k, 3)];
         d_le[i16] = true;
         int i17 = hf_iv_index(hf_iv_add(v_j, vec2(3.0)), 54);
-        v_le[i17] = hf_iv_mul(v_side, v_kneez[hf_iv_index(v_k, 3)]);
+        v_le[i17] = hf_iv_mul(v_side, k0_kneez[hf_iv_index(v_k, 3)]);
         d_le[i17] = true;
-        v_ankx = hf_iv_add(v_kneex[hf_iv_index(v_k, 3)], hf_iv_mul(vec2(0.8), hf_iv_sub(v_footx[hf_iv_index(v_k, 3)], v_kneex[hf_iv_index(v_k, 3)])));
-        v_ankz = hf_iv_add(v_kneez[hf_iv_index(v_k, 3)], hf_iv_mul(vec2(0.8), hf_iv_sub(v_footz[hf_iv_index(v_k, 3)], v_kneez[hf_iv_index(v_k, 3)])));
+        v_ankx = hf_iv_add(k0_kneex[hf_iv_index(v_k, 3)], hf_iv_mul(vec2(0.8), hf_iv_sub(k0_footx[hf_iv_index(v_k, 3)], k0_kneex[hf_iv_index(v_k, 3)])));
+        v_ankz = hf_iv_add(k0_kneez[hf_iv_index(v_k, 3)], hf_iv_mul(vec2(0.8), hf_iv_sub(k0_footz[hf_iv_index(v_k, 3)], k0_kneez[hf_iv_index(v_k, 3)])));
         int i18 = hf_iv_index(hf_iv_add(v_j, vec2(4.0)), 54);
-        v_lb[i18] = v_kneex[hf_iv_index(v_k, 3)];
+        v_lb[i18] = k0_kneex[hf_iv_index(v_k, 3)];
         d_lb[i18] = true;
         int i19 = hf_iv_index(hf_iv_add(v_j, vec2(5.0)), 54);
-        v_lb[i19] = v_kneey[hf_iv_index(v_k, 3)];
+        v_lb[i19] = k0_kneey[hf_iv_index(v_k, 3)];
         d_lb[i19] = true;
         int i20 = hf_iv_index(hf_iv_add(v_j, vec2(6.0)), 54);
-        v_lb[i20] = hf_iv_mul(v_side, v_kneez[hf_iv_index(v_k, 3)]);
+        v_lb[i20] = hf_iv_mul(v_side, k0_kneez[hf_iv_index(v_k, 3)]);
         d_lb[i20] = true;
         int i21 = hf_iv_index(hf_iv_add(v_j, vec2(4.0)), 54);
         v_le[i21] = v_ankx;
@@ -562,13 +447,13 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
         v_lb[i26] = hf_iv_mul(v_side, v_ankz);
         d_lb[i26] = true;
         int i27 = hf_iv_index(hf_iv_add(v_j, vec2(7.0)), 54);
-        v_le[i27] = v_footx[hf_iv_index(v_k, 3)];
+        v_le[i27] = k0_footx[hf_iv_index(v_k, 3)];
         d_le[i27] = true;
         int i28 = hf_iv_index(hf_iv_add(v_j, vec2(8.0)), 54);
         v_le[i28] = hf_iv_neg(vec2(0.9));
         d_le[i28] = true;
         int i29 = hf_iv_index(hf_iv_add(v_j, vec2(9.0)), 54);
-        v_le[i29] = hf_iv_mul(v_side, v_footz[hf_iv_index(v_k, 3)]);
+        v_le[i29] = hf_iv_mul(v_side, k0_footz[hf_iv_index(v_k, 3)]);
         d_le[i29] = true;
         v_n = hf_iv_mul(vec2(3.0), hf_iv_sub(v_i, vec2(1.0)));
         int i30 = hf_iv_index(hf_iv_add(v_n, vec2(1.0)), 18);
@@ -601,42 +486,15 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
             v_k = hf_iv_sub(v_i, vec2(3.0));
             v_side = hf_iv_neg(vec2(1.0));
         }
-        v_c[0] = v_kneex[hf_iv_index(v_k, 3)];
-        v_c[1] = v_kneey[hf_iv_index(v_k, 3)];
-        v_c[2] = hf_iv_mul(v_side, v_kneez[hf_iv_index(v_k, 3)]);
+        v_c[0] = k0_kneex[hf_iv_index(v_k, 3)];
+        v_c[1] = k0_kneey[hf_iv_index(v_k, 3)];
+        v_c[2] = hf_iv_mul(v_side, k0_kneez[hf_iv_index(v_k, 3)]);
         v_knees = hf_iv_set_union(v_knees, hf_sphere_iv_3_3(v_xt, v_c, vec2(0.24)));
         v_i = hf_iv_add(v_i, vec2(1.0));
         if (hf_failed || hf_gave_up) break;
     }
     v_legs = hf_iv_set_union(v_legs, v_knees);
-    v_antl[0] = vec2(3.55);
-    v_antl[1] = vec2(1.75);
-    v_antl[2] = vec2(0.3);
-    v_antl[3] = vec2(3.85);
-    v_antl[4] = vec2(2.75);
-    v_antl[5] = vec2(0.7);
-    v_antl[6] = vec2(4.4);
-    v_antl[7] = vec2(3.05);
-    v_antl[8] = vec2(1.0);
-    v_antl[9] = vec2(4.95);
-    v_antl[10] = vec2(2.75);
-    v_antl[11] = vec2(1.2);
-    v_antr[0] = vec2(3.55);
-    v_antr[1] = vec2(1.75);
-    v_antr[2] = vec2(-0.3);
-    v_antr[3] = vec2(3.85);
-    v_antr[4] = vec2(2.75);
-    v_antr[5] = vec2(-0.7);
-    v_antr[6] = vec2(4.4);
-    v_antr[7] = vec2(3.05);
-    v_antr[8] = vec2(-1.0);
-    v_antr[9] = vec2(4.95);
-    v_antr[10] = vec2(2.75);
-    v_antr[11] = vec2(-1.2);
-    v_ants[0] = vec2(7.0);
-    v_ants[1] = vec2(8.0);
-    v_ants[2] = vec2(8.0);
-    v_antennae = hf_iv_set_union(hf_iv_mul(vec2(10.0), hf_convcurve_iv_3_12_3(v_xt, v_antl, v_ants, vec2(0.1))), hf_iv_mul(vec2(10.0), hf_convcurve_iv_3_12_3(v_xt, v_antr, v_ants, vec2(0.1))));
+    v_antennae = hf_iv_set_union(hf_iv_mul(vec2(10.0), hf_convcurve_iv_3_12_3(v_xt, k0_antl, k0_ants, vec2(0.1))), hf_iv_mul(vec2(10.0), hf_convcurve_iv_3_12_3(v_xt, k0_antr, k0_ants, vec2(0.1))));
     v_body = hf_blenduni_iv(v_gaster, v_petiole, vec2(0.25), vec2(0.5), vec2(0.5));
     v_body = hf_blenduni_iv(v_body, v_thorax, vec2(0.25), vec2(0.5), vec2(0.5));
     v_front = hf_blenduni_iv(v_head, v_jaws, vec2(0.1), vec2(0.4), vec2(0.4));

@@ -31,26 +31,16 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     float v_snowman = 0.0;
     float v_i = 0.0;
     float v_caterpillar = 0.0;
-    float v_bx[3];
-    for (int k = 0; k < 3; ++k) { v_bx[k] = 0.0; }
-    float v_by[3];
-    for (int k = 0; k < 3; ++k) { v_by[k] = 0.0; }
-    float v_bz[3];
-    for (int k = 0; k < 3; ++k) { v_bz[k] = 0.0; }
-    float v_ba[3];
-    for (int k = 0; k < 3; ++k) { v_ba[k] = 0.0; }
-    float v_bb[3];
-    for (int k = 0; k < 3; ++k) { v_bb[k] = 0.0; }
-    float v_mx[5];
-    for (int k = 0; k < 5; ++k) { v_mx[k] = 0.0; }
-    float v_my[5];
-    for (int k = 0; k < 5; ++k) { v_my[k] = 0.0; }
-    float v_mz[5];
-    for (int k = 0; k < 5; ++k) { v_mz[k] = 0.0; }
-    float v_mb[5];
-    for (int k = 0; k < 5; ++k) { v_mb[k] = 0.0; }
-    float v_md[5];
-    for (int k = 0; k < 5; ++k) { v_md[k] = 0.0; }
+    const float k0_bx[3] = float[3](-3.9, -5.2, -2.6);
+    const float k0_by[3] = float[3](3.6, 2.5, 2.5);
+    const float k0_bz[3] = float[3](0.0, 0.7, 0.7);
+    const float k0_ba[3] = float[3](0.9, 1.6, 1.6);
+    const float k0_bb[3] = float[3](1.0, 0.9, 0.9);
+    const float k0_mx[5] = float[5](0.0, 0.0, 0.0, 0.0, 0.0);
+    const float k0_my[5] = float[5](-3.3, -0.65, 1.3, 1.3, -0.5);
+    const float k0_mz[5] = float[5](0.0, 0.0, 0.0, 0.85, 1.15);
+    const float k0_mb[5] = float[5](1.0, 1.0, 1.0, 1.0, 1.0);
+    const float k0_md[5] = float[5](2.55, 1.85, 1.35, 0.45, 0.35);
     float v_sx[10];
     bool d_sx[10];
     for (int k = 0; k < 10; ++k) { v_sx[k] = 0.0; d_sx[k] = false; }
@@ -63,48 +53,8 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     float v_sd[10];
     bool d_sd[10];
     for (int k = 0; k < 10; ++k) { v_sd[k] = 0.0; d_sd[k] = false; }
-    v_bx[0] = -3.9;
-    v_bx[1] = -5.2;
-    v_bx[2] = -2.6;
-    v_by[0] = 3.6;
-    v_by[1] = 2.5;
-    v_by[2] = 2.5;
-    v_bz[0] = 0.0;
-    v_bz[1] = 0.7;
-    v_bz[2] = 0.7;
-    v_ba[0] = 0.9;
-    v_ba[1] = 1.6;
-    v_ba[2] = 1.6;
-    v_bb[0] = 1.0;
-    v_bb[1] = 0.9;
-    v_bb[2] = 0.9;
-    v_molecule = hf_blobby_3_3_3_3_3_3(hf_x, v_bx, v_by, v_bz, v_ba, v_bb, 0.25);
-    v_mx[0] = 0.0;
-    v_mx[1] = 0.0;
-    v_mx[2] = 0.0;
-    v_mx[3] = 0.0;
-    v_mx[4] = 0.0;
-    v_my[0] = -3.3;
-    v_my[1] = -0.65;
-    v_my[2] = 1.3;
-    v_my[3] = 1.3;
-    v_my[4] = -0.5;
-    v_mz[0] = 0.0;
-    v_mz[1] = 0.0;
-    v_mz[2] = 0.0;
-    v_mz[3] = 0.85;
-    v_mz[4] = 1.15;
-    v_mb[0] = 1.0;
-    v_mb[1] = 1.0;
-    v_mb[2] = 1.0;
-    v_mb[3] = 1.0;
-    v_mb[4] = 1.0;
-    v_md[0] = 2.55;
-    v_md[1] = 1.85;
-    v_md[2] = 1.35;
-    v_md[3] = 0.45;
-    v_md[4] = 0.35;
-    v_snowman = hf_metaball_3_5_5_5_5_5(hf_x, v_mx, v_my, v_mz, v_mb, v_md, 0.2);
+    v_molecule = hf_blobby_3_3_3_3_3_3(hf_x, k0_bx, k0_by, k0_bz, k0_ba, k0_bb, 0.25);
+    v_snowman = hf_metaball_3_5_5_5_5_5(hf_x, k0_mx, k0_my, k0_mz, k0_mb, k0_md, 0.2);
     v_i = 1.0;
     for (;;) {
         if (!hf_truthy((v_i <= 8.0 ? 1.0 : 0.0)) || hf_failed) break;
@@ -157,26 +107,16 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     vec2 v_snowman = vec2(0.0);
     vec2 v_i = vec2(0.0);
     vec2 v_caterpillar = vec2(0.0);
-    vec2 v_bx[3];
-    for (int k = 0; k < 3; ++k) { v_bx[k] = vec2(0.0); }
-    vec2 v_by[3];
-    for (int k = 0; k < 3; ++k) { v_by[k] = vec2(0.0); }
-    vec2 v_bz[3];
-    for (int k = 0; k < 3; ++k) { v_bz[k] = vec2(0.0); }
-    vec2 v_ba[3];
-    for (int k = 0; k < 3; ++k) { v_ba[k] = vec2(0.0); }
-    vec2 v_bb[3];
-    for (int k = 0; k < 3; ++k) { v_bb[k] = vec2(0.0); }
-    vec2 v_mx[5];
-    for (int k = 0; k < 5; ++k) { v_mx[k] = vec2(0.0); }
-    vec2 v_my[5];
-    for (int k = 0; k < 5; ++k) { v_my[k] = vec2(0.0); }
-    vec2 v_mz[5];
-    for (int k = 0; k < 5; ++k) { v_mz[k] = vec2(0.0); }
-    vec2 v_mb[5];
-    for (int k = 0; k < 5; ++k) { v_mb[k] = vec2(0.0); }
-    vec2 v_md[5];
-    for (int k = 0; k < 5; ++k) { v_md[k] = vec2(0.0); }
+    const vec2 k0_bx[3] = vec2[3](vec2(-3.9), vec2(-5.2), vec2(-2.6));
+    const vec2 k0_by[3] = vec2[3](vec2(3.6), vec2(2.5), vec2(2.5));
+    const vec2 k0_bz[3] = vec2[3](vec2(0.0), vec2(0.7), vec2(0.7));
+    const vec2 k0_ba[3] = vec2[3](vec2(0.9), vec2(1.6), vec2(1.6));
+    const vec2 k0_bb[3] = vec2[3](vec2(1.0), vec2(0.9), vec2(0.9));
+    const vec2 k0_mx[5] = vec2[5](vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0));
+    const vec2 k0_my[5] = vec2[5](vec2(-3.3), vec2(-0.65), vec2(1.3), vec2(1.3), vec2(-0.5));
+    const vec2 k0_mz[5] = vec2[5](vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.85), vec2(1.15));
+    const vec2 k0_mb[5] = vec2[5](vec2(1.0), vec2(1.0), vec2(1.0), vec2(1.0), vec2(1.0));
+    const vec2 k0_md[5] = vec2[5](vec2(2.55), vec2(1.85), vec2(1.35), vec2(0.45), vec2(0.35));
     vec2 v_sx[10];
     bool d_sx[10];
     for (int k = 0; k < 10; ++k) { v_sx[k] = vec2(0.0); d_sx[k] = false; }
@@ -189,48 +129,8 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     vec2 v_sd[10];
     bool d_sd[10];
     for (int k = 0; k < 10; ++k) { v_sd[k] = vec2(0.0); d_sd[k] = false; }
-    v_bx[0] = vec2(-3.9);
-    v_bx[1] = vec2(-5.2);
-    v_bx[2] = vec2(-2.6);
-    v_by[0] = vec2(3.6);
-    v_by[1] = vec2(2.5);
-    v_by[2] = vec2(2.5);
-    v_bz[0] = vec2(0.0);
-    v_bz[1] = vec2(0.7);
-    v_bz[2] = vec2(0.7);
-    v_ba[0] = vec2(0.9);
-    v_ba[1] = vec2(1.6);
-    v_ba[2] = vec2(1.6);
-    v_bb[0] = vec2(1.0);
-    v_bb[1] = vec2(0.9);
-    v_bb[2] = vec2(0.9);
-    v_molecule = hf_blobby_iv_3_3_3_3_3_3(hf_x, v_bx, v_by, v_bz, v_ba, v_bb, vec2(0.25));
-    v_mx[0] = vec2(0.0);
-    v_mx[1] = vec2(0.0);
-    v_mx[2] = vec2(0.0);
-    v_mx[3] = vec2(0.0);
-    v_mx[4] = vec2(0.0);
-    v_my[0] = vec2(-3.3);
-    v_my[1] = vec2(-0.65);
-    v_my[2] = vec2(1.3);
-    v_my[3] = vec2(1.3);
-    v_my[4] = vec2(-0.5);
-    v_mz[0] = vec2(0.0);
-    v_mz[1] = vec2(0.0);
-    v_mz[2] = vec2(0.0);
-    v_mz[3] = vec2(0.85);
-    v_mz[4] = vec2(1.15);
-    v_mb[0] = vec2(1.0);
-    v_mb[1] = vec2(1.0);
-    v_mb[2] = vec2(1.0);
-    v_mb[3] = vec2(1.0);
-    v_mb[4] = vec2(1.0);
-    v_md[0] = vec2(2.55);
-    v_md[1] = vec2(1.85);
-    v_md[2] = vec2(1.35);
-    v_md[3] = vec2(0.45);
-    v_md[4] = vec2(0.35);
-    v_snowman = hf_metaball_iv_3_5_5_5_5_5(hf_x, v_mx, v_my, v_mz, v_mb, v_md, vec2(0.2));
+    v_molecule = hf_blobby_iv_3_3_3_3_3_3(hf_x, k0_bx, k0_by, k0_bz, k0_ba, k0_bb, vec2(0.25));
+    v_snowman = hf_metaball_iv_3_5_5_5_5_5(hf_x, k0_mx, k0_my, k0_mz, k0_mb, k0_md, vec2(0.2));
     v_i = vec2(1.0);
     for (;;) {
         if (!hf_iv_truthy(hf_iv_less_equal(v_i, vec2(8.0))) || hf_failed || hf_gave_up) break;

@@ -15,21 +15,13 @@
 // golden: glsl/library/iv_block.glsl HF_SUFFIX=_3_3 HF_LEN_0=3 HF_LEN_1=3
 
 float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
-    float v_corner[3];
-    for (int k = 0; k < 3; ++k) { v_corner[k] = 0.0; }
-    v_corner[0] = -6.0;
-    v_corner[1] = -6.0;
-    v_corner[2] = -6.0;
-    return hf_block_3_3(hf_x, v_corner, 12.0, 12.0, 12.0);
+    const float k0_corner[3] = float[3](-6.0, -6.0, -6.0);
+    return hf_block_3_3(hf_x, k0_corner, 12.0, 12.0, 12.0);
 }
 
 vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
-    vec2 v_corner[3];
-    for (int k = 0; k < 3; ++k) { v_corner[k] = vec2(0.0); }
-    v_corner[0] = vec2(-6.0);
-    v_corner[1] = vec2(-6.0);
-    v_corner[2] = vec2(-6.0);
-    return hf_block_iv_3_3(hf_x, v_corner, vec2(12.0), vec2(12.0), vec2(12.0));
+    const vec2 k0_corner[3] = vec2[3](vec2(-6.0), vec2(-6.0), vec2(-6.0));
+    return hf_block_iv_3_3(hf_x, k0_corner, vec2(12.0), vec2(12.0), vec2(12.0));
 }
 
 uniform float u_a[1];

@@ -45,10 +45,13 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     float v_core = 0.0;
     float v_xt[3];
     for (int k = 0; k < 3; ++k) { v_xt[k] = 0.0; }
-    float v_c[3];
-    for (int k = 0; k < 3; ++k) { v_c[k] = 0.0; }
-    float v_apex[3];
-    for (int k = 0; k < 3; ++k) { v_apex[k] = 0.0; }
+    const float k0_c[3] = float[3](0.0, 0.0, 0.0);
+    const float k0_apex[3] = float[3](4.6, 0.0, 0.0);
+    const float k1_apex[3] = float[3](-4.6, 0.0, 0.0);
+    const float k2_apex[3] = float[3](0.0, 4.6, 0.0);
+    const float k3_apex[3] = float[3](0.0, -4.6, 0.0);
+    const float k4_apex[3] = float[3](0.0, 0.0, 4.6);
+    const float k5_apex[3] = float[3](0.0, 0.0, -4.6);
     v_xt[0] = hf_x[0];
     v_xt[1] = hf_x[1];
     v_xt[2] = hf_x[2];
@@ -56,36 +59,15 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     v_dummy = t1;
     float t2 = hf_rotate3dy_3(v_xt, 0.6);
     v_dummy = t2;
-    v_c[0] = 0.0;
-    v_c[1] = 0.0;
-    v_c[2] = 0.0;
-    v_reach = hf_sphere_3_3(v_xt, v_c, 4.6);
-    v_apex[0] = 4.6;
-    v_apex[1] = 0.0;
-    v_apex[2] = 0.0;
-    v_star = hf_set_intersection(hf_conex_3_3(v_xt, v_apex, 0.32), v_xt[0]);
-    v_apex[0] = -4.6;
-    v_apex[1] = 0.0;
-    v_apex[2] = 0.0;
-    v_star = hf_set_union(v_star, hf_set_intersection(hf_conex_3_3(v_xt, v_apex, 0.32), (-v_xt[0])));
-    v_apex[0] = 0.0;
-    v_apex[1] = 4.6;
-    v_apex[2] = 0.0;
-    v_star = hf_set_union(v_star, hf_set_intersection(hf_coney_3_3(v_xt, v_apex, 0.32), v_xt[1]));
-    v_apex[0] = 0.0;
-    v_apex[1] = -4.6;
-    v_apex[2] = 0.0;
-    v_star = hf_set_union(v_star, hf_set_intersection(hf_coney_3_3(v_xt, v_apex, 0.32), (-v_xt[1])));
-    v_apex[0] = 0.0;
-    v_apex[1] = 0.0;
-    v_apex[2] = 4.6;
-    v_star = hf_set_union(v_star, hf_set_intersection(hf_conez_3_3(v_xt, v_apex, 0.32), v_xt[2]));
-    v_apex[0] = 0.0;
-    v_apex[1] = 0.0;
-    v_apex[2] = -4.6;
-    v_star = hf_set_union(v_star, hf_set_intersection(hf_conez_3_3(v_xt, v_apex, 0.32), (-v_xt[2])));
+    v_reach = hf_sphere_3_3(v_xt, k0_c, 4.6);
+    v_star = hf_set_intersection(hf_conex_3_3(v_xt, k0_apex, 0.32), v_xt[0]);
+    v_star = hf_set_union(v_star, hf_set_intersection(hf_conex_3_3(v_xt, k1_apex, 0.32), (-v_xt[0])));
+    v_star = hf_set_union(v_star, hf_set_intersection(hf_coney_3_3(v_xt, k2_apex, 0.32), v_xt[1]));
+    v_star = hf_set_union(v_star, hf_set_intersection(hf_coney_3_3(v_xt, k3_apex, 0.32), (-v_xt[1])));
+    v_star = hf_set_union(v_star, hf_set_intersection(hf_conez_3_3(v_xt, k4_apex, 0.32), v_xt[2]));
+    v_star = hf_set_union(v_star, hf_set_intersection(hf_conez_3_3(v_xt, k5_apex, 0.32), (-v_xt[2])));
     v_star = hf_set_intersection(v_star, v_reach);
-    v_core = hf_sphere_3_3(v_xt, v_c, 1.5);
+    v_core = hf_sphere_3_3(v_xt, k0_c, 1.5);
     return hf_set_union(v_star, v_core);
 }
 
@@ -96,10 +78,13 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     vec2 v_core = vec2(0.0);
     vec2 v_xt[3];
     for (int k = 0; k < 3; ++k) { v_xt[k] = vec2(0.0); }
-    vec2 v_c[3];
-    for (int k = 0; k < 3; ++k) { v_c[k] = vec2(0.0); }
-    vec2 v_apex[3];
-    for (int k = 0; k < 3; ++k) { v_apex[k] = vec2(0.0); }
+    const vec2 k0_c[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
+    const vec2 k0_apex[3] = vec2[3](vec2(4.6), vec2(0.0), vec2(0.0));
+    const vec2 k1_apex[3] = vec2[3](vec2(-4.6), vec2(0.0), vec2(0.0));
+    const vec2 k2_apex[3] = vec2[3](vec2(0.0), vec2(4.6), vec2(0.0));
+    const vec2 k3_apex[3] = vec2[3](vec2(0.0), vec2(-4.6), vec2(0.0));
+    const vec2 k4_apex[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(4.6));
+    const vec2 k5_apex[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(-4.6));
     v_xt[0] = hf_x[0];
     v_xt[1] = hf_x[1];
     v_xt[2] = hf_x[2];
@@ -107,36 +92,15 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     v_dummy = t1;
     vec2 t2 = hf_rotate3dy_iv_3(v_xt, vec2(0.6));
     v_dummy = t2;
-    v_c[0] = vec2(0.0);
-    v_c[1] = vec2(0.0);
-    v_c[2] = vec2(0.0);
-    v_reach = hf_sphere_iv_3_3(v_xt, v_c, vec2(4.6));
-    v_apex[0] = vec2(4.6);
-    v_apex[1] = vec2(0.0);
-    v_apex[2] = vec2(0.0);
-    v_star = hf_iv_set_intersection(hf_conex_iv_3_3(v_xt, v_apex, vec2(0.32)), v_xt[0]);
-    v_apex[0] = vec2(-4.6);
-    v_apex[1] = vec2(0.0);
-    v_apex[2] = vec2(0.0);
-    v_star = hf_iv_set_union(v_star, hf_iv_set_intersection(hf_conex_iv_3_3(v_xt, v_apex, vec2(0.32)), hf_iv_neg(v_xt[0])));
-    v_apex[0] = vec2(0.0);
-    v_apex[1] = vec2(4.6);
-    v_apex[2] = vec2(0.0);
-    v_star = hf_iv_set_union(v_star, hf_iv_set_intersection(hf_coney_iv_3_3(v_xt, v_apex, vec2(0.32)), v_xt[1]));
-    v_apex[0] = vec2(0.0);
-    v_apex[1] = vec2(-4.6);
-    v_apex[2] = vec2(0.0);
-    v_star = hf_iv_set_union(v_star, hf_iv_set_intersection(hf_coney_iv_3_3(v_xt, v_apex, vec2(0.32)), hf_iv_neg(v_xt[1])));
-    v_apex[0] = vec2(0.0);
-    v_apex[1] = vec2(0.0);
-    v_apex[2] = vec2(4.6);
-    v_star = hf_iv_set_union(v_star, hf_iv_set_intersection(hf_conez_iv_3_3(v_xt, v_apex, vec2(0.32)), v_xt[2]));
-    v_apex[0] = vec2(0.0);
-    v_apex[1] = vec2(0.0);
-    v_apex[2] = vec2(-4.6);
-    v_star = hf_iv_set_union(v_star, hf_iv_set_intersection(hf_conez_iv_3_3(v_xt, v_apex, vec2(0.32)), hf_iv_neg(v_xt[2])));
+    v_reach = hf_sphere_iv_3_3(v_xt, k0_c, vec2(4.6));
+    v_star = hf_iv_set_intersection(hf_conex_iv_3_3(v_xt, k0_apex, vec2(0.32)), v_xt[0]);
+    v_star = hf_iv_set_union(v_star, hf_iv_set_intersection(hf_conex_iv_3_3(v_xt, k1_apex, vec2(0.32)), hf_iv_neg(v_xt[0])));
+    v_star = hf_iv_set_union(v_star, hf_iv_set_intersection(hf_coney_iv_3_3(v_xt, k2_apex, vec2(0.32)), v_xt[1]));
+    v_star = hf_iv_set_union(v_star, hf_iv_set_intersection(hf_coney_iv_3_3(v_xt, k3_apex, vec2(0.32)), hf_iv_neg(v_xt[1])));
+    v_star = hf_iv_set_union(v_star, hf_iv_set_intersection(hf_conez_iv_3_3(v_xt, k4_apex, vec2(0.32)), v_xt[2]));
+    v_star = hf_iv_set_union(v_star, hf_iv_set_intersection(hf_conez_iv_3_3(v_xt, k5_apex, vec2(0.32)), hf_iv_neg(v_xt[2])));
     v_star = hf_iv_set_intersection(v_star, v_reach);
-    v_core = hf_sphere_iv_3_3(v_xt, v_c, vec2(1.5));
+    v_core = hf_sphere_iv_3_3(v_xt, k0_c, vec2(1.5));
     return hf_iv_set_union(v_star, v_core);
 }
 

@@ -53,36 +53,23 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     float v_umbrella = 0.0;
     float v_xt[3];
     for (int k = 0; k < 3; ++k) { v_xt[k] = 0.0; }
-    float v_pts[15];
-    for (int k = 0; k < 15; ++k) { v_pts[k] = 0.0; }
-    float v_ps[5];
-    for (int k = 0; k < 5; ++k) { v_ps[k] = 0.0; }
-    float v_lb[12];
-    for (int k = 0; k < 12; ++k) { v_lb[k] = 0.0; }
-    float v_le[12];
-    for (int k = 0; k < 12; ++k) { v_le[k] = 0.0; }
-    float v_ls[4];
-    for (int k = 0; k < 4; ++k) { v_ls[k] = 0.0; }
-    float v_spine[9];
-    for (int k = 0; k < 9; ++k) { v_spine[k] = 0.0; }
-    float v_ss[2];
-    for (int k = 0; k < 2; ++k) { v_ss[k] = 0.0; }
-    float v_rb[3];
-    for (int k = 0; k < 3; ++k) { v_rb[k] = 0.0; }
-    float v_re[3];
-    for (int k = 0; k < 3; ++k) { v_re[k] = 0.0; }
-    float v_ac[15];
-    for (int k = 0; k < 15; ++k) { v_ac[k] = 0.0; }
-    float v_ar[5];
-    for (int k = 0; k < 5; ++k) { v_ar[k] = 0.0; }
+    const float k0_pts[15] = float[15](0.0, 1.85, 0.0, -1.35, -0.1, 0.2, 1.05, 1.05, 0.15, -0.85, -2.95, 0.0, 0.85, -2.95, 0.0);
+    const float k0_ps[5] = float[5](2.7, 7.0, 7.0, 6.0, 6.0);
+    const float k0_lb[12] = float[12](0.0, 0.95, 0.0, 0.0, 0.95, 0.0, 0.0, -0.85, 0.0, 0.0, -0.85, 0.0);
+    const float k0_le[12] = float[12](-1.35, -0.1, 0.2, 1.05, 1.05, 0.15, -0.85, -2.95, 0.0, 0.85, -2.95, 0.0);
+    const float k0_ls[4] = float[4](6.0, 6.0, 5.5, 5.5);
+    const float k0_spine[9] = float[9](0.0, 1.25, 0.0, 0.12, 0.2, 0.0, 0.0, -0.85, 0.0);
+    const float k0_ss[2] = float[2](4.5, 4.5);
+    const float k0_rb[3] = float[3](1.2, 0.55, 0.1);
+    const float k0_re[3] = float[3](1.2, 3.7, 0.1);
+    const float k0_ac[15] = float[15](1.2, 3.7, 0.1, 0.067, 3.7, 0.1, 1.2, 3.7, 0.1, 2.333, 3.7, 0.1, 0.95, 0.55, 0.1);
+    const float k0_ar[5] = float[5](1.7, 0.567, 0.567, 0.567, 0.25);
     float v_ath[5];
     for (int k = 0; k < 5; ++k) { v_ath[k] = 0.0; }
-    float v_aax[15];
-    for (int k = 0; k < 15; ++k) { v_aax[k] = 0.0; }
+    const float k0_aax[15] = float[15](0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0);
     float v_aang[5];
     for (int k = 0; k < 5; ++k) { v_aang[k] = 0.0; }
-    float v_as[5];
-    for (int k = 0; k < 5; ++k) { v_as[k] = 0.0; }
+    const float k0_as[5] = float[5](6.0, 7.0, 7.0, 7.0, 8.0);
     v_xt[0] = hf_x[0];
     v_xt[1] = hf_x[1];
     v_xt[2] = hf_x[2];
@@ -92,126 +79,21 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     float t3 = (-0.7);
     float t4 = hf_shift3d_3(v_xt, t3, t2, 0.0);
     v_dummy = t4;
-    v_pts[0] = 0.0;
-    v_pts[1] = 1.85;
-    v_pts[2] = 0.0;
-    v_pts[3] = -1.35;
-    v_pts[4] = -0.1;
-    v_pts[5] = 0.2;
-    v_pts[6] = 1.05;
-    v_pts[7] = 1.05;
-    v_pts[8] = 0.15;
-    v_pts[9] = -0.85;
-    v_pts[10] = -2.95;
-    v_pts[11] = 0.0;
-    v_pts[12] = 0.85;
-    v_pts[13] = -2.95;
-    v_pts[14] = 0.0;
-    v_ps[0] = 2.7;
-    v_ps[1] = 7.0;
-    v_ps[2] = 7.0;
-    v_ps[3] = 6.0;
-    v_ps[4] = 6.0;
-    v_blobs = (10.0 * hf_convpoint_3_15_5(v_xt, v_pts, v_ps, 0.1));
-    v_lb[0] = 0.0;
-    v_lb[1] = 0.95;
-    v_lb[2] = 0.0;
-    v_lb[3] = 0.0;
-    v_lb[4] = 0.95;
-    v_lb[5] = 0.0;
-    v_lb[6] = 0.0;
-    v_lb[7] = -0.85;
-    v_lb[8] = 0.0;
-    v_lb[9] = 0.0;
-    v_lb[10] = -0.85;
-    v_lb[11] = 0.0;
-    v_le[0] = -1.35;
-    v_le[1] = -0.1;
-    v_le[2] = 0.2;
-    v_le[3] = 1.05;
-    v_le[4] = 1.05;
-    v_le[5] = 0.15;
-    v_le[6] = -0.85;
-    v_le[7] = -2.95;
-    v_le[8] = 0.0;
-    v_le[9] = 0.85;
-    v_le[10] = -2.95;
-    v_le[11] = 0.0;
-    v_ls[0] = 6.0;
-    v_ls[1] = 6.0;
-    v_ls[2] = 5.5;
-    v_ls[3] = 5.5;
-    v_limbs = (10.0 * hf_convline_3_12_12_4(v_xt, v_lb, v_le, v_ls, 0.1));
-    v_spine[0] = 0.0;
-    v_spine[1] = 1.25;
-    v_spine[2] = 0.0;
-    v_spine[3] = 0.12;
-    v_spine[4] = 0.2;
-    v_spine[5] = 0.0;
-    v_spine[6] = 0.0;
-    v_spine[7] = -0.85;
-    v_spine[8] = 0.0;
-    v_ss[0] = 4.5;
-    v_ss[1] = 4.5;
-    v_body = (10.0 * hf_convcurve_3_9_2(v_xt, v_spine, v_ss, 0.1));
-    v_rb[0] = 1.2;
-    v_rb[1] = 0.55;
-    v_rb[2] = 0.1;
-    v_re[0] = 1.2;
-    v_re[1] = 3.7;
-    v_re[2] = 0.1;
-    v_shaft = (10.0 * hf_convliner_3_3_3(v_xt, v_rb, v_re, 0.09));
-    v_ac[0] = 1.2;
-    v_ac[1] = 3.7;
-    v_ac[2] = 0.1;
-    v_ac[3] = 0.067;
-    v_ac[4] = 3.7;
-    v_ac[5] = 0.1;
-    v_ac[6] = 1.2;
-    v_ac[7] = 3.7;
-    v_ac[8] = 0.1;
-    v_ac[9] = 2.333;
-    v_ac[10] = 3.7;
-    v_ac[11] = 0.1;
-    v_ac[12] = 0.95;
-    v_ac[13] = 0.55;
-    v_ac[14] = 0.1;
-    v_ar[0] = 1.7;
-    v_ar[1] = 0.567;
-    v_ar[2] = 0.567;
-    v_ar[3] = 0.567;
-    v_ar[4] = 0.25;
+    v_blobs = (10.0 * hf_convpoint_3_15_5(v_xt, k0_pts, k0_ps, 0.1));
+    v_limbs = (10.0 * hf_convline_3_12_12_4(v_xt, k0_lb, k0_le, k0_ls, 0.1));
+    v_body = (10.0 * hf_convcurve_3_9_2(v_xt, k0_spine, k0_ss, 0.1));
+    v_shaft = (10.0 * hf_convliner_3_3_3(v_xt, k0_rb, k0_re, 0.09));
     v_ath[0] = 176.0;
     v_ath[1] = 176.0;
     v_ath[2] = 176.0;
     v_ath[3] = 176.0;
     v_ath[4] = 200.0;
-    v_aax[0] = 0.0;
-    v_aax[1] = 0.0;
-    v_aax[2] = 1.0;
-    v_aax[3] = 0.0;
-    v_aax[4] = 0.0;
-    v_aax[5] = 1.0;
-    v_aax[6] = 0.0;
-    v_aax[7] = 0.0;
-    v_aax[8] = 1.0;
-    v_aax[9] = 0.0;
-    v_aax[10] = 0.0;
-    v_aax[11] = 1.0;
-    v_aax[12] = 0.0;
-    v_aax[13] = 0.0;
-    v_aax[14] = 1.0;
     v_aang[0] = 2.0;
     v_aang[1] = 2.0;
     v_aang[2] = 2.0;
     v_aang[3] = 2.0;
     v_aang[4] = 160.0;
-    v_as[0] = 6.0;
-    v_as[1] = 7.0;
-    v_as[2] = 7.0;
-    v_as[3] = 7.0;
-    v_as[4] = 8.0;
-    float t5 = hf_convarc_3_15_5_5_15_5_5(v_xt, v_ac, v_ar, v_ath, v_aax, v_aang, v_as, 0.1);
+    float t5 = hf_convarc_3_15_5_5_15_5_5(v_xt, k0_ac, k0_ar, v_ath, k0_aax, v_aang, k0_as, 0.1);
     float t6 = (10.0 * t5);
     v_umbrella = t6;
     return hf_set_union(hf_set_union(hf_set_union(v_blobs, v_limbs), v_body), hf_set_union(v_shaft, v_umbrella));
@@ -226,36 +108,23 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     vec2 v_umbrella = vec2(0.0);
     vec2 v_xt[3];
     for (int k = 0; k < 3; ++k) { v_xt[k] = vec2(0.0); }
-    vec2 v_pts[15];
-    for (int k = 0; k < 15; ++k) { v_pts[k] = vec2(0.0); }
-    vec2 v_ps[5];
-    for (int k = 0; k < 5; ++k) { v_ps[k] = vec2(0.0); }
-    vec2 v_lb[12];
-    for (int k = 0; k < 12; ++k) { v_lb[k] = vec2(0.0); }
-    vec2 v_le[12];
-    for (int k = 0; k < 12; ++k) { v_le[k] = vec2(0.0); }
-    vec2 v_ls[4];
-    for (int k = 0; k < 4; ++k) { v_ls[k] = vec2(0.0); }
-    vec2 v_spine[9];
-    for (int k = 0; k < 9; ++k) { v_spine[k] = vec2(0.0); }
-    vec2 v_ss[2];
-    for (int k = 0; k < 2; ++k) { v_ss[k] = vec2(0.0); }
-    vec2 v_rb[3];
-    for (int k = 0; k < 3; ++k) { v_rb[k] = vec2(0.0); }
-    vec2 v_re[3];
-    for (int k = 0; k < 3; ++k) { v_re[k] = vec2(0.0); }
-    vec2 v_ac[15];
-    for (int k = 0; k < 15; ++k) { v_ac[k] = vec2(0.0); }
-    vec2 v_ar[5];
-    for (int k = 0; k < 5; ++k) { v_ar[k] = vec2(0.0); }
+    const vec2 k0_pts[15] = vec2[15](vec2(0.0), vec2(1.85), vec2(0.0), vec2(-1.35), vec2(-0.1), vec2(0.2), vec2(1.05), vec2(1.05), vec2(0.15), vec2(-0.85), vec2(-2.95), vec2(0.0), vec2(0.85), vec2(-2.95), vec2(0.0));
+    const vec2 k0_ps[5] = vec2[5](vec2(2.7), vec2(7.0), vec2(7.0), vec2(6.0), vec2(6.0));
+    const vec2 k0_lb[12] = vec2[12](vec2(0.0), vec2(0.95), vec2(0.0), vec2(0.0), vec2(0.95), vec2(0.0), vec2(0.0), vec2(-0.85), vec2(0.0), vec2(0.0), vec2(-0.85), vec2(0.0));
+    const vec2 k0_le[12] = vec2[12](vec2(-1.35), vec2(-0.1), vec2(0.2), vec2(1.05), vec2(1.05), vec2(0.15), vec2(-0.85), vec2(-2.95), vec2(0.0), vec2(0.85), vec2(-2.95), vec2(0.0));
+    const vec2 k0_ls[4] = vec2[4](vec2(6.0), vec2(6.0), vec2(5.5), vec2(5.5));
+    const vec2 k0_spine[9] = vec2[9](vec2(0.0), vec2(1.25), vec2(0.0), vec2(0.12), vec2(0.2), vec2(0.0), vec2(0.0), vec2(-0.85), vec2(0.0));
+    const vec2 k0_ss[2] = vec2[2](vec2(4.5), vec2(4.5));
+    const vec2 k0_rb[3] = vec2[3](vec2(1.2), vec2(0.55), vec2(0.1));
+    const vec2 k0_re[3] = vec2[3](vec2(1.2), vec2(3.7), vec2(0.1));
+    const vec2 k0_ac[15] = vec2[15](vec2(1.2), vec2(3.7), vec2(0.1), vec2(0.067), vec2(3.7), vec2(0.1), vec2(1.2), vec2(3.7), vec2(0.1), vec2(2.333), vec2(3.7), vec2(0.1), vec2(0.95), vec2(0.55), vec2(0.1));
+    const vec2 k0_ar[5] = vec2[5](vec2(1.7), vec2(0.567), vec2(0.567), vec2(0.567), vec2(0.25));
     vec2 v_ath[5];
     for (int k = 0; k < 5; ++k) { v_ath[k] = vec2(0.0); }
-    vec2 v_aax[15];
-    for (int k = 0; k < 15; ++k) { v_aax[k] = vec2(0.0); }
+    const vec2 k0_aax[15] = vec2[15](vec2(0.0), vec2(0.0), vec2(1.0), vec2(0.0), vec2(0.0), vec2(1.0), vec2(0.0), vec2(0.0), vec2(1.0), vec2(0.0), vec2(0.0), vec2(1.0), vec2(0.0), vec2(0.0), vec2(1.0));
     vec2 v_aang[5];
     for (int k = 0; k < 5; ++k) { v_aang[k] = vec2(0.0); }
-    vec2 v_as[5];
-    for (int k = 0; k < 5; ++k) { v_as[k] = vec2(0.0); }
+    const vec2 k0_as[5] = vec2[5](vec2(6.0), vec2(7.0), vec2(7.0), vec2(7.0), vec2(8.0));
     v_xt[0] = hf_x[0];
     v_xt[1] = hf_x[1];
     v_xt[2] = hf_x[2];
@@ -265,126 +134,21 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     vec2 t3 = hf_iv_neg(vec2(0.7));
     vec2 t4 = hf_shift3d_iv_3(v_xt, t3, t2, vec2(0.0));
     v_dummy = t4;
-    v_pts[0] = vec2(0.0);
-    v_pts[1] = vec2(1.85);
-    v_pts[2] = vec2(0.0);
-    v_pts[3] = vec2(-1.35);
-    v_pts[4] = vec2(-0.1);
-    v_pts[5] = vec2(0.2);
-    v_pts[6] = vec2(1.05);
-    v_pts[7] = vec2(1.05);
-    v_pts[8] = vec2(0.15);
-    v_pts[9] = vec2(-0.85);
-    v_pts[10] = vec2(-2.95);
-    v_pts[11] = vec2(0.0);
-    v_pts[12] = vec2(0.85);
-    v_pts[13] = vec2(-2.95);
-    v_pts[14] = vec2(0.0);
-    v_ps[0] = vec2(2.7);
-    v_ps[1] = vec2(7.0);
-    v_ps[2] = vec2(7.0);
-    v_ps[3] = vec2(6.0);
-    v_ps[4] = vec2(6.0);
-    v_blobs = hf_iv_mul(vec2(10.0), hf_convpoint_iv_3_15_5(v_xt, v_pts, v_ps, vec2(0.1)));
-    v_lb[0] = vec2(0.0);
-    v_lb[1] = vec2(0.95);
-    v_lb[2] = vec2(0.0);
-    v_lb[3] = vec2(0.0);
-    v_lb[4] = vec2(0.95);
-    v_lb[5] = vec2(0.0);
-    v_lb[6] = vec2(0.0);
-    v_lb[7] = vec2(-0.85);
-    v_lb[8] = vec2(0.0);
-    v_lb[9] = vec2(0.0);
-    v_lb[10] = vec2(-0.85);
-    v_lb[11] = vec2(0.0);
-    v_le[0] = vec2(-1.35);
-    v_le[1] = vec2(-0.1);
-    v_le[2] = vec2(0.2);
-    v_le[3] = vec2(1.05);
-    v_le[4] = vec2(1.05);
-    v_le[5] = vec2(0.15);
-    v_le[6] = vec2(-0.85);
-    v_le[7] = vec2(-2.95);
-    v_le[8] = vec2(0.0);
-    v_le[9] = vec2(0.85);
-    v_le[10] = vec2(-2.95);
-    v_le[11] = vec2(0.0);
-    v_ls[0] = vec2(6.0);
-    v_ls[1] = vec2(6.0);
-    v_ls[2] = vec2(5.5);
-    v_ls[3] = vec2(5.5);
-    v_limbs = hf_iv_mul(vec2(10.0), hf_convline_iv_3_12_12_4(v_xt, v_lb, v_le, v_ls, vec2(0.1)));
-    v_spine[0] = vec2(0.0);
-    v_spine[1] = vec2(1.25);
-    v_spine[2] = vec2(0.0);
-    v_spine[3] = vec2(0.12);
-    v_spine[4] = vec2(0.2);
-    v_spine[5] = vec2(0.0);
-    v_spine[6] = vec2(0.0);
-    v_spine[7] = vec2(-0.85);
-    v_spine[8] = vec2(0.0);
-    v_ss[0] = vec2(4.5);
-    v_ss[1] = vec2(4.5);
-    v_body = hf_iv_mul(vec2(10.0), hf_convcurve_iv_3_9_2(v_xt, v_spine, v_ss, vec2(0.1)));
-    v_rb[0] = vec2(1.2);
-    v_rb[1] = vec2(0.55);
-    v_rb[2] = vec2(0.1);
-    v_re[0] = vec2(1.2);
-    v_re[1] = vec2(3.7);
-    v_re[2] = vec2(0.1);
-    v_shaft = hf_iv_mul(vec2(10.0), hf_convliner_iv_3_3_3(v_xt, v_rb, v_re, vec2(0.09)));
-    v_ac[0] = vec2(1.2);
-    v_ac[1] = vec2(3.7);
-    v_ac[2] = vec2(0.1);
-    v_ac[3] = vec2(0.067);
-    v_ac[4] = vec2(3.7);
-    v_ac[5] = vec2(0.1);
-    v_ac[6] = vec2(1.2);
-    v_ac[7] = vec2(3.7);
-    v_ac[8] = vec2(0.1);
-    v_ac[9] = vec2(2.333);
-    v_ac[10] = vec2(3.7);
-    v_ac[11] = vec2(0.1);
-    v_ac[12] = vec2(0.95);
-    v_ac[13] = vec2(0.55);
-    v_ac[14] = vec2(0.1);
-    v_ar[0] = vec2(1.7);
-    v_ar[1] = vec2(0.567);
-    v_ar[2] = vec2(0.567);
-    v_ar[3] = vec2(0.567);
-    v_ar[4] = vec2(0.25);
+    v_blobs = hf_iv_mul(vec2(10.0), hf_convpoint_iv_3_15_5(v_xt, k0_pts, k0_ps, vec2(0.1)));
+    v_limbs = hf_iv_mul(vec2(10.0), hf_convline_iv_3_12_12_4(v_xt, k0_lb, k0_le, k0_ls, vec2(0.1)));
+    v_body = hf_iv_mul(vec2(10.0), hf_convcurve_iv_3_9_2(v_xt, k0_spine, k0_ss, vec2(0.1)));
+    v_shaft = hf_iv_mul(vec2(10.0), hf_convliner_iv_3_3_3(v_xt, k0_rb, k0_re, vec2(0.09)));
     v_ath[0] = vec2(176.0);
     v_ath[1] = vec2(176.0);
     v_ath[2] = vec2(176.0);
     v_ath[3] = vec2(176.0);
     v_ath[4] = vec2(200.0);
-    v_aax[0] = vec2(0.0);
-    v_aax[1] = vec2(0.0);
-    v_aax[2] = vec2(1.0);
-    v_aax[3] = vec2(0.0);
-    v_aax[4] = vec2(0.0);
-    v_aax[5] = vec2(1.0);
-    v_aax[6] = vec2(0.0);
-    v_aax[7] = vec2(0.0);
-    v_aax[8] = vec2(1.0);
-    v_aax[9] = vec2(0.0);
-    v_aax[10] = vec2(0.0);
-    v_aax[11] = vec2(1.0);
-    v_aax[12] = vec2(0.0);
-    v_aax[13] = vec2(0.0);
-    v_aax[14] = vec2(1.0);
     v_aang[0] = vec2(2.0);
     v_aang[1] = vec2(2.0);
     v_aang[2] = vec2(2.0);
     v_aang[3] = vec2(2.0);
     v_aang[4] = vec2(160.0);
-    v_as[0] = vec2(6.0);
-    v_as[1] = vec2(7.0);
-    v_as[2] = vec2(7.0);
-    v_as[3] = vec2(7.0);
-    v_as[4] = vec2(8.0);
-    vec2 t5 = hf_convarc_iv_3_15_5_5_15_5_5(v_xt, v_ac, v_ar, v_ath, v_aax, v_aang, v_as, vec2(0.1));
+    vec2 t5 = hf_convarc_iv_3_15_5_5_15_5_5(v_xt, k0_ac, k0_ar, v_ath, k0_aax, v_aang, k0_as, vec2(0.1));
     vec2 t6 = hf_iv_mul(vec2(10.0), t5);
     v_umbrella = t6;
     return hf_iv_set_union(hf_iv_set_union(hf_iv_set_union(v_blobs, v_limbs), v_body), hf_iv_set_union(v_shaft, v_umbrella));

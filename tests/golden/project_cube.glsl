@@ -30,8 +30,7 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     float v_dummy = 0.0;
     float v_xt[3];
     for (int k = 0; k < 3; ++k) { v_xt[k] = 0.0; }
-    float v_corner[3];
-    for (int k = 0; k < 3; ++k) { v_corner[k] = 0.0; }
+    const float k0_corner[3] = float[3](-3.0, -3.0, -3.0);
     v_xt[0] = hf_x[0];
     v_xt[1] = hf_x[1];
     v_xt[2] = hf_x[2];
@@ -39,18 +38,14 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     v_dummy = t1;
     float t2 = hf_rotate3dy_3(v_xt, 0.7854);
     v_dummy = t2;
-    v_corner[0] = -3.0;
-    v_corner[1] = -3.0;
-    v_corner[2] = -3.0;
-    return hf_block_3_3(v_xt, v_corner, 6.0, 6.0, 6.0);
+    return hf_block_3_3(v_xt, k0_corner, 6.0, 6.0, 6.0);
 }
 
 vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     vec2 v_dummy = vec2(0.0);
     vec2 v_xt[3];
     for (int k = 0; k < 3; ++k) { v_xt[k] = vec2(0.0); }
-    vec2 v_corner[3];
-    for (int k = 0; k < 3; ++k) { v_corner[k] = vec2(0.0); }
+    const vec2 k0_corner[3] = vec2[3](vec2(-3.0), vec2(-3.0), vec2(-3.0));
     v_xt[0] = hf_x[0];
     v_xt[1] = hf_x[1];
     v_xt[2] = hf_x[2];
@@ -58,10 +53,7 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     v_dummy = t1;
     vec2 t2 = hf_rotate3dy_iv_3(v_xt, vec2(0.7854));
     v_dummy = t2;
-    v_corner[0] = vec2(-3.0);
-    v_corner[1] = vec2(-3.0);
-    v_corner[2] = vec2(-3.0);
-    return hf_block_iv_3_3(v_xt, v_corner, vec2(6.0), vec2(6.0), vec2(6.0));
+    return hf_block_iv_3_3(v_xt, k0_corner, vec2(6.0), vec2(6.0), vec2(6.0));
 }
 
 uniform float u_a[1];

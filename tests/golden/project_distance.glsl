@@ -74,8 +74,10 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     float v_collars = 0.0;
     float v_xt[3];
     for (int k = 0; k < 3; ++k) { v_xt[k] = 0.0; }
-    float v_c[3];
-    for (int k = 0; k < 3; ++k) { v_c[k] = 0.0; }
+    const float k0_c[3] = float[3](0.0, 0.0, 0.0);
+    const float k1_c[3] = float[3](2.2, 0.0, 0.0);
+    const float k2_c[3] = float[3](0.0, 2.2, 0.0);
+    const float k3_c[3] = float[3](0.0, 0.0, 2.2);
     v_xt[0] = hf_x[0];
     v_xt[1] = hf_x[1];
     v_xt[2] = hf_x[2];
@@ -83,24 +85,12 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     v_dummy = t1;
     float t2 = hf_rotate3dy_3(v_xt, 0.6);
     v_dummy = t2;
-    v_c[0] = 0.0;
-    v_c[1] = 0.0;
-    v_c[2] = 0.0;
-    v_star = hf_dblenduni(hf_dconex_3_3(v_xt, v_c, 0.45), hf_dconey_3_3(v_xt, v_c, 0.45), 0.3);
-    v_star = hf_dblenduni(v_star, hf_dconez_3_3(v_xt, v_c, 0.45), 0.3);
-    v_star = hf_dblendint(v_star, hf_dellipsoid_3_3(v_xt, v_c, 3.6, 3.6, 3.6), 0.4);
-    v_c[0] = 2.2;
-    v_c[1] = 0.0;
-    v_c[2] = 0.0;
-    v_collars = hf_dtorusx_3_3(v_xt, v_c, 1.0, 0.2);
-    v_c[0] = 0.0;
-    v_c[1] = 2.2;
-    v_c[2] = 0.0;
-    v_collars = hf_dblenduni(v_collars, hf_dtorusy_3_3(v_xt, v_c, 1.0, 0.2), 0.1);
-    v_c[0] = 0.0;
-    v_c[1] = 0.0;
-    v_c[2] = 2.2;
-    v_collars = hf_dblenduni(v_collars, hf_dtorusz_3_3(v_xt, v_c, 1.0, 0.2), 0.1);
+    v_star = hf_dblenduni(hf_dconex_3_3(v_xt, k0_c, 0.45), hf_dconey_3_3(v_xt, k0_c, 0.45), 0.3);
+    v_star = hf_dblenduni(v_star, hf_dconez_3_3(v_xt, k0_c, 0.45), 0.3);
+    v_star = hf_dblendint(v_star, hf_dellipsoid_3_3(v_xt, k0_c, 3.6, 3.6, 3.6), 0.4);
+    v_collars = hf_dtorusx_3_3(v_xt, k1_c, 1.0, 0.2);
+    v_collars = hf_dblenduni(v_collars, hf_dtorusy_3_3(v_xt, k2_c, 1.0, 0.2), 0.1);
+    v_collars = hf_dblenduni(v_collars, hf_dtorusz_3_3(v_xt, k3_c, 1.0, 0.2), 0.1);
     return hf_dblenduni(v_star, v_collars, 0.15);
 }
 
@@ -110,8 +100,10 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     vec2 v_collars = vec2(0.0);
     vec2 v_xt[3];
     for (int k = 0; k < 3; ++k) { v_xt[k] = vec2(0.0); }
-    vec2 v_c[3];
-    for (int k = 0; k < 3; ++k) { v_c[k] = vec2(0.0); }
+    const vec2 k0_c[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
+    const vec2 k1_c[3] = vec2[3](vec2(2.2), vec2(0.0), vec2(0.0));
+    const vec2 k2_c[3] = vec2[3](vec2(0.0), vec2(2.2), vec2(0.0));
+    const vec2 k3_c[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(2.2));
     v_xt[0] = hf_x[0];
     v_xt[1] = hf_x[1];
     v_xt[2] = hf_x[2];
@@ -119,24 +111,12 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     v_dummy = t1;
     vec2 t2 = hf_rotate3dy_iv_3(v_xt, vec2(0.6));
     v_dummy = t2;
-    v_c[0] = vec2(0.0);
-    v_c[1] = vec2(0.0);
-    v_c[2] = vec2(0.0);
-    v_star = hf_dblenduni_iv(hf_dconex_iv_3_3(v_xt, v_c, vec2(0.45)), hf_dconey_iv_3_3(v_xt, v_c, vec2(0.45)), vec2(0.3));
-    v_star = hf_dblenduni_iv(v_star, hf_dconez_iv_3_3(v_xt, v_c, vec2(0.45)), vec2(0.3));
-    v_star = hf_dblendint_iv(v_star, hf_dellipsoid_iv_3_3(v_xt, v_c, vec2(3.6), vec2(3.6), vec2(3.6)), vec2(0.4));
-    v_c[0] = vec2(2.2);
-    v_c[1] = vec2(0.0);
-    v_c[2] = vec2(0.0);
-    v_collars = hf_dtorusx_iv_3_3(v_xt, v_c, vec2(1.0), vec2(0.2));
-    v_c[0] = vec2(0.0);
-    v_c[1] = vec2(2.2);
-    v_c[2] = vec2(0.0);
-    v_collars = hf_dblenduni_iv(v_collars, hf_dtorusy_iv_3_3(v_xt, v_c, vec2(1.0), vec2(0.2)), vec2(0.1));
-    v_c[0] = vec2(0.0);
-    v_c[1] = vec2(0.0);
-    v_c[2] = vec2(2.2);
-    v_collars = hf_dblenduni_iv(v_collars, hf_dtorusz_iv_3_3(v_xt, v_c, vec2(1.0), vec2(0.2)), vec2(0.1));
+    v_star = hf_dblenduni_iv(hf_dconex_iv_3_3(v_xt, k0_c, vec2(0.45)), hf_dconey_iv_3_3(v_xt, k0_c, vec2(0.45)), vec2(0.3));
+    v_star = hf_dblenduni_iv(v_star, hf_dconez_iv_3_3(v_xt, k0_c, vec2(0.45)), vec2(0.3));
+    v_star = hf_dblendint_iv(v_star, hf_dellipsoid_iv_3_3(v_xt, k0_c, vec2(3.6), vec2(3.6), vec2(3.6)), vec2(0.4));
+    v_collars = hf_dtorusx_iv_3_3(v_xt, k1_c, vec2(1.0), vec2(0.2));
+    v_collars = hf_dblenduni_iv(v_collars, hf_dtorusy_iv_3_3(v_xt, k2_c, vec2(1.0), vec2(0.2)), vec2(0.1));
+    v_collars = hf_dblenduni_iv(v_collars, hf_dtorusz_iv_3_3(v_xt, k3_c, vec2(1.0), vec2(0.2)), vec2(0.1));
     return hf_dblenduni_iv(v_star, v_collars, vec2(0.15));
 }
 

@@ -60,8 +60,7 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     float v_ball = 0.0;
     float v_xt[3];
     for (int k = 0; k < 3; ++k) { v_xt[k] = 0.0; }
-    float v_c[3];
-    for (int k = 0; k < 3; ++k) { v_c[k] = 0.0; }
+    const float k0_c[3] = float[3](0.0, 0.0, 0.0);
     v_xt[0] = hf_x[0];
     v_xt[1] = hf_x[1];
     v_xt[2] = hf_x[2];
@@ -69,17 +68,14 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     v_dummy = t1;
     float t2 = hf_rotate3dy_3(v_xt, 0.55);
     v_dummy = t2;
-    v_c[0] = 0.0;
-    v_c[1] = 0.0;
-    v_c[2] = 0.0;
-    v_outer = hf_torusz_3_3(v_xt, v_c, 3.9, 0.28);
-    v_middle = hf_torusx_3_3(v_xt, v_c, 3.2, 0.25);
-    v_inner = hf_torusy_3_3(v_xt, v_c, 2.5, 0.22);
+    v_outer = hf_torusz_3_3(v_xt, k0_c, 3.9, 0.28);
+    v_middle = hf_torusx_3_3(v_xt, k0_c, 3.2, 0.25);
+    v_inner = hf_torusy_3_3(v_xt, k0_c, 2.5, 0.22);
     v_rings = hf_set_union(hf_set_union(v_outer, v_middle), v_inner);
-    v_pivots = hf_set_intersection(hf_cylindery_3_3(v_xt, v_c, 0.15), (hf_power(4.0, 2.0) - hf_power(v_xt[1], 2.0)));
-    v_pivots = hf_set_union(v_pivots, hf_set_intersection(hf_cylinderz_3_3(v_xt, v_c, 0.13), (hf_power(3.3, 2.0) - hf_power(v_xt[2], 2.0))));
-    v_pivots = hf_set_union(v_pivots, hf_set_intersection(hf_cylinderx_3_3(v_xt, v_c, 0.12), (hf_power(2.6, 2.0) - hf_power(v_xt[0], 2.0))));
-    v_ball = hf_sphere_3_3(v_xt, v_c, 1.1);
+    v_pivots = hf_set_intersection(hf_cylindery_3_3(v_xt, k0_c, 0.15), (hf_power(4.0, 2.0) - hf_power(v_xt[1], 2.0)));
+    v_pivots = hf_set_union(v_pivots, hf_set_intersection(hf_cylinderz_3_3(v_xt, k0_c, 0.13), (hf_power(3.3, 2.0) - hf_power(v_xt[2], 2.0))));
+    v_pivots = hf_set_union(v_pivots, hf_set_intersection(hf_cylinderx_3_3(v_xt, k0_c, 0.12), (hf_power(2.6, 2.0) - hf_power(v_xt[0], 2.0))));
+    v_ball = hf_sphere_3_3(v_xt, k0_c, 1.1);
     return hf_set_union(hf_set_union(v_rings, v_pivots), v_ball);
 }
 
@@ -93,8 +89,7 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     vec2 v_ball = vec2(0.0);
     vec2 v_xt[3];
     for (int k = 0; k < 3; ++k) { v_xt[k] = vec2(0.0); }
-    vec2 v_c[3];
-    for (int k = 0; k < 3; ++k) { v_c[k] = vec2(0.0); }
+    const vec2 k0_c[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
     v_xt[0] = hf_x[0];
     v_xt[1] = hf_x[1];
     v_xt[2] = hf_x[2];
@@ -102,17 +97,14 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     v_dummy = t1;
     vec2 t2 = hf_rotate3dy_iv_3(v_xt, vec2(0.55));
     v_dummy = t2;
-    v_c[0] = vec2(0.0);
-    v_c[1] = vec2(0.0);
-    v_c[2] = vec2(0.0);
-    v_outer = hf_torusz_iv_3_3(v_xt, v_c, vec2(3.9), vec2(0.28));
-    v_middle = hf_torusx_iv_3_3(v_xt, v_c, vec2(3.2), vec2(0.25));
-    v_inner = hf_torusy_iv_3_3(v_xt, v_c, vec2(2.5), vec2(0.22));
+    v_outer = hf_torusz_iv_3_3(v_xt, k0_c, vec2(3.9), vec2(0.28));
+    v_middle = hf_torusx_iv_3_3(v_xt, k0_c, vec2(3.2), vec2(0.25));
+    v_inner = hf_torusy_iv_3_3(v_xt, k0_c, vec2(2.5), vec2(0.22));
     v_rings = hf_iv_set_union(hf_iv_set_union(v_outer, v_middle), v_inner);
-    v_pivots = hf_iv_set_intersection(hf_cylindery_iv_3_3(v_xt, v_c, vec2(0.15)), hf_iv_sub(hf_iv_power(vec2(4.0), vec2(2.0)), hf_iv_power(v_xt[1], vec2(2.0))));
-    v_pivots = hf_iv_set_union(v_pivots, hf_iv_set_intersection(hf_cylinderz_iv_3_3(v_xt, v_c, vec2(0.13)), hf_iv_sub(hf_iv_power(vec2(3.3), vec2(2.0)), hf_iv_power(v_xt[2], vec2(2.0)))));
-    v_pivots = hf_iv_set_union(v_pivots, hf_iv_set_intersection(hf_cylinderx_iv_3_3(v_xt, v_c, vec2(0.12)), hf_iv_sub(hf_iv_power(vec2(2.6), vec2(2.0)), hf_iv_power(v_xt[0], vec2(2.0)))));
-    v_ball = hf_sphere_iv_3_3(v_xt, v_c, vec2(1.1));
+    v_pivots = hf_iv_set_intersection(hf_cylindery_iv_3_3(v_xt, k0_c, vec2(0.15)), hf_iv_sub(hf_iv_power(vec2(4.0), vec2(2.0)), hf_iv_power(v_xt[1], vec2(2.0))));
+    v_pivots = hf_iv_set_union(v_pivots, hf_iv_set_intersection(hf_cylinderz_iv_3_3(v_xt, k0_c, vec2(0.13)), hf_iv_sub(hf_iv_power(vec2(3.3), vec2(2.0)), hf_iv_power(v_xt[2], vec2(2.0)))));
+    v_pivots = hf_iv_set_union(v_pivots, hf_iv_set_intersection(hf_cylinderx_iv_3_3(v_xt, k0_c, vec2(0.12)), hf_iv_sub(hf_iv_power(vec2(2.6), vec2(2.0)), hf_iv_power(v_xt[0], vec2(2.0)))));
+    v_ball = hf_sphere_iv_3_3(v_xt, k0_c, vec2(1.1));
     return hf_iv_set_union(hf_iv_set_union(v_rings, v_pivots), v_ball);
 }
 

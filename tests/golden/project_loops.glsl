@@ -67,8 +67,8 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     for (int k = 0; k < 3; ++k) { v_ht[k] = 0.0; }
     float v_c[3];
     for (int k = 0; k < 3; ++k) { v_c[k] = 0.0; }
-    float v_corner[3];
-    for (int k = 0; k < 3; ++k) { v_corner[k] = 0.0; }
+    const float k0_corner[3] = float[3](-0.2, -0.3, 0.2);
+    const float k1_corner[3] = float[3](-0.14, -0.3, 0.38);
     v_xt[0] = hf_x[0];
     v_xt[1] = hf_x[1];
     v_xt[2] = hf_x[2];
@@ -134,20 +134,14 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     v_ht[2] = v_xt[2];
     float t4 = hf_rotate3dz_3(v_ht, 1.05);
     v_dummy = t4;
-    v_corner[0] = -0.2;
-    v_corner[1] = -0.3;
-    v_corner[2] = 0.2;
-    v_hands = hf_block_3_3(v_ht, v_corner, 0.4, 2.2, 0.18);
+    v_hands = hf_block_3_3(v_ht, k0_corner, 0.4, 2.2, 0.18);
     v_ht[0] = v_xt[0];
     v_ht[1] = v_xt[1];
     v_ht[2] = v_xt[2];
     float t5 = (-1.05);
     float t6 = hf_rotate3dz_3(v_ht, t5);
     v_dummy = t6;
-    v_corner[0] = -0.14;
-    v_corner[1] = -0.3;
-    v_corner[2] = 0.38;
-    v_hands = hf_set_union(v_hands, hf_block_3_3(v_ht, v_corner, 0.28, 3.1, 0.14));
+    v_hands = hf_set_union(v_hands, hf_block_3_3(v_ht, k1_corner, 0.28, 3.1, 0.14));
     v_c[0] = 0.0;
     v_c[1] = 0.0;
     v_c[2] = 0.4;
@@ -181,8 +175,8 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     for (int k = 0; k < 3; ++k) { v_ht[k] = vec2(0.0); }
     vec2 v_c[3];
     for (int k = 0; k < 3; ++k) { v_c[k] = vec2(0.0); }
-    vec2 v_corner[3];
-    for (int k = 0; k < 3; ++k) { v_corner[k] = vec2(0.0); }
+    const vec2 k0_corner[3] = vec2[3](vec2(-0.2), vec2(-0.3), vec2(0.2));
+    const vec2 k1_corner[3] = vec2[3](vec2(-0.14), vec2(-0.3), vec2(0.38));
     v_xt[0] = hf_x[0];
     v_xt[1] = hf_x[1];
     v_xt[2] = hf_x[2];
@@ -248,20 +242,14 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     v_ht[2] = v_xt[2];
     vec2 t4 = hf_rotate3dz_iv_3(v_ht, vec2(1.05));
     v_dummy = t4;
-    v_corner[0] = vec2(-0.2);
-    v_corner[1] = vec2(-0.3);
-    v_corner[2] = vec2(0.2);
-    v_hands = hf_block_iv_3_3(v_ht, v_corner, vec2(0.4), vec2(2.2), vec2(0.18));
+    v_hands = hf_block_iv_3_3(v_ht, k0_corner, vec2(0.4), vec2(2.2), vec2(0.18));
     v_ht[0] = v_xt[0];
     v_ht[1] = v_xt[1];
     v_ht[2] = v_xt[2];
     vec2 t5 = hf_iv_neg(vec2(1.05));
     vec2 t6 = hf_rotate3dz_iv_3(v_ht, t5);
     v_dummy = t6;
-    v_corner[0] = vec2(-0.14);
-    v_corner[1] = vec2(-0.3);
-    v_corner[2] = vec2(0.38);
-    v_hands = hf_iv_set_union(v_hands, hf_block_iv_3_3(v_ht, v_corner, vec2(0.28), vec2(3.1), vec2(0.14)));
+    v_hands = hf_iv_set_union(v_hands, hf_block_iv_3_3(v_ht, k1_corner, vec2(0.28), vec2(3.1), vec2(0.14)));
     v_c[0] = vec2(0.0);
     v_c[1] = vec2(0.0);
     v_c[2] = vec2(0.4);

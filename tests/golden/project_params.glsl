@@ -34,8 +34,7 @@ float hf_o_my_model(float hf_x[3], float hf_a[2], float hf_s[1]) {
     float v_dummy = 0.0;
     float v_xt[3];
     for (int k = 0; k < 3; ++k) { v_xt[k] = 0.0; }
-    float v_c[3];
-    for (int k = 0; k < 3; ++k) { v_c[k] = 0.0; }
+    const float k0_c[3] = float[3](0.0, 0.0, 0.0);
     v_e1 = hf_a[0];
     v_e2 = hf_a[1];
     if (hf_truthy((v_e1 < 0.05 ? 1.0 : 0.0))) {
@@ -52,10 +51,7 @@ float hf_o_my_model(float hf_x[3], float hf_a[2], float hf_s[1]) {
     float t2 = (-0.6);
     float t3 = hf_rotate3dy_3(v_xt, t2);
     v_dummy = t3;
-    v_c[0] = 0.0;
-    v_c[1] = 0.0;
-    v_c[2] = 0.0;
-    return hf_superell_3_3(v_xt, v_c, 3.0, 2.4, 3.0, v_e2, v_e1);
+    return hf_superell_3_3(v_xt, k0_c, 3.0, 2.4, 3.0, v_e2, v_e1);
 }
 
 vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[2], vec2 hf_s[1]) {
@@ -64,8 +60,7 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[2], vec2 hf_s[1]) {
     vec2 v_dummy = vec2(0.0);
     vec2 v_xt[3];
     for (int k = 0; k < 3; ++k) { v_xt[k] = vec2(0.0); }
-    vec2 v_c[3];
-    for (int k = 0; k < 3; ++k) { v_c[k] = vec2(0.0); }
+    const vec2 k0_c[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
     v_e1 = hf_a[0];
     v_e2 = hf_a[1];
     if (hf_iv_truthy(hf_iv_less(v_e1, vec2(0.05)))) {
@@ -82,10 +77,7 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[2], vec2 hf_s[1]) {
     vec2 t2 = hf_iv_neg(vec2(0.6));
     vec2 t3 = hf_rotate3dy_iv_3(v_xt, t2);
     v_dummy = t3;
-    v_c[0] = vec2(0.0);
-    v_c[1] = vec2(0.0);
-    v_c[2] = vec2(0.0);
-    return hf_superell_iv_3_3(v_xt, v_c, vec2(3.0), vec2(2.4), vec2(3.0), v_e2, v_e1);
+    return hf_superell_iv_3_3(v_xt, k0_c, vec2(3.0), vec2(2.4), vec2(3.0), v_e2, v_e1);
 }
 
 uniform float u_a[2];

@@ -57,10 +57,13 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     float v_blades = 0.0;
     float v_xt[3];
     for (int k = 0; k < 3; ++k) { v_xt[k] = 0.0; }
-    float v_c[3];
-    for (int k = 0; k < 3; ++k) { v_c[k] = 0.0; }
-    float v_apex[3];
-    for (int k = 0; k < 3; ++k) { v_apex[k] = 0.0; }
+    const float k0_c[3] = float[3](0.0, 0.0, 0.0);
+    const float k0_apex[3] = float[3](4.3, 0.0, 0.0);
+    const float k1_apex[3] = float[3](-4.3, 0.0, 0.0);
+    const float k2_apex[3] = float[3](0.0, 4.3, 0.0);
+    const float k3_apex[3] = float[3](0.0, -4.3, 0.0);
+    const float k4_apex[3] = float[3](0.0, 0.0, 4.3);
+    const float k5_apex[3] = float[3](0.0, 0.0, -4.3);
     v_xt[0] = hf_x[0];
     v_xt[1] = hf_x[1];
     v_xt[2] = hf_x[2];
@@ -69,35 +72,14 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     float t2 = (-0.65);
     float t3 = hf_rotate3dy_3(v_xt, t2);
     v_dummy = t3;
-    v_c[0] = 0.0;
-    v_c[1] = 0.0;
-    v_c[2] = 0.0;
-    v_core = hf_set_intersection(hf_set_intersection(hf_ellcylx_3_3(v_xt, v_c, 2.0, 2.4), hf_ellcyly_3_3(v_xt, v_c, 2.4, 2.0)), hf_ellcylz_3_3(v_xt, v_c, 2.0, 2.4));
-    v_reach = hf_sphere_3_3(v_xt, v_c, 4.3);
-    v_apex[0] = 4.3;
-    v_apex[1] = 0.0;
-    v_apex[2] = 0.0;
-    v_blades = hf_set_intersection(hf_ellconex_3_3(v_xt, v_apex, 0.55, 0.15), (v_xt[0] - 1.0));
-    v_apex[0] = -4.3;
-    v_apex[1] = 0.0;
-    v_apex[2] = 0.0;
-    v_blades = hf_set_union(v_blades, hf_set_intersection(hf_ellconex_3_3(v_xt, v_apex, 0.15, 0.55), ((-1.0) - v_xt[0])));
-    v_apex[0] = 0.0;
-    v_apex[1] = 4.3;
-    v_apex[2] = 0.0;
-    v_blades = hf_set_union(v_blades, hf_set_intersection(hf_ellconey_3_3(v_xt, v_apex, 0.55, 0.15), (v_xt[1] - 1.0)));
-    v_apex[0] = 0.0;
-    v_apex[1] = -4.3;
-    v_apex[2] = 0.0;
-    v_blades = hf_set_union(v_blades, hf_set_intersection(hf_ellconey_3_3(v_xt, v_apex, 0.15, 0.55), ((-1.0) - v_xt[1])));
-    v_apex[0] = 0.0;
-    v_apex[1] = 0.0;
-    v_apex[2] = 4.3;
-    v_blades = hf_set_union(v_blades, hf_set_intersection(hf_ellconez_3_3(v_xt, v_apex, 0.55, 0.15), (v_xt[2] - 1.0)));
-    v_apex[0] = 0.0;
-    v_apex[1] = 0.0;
-    v_apex[2] = -4.3;
-    v_blades = hf_set_union(v_blades, hf_set_intersection(hf_ellconez_3_3(v_xt, v_apex, 0.15, 0.55), ((-1.0) - v_xt[2])));
+    v_core = hf_set_intersection(hf_set_intersection(hf_ellcylx_3_3(v_xt, k0_c, 2.0, 2.4), hf_ellcyly_3_3(v_xt, k0_c, 2.4, 2.0)), hf_ellcylz_3_3(v_xt, k0_c, 2.0, 2.4));
+    v_reach = hf_sphere_3_3(v_xt, k0_c, 4.3);
+    v_blades = hf_set_intersection(hf_ellconex_3_3(v_xt, k0_apex, 0.55, 0.15), (v_xt[0] - 1.0));
+    v_blades = hf_set_union(v_blades, hf_set_intersection(hf_ellconex_3_3(v_xt, k1_apex, 0.15, 0.55), ((-1.0) - v_xt[0])));
+    v_blades = hf_set_union(v_blades, hf_set_intersection(hf_ellconey_3_3(v_xt, k2_apex, 0.55, 0.15), (v_xt[1] - 1.0)));
+    v_blades = hf_set_union(v_blades, hf_set_intersection(hf_ellconey_3_3(v_xt, k3_apex, 0.15, 0.55), ((-1.0) - v_xt[1])));
+    v_blades = hf_set_union(v_blades, hf_set_intersection(hf_ellconez_3_3(v_xt, k4_apex, 0.55, 0.15), (v_xt[2] - 1.0)));
+    v_blades = hf_set_union(v_blades, hf_set_intersection(hf_ellconez_3_3(v_xt, k5_apex, 0.15, 0.55), ((-1.0) - v_xt[2])));
     v_blades = hf_set_intersection(v_blades, v_reach);
     return hf_set_union(v_core, v_blades);
 }
@@ -109,10 +91,13 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     vec2 v_blades = vec2(0.0);
     vec2 v_xt[3];
     for (int k = 0; k < 3; ++k) { v_xt[k] = vec2(0.0); }
-    vec2 v_c[3];
-    for (int k = 0; k < 3; ++k) { v_c[k] = vec2(0.0); }
-    vec2 v_apex[3];
-    for (int k = 0; k < 3; ++k) { v_apex[k] = vec2(0.0); }
+    const vec2 k0_c[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
+    const vec2 k0_apex[3] = vec2[3](vec2(4.3), vec2(0.0), vec2(0.0));
+    const vec2 k1_apex[3] = vec2[3](vec2(-4.3), vec2(0.0), vec2(0.0));
+    const vec2 k2_apex[3] = vec2[3](vec2(0.0), vec2(4.3), vec2(0.0));
+    const vec2 k3_apex[3] = vec2[3](vec2(0.0), vec2(-4.3), vec2(0.0));
+    const vec2 k4_apex[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(4.3));
+    const vec2 k5_apex[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(-4.3));
     v_xt[0] = hf_x[0];
     v_xt[1] = hf_x[1];
     v_xt[2] = hf_x[2];
@@ -121,35 +106,14 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     vec2 t2 = hf_iv_neg(vec2(0.65));
     vec2 t3 = hf_rotate3dy_iv_3(v_xt, t2);
     v_dummy = t3;
-    v_c[0] = vec2(0.0);
-    v_c[1] = vec2(0.0);
-    v_c[2] = vec2(0.0);
-    v_core = hf_iv_set_intersection(hf_iv_set_intersection(hf_ellcylx_iv_3_3(v_xt, v_c, vec2(2.0), vec2(2.4)), hf_ellcyly_iv_3_3(v_xt, v_c, vec2(2.4), vec2(2.0))), hf_ellcylz_iv_3_3(v_xt, v_c, vec2(2.0), vec2(2.4)));
-    v_reach = hf_sphere_iv_3_3(v_xt, v_c, vec2(4.3));
-    v_apex[0] = vec2(4.3);
-    v_apex[1] = vec2(0.0);
-    v_apex[2] = vec2(0.0);
-    v_blades = hf_iv_set_intersection(hf_ellconex_iv_3_3(v_xt, v_apex, vec2(0.55), vec2(0.15)), hf_iv_sub(v_xt[0], vec2(1.0)));
-    v_apex[0] = vec2(-4.3);
-    v_apex[1] = vec2(0.0);
-    v_apex[2] = vec2(0.0);
-    v_blades = hf_iv_set_union(v_blades, hf_iv_set_intersection(hf_ellconex_iv_3_3(v_xt, v_apex, vec2(0.15), vec2(0.55)), hf_iv_sub(hf_iv_neg(vec2(1.0)), v_xt[0])));
-    v_apex[0] = vec2(0.0);
-    v_apex[1] = vec2(4.3);
-    v_apex[2] = vec2(0.0);
-    v_blades = hf_iv_set_union(v_blades, hf_iv_set_intersection(hf_ellconey_iv_3_3(v_xt, v_apex, vec2(0.55), vec2(0.15)), hf_iv_sub(v_xt[1], vec2(1.0))));
-    v_apex[0] = vec2(0.0);
-    v_apex[1] = vec2(-4.3);
-    v_apex[2] = vec2(0.0);
-    v_blades = hf_iv_set_union(v_blades, hf_iv_set_intersection(hf_ellconey_iv_3_3(v_xt, v_apex, vec2(0.15), vec2(0.55)), hf_iv_sub(hf_iv_neg(vec2(1.0)), v_xt[1])));
-    v_apex[0] = vec2(0.0);
-    v_apex[1] = vec2(0.0);
-    v_apex[2] = vec2(4.3);
-    v_blades = hf_iv_set_union(v_blades, hf_iv_set_intersection(hf_ellconez_iv_3_3(v_xt, v_apex, vec2(0.55), vec2(0.15)), hf_iv_sub(v_xt[2], vec2(1.0))));
-    v_apex[0] = vec2(0.0);
-    v_apex[1] = vec2(0.0);
-    v_apex[2] = vec2(-4.3);
-    v_blades = hf_iv_set_union(v_blades, hf_iv_set_intersection(hf_ellconez_iv_3_3(v_xt, v_apex, vec2(0.15), vec2(0.55)), hf_iv_sub(hf_iv_neg(vec2(1.0)), v_xt[2])));
+    v_core = hf_iv_set_intersection(hf_iv_set_intersection(hf_ellcylx_iv_3_3(v_xt, k0_c, vec2(2.0), vec2(2.4)), hf_ellcyly_iv_3_3(v_xt, k0_c, vec2(2.4), vec2(2.0))), hf_ellcylz_iv_3_3(v_xt, k0_c, vec2(2.0), vec2(2.4)));
+    v_reach = hf_sphere_iv_3_3(v_xt, k0_c, vec2(4.3));
+    v_blades = hf_iv_set_intersection(hf_ellconex_iv_3_3(v_xt, k0_apex, vec2(0.55), vec2(0.15)), hf_iv_sub(v_xt[0], vec2(1.0)));
+    v_blades = hf_iv_set_union(v_blades, hf_iv_set_intersection(hf_ellconex_iv_3_3(v_xt, k1_apex, vec2(0.15), vec2(0.55)), hf_iv_sub(hf_iv_neg(vec2(1.0)), v_xt[0])));
+    v_blades = hf_iv_set_union(v_blades, hf_iv_set_intersection(hf_ellconey_iv_3_3(v_xt, k2_apex, vec2(0.55), vec2(0.15)), hf_iv_sub(v_xt[1], vec2(1.0))));
+    v_blades = hf_iv_set_union(v_blades, hf_iv_set_intersection(hf_ellconey_iv_3_3(v_xt, k3_apex, vec2(0.15), vec2(0.55)), hf_iv_sub(hf_iv_neg(vec2(1.0)), v_xt[1])));
+    v_blades = hf_iv_set_union(v_blades, hf_iv_set_intersection(hf_ellconez_iv_3_3(v_xt, k4_apex, vec2(0.55), vec2(0.15)), hf_iv_sub(v_xt[2], vec2(1.0))));
+    v_blades = hf_iv_set_union(v_blades, hf_iv_set_intersection(hf_ellconez_iv_3_3(v_xt, k5_apex, vec2(0.15), vec2(0.55)), hf_iv_sub(hf_iv_neg(vec2(1.0)), v_xt[2])));
     v_blades = hf_iv_set_intersection(v_blades, v_reach);
     return hf_iv_set_union(v_core, v_blades);
 }

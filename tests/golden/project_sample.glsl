@@ -75,10 +75,12 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     float v_base = 0.0;
     float v_xt[3];
     for (int k = 0; k < 3; ++k) { v_xt[k] = 0.0; }
-    float v_c[3];
-    for (int k = 0; k < 3; ++k) { v_c[k] = 0.0; }
-    float v_corner[3];
-    for (int k = 0; k < 3; ++k) { v_corner[k] = 0.0; }
+    const float k0_c[3] = float[3](0.0, 0.0, 0.0);
+    const float k1_c[3] = float[3](0.0, -1.75, 0.0);
+    const float k2_c[3] = float[3](0.0, 3.1, 0.0);
+    const float k3_c[3] = float[3](0.0, 0.0, 0.0);
+    const float k4_c[3] = float[3](0.0, -2.9, 0.0);
+    const float k0_corner[3] = float[3](-2.0, -2.0, -2.0);
     v_xt[0] = hf_x[0];
     v_xt[1] = hf_x[1];
     v_xt[2] = hf_x[2];
@@ -89,33 +91,15 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     v_dummy = t3;
     float t4 = hf_shift3d_3(v_xt, 0.0, 0.4, 0.0);
     v_dummy = t4;
-    v_corner[0] = -2.0;
-    v_corner[1] = -2.0;
-    v_corner[2] = -2.0;
-    v_c[0] = 0.0;
-    v_c[1] = 0.0;
-    v_c[2] = 0.0;
-    v_core = hf_set_intersection(hf_block_3_3(v_xt, v_corner, 4.0, 4.0, 4.0), hf_sphere_3_3(v_xt, v_c, 2.6));
-    v_holes = hf_set_union(hf_set_union(hf_cylinderx_3_3(v_xt, v_c, 0.9), hf_cylindery_3_3(v_xt, v_c, 0.9)), hf_cylinderz_3_3(v_xt, v_c, 0.9));
+    v_core = hf_set_intersection(hf_block_3_3(v_xt, k0_corner, 4.0, 4.0, 4.0), hf_sphere_3_3(v_xt, k0_c, 2.6));
+    v_holes = hf_set_union(hf_set_union(hf_cylinderx_3_3(v_xt, k0_c, 0.9), hf_cylindery_3_3(v_xt, k0_c, 0.9)), hf_cylinderz_3_3(v_xt, k0_c, 0.9));
     v_core = hf_set_intersection(v_core, (-v_holes));
-    v_c[0] = 0.0;
-    v_c[1] = -1.75;
-    v_c[2] = 0.0;
-    v_ring = hf_torusy_3_3(v_xt, v_c, 1.75, 0.4);
+    v_ring = hf_torusy_3_3(v_xt, k1_c, 1.75, 0.4);
     v_core = hf_blenduni(v_core, v_ring, 0.4, 0.8, 0.8);
-    v_c[0] = 0.0;
-    v_c[1] = 3.1;
-    v_c[2] = 0.0;
-    v_knob = hf_sphere_3_3(v_xt, v_c, 0.75);
-    v_c[0] = 0.0;
-    v_c[1] = 0.0;
-    v_c[2] = 0.0;
-    v_stem = hf_set_intersection(hf_cylindery_3_3(v_xt, v_c, 0.35), ((v_xt[1] - 1.5) * (3.2 - v_xt[1])));
+    v_knob = hf_sphere_3_3(v_xt, k2_c, 0.75);
+    v_stem = hf_set_intersection(hf_cylindery_3_3(v_xt, k3_c, 0.35), ((v_xt[1] - 1.5) * (3.2 - v_xt[1])));
     v_knob = hf_blenduni(v_knob, v_stem, 0.3, 0.5, 0.5);
-    v_c[0] = 0.0;
-    v_c[1] = -2.9;
-    v_c[2] = 0.0;
-    v_plinth = hf_superell_3_3(v_xt, v_c, 3.0, 0.6, 3.0, 0.35, 0.35);
+    v_plinth = hf_superell_3_3(v_xt, k4_c, 3.0, 0.6, 3.0, 0.35, 0.35);
     v_base = hf_blenduni(v_core, v_plinth, 1.2, 1.0, 1.0);
     return hf_set_union(v_base, v_knob);
 }
@@ -131,10 +115,12 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     vec2 v_base = vec2(0.0);
     vec2 v_xt[3];
     for (int k = 0; k < 3; ++k) { v_xt[k] = vec2(0.0); }
-    vec2 v_c[3];
-    for (int k = 0; k < 3; ++k) { v_c[k] = vec2(0.0); }
-    vec2 v_corner[3];
-    for (int k = 0; k < 3; ++k) { v_corner[k] = vec2(0.0); }
+    const vec2 k0_c[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
+    const vec2 k1_c[3] = vec2[3](vec2(0.0), vec2(-1.75), vec2(0.0));
+    const vec2 k2_c[3] = vec2[3](vec2(0.0), vec2(3.1), vec2(0.0));
+    const vec2 k3_c[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
+    const vec2 k4_c[3] = vec2[3](vec2(0.0), vec2(-2.9), vec2(0.0));
+    const vec2 k0_corner[3] = vec2[3](vec2(-2.0), vec2(-2.0), vec2(-2.0));
     v_xt[0] = hf_x[0];
     v_xt[1] = hf_x[1];
     v_xt[2] = hf_x[2];
@@ -145,33 +131,15 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     v_dummy = t3;
     vec2 t4 = hf_shift3d_iv_3(v_xt, vec2(0.0), vec2(0.4), vec2(0.0));
     v_dummy = t4;
-    v_corner[0] = vec2(-2.0);
-    v_corner[1] = vec2(-2.0);
-    v_corner[2] = vec2(-2.0);
-    v_c[0] = vec2(0.0);
-    v_c[1] = vec2(0.0);
-    v_c[2] = vec2(0.0);
-    v_core = hf_iv_set_intersection(hf_block_iv_3_3(v_xt, v_corner, vec2(4.0), vec2(4.0), vec2(4.0)), hf_sphere_iv_3_3(v_xt, v_c, vec2(2.6)));
-    v_holes = hf_iv_set_union(hf_iv_set_union(hf_cylinderx_iv_3_3(v_xt, v_c, vec2(0.9)), hf_cylindery_iv_3_3(v_xt, v_c, vec2(0.9))), hf_cylinderz_iv_3_3(v_xt, v_c, vec2(0.9)));
+    v_core = hf_iv_set_intersection(hf_block_iv_3_3(v_xt, k0_corner, vec2(4.0), vec2(4.0), vec2(4.0)), hf_sphere_iv_3_3(v_xt, k0_c, vec2(2.6)));
+    v_holes = hf_iv_set_union(hf_iv_set_union(hf_cylinderx_iv_3_3(v_xt, k0_c, vec2(0.9)), hf_cylindery_iv_3_3(v_xt, k0_c, vec2(0.9))), hf_cylinderz_iv_3_3(v_xt, k0_c, vec2(0.9)));
     v_core = hf_iv_set_intersection(v_core, hf_iv_neg(v_holes));
-    v_c[0] = vec2(0.0);
-    v_c[1] = vec2(-1.75);
-    v_c[2] = vec2(0.0);
-    v_ring = hf_torusy_iv_3_3(v_xt, v_c, vec2(1.75), vec2(0.4));
+    v_ring = hf_torusy_iv_3_3(v_xt, k1_c, vec2(1.75), vec2(0.4));
     v_core = hf_blenduni_iv(v_core, v_ring, vec2(0.4), vec2(0.8), vec2(0.8));
-    v_c[0] = vec2(0.0);
-    v_c[1] = vec2(3.1);
-    v_c[2] = vec2(0.0);
-    v_knob = hf_sphere_iv_3_3(v_xt, v_c, vec2(0.75));
-    v_c[0] = vec2(0.0);
-    v_c[1] = vec2(0.0);
-    v_c[2] = vec2(0.0);
-    v_stem = hf_iv_set_intersection(hf_cylindery_iv_3_3(v_xt, v_c, vec2(0.35)), hf_iv_mul(hf_iv_sub(v_xt[1], vec2(1.5)), hf_iv_sub(vec2(3.2), v_xt[1])));
+    v_knob = hf_sphere_iv_3_3(v_xt, k2_c, vec2(0.75));
+    v_stem = hf_iv_set_intersection(hf_cylindery_iv_3_3(v_xt, k3_c, vec2(0.35)), hf_iv_mul(hf_iv_sub(v_xt[1], vec2(1.5)), hf_iv_sub(vec2(3.2), v_xt[1])));
     v_knob = hf_blenduni_iv(v_knob, v_stem, vec2(0.3), vec2(0.5), vec2(0.5));
-    v_c[0] = vec2(0.0);
-    v_c[1] = vec2(-2.9);
-    v_c[2] = vec2(0.0);
-    v_plinth = hf_superell_iv_3_3(v_xt, v_c, vec2(3.0), vec2(0.6), vec2(3.0), vec2(0.35), vec2(0.35));
+    v_plinth = hf_superell_iv_3_3(v_xt, k4_c, vec2(3.0), vec2(0.6), vec2(3.0), vec2(0.35), vec2(0.35));
     v_base = hf_blenduni_iv(v_core, v_plinth, vec2(1.2), vec2(1.0), vec2(1.0));
     return hf_iv_set_union(v_base, v_knob);
 }

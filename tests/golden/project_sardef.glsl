@@ -65,10 +65,9 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     float v_body = 0.0;
     float v_xt[3];
     for (int k = 0; k < 3; ++k) { v_xt[k] = 0.0; }
-    float v_c[3];
-    for (int k = 0; k < 3; ++k) { v_c[k] = 0.0; }
-    float v_dir[3];
-    for (int k = 0; k < 3; ++k) { v_dir[k] = 0.0; }
+    const float k0_c[3] = float[3](0.0, 0.0, 0.0);
+    const float k1_c[3] = float[3](0.0, 0.0, 1.25);
+    const float k0_dir[3] = float[3](0.0, 0.0, 1.0);
     v_xt[0] = hf_x[0];
     v_xt[1] = hf_x[1];
     v_xt[2] = hf_x[2];
@@ -77,18 +76,9 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     float t2 = (-0.5);
     float t3 = hf_rotate3dy_3(v_xt, t2);
     v_dummy = t3;
-    v_c[0] = 0.0;
-    v_c[1] = 0.0;
-    v_c[2] = 0.0;
-    v_lozenge = hf_dellipsoid_3_3(v_xt, v_c, 3.6, 2.0, 1.6);
-    v_dir[0] = 0.0;
-    v_dir[1] = 0.0;
-    v_dir[2] = 1.0;
-    v_hole = hf_dcylinder_3_3_3(v_xt, v_c, v_dir, 0.85);
-    v_c[0] = 0.0;
-    v_c[1] = 0.0;
-    v_c[2] = 1.25;
-    v_ring = hf_dtorusz_3_3(v_xt, v_c, 1.2, 0.28);
+    v_lozenge = hf_dellipsoid_3_3(v_xt, k0_c, 3.6, 2.0, 1.6);
+    v_hole = hf_dcylinder_3_3_3(v_xt, k0_c, k0_dir, 0.85);
+    v_ring = hf_dtorusz_3_3(v_xt, k1_c, 1.2, 0.28);
     v_ground = (v_xt[1] + 1.3);
     v_body = hf_dsub(v_lozenge, v_hole, 0.4, 0.3);
     v_body = hf_duni(v_body, v_ring, 0.3, 0.3);
@@ -104,10 +94,9 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     vec2 v_body = vec2(0.0);
     vec2 v_xt[3];
     for (int k = 0; k < 3; ++k) { v_xt[k] = vec2(0.0); }
-    vec2 v_c[3];
-    for (int k = 0; k < 3; ++k) { v_c[k] = vec2(0.0); }
-    vec2 v_dir[3];
-    for (int k = 0; k < 3; ++k) { v_dir[k] = vec2(0.0); }
+    const vec2 k0_c[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
+    const vec2 k1_c[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(1.25));
+    const vec2 k0_dir[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(1.0));
     v_xt[0] = hf_x[0];
     v_xt[1] = hf_x[1];
     v_xt[2] = hf_x[2];
@@ -116,18 +105,9 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     vec2 t2 = hf_iv_neg(vec2(0.5));
     vec2 t3 = hf_rotate3dy_iv_3(v_xt, t2);
     v_dummy = t3;
-    v_c[0] = vec2(0.0);
-    v_c[1] = vec2(0.0);
-    v_c[2] = vec2(0.0);
-    v_lozenge = hf_dellipsoid_iv_3_3(v_xt, v_c, vec2(3.6), vec2(2.0), vec2(1.6));
-    v_dir[0] = vec2(0.0);
-    v_dir[1] = vec2(0.0);
-    v_dir[2] = vec2(1.0);
-    v_hole = hf_dcylinder_iv_3_3_3(v_xt, v_c, v_dir, vec2(0.85));
-    v_c[0] = vec2(0.0);
-    v_c[1] = vec2(0.0);
-    v_c[2] = vec2(1.25);
-    v_ring = hf_dtorusz_iv_3_3(v_xt, v_c, vec2(1.2), vec2(0.28));
+    v_lozenge = hf_dellipsoid_iv_3_3(v_xt, k0_c, vec2(3.6), vec2(2.0), vec2(1.6));
+    v_hole = hf_dcylinder_iv_3_3_3(v_xt, k0_c, k0_dir, vec2(0.85));
+    v_ring = hf_dtorusz_iv_3_3(v_xt, k1_c, vec2(1.2), vec2(0.28));
     v_ground = hf_iv_add(v_xt[1], vec2(1.3));
     v_body = hf_dsub_iv(v_lozenge, v_hole, vec2(0.4), vec2(0.3));
     v_body = hf_duni_iv(v_body, v_ring, vec2(0.3), vec2(0.3));

@@ -42,20 +42,13 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     float v_dummy = 0.0;
     float v_xt[3];
     for (int k = 0; k < 3; ++k) { v_xt[k] = 0.0; }
-    float v_c[3];
-    for (int k = 0; k < 3; ++k) { v_c[k] = 0.0; }
-    float v_src[9];
-    for (int k = 0; k < 9; ++k) { v_src[k] = 0.0; }
-    float v_tgt[9];
-    for (int k = 0; k < 9; ++k) { v_tgt[k] = 0.0; }
-    float v_bnd[9];
-    for (int k = 0; k < 9; ++k) { v_bnd[k] = 0.0; }
-    float v_esrc[3];
-    for (int k = 0; k < 3; ++k) { v_esrc[k] = 0.0; }
-    float v_etgt[3];
-    for (int k = 0; k < 3; ++k) { v_etgt[k] = 0.0; }
-    float v_ebnd[3];
-    for (int k = 0; k < 3; ++k) { v_ebnd[k] = 0.0; }
+    const float k0_c[3] = float[3](0.0, 0.0, 0.0);
+    const float k0_src[9] = float[9](-1.0, 1.9, 0.0, 1.0, 1.9, 0.0, 0.0, -1.9, 0.3);
+    const float k0_tgt[9] = float[9](-2.3, 3.9, 0.3, 2.3, 3.9, 0.3, 0.0, -3.7, 0.6);
+    const float k0_bnd[9] = float[9](1.5, 1.5, 1.5, 1.5, 1.5, 1.5, 1.2, 0.8, 1.2);
+    const float k0_esrc[3] = float[3](0.0, 0.0, 2.4);
+    const float k0_etgt[3] = float[3](0.0, -0.4, 4.2);
+    const float k0_ebnd[3] = float[3](0.7, 0.7, 0.7);
     v_xt[0] = hf_x[0];
     v_xt[1] = hf_x[1];
     v_xt[2] = hf_x[2];
@@ -67,70 +60,24 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     float t4 = (-0.3);
     float t5 = hf_shift3d_3(v_xt, 0.0, t4, 0.0);
     v_dummy = t5;
-    v_src[0] = -1.0;
-    v_src[1] = 1.9;
-    v_src[2] = 0.0;
-    v_src[3] = 1.0;
-    v_src[4] = 1.9;
-    v_src[5] = 0.0;
-    v_src[6] = 0.0;
-    v_src[7] = -1.9;
-    v_src[8] = 0.3;
-    v_tgt[0] = -2.3;
-    v_tgt[1] = 3.9;
-    v_tgt[2] = 0.3;
-    v_tgt[3] = 2.3;
-    v_tgt[4] = 3.9;
-    v_tgt[5] = 0.3;
-    v_tgt[6] = 0.0;
-    v_tgt[7] = -3.7;
-    v_tgt[8] = 0.6;
-    v_bnd[0] = 1.5;
-    v_bnd[1] = 1.5;
-    v_bnd[2] = 1.5;
-    v_bnd[3] = 1.5;
-    v_bnd[4] = 1.5;
-    v_bnd[5] = 1.5;
-    v_bnd[6] = 1.2;
-    v_bnd[7] = 0.8;
-    v_bnd[8] = 1.2;
-    float t6 = hf_spacemapcubic_3_9_9_9(v_xt, v_src, v_tgt, v_bnd);
+    float t6 = hf_spacemapcubic_3_9_9_9(v_xt, k0_src, k0_tgt, k0_bnd);
     v_dummy = t6;
-    v_esrc[0] = 0.0;
-    v_esrc[1] = 0.0;
-    v_esrc[2] = 2.4;
-    v_etgt[0] = 0.0;
-    v_etgt[1] = -0.4;
-    v_etgt[2] = 4.2;
-    v_ebnd[0] = 0.7;
-    v_ebnd[1] = 0.7;
-    v_ebnd[2] = 0.7;
-    float t7 = hf_spacemapexp_3_3_3_3(v_xt, v_esrc, v_etgt, v_ebnd);
+    float t7 = hf_spacemapexp_3_3_3_3(v_xt, k0_esrc, k0_etgt, k0_ebnd);
     v_dummy = t7;
-    v_c[0] = 0.0;
-    v_c[1] = 0.0;
-    v_c[2] = 0.0;
-    return hf_sphere_3_3(v_xt, v_c, 3.0);
+    return hf_sphere_3_3(v_xt, k0_c, 3.0);
 }
 
 vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     vec2 v_dummy = vec2(0.0);
     vec2 v_xt[3];
     for (int k = 0; k < 3; ++k) { v_xt[k] = vec2(0.0); }
-    vec2 v_c[3];
-    for (int k = 0; k < 3; ++k) { v_c[k] = vec2(0.0); }
-    vec2 v_src[9];
-    for (int k = 0; k < 9; ++k) { v_src[k] = vec2(0.0); }
-    vec2 v_tgt[9];
-    for (int k = 0; k < 9; ++k) { v_tgt[k] = vec2(0.0); }
-    vec2 v_bnd[9];
-    for (int k = 0; k < 9; ++k) { v_bnd[k] = vec2(0.0); }
-    vec2 v_esrc[3];
-    for (int k = 0; k < 3; ++k) { v_esrc[k] = vec2(0.0); }
-    vec2 v_etgt[3];
-    for (int k = 0; k < 3; ++k) { v_etgt[k] = vec2(0.0); }
-    vec2 v_ebnd[3];
-    for (int k = 0; k < 3; ++k) { v_ebnd[k] = vec2(0.0); }
+    const vec2 k0_c[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
+    const vec2 k0_src[9] = vec2[9](vec2(-1.0), vec2(1.9), vec2(0.0), vec2(1.0), vec2(1.9), vec2(0.0), vec2(0.0), vec2(-1.9), vec2(0.3));
+    const vec2 k0_tgt[9] = vec2[9](vec2(-2.3), vec2(3.9), vec2(0.3), vec2(2.3), vec2(3.9), vec2(0.3), vec2(0.0), vec2(-3.7), vec2(0.6));
+    const vec2 k0_bnd[9] = vec2[9](vec2(1.5), vec2(1.5), vec2(1.5), vec2(1.5), vec2(1.5), vec2(1.5), vec2(1.2), vec2(0.8), vec2(1.2));
+    const vec2 k0_esrc[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(2.4));
+    const vec2 k0_etgt[3] = vec2[3](vec2(0.0), vec2(-0.4), vec2(4.2));
+    const vec2 k0_ebnd[3] = vec2[3](vec2(0.7), vec2(0.7), vec2(0.7));
     v_xt[0] = hf_x[0];
     v_xt[1] = hf_x[1];
     v_xt[2] = hf_x[2];
@@ -142,50 +89,11 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     vec2 t4 = hf_iv_neg(vec2(0.3));
     vec2 t5 = hf_shift3d_iv_3(v_xt, vec2(0.0), t4, vec2(0.0));
     v_dummy = t5;
-    v_src[0] = vec2(-1.0);
-    v_src[1] = vec2(1.9);
-    v_src[2] = vec2(0.0);
-    v_src[3] = vec2(1.0);
-    v_src[4] = vec2(1.9);
-    v_src[5] = vec2(0.0);
-    v_src[6] = vec2(0.0);
-    v_src[7] = vec2(-1.9);
-    v_src[8] = vec2(0.3);
-    v_tgt[0] = vec2(-2.3);
-    v_tgt[1] = vec2(3.9);
-    v_tgt[2] = vec2(0.3);
-    v_tgt[3] = vec2(2.3);
-    v_tgt[4] = vec2(3.9);
-    v_tgt[5] = vec2(0.3);
-    v_tgt[6] = vec2(0.0);
-    v_tgt[7] = vec2(-3.7);
-    v_tgt[8] = vec2(0.6);
-    v_bnd[0] = vec2(1.5);
-    v_bnd[1] = vec2(1.5);
-    v_bnd[2] = vec2(1.5);
-    v_bnd[3] = vec2(1.5);
-    v_bnd[4] = vec2(1.5);
-    v_bnd[5] = vec2(1.5);
-    v_bnd[6] = vec2(1.2);
-    v_bnd[7] = vec2(0.8);
-    v_bnd[8] = vec2(1.2);
-    vec2 t6 = hf_spacemapcubic_iv_3_9_9_9(v_xt, v_src, v_tgt, v_bnd);
+    vec2 t6 = hf_spacemapcubic_iv_3_9_9_9(v_xt, k0_src, k0_tgt, k0_bnd);
     v_dummy = t6;
-    v_esrc[0] = vec2(0.0);
-    v_esrc[1] = vec2(0.0);
-    v_esrc[2] = vec2(2.4);
-    v_etgt[0] = vec2(0.0);
-    v_etgt[1] = vec2(-0.4);
-    v_etgt[2] = vec2(4.2);
-    v_ebnd[0] = vec2(0.7);
-    v_ebnd[1] = vec2(0.7);
-    v_ebnd[2] = vec2(0.7);
-    vec2 t7 = hf_spacemapexp_iv_3_3_3_3(v_xt, v_esrc, v_etgt, v_ebnd);
+    vec2 t7 = hf_spacemapexp_iv_3_3_3_3(v_xt, k0_esrc, k0_etgt, k0_ebnd);
     v_dummy = t7;
-    v_c[0] = vec2(0.0);
-    v_c[1] = vec2(0.0);
-    v_c[2] = vec2(0.0);
-    return hf_sphere_iv_3_3(v_xt, v_c, vec2(3.0));
+    return hf_sphere_iv_3_3(v_xt, k0_c, vec2(3.0));
 }
 
 uniform float u_a[1];

@@ -15,21 +15,13 @@
 // golden: glsl/library/iv_sphere.glsl HF_SUFFIX=_3_3 HF_LEN_0=3 HF_LEN_1=3
 
 float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
-    float v_centre[3];
-    for (int k = 0; k < 3; ++k) { v_centre[k] = 0.0; }
-    v_centre[0] = 0.0;
-    v_centre[1] = 0.0;
-    v_centre[2] = 0.0;
-    return hf_sphere_3_3(hf_x, v_centre, 5.0);
+    const float k0_centre[3] = float[3](0.0, 0.0, 0.0);
+    return hf_sphere_3_3(hf_x, k0_centre, 5.0);
 }
 
 vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
-    vec2 v_centre[3];
-    for (int k = 0; k < 3; ++k) { v_centre[k] = vec2(0.0); }
-    v_centre[0] = vec2(0.0);
-    v_centre[1] = vec2(0.0);
-    v_centre[2] = vec2(0.0);
-    return hf_sphere_iv_3_3(hf_x, v_centre, vec2(5.0));
+    const vec2 k0_centre[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
+    return hf_sphere_iv_3_3(hf_x, k0_centre, vec2(5.0));
 }
 
 uniform float u_a[1];

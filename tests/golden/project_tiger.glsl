@@ -454,82 +454,17 @@ float hf_o_tigerbody(float hf_x[3], float hf_a[1], float hf_s[1]) {
     for (int k = 0; k < 3; ++k) { v_q[k] = 0.0; }
     float v_c[3];
     for (int k = 0; k < 3; ++k) { v_c[k] = 0.0; }
-    float v_bx[12];
-    for (int k = 0; k < 12; ++k) { v_bx[k] = 0.0; }
-    float v_by[12];
-    for (int k = 0; k < 12; ++k) { v_by[k] = 0.0; }
-    float v_bz[12];
-    for (int k = 0; k < 12; ++k) { v_bz[k] = 0.0; }
-    float v_ba[12];
-    for (int k = 0; k < 12; ++k) { v_ba[k] = 0.0; }
-    float v_bb[12];
-    for (int k = 0; k < 12; ++k) { v_bb[k] = 0.0; }
+    const float k0_bx[12] = float[12](3.5, 2.8, 2.0, 1.2, 0.4, -0.4, -1.2, -2.0, -2.8, -3.5, 3.0, 2.0);
+    const float k0_by[12] = float[12](0.65, 0.6, 0.5, 0.42, 0.38, 0.38, 0.42, 0.48, 0.55, 0.55, -0.35, -0.45);
+    const float k0_bz[12] = float[12](0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+    const float k0_ba[12] = float[12](0.6, 0.6, 0.6, 0.65, 0.65, 0.65, 0.65, 0.6, 0.6, 0.6, 0.8, 0.8);
+    const float k0_bb[12] = float[12](1.0, 1.0, 1.0, 0.92, 0.88, 0.88, 0.92, 1.0, 1.0, 1.0, 0.7, 0.5);
     v_p[0] = hf_x[0];
     v_p[1] = hf_x[1];
     v_p[2] = hf_x[2];
     float t1 = hf_scale3d_3(v_p, 1.0, 1.0, 0.78);
     v_dummy = t1;
-    v_bx[0] = 3.5;
-    v_bx[1] = 2.8;
-    v_bx[2] = 2.0;
-    v_bx[3] = 1.2;
-    v_bx[4] = 0.4;
-    v_bx[5] = -0.4;
-    v_bx[6] = -1.2;
-    v_bx[7] = -2.0;
-    v_bx[8] = -2.8;
-    v_bx[9] = -3.5;
-    v_bx[10] = 3.0;
-    v_bx[11] = 2.0;
-    v_by[0] = 0.65;
-    v_by[1] = 0.6;
-    v_by[2] = 0.5;
-    v_by[3] = 0.42;
-    v_by[4] = 0.38;
-    v_by[5] = 0.38;
-    v_by[6] = 0.42;
-    v_by[7] = 0.48;
-    v_by[8] = 0.55;
-    v_by[9] = 0.55;
-    v_by[10] = -0.35;
-    v_by[11] = -0.45;
-    v_bz[0] = 0.0;
-    v_bz[1] = 0.0;
-    v_bz[2] = 0.0;
-    v_bz[3] = 0.0;
-    v_bz[4] = 0.0;
-    v_bz[5] = 0.0;
-    v_bz[6] = 0.0;
-    v_bz[7] = 0.0;
-    v_bz[8] = 0.0;
-    v_bz[9] = 0.0;
-    v_bz[10] = 0.0;
-    v_bz[11] = 0.0;
-    v_ba[0] = 0.6;
-    v_ba[1] = 0.6;
-    v_ba[2] = 0.6;
-    v_ba[3] = 0.65;
-    v_ba[4] = 0.65;
-    v_ba[5] = 0.65;
-    v_ba[6] = 0.65;
-    v_ba[7] = 0.6;
-    v_ba[8] = 0.6;
-    v_ba[9] = 0.6;
-    v_ba[10] = 0.8;
-    v_ba[11] = 0.8;
-    v_bb[0] = 1.0;
-    v_bb[1] = 1.0;
-    v_bb[2] = 1.0;
-    v_bb[3] = 0.92;
-    v_bb[4] = 0.88;
-    v_bb[5] = 0.88;
-    v_bb[6] = 0.92;
-    v_bb[7] = 1.0;
-    v_bb[8] = 1.0;
-    v_bb[9] = 1.0;
-    v_bb[10] = 0.7;
-    v_bb[11] = 0.5;
-    v_torso = hf_blobby_3_12_12_12_12_12(v_p, v_bx, v_by, v_bz, v_ba, v_bb, 1.05);
+    v_torso = hf_blobby_3_12_12_12_12_12(v_p, k0_bx, k0_by, k0_bz, k0_ba, k0_bb, 1.05);
     v_c[0] = 0.0;
     v_c[1] = 0.2;
     v_c[2] = 0.0;
@@ -612,16 +547,11 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     for (int k = 0; k < 3; ++k) { v_hx[k] = 0.0; }
     float v_lp[4];
     for (int k = 0; k < 4; ++k) { v_lp[k] = 0.0; }
-    float v_legx[4];
-    for (int k = 0; k < 4; ++k) { v_legx[k] = 0.0; }
-    float v_legz[4];
-    for (int k = 0; k < 4; ++k) { v_legz[k] = 0.0; }
-    float v_legswing[4];
-    for (int k = 0; k < 4; ++k) { v_legswing[k] = 0.0; }
-    float v_legkind[4];
-    for (int k = 0; k < 4; ++k) { v_legkind[k] = 0.0; }
-    float v_hs[3];
-    for (int k = 0; k < 3; ++k) { v_hs[k] = 0.0; }
+    const float k0_legx[4] = float[4](3.0, 3.0, -2.7, -2.7);
+    const float k0_legz[4] = float[4](0.75, -0.75, 0.75, -0.75);
+    const float k0_legswing[4] = float[4](0.22, -0.12, -0.2, 0.15);
+    const float k0_legkind[4] = float[4](1.0, 1.0, -1.0, -1.0);
+    const float k0_hs[3] = float[3](1.2, 0.35, 0.8);
     v_xt[0] = hf_x[0];
     v_xt[1] = hf_x[1];
     v_xt[2] = hf_x[2];
@@ -633,31 +563,15 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     float t4 = hf_shift3d_3(v_xt, 0.1, 1.0, 0.0);
     v_dummy = t4;
     v_body = hf_o_tigerbody(v_xt, hf_a, float[1](0.0));
-    v_legx[0] = 3.0;
-    v_legx[1] = 3.0;
-    v_legx[2] = -2.7;
-    v_legx[3] = -2.7;
-    v_legz[0] = 0.75;
-    v_legz[1] = -0.75;
-    v_legz[2] = 0.75;
-    v_legz[3] = -0.75;
-    v_legswing[0] = 0.22;
-    v_legswing[1] = -0.12;
-    v_legswing[2] = -0.2;
-    v_legswing[3] = 0.15;
-    v_legkind[0] = 1.0;
-    v_legkind[1] = 1.0;
-    v_legkind[2] = -1.0;
-    v_legkind[3] = -1.0;
     v_n = 1.0;
     for (;;) {
         if (!hf_truthy((v_n <= 4.0 ? 1.0 : 0.0)) || hf_failed) break;
         if (hf_loop_budget <= 0) { hf_fail(); break; }
         --hf_loop_budget;
-        v_lp[0] = v_legx[hf_index(v_n, 4)];
-        v_lp[1] = v_legz[hf_index(v_n, 4)];
-        v_lp[2] = v_legswing[hf_index(v_n, 4)];
-        v_lp[3] = v_legkind[hf_index(v_n, 4)];
+        v_lp[0] = k0_legx[hf_index(v_n, 4)];
+        v_lp[1] = k0_legz[hf_index(v_n, 4)];
+        v_lp[2] = k0_legswing[hf_index(v_n, 4)];
+        v_lp[3] = k0_legkind[hf_index(v_n, 4)];
         if (hf_truthy(hf_equal(v_n, 1.0))) {
             v_legs = hf_o_tigerleg(v_xt, v_lp, float[1](0.0));
             d_legs = true;
@@ -680,10 +594,7 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     float t8 = (-0.3);
     float t9 = hf_rotate3dy_3(v_hx, t8);
     v_dummy = t9;
-    v_hs[0] = 1.2;
-    v_hs[1] = 0.35;
-    v_hs[2] = 0.8;
-    v_head = hf_o_tigerhead(v_hx, hf_a, v_hs);
+    v_head = hf_o_tigerhead(v_hx, hf_a, k0_hs);
     v_animal = hf_blenduni(v_animal, v_head, 0.15, 0.4, 0.4);
     return hf_blenduni(v_animal, hf_o_tigertail(v_xt, hf_a, float[1](0.0)), 0.2, 0.4, 0.4);
 }
@@ -1060,82 +971,17 @@ vec2 hf_oi_tigerbody(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     for (int k = 0; k < 3; ++k) { v_q[k] = vec2(0.0); }
     vec2 v_c[3];
     for (int k = 0; k < 3; ++k) { v_c[k] = vec2(0.0); }
-    vec2 v_bx[12];
-    for (int k = 0; k < 12; ++k) { v_bx[k] = vec2(0.0); }
-    vec2 v_by[12];
-    for (int k = 0; k < 12; ++k) { v_by[k] = vec2(0.0); }
-    vec2 v_bz[12];
-    for (int k = 0; k < 12; ++k) { v_bz[k] = vec2(0.0); }
-    vec2 v_ba[12];
-    for (int k = 0; k < 12; ++k) { v_ba[k] = vec2(0.0); }
-    vec2 v_bb[12];
-    for (int k = 0; k < 12; ++k) { v_bb[k] = vec2(0.0); }
+    const vec2 k0_bx[12] = vec2[12](vec2(3.5), vec2(2.8), vec2(2.0), vec2(1.2), vec2(0.4), vec2(-0.4), vec2(-1.2), vec2(-2.0), vec2(-2.8), vec2(-3.5), vec2(3.0), vec2(2.0));
+    const vec2 k0_by[12] = vec2[12](vec2(0.65), vec2(0.6), vec2(0.5), vec2(0.42), vec2(0.38), vec2(0.38), vec2(0.42), vec2(0.48), vec2(0.55), vec2(0.55), vec2(-0.35), vec2(-0.45));
+    const vec2 k0_bz[12] = vec2[12](vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0));
+    const vec2 k0_ba[12] = vec2[12](vec2(0.6), vec2(0.6), vec2(0.6), vec2(0.65), vec2(0.65), vec2(0.65), vec2(0.65), vec2(0.6), vec2(0.6), vec2(0.6), vec2(0.8), vec2(0.8));
+    const vec2 k0_bb[12] = vec2[12](vec2(1.0), vec2(1.0), vec2(1.0), vec2(0.92), vec2(0.88), vec2(0.88), vec2(0.92), vec2(1.0), vec2(1.0), vec2(1.0), vec2(0.7), vec2(0.5));
     v_p[0] = hf_x[0];
     v_p[1] = hf_x[1];
     v_p[2] = hf_x[2];
     vec2 t1 = hf_scale3d_iv_3(v_p, vec2(1.0), vec2(1.0), vec2(0.78));
     v_dummy = t1;
-    v_bx[0] = vec2(3.5);
-    v_bx[1] = vec2(2.8);
-    v_bx[2] = vec2(2.0);
-    v_bx[3] = vec2(1.2);
-    v_bx[4] = vec2(0.4);
-    v_bx[5] = vec2(-0.4);
-    v_bx[6] = vec2(-1.2);
-    v_bx[7] = vec2(-2.0);
-    v_bx[8] = vec2(-2.8);
-    v_bx[9] = vec2(-3.5);
-    v_bx[10] = vec2(3.0);
-    v_bx[11] = vec2(2.0);
-    v_by[0] = vec2(0.65);
-    v_by[1] = vec2(0.6);
-    v_by[2] = vec2(0.5);
-    v_by[3] = vec2(0.42);
-    v_by[4] = vec2(0.38);
-    v_by[5] = vec2(0.38);
-    v_by[6] = vec2(0.42);
-    v_by[7] = vec2(0.48);
-    v_by[8] = vec2(0.55);
-    v_by[9] = vec2(0.55);
-    v_by[10] = vec2(-0.35);
-    v_by[11] = vec2(-0.45);
-    v_bz[0] = vec2(0.0);
-    v_bz[1] = vec2(0.0);
-    v_bz[2] = vec2(0.0);
-    v_bz[3] = vec2(0.0);
-    v_bz[4] = vec2(0.0);
-    v_bz[5] = vec2(0.0);
-    v_bz[6] = vec2(0.0);
-    v_bz[7] = vec2(0.0);
-    v_bz[8] = vec2(0.0);
-    v_bz[9] = vec2(0.0);
-    v_bz[10] = vec2(0.0);
-    v_bz[11] = vec2(0.0);
-    v_ba[0] = vec2(0.6);
-    v_ba[1] = vec2(0.6);
-    v_ba[2] = vec2(0.6);
-    v_ba[3] = vec2(0.65);
-    v_ba[4] = vec2(0.65);
-    v_ba[5] = vec2(0.65);
-    v_ba[6] = vec2(0.65);
-    v_ba[7] = vec2(0.6);
-    v_ba[8] = vec2(0.6);
-    v_ba[9] = vec2(0.6);
-    v_ba[10] = vec2(0.8);
-    v_ba[11] = vec2(0.8);
-    v_bb[0] = vec2(1.0);
-    v_bb[1] = vec2(1.0);
-    v_bb[2] = vec2(1.0);
-    v_bb[3] = vec2(0.92);
-    v_bb[4] = vec2(0.88);
-    v_bb[5] = vec2(0.88);
-    v_bb[6] = vec2(0.92);
-    v_bb[7] = vec2(1.0);
-    v_bb[8] = vec2(1.0);
-    v_bb[9] = vec2(1.0);
-    v_bb[10] = vec2(0.7);
-    v_bb[11] = vec2(0.5);
-    v_torso = hf_blobby_iv_3_12_12_12_12_12(v_p, v_bx, v_by, v_bz, v_ba, v_bb, vec2(1.05));
+    v_torso = hf_blobby_iv_3_12_12_12_12_12(v_p, k0_bx, k0_by, k0_bz, k0_ba, k0_bb, vec2(1.05));
     v_c[0] = vec2(0.0);
     v_c[1] = vec2(0.2);
     v_c[2] = vec2(0.0);
@@ -1218,16 +1064,11 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     for (int k = 0; k < 3; ++k) { v_hx[k] = vec2(0.0); }
     vec2 v_lp[4];
     for (int k = 0; k < 4; ++k) { v_lp[k] = vec2(0.0); }
-    vec2 v_legx[4];
-    for (int k = 0; k < 4; ++k) { v_legx[k] = vec2(0.0); }
-    vec2 v_legz[4];
-    for (int k = 0; k < 4; ++k) { v_legz[k] = vec2(0.0); }
-    vec2 v_legswing[4];
-    for (int k = 0; k < 4; ++k) { v_legswing[k] = vec2(0.0); }
-    vec2 v_legkind[4];
-    for (int k = 0; k < 4; ++k) { v_legkind[k] = vec2(0.0); }
-    vec2 v_hs[3];
-    for (int k = 0; k < 3; ++k) { v_hs[k] = vec2(0.0); }
+    const vec2 k0_legx[4] = vec2[4](vec2(3.0), vec2(3.0), vec2(-2.7), vec2(-2.7));
+    const vec2 k0_legz[4] = vec2[4](vec2(0.75), vec2(-0.75), vec2(0.75), vec2(-0.75));
+    const vec2 k0_legswing[4] = vec2[4](vec2(0.22), vec2(-0.12), vec2(-0.2), vec2(0.15));
+    const vec2 k0_legkind[4] = vec2[4](vec2(1.0), vec2(1.0), vec2(-1.0), vec2(-1.0));
+    const vec2 k0_hs[3] = vec2[3](vec2(1.2), vec2(0.35), vec2(0.8));
     v_xt[0] = hf_x[0];
     v_xt[1] = hf_x[1];
     v_xt[2] = hf_x[2];
@@ -1239,31 +1080,15 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     vec2 t4 = hf_shift3d_iv_3(v_xt, vec2(0.1), vec2(1.0), vec2(0.0));
     v_dummy = t4;
     v_body = hf_oi_tigerbody(v_xt, hf_a, vec2[1](vec2(0.0)));
-    v_legx[0] = vec2(3.0);
-    v_legx[1] = vec2(3.0);
-    v_legx[2] = vec2(-2.7);
-    v_legx[3] = vec2(-2.7);
-    v_legz[0] = vec2(0.75);
-    v_legz[1] = vec2(-0.75);
-    v_legz[2] = vec2(0.75);
-    v_legz[3] = vec2(-0.75);
-    v_legswing[0] = vec2(0.22);
-    v_legswing[1] = vec2(-0.12);
-    v_legswing[2] = vec2(-0.2);
-    v_legswing[3] = vec2(0.15);
-    v_legkind[0] = vec2(1.0);
-    v_legkind[1] = vec2(1.0);
-    v_legkind[2] = vec2(-1.0);
-    v_legkind[3] = vec2(-1.0);
     v_n = vec2(1.0);
     for (;;) {
         if (!hf_iv_truthy(hf_iv_less_equal(v_n, vec2(4.0))) || hf_failed || hf_gave_up) break;
         if (hf_loop_budget <= 0) { hf_fail(); break; }
         --hf_loop_budget;
-        v_lp[0] = v_legx[hf_iv_index(v_n, 4)];
-        v_lp[1] = v_legz[hf_iv_index(v_n, 4)];
-        v_lp[2] = v_legswing[hf_iv_index(v_n, 4)];
-        v_lp[3] = v_legkind[hf_iv_index(v_n, 4)];
+        v_lp[0] = k0_legx[hf_iv_index(v_n, 4)];
+        v_lp[1] = k0_legz[hf_iv_index(v_n, 4)];
+        v_lp[2] = k0_legswing[hf_iv_index(v_n, 4)];
+        v_lp[3] = k0_legkind[hf_iv_index(v_n, 4)];
         if (hf_iv_truthy(hf_iv_equal(v_n, vec2(1.0)))) {
             v_legs = hf_oi_tigerleg(v_xt, v_lp, vec2[1](vec2(0.0)));
             d_legs = true;
@@ -1286,10 +1111,7 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     vec2 t8 = hf_iv_neg(vec2(0.3));
     vec2 t9 = hf_rotate3dy_iv_3(v_hx, t8);
     v_dummy = t9;
-    v_hs[0] = vec2(1.2);
-    v_hs[1] = vec2(0.35);
-    v_hs[2] = vec2(0.8);
-    v_head = hf_oi_tigerhead(v_hx, hf_a, v_hs);
+    v_head = hf_oi_tigerhead(v_hx, hf_a, k0_hs);
     v_animal = hf_blenduni_iv(v_animal, v_head, vec2(0.15), vec2(0.4), vec2(0.4));
     return hf_blenduni_iv(v_animal, hf_oi_tigertail(v_xt, hf_a, vec2[1](vec2(0.0))), vec2(0.2), vec2(0.4), vec2(0.4));
 }

@@ -28,30 +28,22 @@
 
 float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     float v_dummy = 0.0;
-    float v_centre[3];
-    for (int k = 0; k < 3; ++k) { v_centre[k] = 0.0; }
-    v_centre[0] = 0.0;
-    v_centre[1] = 0.0;
-    v_centre[2] = 0.0;
+    const float k0_centre[3] = float[3](0.0, 0.0, 0.0);
     float t1 = hf_rotate3dx_3(hf_x, 1.0);
     v_dummy = t1;
     float t2 = hf_rotate3dy_3(hf_x, 0.25);
     v_dummy = t2;
-    return hf_torusz_3_3(hf_x, v_centre, 4.0, 1.5);
+    return hf_torusz_3_3(hf_x, k0_centre, 4.0, 1.5);
 }
 
 vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     vec2 v_dummy = vec2(0.0);
-    vec2 v_centre[3];
-    for (int k = 0; k < 3; ++k) { v_centre[k] = vec2(0.0); }
-    v_centre[0] = vec2(0.0);
-    v_centre[1] = vec2(0.0);
-    v_centre[2] = vec2(0.0);
+    const vec2 k0_centre[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
     vec2 t1 = hf_rotate3dx_iv_3(hf_x, vec2(1.0));
     v_dummy = t1;
     vec2 t2 = hf_rotate3dy_iv_3(hf_x, vec2(0.25));
     v_dummy = t2;
-    return hf_torusz_iv_3_3(hf_x, v_centre, vec2(4.0), vec2(1.5));
+    return hf_torusz_iv_3_3(hf_x, k0_centre, vec2(4.0), vec2(1.5));
 }
 
 uniform float u_a[1];

@@ -71,10 +71,10 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     for (int k = 0; k < 3; ++k) { v_xt[k] = 0.0; }
     float v_q[3];
     for (int k = 0; k < 3; ++k) { v_q[k] = 0.0; }
-    float v_corner[3];
-    for (int k = 0; k < 3; ++k) { v_corner[k] = 0.0; }
-    float v_c[3];
-    for (int k = 0; k < 3; ++k) { v_c[k] = 0.0; }
+    const float k0_corner[3] = float[3](-0.4, -4.0, -0.4);
+    const float k1_corner[3] = float[3](0.0, -0.35, -0.15);
+    const float k2_corner[3] = float[3](-0.15, -0.35, -3.2);
+    const float k0_c[3] = float[3](0.0, -4.2, 0.0);
     v_xt[0] = hf_x[0];
     v_xt[1] = hf_x[1];
     v_xt[2] = hf_x[2];
@@ -93,10 +93,7 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     float t6 = (-4.0);
     float t7 = hf_tapery_3(v_q, t6, 3.6, 1.0, 0.6);
     v_dummy = t7;
-    v_corner[0] = -0.4;
-    v_corner[1] = -4.0;
-    v_corner[2] = -0.4;
-    v_post = hf_block_3_3(v_q, v_corner, 0.8, 7.6, 0.8);
+    v_post = hf_block_3_3(v_q, k0_corner, 0.8, 7.6, 0.8);
     v_q[0] = v_xt[0];
     v_q[1] = (v_xt[1] - 2.6);
     v_q[2] = v_xt[2];
@@ -104,10 +101,7 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     v_dummy = t8;
     float t9 = hf_taperx_3(v_q, 0.2, 3.6, 1.0, 0.15);
     v_dummy = t9;
-    v_corner[0] = 0.0;
-    v_corner[1] = -0.35;
-    v_corner[2] = -0.15;
-    v_arms = hf_block_3_3(v_q, v_corner, 3.6, 0.7, 0.3);
+    v_arms = hf_block_3_3(v_q, k1_corner, 3.6, 0.7, 0.3);
     v_q[0] = v_xt[0];
     v_q[1] = (v_xt[1] - 1.5);
     v_q[2] = v_xt[2];
@@ -119,19 +113,13 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     float t14 = (-0.2);
     float t15 = hf_taperz_3(v_q, t14, t13, 1.0, 0.15);
     v_dummy = t15;
-    v_corner[0] = -0.15;
-    v_corner[1] = -0.35;
-    v_corner[2] = -3.2;
-    v_arms = hf_set_union(v_arms, hf_block_3_3(v_q, v_corner, 0.3, 0.7, 3.2));
+    v_arms = hf_set_union(v_arms, hf_block_3_3(v_q, k2_corner, 0.3, 0.7, 3.2));
     v_q[0] = v_xt[0];
     v_q[1] = v_xt[1];
     v_q[2] = v_xt[2];
-    v_c[0] = 0.0;
-    v_c[1] = -4.2;
-    v_c[2] = 0.0;
-    float t16 = hf_stretch3d_3_3(v_q, v_c, 2.2, 0.55, 2.2);
+    float t16 = hf_stretch3d_3_3(v_q, k0_c, 2.2, 0.55, 2.2);
     v_dummy = t16;
-    v_foot = hf_set_intersection(hf_sphere_3_3(v_q, v_c, 1.0), (v_xt[1] + 4.2));
+    v_foot = hf_set_intersection(hf_sphere_3_3(v_q, k0_c, 1.0), (v_xt[1] + 4.2));
     return hf_set_union(hf_set_union(v_post, v_arms), v_foot);
 }
 
@@ -144,10 +132,10 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     for (int k = 0; k < 3; ++k) { v_xt[k] = vec2(0.0); }
     vec2 v_q[3];
     for (int k = 0; k < 3; ++k) { v_q[k] = vec2(0.0); }
-    vec2 v_corner[3];
-    for (int k = 0; k < 3; ++k) { v_corner[k] = vec2(0.0); }
-    vec2 v_c[3];
-    for (int k = 0; k < 3; ++k) { v_c[k] = vec2(0.0); }
+    const vec2 k0_corner[3] = vec2[3](vec2(-0.4), vec2(-4.0), vec2(-0.4));
+    const vec2 k1_corner[3] = vec2[3](vec2(0.0), vec2(-0.35), vec2(-0.15));
+    const vec2 k2_corner[3] = vec2[3](vec2(-0.15), vec2(-0.35), vec2(-3.2));
+    const vec2 k0_c[3] = vec2[3](vec2(0.0), vec2(-4.2), vec2(0.0));
     v_xt[0] = hf_x[0];
     v_xt[1] = hf_x[1];
     v_xt[2] = hf_x[2];
@@ -166,10 +154,7 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     vec2 t6 = hf_iv_neg(vec2(4.0));
     vec2 t7 = hf_tapery_iv_3(v_q, t6, vec2(3.6), vec2(1.0), vec2(0.6));
     v_dummy = t7;
-    v_corner[0] = vec2(-0.4);
-    v_corner[1] = vec2(-4.0);
-    v_corner[2] = vec2(-0.4);
-    v_post = hf_block_iv_3_3(v_q, v_corner, vec2(0.8), vec2(7.6), vec2(0.8));
+    v_post = hf_block_iv_3_3(v_q, k0_corner, vec2(0.8), vec2(7.6), vec2(0.8));
     v_q[0] = v_xt[0];
     v_q[1] = hf_iv_sub(v_xt[1], vec2(2.6));
     v_q[2] = v_xt[2];
@@ -177,10 +162,7 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     v_dummy = t8;
     vec2 t9 = hf_taperx_iv_3(v_q, vec2(0.2), vec2(3.6), vec2(1.0), vec2(0.15));
     v_dummy = t9;
-    v_corner[0] = vec2(0.0);
-    v_corner[1] = vec2(-0.35);
-    v_corner[2] = vec2(-0.15);
-    v_arms = hf_block_iv_3_3(v_q, v_corner, vec2(3.6), vec2(0.7), vec2(0.3));
+    v_arms = hf_block_iv_3_3(v_q, k1_corner, vec2(3.6), vec2(0.7), vec2(0.3));
     v_q[0] = v_xt[0];
     v_q[1] = hf_iv_sub(v_xt[1], vec2(1.5));
     v_q[2] = v_xt[2];
@@ -192,19 +174,13 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     vec2 t14 = hf_iv_neg(vec2(0.2));
     vec2 t15 = hf_taperz_iv_3(v_q, t14, t13, vec2(1.0), vec2(0.15));
     v_dummy = t15;
-    v_corner[0] = vec2(-0.15);
-    v_corner[1] = vec2(-0.35);
-    v_corner[2] = vec2(-3.2);
-    v_arms = hf_iv_set_union(v_arms, hf_block_iv_3_3(v_q, v_corner, vec2(0.3), vec2(0.7), vec2(3.2)));
+    v_arms = hf_iv_set_union(v_arms, hf_block_iv_3_3(v_q, k2_corner, vec2(0.3), vec2(0.7), vec2(3.2)));
     v_q[0] = v_xt[0];
     v_q[1] = v_xt[1];
     v_q[2] = v_xt[2];
-    v_c[0] = vec2(0.0);
-    v_c[1] = vec2(-4.2);
-    v_c[2] = vec2(0.0);
-    vec2 t16 = hf_stretch3d_iv_3_3(v_q, v_c, vec2(2.2), vec2(0.55), vec2(2.2));
+    vec2 t16 = hf_stretch3d_iv_3_3(v_q, k0_c, vec2(2.2), vec2(0.55), vec2(2.2));
     v_dummy = t16;
-    v_foot = hf_iv_set_intersection(hf_sphere_iv_3_3(v_q, v_c, vec2(1.0)), hf_iv_add(v_xt[1], vec2(4.2)));
+    v_foot = hf_iv_set_intersection(hf_sphere_iv_3_3(v_q, k0_c, vec2(1.0)), hf_iv_add(v_xt[1], vec2(4.2)));
     return hf_iv_set_union(hf_iv_set_union(v_post, v_arms), v_foot);
 }
 
