@@ -18,13 +18,38 @@ float hf_beziervolumeHF_SUFFIX(float x[HF_LEN_0], float l, float m, float n,
     float v = hf_divide(p.y - bbox[1], bbox[4] - bbox[1]);
     float t = hf_divide(p.z - bbox[2], bbox[5] - bbox[2]);
     float value = 0.0;
-    for (int i = 0; i < size_l; ++i) {
-        float bu = hf_bernstein(i, size_l - 1, u);
+    // Control values per axis up to which the bases are kept in arrays (a local: the file is
+    // copied once per instance).
+    const int k_bezier_point_cached_size = 16;
+    if (size_m <= k_bezier_point_cached_size && size_n <= k_bezier_point_cached_size) {
+        // The t and v bases computed once each, not once per row: the same products, with a
+        // sixth of the loop iterations at 4x4x4 (llvmpipe's loop limit counts them).
+        float bt[k_bezier_point_cached_size];
+        float bv[k_bezier_point_cached_size];
         for (int j = 0; j < size_m; ++j) {
-            float bt = hf_bernstein(j, size_m - 1, t);
-            int row = (i * size_m + j) * size_n;
-            for (int k = 0; k < size_n; ++k) {
-                value += bu * bt * hf_bernstein(k, size_n - 1, v) * w[row + k];
+            bt[j] = hf_bernstein(j, size_m - 1, t);
+        }
+        for (int k = 0; k < size_n; ++k) {
+            bv[k] = hf_bernstein(k, size_n - 1, v);
+        }
+        for (int i = 0; i < size_l; ++i) {
+            float bu = hf_bernstein(i, size_l - 1, u);
+            for (int j = 0; j < size_m; ++j) {
+                int row = (i * size_m + j) * size_n;
+                for (int k = 0; k < size_n; ++k) {
+                    value += bu * bt[j] * bv[k] * w[row + k];
+                }
+            }
+        }
+    } else {
+        for (int i = 0; i < size_l; ++i) {
+            float bu = hf_bernstein(i, size_l - 1, u);
+            for (int j = 0; j < size_m; ++j) {
+                float bt = hf_bernstein(j, size_m - 1, t);
+                int row = (i * size_m + j) * size_n;
+                for (int k = 0; k < size_n; ++k) {
+                    value += bu * bt * hf_bernstein(k, size_n - 1, v) * w[row + k];
+                }
             }
         }
     }

@@ -132,6 +132,7 @@ set(HF_GLSL_LIBRARY_FILES
     library/iv_a_turbulence.glsl
     library/iv_a_union.glsl
     library/iv_a_wave.glsl
+    library/iv_bernstein_bases.glsl
     library/iv_bezier_volume.glsl
     library/iv_blend_bump.glsl
     library/iv_blend_int.glsl

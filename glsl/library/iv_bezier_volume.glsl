@@ -2,15 +2,7 @@
 // by the box's parabolas; with at most k_bezier_cached_size control values per axis the sums are
 // nested over bases computed once and met with the mean-value form. Needs single-number l, m, n
 // and bbox. Twin: iv_bezier_volume() and iv_bezier_sums() in hf2glsl/library/primitives.cpp.
-
-const int k_bezier_cached_size = 16;
-
-// B_i^{size - 1}(t) for i < size.
-void hf_iv_bernstein_bases(int size, vec2 t, out vec2 bases[k_bezier_cached_size]) {
-    for (int i = 0; i < k_bezier_cached_size; ++i) {
-        bases[i] = i < size ? hf_iv_bernstein(i, size - 1, t) : vec2(0.0);
-    }
-}
+// requires: iv_bernstein_bases.glsl
 
 // sum_i bu_i sum_j bt_j sum_k bv_k c_ijk over the given counts, c the weights (axis < 0) or the
 // differences of neighbouring weights along axis 0 (i), 1 (j) or 2 (k).

@@ -16,6 +16,8 @@
 
 // golden: glsl/library/iv_shapes.glsl
 
+// golden: glsl/library/iv_bernstein_bases.glsl
+
 // golden: glsl/library/rotate3d_x.glsl HF_SUFFIX=_3 HF_LEN_0=3
 
 // golden: glsl/library/rotate3d_y.glsl HF_SUFFIX=_3 HF_LEN_0=3
