@@ -10,6 +10,7 @@
 #include "hf2glsl/glsl_library.hpp"
 #include "hf2glsl/glsl_sources.hpp"
 #include "hf2glsl/point_dependence.hpp"
+#include "hf2glsl/tape/lower.hpp"
 
 namespace hf {
 
@@ -177,17 +178,23 @@ class LibraryCollector {
     std::set<std::string> instances_seen_;
 };
 
+// Whole-array arguments of built-in calls that are the same constants at every evaluation
+// (tape::constant_array_arguments): passed as GLSL constants, so that the code filling the
+// array (a loop over constants, writing with computed indices into an array in every lane's
+// memory on llvmpipe, its "assigned" flags and their check) is dead in the shader.
+using ConstantArguments = std::map<tape::CallArgument, std::vector<double>>;
+
 // Emits one object as a GLSL function: its point form (float values), or with `interval` its
 // interval form (vec2 intervals, the operators of interval_core.glsl, docs/interval.md).
 class ObjectEmitter {
   public:
     ObjectEmitter(const CheckedProgram& program, int index, LibraryCollector& library,
-                  bool interval)
+                  bool interval, const ConstantArguments& constant_arguments)
         : program_(program), object_(program.program.objects[static_cast<std::size_t>(index)]),
           layout_(program.layouts[static_cast<std::size_t>(index)]), library_(library),
-          interval_(interval), is_main_(index == program.main_object),
-          type_(interval ? "vec2" : "float"), dependence_(object_, layout_),
-          constant_arrays_(find_constant_arrays(object_, layout_)) {}
+          constant_arguments_(constant_arguments), interval_(interval),
+          is_main_(index == program.main_object), type_(interval ? "vec2" : "float"),
+          dependence_(object_, layout_), constant_arrays_(find_constant_arrays(object_, layout_)) {}
 
     /// The object's function; its lines' source offsets are appended to `line_offsets`.
     std::string run(std::vector<std::size_t>& line_offsets) {
@@ -853,6 +860,20 @@ class ObjectEmitter {
         return array_name(arg.slot);
     }
 
+    // A GLSL constant holding `values`, declared on a line of its own: "kc<n>" begins no other
+    // name of the emitted code.
+    std::string constant_argument(const std::vector<double>& values, int depth) {
+        const std::string name = "kc" + std::to_string(++temporaries_);
+        const std::string length = std::to_string(values.size());
+        std::string value;
+        for (std::size_t i = 0; i < values.size(); ++i) {
+            value += (i > 0 ? ", " : "") + literal(values[i]);
+        }
+        line(depth, "const " + type_ + " " + name + "[" + length + "] = " + type_ + "[" + length +
+                        "](" + value + ");");
+        return name;
+    }
+
     [[gnu::noinline]] std::string builtin_call(const Expr& expr, int depth) {
         const Builtin& builtin = *expr.builtin;
         const std::vector<int> lengths = call_array_lengths(expr, layout_);
@@ -865,8 +886,13 @@ class ObjectEmitter {
         std::vector<std::string> args(expr.operands.size());
         for (std::size_t k = expr.operands.size(); k-- > 0;) {
             const Expr& arg = *expr.operands[k];
-            args[k] = builtin.params[k].kind == ArgKind::Array ? array_argument(arg, depth)
-                                                               : emit(arg, depth);
+            const auto constant = constant_arguments_.find({&expr, k});
+            if (constant != constant_arguments_.end() && shared.empty()) {
+                args[k] = constant_argument(constant->second, depth);
+            } else {
+                args[k] = builtin.params[k].kind == ArgKind::Array ? array_argument(arg, depth)
+                                                                   : emit(arg, depth);
+            }
         }
         std::string text = (interval_ ? glsl_interval_instance_name(builtin, lengths, shared)
                                       : glsl_instance_name(builtin, lengths, shared)) +
@@ -899,6 +925,7 @@ class ObjectEmitter {
     const Object& object_;
     const ObjectLayout& layout_;
     LibraryCollector& library_;
+    const ConstantArguments& constant_arguments_;
     const bool interval_;
     const bool is_main_;
     const std::string type_;
@@ -998,12 +1025,16 @@ GlslText emit_glsl(const CheckedProgram& program) {
     LibraryCollector library;
     std::string objects;
     std::vector<std::size_t> object_offsets;
+    const ConstantArguments constant_arguments = tape::constant_array_arguments(program);
     for (int i = 0; i <= program.main_object; ++i) {
-        objects += ObjectEmitter(program, i, library, false).run(object_offsets) + "\n";
+        objects +=
+            ObjectEmitter(program, i, library, false, constant_arguments).run(object_offsets) +
+            "\n";
         object_offsets.push_back(k_no_source_offset);
     }
     for (int i = 0; i <= program.main_object; ++i) {
-        objects += ObjectEmitter(program, i, library, true).run(object_offsets) + "\n";
+        objects +=
+            ObjectEmitter(program, i, library, true, constant_arguments).run(object_offsets) + "\n";
         object_offsets.push_back(k_no_source_offset);
     }
     const Object& main = program.program.objects[static_cast<std::size_t>(program.main_object)];

@@ -65,12 +65,7 @@ class Tracer {
 
     LowerResult run(std::span<const double> params) {
         const int main = program_.main_object;
-        TraceFrame frame = make_frame(main);
-        auto& x = frame.arrays[k_slot_x];
-        const Reg position[3] = {t_.emit(Op::X), t_.emit(Op::Y), t_.emit(Op::Z)};
-        for (std::size_t i = 0; i < x.size() && i < 3; ++i) {
-            x[i] = position[i];
-        }
+        TraceFrame frame = main_frame();
         auto& a = frame.arrays[k_slot_a];
         for (std::size_t i = 0; i < a.size(); ++i) {
             a[i] = t_.constant(i < params.size() ? params[i] : 0.0);
@@ -90,8 +85,72 @@ class Tracer {
         return {t_.finish(field, attributes), ""};
     }
 
+    /// constant_array_arguments: the main object traced with a[] unknown, each whole-array
+    /// argument's constants kept while every evaluation of its call agrees on them.
+    std::map<CallArgument, std::vector<double>> find_constant_array_arguments() {
+        std::map<CallArgument, std::optional<std::vector<double>>> seen;
+        seen_arguments_ = &seen;
+        TraceFrame frame = main_frame();
+        for (Reg& a : frame.arrays[k_slot_a]) {
+            a = unknown();
+        }
+        object(program_.main_object, frame);
+        std::map<CallArgument, std::vector<double>> constant;
+        if (!reason_.empty() || t_.overflowed()) {
+            return constant;
+        }
+        for (auto& [argument, values] : seen) {
+            if (values) {
+                constant.emplace(argument, std::move(*values));
+            }
+        }
+        return constant;
+    }
+
   private:
     bool stopped() const { return t_.dead() || !reason_.empty() || t_.overflowed(); }
+
+    // A value the lowering does not know (a[] for constant_array_arguments): the point's x, the
+    // one register that is surely not a constant.
+    Reg unknown() { return t_.emit(Op::X); }
+
+    // The main object's frame, x[] the point.
+    TraceFrame main_frame() {
+        TraceFrame frame = make_frame(program_.main_object);
+        auto& x = frame.arrays[k_slot_x];
+        const Reg position[3] = {t_.emit(Op::X), t_.emit(Op::Y), t_.emit(Op::Z)};
+        for (std::size_t i = 0; i < x.size() && i < 3; ++i) {
+            x[i] = position[i];
+        }
+        return frame;
+    }
+
+    // For constant_array_arguments: what this evaluation of the call passes in its unwritten
+    // whole-array arguments, against what the earlier ones passed.
+    void see_array_arguments(const Expr& expr, const std::vector<ExpandArg>& args,
+                             const TraceFrame& frame) {
+        for (std::size_t k = 0; k < args.size(); ++k) {
+            if (args[k].array == nullptr || expr.builtin->params[k].mutated) {
+                continue;
+            }
+            const Expr& arg = *expr.operands[k];
+            std::optional<std::vector<double>> values(std::in_place);
+            const auto& assigned = frame.element_assigned[static_cast<std::size_t>(arg.slot)];
+            for (std::size_t i = 0; i < args[k].array->size() && values; ++i) {
+                const Reg r = (*args[k].array)[i];
+                if (!t_.is_constant(r) || !std::isfinite(t_.value(r)) ||
+                    !(t_.is_constant(assigned[i]) && t_.value(assigned[i]) == 1.0)) {
+                    values.reset();
+                } else {
+                    values->push_back(t_.value(r));
+                }
+            }
+            const auto [it, first] = seen_arguments_->emplace(CallArgument{&expr, k}, values);
+            if (!first && it->second != values) {
+                it->second.reset();
+            }
+        }
+    }
     Reg nan() { return t_.constant(k_nan); }
 
     int line(std::size_t offset) const { return line_column(program_.source.text, offset).line; }
@@ -424,6 +483,9 @@ class Tracer {
             return nan();
         }
         const Builtin& builtin = *expr.builtin;
+        if (seen_arguments_ != nullptr) {
+            see_array_arguments(expr, args, frame);
+        }
         if (const auto it = direct_ops().find(builtin.name); it != direct_ops().end()) {
             return t_.emit(it->second, args[0].real, count > 1 ? args[1].real : k_none);
         }
@@ -431,12 +493,18 @@ class Tracer {
             return fold_call(builtin, args);
         }
         const Expansion expand = find_expansion(builtin.name);
+        if (expand == nullptr && seen_arguments_ != nullptr) {
+            return unknown_call(expr, args);
+        }
         if (expand == nullptr) {
             unsupported(std::string(builtin.display_name) + " has no tape form yet", expr.offset);
             return nan();
         }
         Call call{t_, args, ""};
         const Reg value = expand(call);
+        if (!call.reason.empty() && seen_arguments_ != nullptr) {
+            return unknown_call(expr, args);
+        }
         if (!call.reason.empty()) {
             unsupported(std::string(builtin.display_name) + " " + call.reason, expr.offset);
             return nan();
@@ -445,6 +513,17 @@ class Tracer {
             t_.hint(hint(value, builtin, args));
         }
         return value;
+    }
+
+    // For constant_array_arguments, a call the tape cannot express: its value and what it
+    // writes into its arrays unknown.
+    Reg unknown_call(const Expr& expr, std::vector<ExpandArg>& args) {
+        for (std::size_t k = 0; k < args.size(); ++k) {
+            if (args[k].array != nullptr && expr.builtin->params[k].mutated) {
+                std::fill(args[k].array->begin(), args[k].array->end(), unknown());
+            }
+        }
+        return unknown();
     }
 
     IntervalHint hint(Reg value, const Builtin& builtin, const std::vector<ExpandArg>& args) const {
@@ -534,6 +613,8 @@ class Tracer {
     /// While iterations left (k_loop_cap at the start), and the most any path has left.
     Reg loop_budget_ = k_none;
     int most_budget_ = k_loop_cap;
+    /// Set by find_constant_array_arguments.
+    std::map<CallArgument, std::optional<std::vector<double>>>* seen_arguments_ = nullptr;
 };
 
 } // namespace
@@ -557,6 +638,11 @@ Expansion find_expansion(std::string_view name) {
 
 LowerResult lower(const CheckedProgram& program, std::span<const double> params) {
     return Tracer(program).run(params);
+}
+
+std::map<CallArgument, std::vector<double>>
+constant_array_arguments(const CheckedProgram& program) {
+    return Tracer(program).find_constant_array_arguments();
 }
 
 } // namespace hf::tape

@@ -2,15 +2,20 @@
 // A checked program lowered to a tape (docs/tape.md, "Lowering"): the main object at given
 // parameter values, with the tree evaluator's values and run-time errors.
 
+#include <cstddef>
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "hf2glsl/tape/tape.hpp"
 
 namespace hf {
 struct CheckedProgram;
-}
+struct Expr;
+} // namespace hf
 
 namespace hf::tape {
 
@@ -27,5 +32,16 @@ struct LowerResult {
 /// constants. PointEvaluator on the tape gives Evaluator::value's numbers and failures; a[]
 /// changes need a new lowering.
 LowerResult lower(const CheckedProgram& program, std::span<const double> params);
+
+/// (a built-in call, the index of one of its whole-array arguments).
+using CallArgument = std::pair<const Expr*, std::size_t>;
+
+/// The whole-array arguments, not written by the call, that hold the same finite constants,
+/// every element assigned, at every evaluation of their call for any point and any a[] (the
+/// legs of models/ant.hf, filled by a loop over constants): the GLSL emitter passes them as
+/// GLSL constants, so the code that fills them is dead there. Found by lowering with a[]
+/// unknown; empty when that fails (a loop on a[] or on the point, more instructions than a
+/// tape holds).
+std::map<CallArgument, std::vector<double>> constant_array_arguments(const CheckedProgram& program);
 
 } // namespace hf::tape

@@ -23,8 +23,10 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     float v_cube = 0.0;
     const float k0_center[3] = float[3](0.0, 0.0, 0.0);
     const float k0_vertex[3] = float[3](-6.0, -6.0, -6.0);
-    v_sphere = hf_sphere_3_3(hf_x, k0_center, 7.0);
-    v_cube = hf_block_3_3(hf_x, k0_vertex, 12.0, 12.0, 12.0);
+    const float kc1[3] = float[3](0.0, 0.0, 0.0);
+    v_sphere = hf_sphere_3_3(hf_x, kc1, 7.0);
+    const float kc2[3] = float[3](-6.0, -6.0, -6.0);
+    v_cube = hf_block_3_3(hf_x, kc2, 12.0, 12.0, 12.0);
     return hf_set_subtraction(v_cube, v_sphere);
 }
 
@@ -33,8 +35,10 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     vec2 v_cube = vec2(0.0);
     const vec2 k0_center[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
     const vec2 k0_vertex[3] = vec2[3](vec2(-6.0), vec2(-6.0), vec2(-6.0));
-    v_sphere = hf_sphere_iv_3_3(hf_x, k0_center, vec2(7.0));
-    v_cube = hf_block_iv_3_3(hf_x, k0_vertex, vec2(12.0), vec2(12.0), vec2(12.0));
+    const vec2 kc1[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
+    v_sphere = hf_sphere_iv_3_3(hf_x, kc1, vec2(7.0));
+    const vec2 kc2[3] = vec2[3](vec2(-6.0), vec2(-6.0), vec2(-6.0));
+    v_cube = hf_block_iv_3_3(hf_x, kc2, vec2(12.0), vec2(12.0), vec2(12.0));
     return hf_iv_set_subtraction(v_cube, v_sphere);
 }
 

@@ -21,14 +21,16 @@
 float hf_o_hf_25_1(float hf_x[3], float hf_a[1], float hf_s[1]) {
     float v_block = 0.0;
     const float k0_vertex[3] = float[3](-0.5, -0.5, -0.5);
-    v_block = hf_block_3_3(hf_x, k0_vertex, 1.0, 1.0, 1.0);
+    const float kc1[3] = float[3](-0.5, -0.5, -0.5);
+    v_block = hf_block_3_3(hf_x, kc1, 1.0, 1.0, 1.0);
     return v_block;
 }
 
 float hf_o_hf_26_1(float hf_x[3], float hf_a[1], float hf_s[1]) {
     float v_sphere = 0.0;
     const float k0_center[3] = float[3](0.0, 0.0, 0.0);
-    v_sphere = hf_sphere_3_3(hf_x, k0_center, 1.0);
+    const float kc1[3] = float[3](0.0, 0.0, 0.0);
+    v_sphere = hf_sphere_3_3(hf_x, kc1, 1.0);
     return v_sphere;
 }
 
@@ -43,14 +45,16 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
 vec2 hf_oi_hf_25_1(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     vec2 v_block = vec2(0.0);
     const vec2 k0_vertex[3] = vec2[3](vec2(-0.5), vec2(-0.5), vec2(-0.5));
-    v_block = hf_block_iv_3_3(hf_x, k0_vertex, vec2(1.0), vec2(1.0), vec2(1.0));
+    const vec2 kc1[3] = vec2[3](vec2(-0.5), vec2(-0.5), vec2(-0.5));
+    v_block = hf_block_iv_3_3(hf_x, kc1, vec2(1.0), vec2(1.0), vec2(1.0));
     return v_block;
 }
 
 vec2 hf_oi_hf_26_1(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     vec2 v_sphere = vec2(0.0);
     const vec2 k0_center[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
-    v_sphere = hf_sphere_iv_3_3(hf_x, k0_center, vec2(1.0));
+    const vec2 kc1[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
+    v_sphere = hf_sphere_iv_3_3(hf_x, kc1, vec2(1.0));
     return v_sphere;
 }
 

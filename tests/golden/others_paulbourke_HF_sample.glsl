@@ -46,7 +46,8 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     v_x2 = hf_x[1];
     v_x3 = hf_x[2];
     v_superell = (((1.0 - hf_power(hf_divide(v_x1, 0.8), 4.0)) - hf_power(hf_divide(v_x2, 10.0), 4.0)) - hf_power(hf_divide(v_x3, 0.8), 4.0));
-    v_torus = hf_torusy_3_3(hf_x, k0_center, 3.5, 1.0);
+    const float kc1[3] = float[3](0.0, -9.0, 0.0);
+    v_torus = hf_torusy_3_3(hf_x, kc1, 3.5, 1.0);
     v_sum = 0.0;
     v_i = 1.0;
     for (;;) {
@@ -101,7 +102,8 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     v_x2 = hf_x[1];
     v_x3 = hf_x[2];
     v_superell = hf_iv_sub(hf_iv_sub(hf_iv_sub(vec2(1.0), hf_iv_power(hf_iv_divide(v_x1, vec2(0.8)), vec2(4.0))), hf_iv_power(hf_iv_divide(v_x2, vec2(10.0)), vec2(4.0))), hf_iv_power(hf_iv_divide(v_x3, vec2(0.8)), vec2(4.0)));
-    v_torus = hf_torusy_iv_3_3(hf_x, k0_center, vec2(3.5), vec2(1.0));
+    const vec2 kc1[3] = vec2[3](vec2(0.0), vec2(-9.0), vec2(0.0));
+    v_torus = hf_torusy_iv_3_3(hf_x, kc1, vec2(3.5), vec2(1.0));
     v_sum = vec2(0.0);
     v_i = vec2(1.0);
     for (;;) {
@@ -112,17 +114,17 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
         v_yt = hf_iv_sub(hf_x[1], k0_y0[hf_iv_index(v_i, 9)]);
         v_zt = hf_iv_sub(hf_x[2], k0_z0[hf_iv_index(v_i, 9)]);
         v_r = hf_sqrt_iv(hf_iv_add(hf_iv_add(hf_iv_square(v_xt), hf_iv_square(v_yt)), hf_iv_square(v_zt)));
-        int b1 = hf_iv_truth(hf_iv_less_equal(v_r, k0_d[hf_iv_index(v_i, 9)]));
-        vec2 p1_v_sum = v_sum;
-        vec2 p1_v_r2 = v_r2;
-        vec2 p1_v_r4 = v_r4;
-        vec2 p1_v_r6 = v_r6;
-        vec2 p1_v_d2 = v_d2;
-        vec2 p1_v_d4 = v_d4;
-        vec2 p1_v_d6 = v_d6;
-        bool p1_failed = hf_failed;
-        int p1_budget = hf_loop_budget;
-        if (b1 != 0) {
+        int b2 = hf_iv_truth(hf_iv_less_equal(v_r, k0_d[hf_iv_index(v_i, 9)]));
+        vec2 p2_v_sum = v_sum;
+        vec2 p2_v_r2 = v_r2;
+        vec2 p2_v_r4 = v_r4;
+        vec2 p2_v_r6 = v_r6;
+        vec2 p2_v_d2 = v_d2;
+        vec2 p2_v_d4 = v_d4;
+        vec2 p2_v_d6 = v_d6;
+        bool p2_failed = hf_failed;
+        int p2_budget = hf_loop_budget;
+        if (b2 != 0) {
             v_r2 = hf_iv_square(v_r);
             v_r4 = hf_iv_square(v_r2);
             v_r6 = hf_iv_mul(v_r4, v_r2);
@@ -131,48 +133,48 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
             v_d6 = hf_iv_mul(v_d4, v_d2);
             v_sum = hf_iv_add(v_sum, hf_iv_sub(hf_iv_add(hf_iv_sub(vec2(1.0), hf_iv_divide(hf_iv_mul(vec2(22.0), v_r2), hf_iv_mul(vec2(9.0), v_d2))), hf_iv_divide(hf_iv_mul(vec2(17.0), v_r4), hf_iv_mul(vec2(9.0), v_d4))), hf_iv_divide(hf_iv_mul(vec2(4.0), v_r6), hf_iv_mul(vec2(9.0), v_d6))));
         }
-        vec2 q1_v_sum = v_sum;
-        vec2 q1_v_r2 = v_r2;
-        vec2 q1_v_r4 = v_r4;
-        vec2 q1_v_r6 = v_r6;
-        vec2 q1_v_d2 = v_d2;
-        vec2 q1_v_d4 = v_d4;
-        vec2 q1_v_d6 = v_d6;
-        bool q1_failed = hf_failed;
-        int q1_budget = hf_loop_budget;
-        if (b1 < 0) {
-            v_sum = p1_v_sum;
-            v_r2 = p1_v_r2;
-            v_r4 = p1_v_r4;
-            v_r6 = p1_v_r6;
-            v_d2 = p1_v_d2;
-            v_d4 = p1_v_d4;
-            v_d6 = p1_v_d6;
-            hf_failed = p1_failed;
-            hf_loop_budget = p1_budget;
+        vec2 q2_v_sum = v_sum;
+        vec2 q2_v_r2 = v_r2;
+        vec2 q2_v_r4 = v_r4;
+        vec2 q2_v_r6 = v_r6;
+        vec2 q2_v_d2 = v_d2;
+        vec2 q2_v_d4 = v_d4;
+        vec2 q2_v_d6 = v_d6;
+        bool q2_failed = hf_failed;
+        int q2_budget = hf_loop_budget;
+        if (b2 < 0) {
+            v_sum = p2_v_sum;
+            v_r2 = p2_v_r2;
+            v_r4 = p2_v_r4;
+            v_r6 = p2_v_r6;
+            v_d2 = p2_v_d2;
+            v_d4 = p2_v_d4;
+            v_d6 = p2_v_d6;
+            hf_failed = p2_failed;
+            hf_loop_budget = p2_budget;
         }
-        if (b1 != 1) {
+        if (b2 != 1) {
         }
-        if (b1 < 0) {
-            hf_loop_budget = min(hf_loop_budget, q1_budget);
-            if (hf_failed && !q1_failed) {
-                v_sum = q1_v_sum;
-                v_r2 = q1_v_r2;
-                v_r4 = q1_v_r4;
-                v_r6 = q1_v_r6;
-                v_d2 = q1_v_d2;
-                v_d4 = q1_v_d4;
-                v_d6 = q1_v_d6;
-                hf_failed = q1_failed;
-                hf_loop_budget = q1_budget;
-            } else if (!hf_failed && !q1_failed) {
-                v_sum = hf_iv_hull(q1_v_sum, v_sum);
-                v_r2 = hf_iv_hull(q1_v_r2, v_r2);
-                v_r4 = hf_iv_hull(q1_v_r4, v_r4);
-                v_r6 = hf_iv_hull(q1_v_r6, v_r6);
-                v_d2 = hf_iv_hull(q1_v_d2, v_d2);
-                v_d4 = hf_iv_hull(q1_v_d4, v_d4);
-                v_d6 = hf_iv_hull(q1_v_d6, v_d6);
+        if (b2 < 0) {
+            hf_loop_budget = min(hf_loop_budget, q2_budget);
+            if (hf_failed && !q2_failed) {
+                v_sum = q2_v_sum;
+                v_r2 = q2_v_r2;
+                v_r4 = q2_v_r4;
+                v_r6 = q2_v_r6;
+                v_d2 = q2_v_d2;
+                v_d4 = q2_v_d4;
+                v_d6 = q2_v_d6;
+                hf_failed = q2_failed;
+                hf_loop_budget = q2_budget;
+            } else if (!hf_failed && !q2_failed) {
+                v_sum = hf_iv_hull(q2_v_sum, v_sum);
+                v_r2 = hf_iv_hull(q2_v_r2, v_r2);
+                v_r4 = hf_iv_hull(q2_v_r4, v_r4);
+                v_r6 = hf_iv_hull(q2_v_r6, v_r6);
+                v_d2 = hf_iv_hull(q2_v_d2, v_d2);
+                v_d4 = hf_iv_hull(q2_v_d4, v_d4);
+                v_d6 = hf_iv_hull(q2_v_d6, v_d6);
             }
         }
         v_i = hf_iv_add(v_i, vec2(1.0));

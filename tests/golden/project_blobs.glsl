@@ -53,25 +53,35 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     float v_sd[10];
     bool d_sd[10];
     for (int k = 0; k < 10; ++k) { v_sd[k] = 0.0; d_sd[k] = false; }
-    v_molecule = hf_blobby_3_3_3_3_3_3(hf_x, k0_bx, k0_by, k0_bz, k0_ba, k0_bb, 0.25);
-    v_snowman = hf_metaball_3_5_5_5_5_5(hf_x, k0_mx, k0_my, k0_mz, k0_mb, k0_md, 0.2);
+    const float kc1[3] = float[3](1.0, 0.9, 0.9);
+    const float kc2[3] = float[3](0.9, 1.6, 1.6);
+    const float kc3[3] = float[3](0.0, 0.7, 0.7);
+    const float kc4[3] = float[3](3.6, 2.5, 2.5);
+    const float kc5[3] = float[3](-3.9, -5.2, -2.6);
+    v_molecule = hf_blobby_3_3_3_3_3_3(hf_x, kc5, kc4, kc3, kc2, kc1, 0.25);
+    const float kc6[5] = float[5](2.55, 1.85, 1.35, 0.45, 0.35);
+    const float kc7[5] = float[5](1.0, 1.0, 1.0, 1.0, 1.0);
+    const float kc8[5] = float[5](0.0, 0.0, 0.0, 0.85, 1.15);
+    const float kc9[5] = float[5](-3.3, -0.65, 1.3, 1.3, -0.5);
+    const float kc10[5] = float[5](0.0, 0.0, 0.0, 0.0, 0.0);
+    v_snowman = hf_metaball_3_5_5_5_5_5(hf_x, kc10, kc9, kc8, kc7, kc6, 0.2);
     v_i = 1.0;
     for (;;) {
         if (!hf_truthy((v_i <= 8.0 ? 1.0 : 0.0)) || hf_failed) break;
         if (hf_loop_budget <= 0) { hf_fail(); break; }
         --hf_loop_budget;
-        int i1 = hf_index(v_i, 10);
-        v_sx[i1] = (1.35 + (0.6 * v_i));
-        d_sx[i1] = true;
-        int i2 = hf_index(v_i, 10);
-        v_sy[i2] = ((-4.4) + (1.0 * hf_sin((0.4 * (v_i - 1.0)))));
-        d_sy[i2] = true;
-        int i3 = hf_index(v_i, 10);
-        v_sz[i3] = 0.0;
-        d_sz[i3] = true;
-        int i4 = hf_index(v_i, 10);
-        v_sd[i4] = 1.0;
-        d_sd[i4] = true;
+        int i11 = hf_index(v_i, 10);
+        v_sx[i11] = (1.35 + (0.6 * v_i));
+        d_sx[i11] = true;
+        int i12 = hf_index(v_i, 10);
+        v_sy[i12] = ((-4.4) + (1.0 * hf_sin((0.4 * (v_i - 1.0)))));
+        d_sy[i12] = true;
+        int i13 = hf_index(v_i, 10);
+        v_sz[i13] = 0.0;
+        d_sz[i13] = true;
+        int i14 = hf_index(v_i, 10);
+        v_sd[i14] = 1.0;
+        d_sd[i14] = true;
         v_i = (v_i + 1.0);
         if (hf_failed) break;
     }
@@ -93,12 +103,12 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     d_sz[9] = true;
     v_sd[9] = 0.5;
     d_sd[9] = true;
-    for (int k = 0; k < 10; ++k) { if (!d_sd[k]) hf_fail(); }
-    for (int k = 0; k < 10; ++k) { if (!d_sz[k]) hf_fail(); }
-    for (int k = 0; k < 10; ++k) { if (!d_sy[k]) hf_fail(); }
-    for (int k = 0; k < 10; ++k) { if (!d_sx[k]) hf_fail(); }
-    float t5 = hf_soft_3_10_10_10_10(hf_x, v_sx, v_sy, v_sz, v_sd, 0.5);
-    v_caterpillar = t5;
+    const float kc15[10] = float[10](1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.4, 0.5, 0.5);
+    const float kc16[10] = float[10](0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.3, -0.3);
+    const float kc17[10] = float[10](-4.4, -4.01058166, -3.68264391, -3.46796091, -3.4004264, -3.49070257, -3.72453682, -4.06501185, -3.16501185, -3.26501185);
+    const float kc18[10] = float[10](1.95, 2.55, 3.15, 3.75, 4.35, 4.95, 5.55, 6.15, 6.25, 6.65);
+    float t19 = hf_soft_3_10_10_10_10(hf_x, kc18, kc17, kc16, kc15, 0.5);
+    v_caterpillar = t19;
     return hf_set_union(hf_set_union(v_molecule, v_snowman), v_caterpillar);
 }
 
@@ -129,25 +139,35 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     vec2 v_sd[10];
     bool d_sd[10];
     for (int k = 0; k < 10; ++k) { v_sd[k] = vec2(0.0); d_sd[k] = false; }
-    v_molecule = hf_blobby_iv_3_3_3_3_3_3(hf_x, k0_bx, k0_by, k0_bz, k0_ba, k0_bb, vec2(0.25));
-    v_snowman = hf_metaball_iv_3_5_5_5_5_5(hf_x, k0_mx, k0_my, k0_mz, k0_mb, k0_md, vec2(0.2));
+    const vec2 kc1[3] = vec2[3](vec2(1.0), vec2(0.9), vec2(0.9));
+    const vec2 kc2[3] = vec2[3](vec2(0.9), vec2(1.6), vec2(1.6));
+    const vec2 kc3[3] = vec2[3](vec2(0.0), vec2(0.7), vec2(0.7));
+    const vec2 kc4[3] = vec2[3](vec2(3.6), vec2(2.5), vec2(2.5));
+    const vec2 kc5[3] = vec2[3](vec2(-3.9), vec2(-5.2), vec2(-2.6));
+    v_molecule = hf_blobby_iv_3_3_3_3_3_3(hf_x, kc5, kc4, kc3, kc2, kc1, vec2(0.25));
+    const vec2 kc6[5] = vec2[5](vec2(2.55), vec2(1.85), vec2(1.35), vec2(0.45), vec2(0.35));
+    const vec2 kc7[5] = vec2[5](vec2(1.0), vec2(1.0), vec2(1.0), vec2(1.0), vec2(1.0));
+    const vec2 kc8[5] = vec2[5](vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.85), vec2(1.15));
+    const vec2 kc9[5] = vec2[5](vec2(-3.3), vec2(-0.65), vec2(1.3), vec2(1.3), vec2(-0.5));
+    const vec2 kc10[5] = vec2[5](vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0));
+    v_snowman = hf_metaball_iv_3_5_5_5_5_5(hf_x, kc10, kc9, kc8, kc7, kc6, vec2(0.2));
     v_i = vec2(1.0);
     for (;;) {
         if (!hf_iv_truthy(hf_iv_less_equal(v_i, vec2(8.0))) || hf_failed || hf_gave_up) break;
         if (hf_loop_budget <= 0) { hf_fail(); break; }
         --hf_loop_budget;
-        int i1 = hf_iv_index(v_i, 10);
-        v_sx[i1] = hf_iv_add(vec2(1.35), hf_iv_mul(vec2(0.6), v_i));
-        d_sx[i1] = true;
-        int i2 = hf_iv_index(v_i, 10);
-        v_sy[i2] = hf_iv_add(hf_iv_neg(vec2(4.4)), hf_iv_mul(vec2(1.0), hf_sin_iv(hf_iv_mul(vec2(0.4), hf_iv_sub(v_i, vec2(1.0))))));
-        d_sy[i2] = true;
-        int i3 = hf_iv_index(v_i, 10);
-        v_sz[i3] = vec2(0.0);
-        d_sz[i3] = true;
-        int i4 = hf_iv_index(v_i, 10);
-        v_sd[i4] = vec2(1.0);
-        d_sd[i4] = true;
+        int i11 = hf_iv_index(v_i, 10);
+        v_sx[i11] = hf_iv_add(vec2(1.35), hf_iv_mul(vec2(0.6), v_i));
+        d_sx[i11] = true;
+        int i12 = hf_iv_index(v_i, 10);
+        v_sy[i12] = hf_iv_add(hf_iv_neg(vec2(4.4)), hf_iv_mul(vec2(1.0), hf_sin_iv(hf_iv_mul(vec2(0.4), hf_iv_sub(v_i, vec2(1.0))))));
+        d_sy[i12] = true;
+        int i13 = hf_iv_index(v_i, 10);
+        v_sz[i13] = vec2(0.0);
+        d_sz[i13] = true;
+        int i14 = hf_iv_index(v_i, 10);
+        v_sd[i14] = vec2(1.0);
+        d_sd[i14] = true;
         v_i = hf_iv_add(v_i, vec2(1.0));
         if (hf_failed || hf_gave_up) break;
     }
@@ -169,12 +189,12 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     d_sz[9] = true;
     v_sd[9] = vec2(0.5);
     d_sd[9] = true;
-    for (int k = 0; k < 10; ++k) { if (!d_sd[k]) hf_fail(); }
-    for (int k = 0; k < 10; ++k) { if (!d_sz[k]) hf_fail(); }
-    for (int k = 0; k < 10; ++k) { if (!d_sy[k]) hf_fail(); }
-    for (int k = 0; k < 10; ++k) { if (!d_sx[k]) hf_fail(); }
-    vec2 t5 = hf_soft_iv_3_10_10_10_10(hf_x, v_sx, v_sy, v_sz, v_sd, vec2(0.5));
-    v_caterpillar = t5;
+    const vec2 kc15[10] = vec2[10](vec2(1.0), vec2(1.0), vec2(1.0), vec2(1.0), vec2(1.0), vec2(1.0), vec2(1.0), vec2(1.4), vec2(0.5), vec2(0.5));
+    const vec2 kc16[10] = vec2[10](vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.3), vec2(-0.3));
+    const vec2 kc17[10] = vec2[10](vec2(-4.4), vec2(-4.01058166), vec2(-3.68264391), vec2(-3.46796091), vec2(-3.4004264), vec2(-3.49070257), vec2(-3.72453682), vec2(-4.06501185), vec2(-3.16501185), vec2(-3.26501185));
+    const vec2 kc18[10] = vec2[10](vec2(1.95), vec2(2.55), vec2(3.15), vec2(3.75), vec2(4.35), vec2(4.95), vec2(5.55), vec2(6.15), vec2(6.25), vec2(6.65));
+    vec2 t19 = hf_soft_iv_3_10_10_10_10(hf_x, kc18, kc17, kc16, kc15, vec2(0.5));
+    v_caterpillar = t19;
     return hf_iv_set_union(hf_iv_set_union(v_molecule, v_snowman), v_caterpillar);
 }
 

@@ -16,12 +16,14 @@
 
 float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     const float k0_corner[3] = float[3](-6.0, -6.0, -6.0);
-    return hf_block_3_3(hf_x, k0_corner, 12.0, 12.0, 12.0);
+    const float kc1[3] = float[3](-6.0, -6.0, -6.0);
+    return hf_block_3_3(hf_x, kc1, 12.0, 12.0, 12.0);
 }
 
 vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     const vec2 k0_corner[3] = vec2[3](vec2(-6.0), vec2(-6.0), vec2(-6.0));
-    return hf_block_iv_3_3(hf_x, k0_corner, vec2(12.0), vec2(12.0), vec2(12.0));
+    const vec2 kc1[3] = vec2[3](vec2(-6.0), vec2(-6.0), vec2(-6.0));
+    return hf_block_iv_3_3(hf_x, kc1, vec2(12.0), vec2(12.0), vec2(12.0));
 }
 
 uniform float u_a[1];

@@ -59,15 +59,23 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     v_dummy = t1;
     float t2 = hf_rotate3dy_3(v_xt, 0.6);
     v_dummy = t2;
-    v_reach = hf_sphere_3_3(v_xt, k0_c, 4.6);
-    v_star = hf_set_intersection(hf_conex_3_3(v_xt, k0_apex, 0.32), v_xt[0]);
-    v_star = hf_set_union(v_star, hf_set_intersection(hf_conex_3_3(v_xt, k1_apex, 0.32), (-v_xt[0])));
-    v_star = hf_set_union(v_star, hf_set_intersection(hf_coney_3_3(v_xt, k2_apex, 0.32), v_xt[1]));
-    v_star = hf_set_union(v_star, hf_set_intersection(hf_coney_3_3(v_xt, k3_apex, 0.32), (-v_xt[1])));
-    v_star = hf_set_union(v_star, hf_set_intersection(hf_conez_3_3(v_xt, k4_apex, 0.32), v_xt[2]));
-    v_star = hf_set_union(v_star, hf_set_intersection(hf_conez_3_3(v_xt, k5_apex, 0.32), (-v_xt[2])));
+    const float kc3[3] = float[3](0.0, 0.0, 0.0);
+    v_reach = hf_sphere_3_3(v_xt, kc3, 4.6);
+    const float kc4[3] = float[3](4.6, 0.0, 0.0);
+    v_star = hf_set_intersection(hf_conex_3_3(v_xt, kc4, 0.32), v_xt[0]);
+    const float kc5[3] = float[3](-4.6, 0.0, 0.0);
+    v_star = hf_set_union(v_star, hf_set_intersection(hf_conex_3_3(v_xt, kc5, 0.32), (-v_xt[0])));
+    const float kc6[3] = float[3](0.0, 4.6, 0.0);
+    v_star = hf_set_union(v_star, hf_set_intersection(hf_coney_3_3(v_xt, kc6, 0.32), v_xt[1]));
+    const float kc7[3] = float[3](0.0, -4.6, 0.0);
+    v_star = hf_set_union(v_star, hf_set_intersection(hf_coney_3_3(v_xt, kc7, 0.32), (-v_xt[1])));
+    const float kc8[3] = float[3](0.0, 0.0, 4.6);
+    v_star = hf_set_union(v_star, hf_set_intersection(hf_conez_3_3(v_xt, kc8, 0.32), v_xt[2]));
+    const float kc9[3] = float[3](0.0, 0.0, -4.6);
+    v_star = hf_set_union(v_star, hf_set_intersection(hf_conez_3_3(v_xt, kc9, 0.32), (-v_xt[2])));
     v_star = hf_set_intersection(v_star, v_reach);
-    v_core = hf_sphere_3_3(v_xt, k0_c, 1.5);
+    const float kc10[3] = float[3](0.0, 0.0, 0.0);
+    v_core = hf_sphere_3_3(v_xt, kc10, 1.5);
     return hf_set_union(v_star, v_core);
 }
 
@@ -92,15 +100,23 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     v_dummy = t1;
     vec2 t2 = hf_rotate3dy_iv_3(v_xt, vec2(0.6));
     v_dummy = t2;
-    v_reach = hf_sphere_iv_3_3(v_xt, k0_c, vec2(4.6));
-    v_star = hf_iv_set_intersection(hf_conex_iv_3_3(v_xt, k0_apex, vec2(0.32)), v_xt[0]);
-    v_star = hf_iv_set_union(v_star, hf_iv_set_intersection(hf_conex_iv_3_3(v_xt, k1_apex, vec2(0.32)), hf_iv_neg(v_xt[0])));
-    v_star = hf_iv_set_union(v_star, hf_iv_set_intersection(hf_coney_iv_3_3(v_xt, k2_apex, vec2(0.32)), v_xt[1]));
-    v_star = hf_iv_set_union(v_star, hf_iv_set_intersection(hf_coney_iv_3_3(v_xt, k3_apex, vec2(0.32)), hf_iv_neg(v_xt[1])));
-    v_star = hf_iv_set_union(v_star, hf_iv_set_intersection(hf_conez_iv_3_3(v_xt, k4_apex, vec2(0.32)), v_xt[2]));
-    v_star = hf_iv_set_union(v_star, hf_iv_set_intersection(hf_conez_iv_3_3(v_xt, k5_apex, vec2(0.32)), hf_iv_neg(v_xt[2])));
+    const vec2 kc3[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
+    v_reach = hf_sphere_iv_3_3(v_xt, kc3, vec2(4.6));
+    const vec2 kc4[3] = vec2[3](vec2(4.6), vec2(0.0), vec2(0.0));
+    v_star = hf_iv_set_intersection(hf_conex_iv_3_3(v_xt, kc4, vec2(0.32)), v_xt[0]);
+    const vec2 kc5[3] = vec2[3](vec2(-4.6), vec2(0.0), vec2(0.0));
+    v_star = hf_iv_set_union(v_star, hf_iv_set_intersection(hf_conex_iv_3_3(v_xt, kc5, vec2(0.32)), hf_iv_neg(v_xt[0])));
+    const vec2 kc6[3] = vec2[3](vec2(0.0), vec2(4.6), vec2(0.0));
+    v_star = hf_iv_set_union(v_star, hf_iv_set_intersection(hf_coney_iv_3_3(v_xt, kc6, vec2(0.32)), v_xt[1]));
+    const vec2 kc7[3] = vec2[3](vec2(0.0), vec2(-4.6), vec2(0.0));
+    v_star = hf_iv_set_union(v_star, hf_iv_set_intersection(hf_coney_iv_3_3(v_xt, kc7, vec2(0.32)), hf_iv_neg(v_xt[1])));
+    const vec2 kc8[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(4.6));
+    v_star = hf_iv_set_union(v_star, hf_iv_set_intersection(hf_conez_iv_3_3(v_xt, kc8, vec2(0.32)), v_xt[2]));
+    const vec2 kc9[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(-4.6));
+    v_star = hf_iv_set_union(v_star, hf_iv_set_intersection(hf_conez_iv_3_3(v_xt, kc9, vec2(0.32)), hf_iv_neg(v_xt[2])));
     v_star = hf_iv_set_intersection(v_star, v_reach);
-    v_core = hf_sphere_iv_3_3(v_xt, k0_c, vec2(1.5));
+    const vec2 kc10[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
+    v_core = hf_sphere_iv_3_3(v_xt, kc10, vec2(1.5));
     return hf_iv_set_union(v_star, v_core);
 }
 

@@ -57,8 +57,13 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     v_dummy = t3;
     float t4 = hf_shift3d_3(v_xt, 0.0, 0.45, 0.0);
     v_dummy = t4;
-    v_gem = hf_convmesh_3_18_24_8(v_xt, k0_verts, k0_faces, k0_fs, 3.0);
-    v_stand = hf_convtriangle_3_27_3(v_xt, k0_fins, k0_ts, 10.0);
+    const float kc5[8] = float[8](2.5, 2.5, 2.5, 2.5, 2.5, 2.5, 2.5, 2.5);
+    const float kc6[24] = float[24](1.0, 3.0, 5.0, 5.0, 3.0, 2.0, 2.0, 3.0, 6.0, 6.0, 3.0, 1.0, 1.0, 5.0, 4.0, 5.0, 2.0, 4.0, 2.0, 6.0, 4.0, 6.0, 1.0, 4.0);
+    const float kc7[18] = float[18](1.8, 1.0, 0.0, -1.8, 1.0, 0.0, 0.0, 3.0, 0.0, 0.0, -1.0, 0.0, 0.0, 1.0, 1.8, 0.0, 1.0, -1.8);
+    v_gem = hf_convmesh_3_18_24_8(v_xt, kc7, kc6, kc5, 3.0);
+    const float kc8[3] = float[3](5.0, 5.0, 5.0);
+    const float kc9[27] = float[27](0.0, 0.2, 0.0, 2.7, -3.6, 0.0, 0.6, -3.6, 0.0, 0.0, 0.2, 0.0, -1.35, -3.6, 2.338, -0.3, -3.6, 0.52, 0.0, 0.2, 0.0, -1.35, -3.6, -2.338, -0.3, -3.6, -0.52);
+    v_stand = hf_convtriangle_3_27_3(v_xt, kc9, kc8, 10.0);
     return hf_set_union(v_gem, v_stand);
 }
 
@@ -83,8 +88,13 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     v_dummy = t3;
     vec2 t4 = hf_shift3d_iv_3(v_xt, vec2(0.0), vec2(0.45), vec2(0.0));
     v_dummy = t4;
-    v_gem = hf_convmesh_iv_3_18_24_8(v_xt, k0_verts, k0_faces, k0_fs, vec2(3.0));
-    v_stand = hf_convtriangle_iv_3_27_3(v_xt, k0_fins, k0_ts, vec2(10.0));
+    const vec2 kc5[8] = vec2[8](vec2(2.5), vec2(2.5), vec2(2.5), vec2(2.5), vec2(2.5), vec2(2.5), vec2(2.5), vec2(2.5));
+    const vec2 kc6[24] = vec2[24](vec2(1.0), vec2(3.0), vec2(5.0), vec2(5.0), vec2(3.0), vec2(2.0), vec2(2.0), vec2(3.0), vec2(6.0), vec2(6.0), vec2(3.0), vec2(1.0), vec2(1.0), vec2(5.0), vec2(4.0), vec2(5.0), vec2(2.0), vec2(4.0), vec2(2.0), vec2(6.0), vec2(4.0), vec2(6.0), vec2(1.0), vec2(4.0));
+    const vec2 kc7[18] = vec2[18](vec2(1.8), vec2(1.0), vec2(0.0), vec2(-1.8), vec2(1.0), vec2(0.0), vec2(0.0), vec2(3.0), vec2(0.0), vec2(0.0), vec2(-1.0), vec2(0.0), vec2(0.0), vec2(1.0), vec2(1.8), vec2(0.0), vec2(1.0), vec2(-1.8));
+    v_gem = hf_convmesh_iv_3_18_24_8(v_xt, kc7, kc6, kc5, vec2(3.0));
+    const vec2 kc8[3] = vec2[3](vec2(5.0), vec2(5.0), vec2(5.0));
+    const vec2 kc9[27] = vec2[27](vec2(0.0), vec2(0.2), vec2(0.0), vec2(2.7), vec2(-3.6), vec2(0.0), vec2(0.6), vec2(-3.6), vec2(0.0), vec2(0.0), vec2(0.2), vec2(0.0), vec2(-1.35), vec2(-3.6), vec2(2.338), vec2(-0.3), vec2(-3.6), vec2(0.52), vec2(0.0), vec2(0.2), vec2(0.0), vec2(-1.35), vec2(-3.6), vec2(-2.338), vec2(-0.3), vec2(-3.6), vec2(-0.52));
+    v_stand = hf_convtriangle_iv_3_27_3(v_xt, kc9, kc8, vec2(10.0));
     return hf_iv_set_union(v_gem, v_stand);
 }
 

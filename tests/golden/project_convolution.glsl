@@ -79,10 +79,19 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     float t3 = (-0.7);
     float t4 = hf_shift3d_3(v_xt, t3, t2, 0.0);
     v_dummy = t4;
-    v_blobs = (10.0 * hf_convpoint_3_15_5(v_xt, k0_pts, k0_ps, 0.1));
-    v_limbs = (10.0 * hf_convline_3_12_12_4(v_xt, k0_lb, k0_le, k0_ls, 0.1));
-    v_body = (10.0 * hf_convcurve_3_9_2(v_xt, k0_spine, k0_ss, 0.1));
-    v_shaft = (10.0 * hf_convliner_3_3_3(v_xt, k0_rb, k0_re, 0.09));
+    const float kc5[5] = float[5](2.7, 7.0, 7.0, 6.0, 6.0);
+    const float kc6[15] = float[15](0.0, 1.85, 0.0, -1.35, -0.1, 0.2, 1.05, 1.05, 0.15, -0.85, -2.95, 0.0, 0.85, -2.95, 0.0);
+    v_blobs = (10.0 * hf_convpoint_3_15_5(v_xt, kc6, kc5, 0.1));
+    const float kc7[4] = float[4](6.0, 6.0, 5.5, 5.5);
+    const float kc8[12] = float[12](-1.35, -0.1, 0.2, 1.05, 1.05, 0.15, -0.85, -2.95, 0.0, 0.85, -2.95, 0.0);
+    const float kc9[12] = float[12](0.0, 0.95, 0.0, 0.0, 0.95, 0.0, 0.0, -0.85, 0.0, 0.0, -0.85, 0.0);
+    v_limbs = (10.0 * hf_convline_3_12_12_4(v_xt, kc9, kc8, kc7, 0.1));
+    const float kc10[2] = float[2](4.5, 4.5);
+    const float kc11[9] = float[9](0.0, 1.25, 0.0, 0.12, 0.2, 0.0, 0.0, -0.85, 0.0);
+    v_body = (10.0 * hf_convcurve_3_9_2(v_xt, kc11, kc10, 0.1));
+    const float kc12[3] = float[3](1.2, 3.7, 0.1);
+    const float kc13[3] = float[3](1.2, 0.55, 0.1);
+    v_shaft = (10.0 * hf_convliner_3_3_3(v_xt, kc13, kc12, 0.09));
     v_ath[0] = 176.0;
     v_ath[1] = 176.0;
     v_ath[2] = 176.0;
@@ -93,9 +102,13 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     v_aang[2] = 2.0;
     v_aang[3] = 2.0;
     v_aang[4] = 160.0;
-    float t5 = hf_convarc_3_15_5_5_15_5_5(v_xt, k0_ac, k0_ar, v_ath, k0_aax, v_aang, k0_as, 0.1);
-    float t6 = (10.0 * t5);
-    v_umbrella = t6;
+    const float kc14[5] = float[5](6.0, 7.0, 7.0, 7.0, 8.0);
+    const float kc15[15] = float[15](0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0);
+    const float kc16[5] = float[5](1.7, 0.567, 0.567, 0.567, 0.25);
+    const float kc17[15] = float[15](1.2, 3.7, 0.1, 0.067, 3.7, 0.1, 1.2, 3.7, 0.1, 2.333, 3.7, 0.1, 0.95, 0.55, 0.1);
+    float t18 = hf_convarc_3_15_5_5_15_5_5(v_xt, kc17, kc16, v_ath, kc15, v_aang, kc14, 0.1);
+    float t19 = (10.0 * t18);
+    v_umbrella = t19;
     return hf_set_union(hf_set_union(hf_set_union(v_blobs, v_limbs), v_body), hf_set_union(v_shaft, v_umbrella));
 }
 
@@ -134,10 +147,19 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     vec2 t3 = hf_iv_neg(vec2(0.7));
     vec2 t4 = hf_shift3d_iv_3(v_xt, t3, t2, vec2(0.0));
     v_dummy = t4;
-    v_blobs = hf_iv_mul(vec2(10.0), hf_convpoint_iv_3_15_5(v_xt, k0_pts, k0_ps, vec2(0.1)));
-    v_limbs = hf_iv_mul(vec2(10.0), hf_convline_iv_3_12_12_4(v_xt, k0_lb, k0_le, k0_ls, vec2(0.1)));
-    v_body = hf_iv_mul(vec2(10.0), hf_convcurve_iv_3_9_2(v_xt, k0_spine, k0_ss, vec2(0.1)));
-    v_shaft = hf_iv_mul(vec2(10.0), hf_convliner_iv_3_3_3(v_xt, k0_rb, k0_re, vec2(0.09)));
+    const vec2 kc5[5] = vec2[5](vec2(2.7), vec2(7.0), vec2(7.0), vec2(6.0), vec2(6.0));
+    const vec2 kc6[15] = vec2[15](vec2(0.0), vec2(1.85), vec2(0.0), vec2(-1.35), vec2(-0.1), vec2(0.2), vec2(1.05), vec2(1.05), vec2(0.15), vec2(-0.85), vec2(-2.95), vec2(0.0), vec2(0.85), vec2(-2.95), vec2(0.0));
+    v_blobs = hf_iv_mul(vec2(10.0), hf_convpoint_iv_3_15_5(v_xt, kc6, kc5, vec2(0.1)));
+    const vec2 kc7[4] = vec2[4](vec2(6.0), vec2(6.0), vec2(5.5), vec2(5.5));
+    const vec2 kc8[12] = vec2[12](vec2(-1.35), vec2(-0.1), vec2(0.2), vec2(1.05), vec2(1.05), vec2(0.15), vec2(-0.85), vec2(-2.95), vec2(0.0), vec2(0.85), vec2(-2.95), vec2(0.0));
+    const vec2 kc9[12] = vec2[12](vec2(0.0), vec2(0.95), vec2(0.0), vec2(0.0), vec2(0.95), vec2(0.0), vec2(0.0), vec2(-0.85), vec2(0.0), vec2(0.0), vec2(-0.85), vec2(0.0));
+    v_limbs = hf_iv_mul(vec2(10.0), hf_convline_iv_3_12_12_4(v_xt, kc9, kc8, kc7, vec2(0.1)));
+    const vec2 kc10[2] = vec2[2](vec2(4.5), vec2(4.5));
+    const vec2 kc11[9] = vec2[9](vec2(0.0), vec2(1.25), vec2(0.0), vec2(0.12), vec2(0.2), vec2(0.0), vec2(0.0), vec2(-0.85), vec2(0.0));
+    v_body = hf_iv_mul(vec2(10.0), hf_convcurve_iv_3_9_2(v_xt, kc11, kc10, vec2(0.1)));
+    const vec2 kc12[3] = vec2[3](vec2(1.2), vec2(3.7), vec2(0.1));
+    const vec2 kc13[3] = vec2[3](vec2(1.2), vec2(0.55), vec2(0.1));
+    v_shaft = hf_iv_mul(vec2(10.0), hf_convliner_iv_3_3_3(v_xt, kc13, kc12, vec2(0.09)));
     v_ath[0] = vec2(176.0);
     v_ath[1] = vec2(176.0);
     v_ath[2] = vec2(176.0);
@@ -148,9 +170,13 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     v_aang[2] = vec2(2.0);
     v_aang[3] = vec2(2.0);
     v_aang[4] = vec2(160.0);
-    vec2 t5 = hf_convarc_iv_3_15_5_5_15_5_5(v_xt, k0_ac, k0_ar, v_ath, k0_aax, v_aang, k0_as, vec2(0.1));
-    vec2 t6 = hf_iv_mul(vec2(10.0), t5);
-    v_umbrella = t6;
+    const vec2 kc14[5] = vec2[5](vec2(6.0), vec2(7.0), vec2(7.0), vec2(7.0), vec2(8.0));
+    const vec2 kc15[15] = vec2[15](vec2(0.0), vec2(0.0), vec2(1.0), vec2(0.0), vec2(0.0), vec2(1.0), vec2(0.0), vec2(0.0), vec2(1.0), vec2(0.0), vec2(0.0), vec2(1.0), vec2(0.0), vec2(0.0), vec2(1.0));
+    const vec2 kc16[5] = vec2[5](vec2(1.7), vec2(0.567), vec2(0.567), vec2(0.567), vec2(0.25));
+    const vec2 kc17[15] = vec2[15](vec2(1.2), vec2(3.7), vec2(0.1), vec2(0.067), vec2(3.7), vec2(0.1), vec2(1.2), vec2(3.7), vec2(0.1), vec2(2.333), vec2(3.7), vec2(0.1), vec2(0.95), vec2(0.55), vec2(0.1));
+    vec2 t18 = hf_convarc_iv_3_15_5_5_15_5_5(v_xt, kc17, kc16, v_ath, kc15, v_aang, kc14, vec2(0.1));
+    vec2 t19 = hf_iv_mul(vec2(10.0), t18);
+    v_umbrella = t19;
     return hf_iv_set_union(hf_iv_set_union(hf_iv_set_union(v_blobs, v_limbs), v_body), hf_iv_set_union(v_shaft, v_umbrella));
 }
 

@@ -38,7 +38,8 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     v_dummy = t1;
     float t2 = hf_rotate3dy_3(v_xt, 0.7854);
     v_dummy = t2;
-    return hf_block_3_3(v_xt, k0_corner, 6.0, 6.0, 6.0);
+    const float kc3[3] = float[3](-3.0, -3.0, -3.0);
+    return hf_block_3_3(v_xt, kc3, 6.0, 6.0, 6.0);
 }
 
 vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
@@ -53,7 +54,8 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     v_dummy = t1;
     vec2 t2 = hf_rotate3dy_iv_3(v_xt, vec2(0.7854));
     v_dummy = t2;
-    return hf_block_iv_3_3(v_xt, k0_corner, vec2(6.0), vec2(6.0), vec2(6.0));
+    const vec2 kc3[3] = vec2[3](vec2(-3.0), vec2(-3.0), vec2(-3.0));
+    return hf_block_iv_3_3(v_xt, kc3, vec2(6.0), vec2(6.0), vec2(6.0));
 }
 
 uniform float u_a[1];

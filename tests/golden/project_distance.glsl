@@ -85,12 +85,19 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     v_dummy = t1;
     float t2 = hf_rotate3dy_3(v_xt, 0.6);
     v_dummy = t2;
-    v_star = hf_dblenduni(hf_dconex_3_3(v_xt, k0_c, 0.45), hf_dconey_3_3(v_xt, k0_c, 0.45), 0.3);
-    v_star = hf_dblenduni(v_star, hf_dconez_3_3(v_xt, k0_c, 0.45), 0.3);
-    v_star = hf_dblendint(v_star, hf_dellipsoid_3_3(v_xt, k0_c, 3.6, 3.6, 3.6), 0.4);
-    v_collars = hf_dtorusx_3_3(v_xt, k1_c, 1.0, 0.2);
-    v_collars = hf_dblenduni(v_collars, hf_dtorusy_3_3(v_xt, k2_c, 1.0, 0.2), 0.1);
-    v_collars = hf_dblenduni(v_collars, hf_dtorusz_3_3(v_xt, k3_c, 1.0, 0.2), 0.1);
+    const float kc3[3] = float[3](0.0, 0.0, 0.0);
+    const float kc4[3] = float[3](0.0, 0.0, 0.0);
+    v_star = hf_dblenduni(hf_dconex_3_3(v_xt, kc4, 0.45), hf_dconey_3_3(v_xt, kc3, 0.45), 0.3);
+    const float kc5[3] = float[3](0.0, 0.0, 0.0);
+    v_star = hf_dblenduni(v_star, hf_dconez_3_3(v_xt, kc5, 0.45), 0.3);
+    const float kc6[3] = float[3](0.0, 0.0, 0.0);
+    v_star = hf_dblendint(v_star, hf_dellipsoid_3_3(v_xt, kc6, 3.6, 3.6, 3.6), 0.4);
+    const float kc7[3] = float[3](2.2, 0.0, 0.0);
+    v_collars = hf_dtorusx_3_3(v_xt, kc7, 1.0, 0.2);
+    const float kc8[3] = float[3](0.0, 2.2, 0.0);
+    v_collars = hf_dblenduni(v_collars, hf_dtorusy_3_3(v_xt, kc8, 1.0, 0.2), 0.1);
+    const float kc9[3] = float[3](0.0, 0.0, 2.2);
+    v_collars = hf_dblenduni(v_collars, hf_dtorusz_3_3(v_xt, kc9, 1.0, 0.2), 0.1);
     return hf_dblenduni(v_star, v_collars, 0.15);
 }
 
@@ -111,12 +118,19 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     v_dummy = t1;
     vec2 t2 = hf_rotate3dy_iv_3(v_xt, vec2(0.6));
     v_dummy = t2;
-    v_star = hf_dblenduni_iv(hf_dconex_iv_3_3(v_xt, k0_c, vec2(0.45)), hf_dconey_iv_3_3(v_xt, k0_c, vec2(0.45)), vec2(0.3));
-    v_star = hf_dblenduni_iv(v_star, hf_dconez_iv_3_3(v_xt, k0_c, vec2(0.45)), vec2(0.3));
-    v_star = hf_dblendint_iv(v_star, hf_dellipsoid_iv_3_3(v_xt, k0_c, vec2(3.6), vec2(3.6), vec2(3.6)), vec2(0.4));
-    v_collars = hf_dtorusx_iv_3_3(v_xt, k1_c, vec2(1.0), vec2(0.2));
-    v_collars = hf_dblenduni_iv(v_collars, hf_dtorusy_iv_3_3(v_xt, k2_c, vec2(1.0), vec2(0.2)), vec2(0.1));
-    v_collars = hf_dblenduni_iv(v_collars, hf_dtorusz_iv_3_3(v_xt, k3_c, vec2(1.0), vec2(0.2)), vec2(0.1));
+    const vec2 kc3[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
+    const vec2 kc4[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
+    v_star = hf_dblenduni_iv(hf_dconex_iv_3_3(v_xt, kc4, vec2(0.45)), hf_dconey_iv_3_3(v_xt, kc3, vec2(0.45)), vec2(0.3));
+    const vec2 kc5[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
+    v_star = hf_dblenduni_iv(v_star, hf_dconez_iv_3_3(v_xt, kc5, vec2(0.45)), vec2(0.3));
+    const vec2 kc6[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
+    v_star = hf_dblendint_iv(v_star, hf_dellipsoid_iv_3_3(v_xt, kc6, vec2(3.6), vec2(3.6), vec2(3.6)), vec2(0.4));
+    const vec2 kc7[3] = vec2[3](vec2(2.2), vec2(0.0), vec2(0.0));
+    v_collars = hf_dtorusx_iv_3_3(v_xt, kc7, vec2(1.0), vec2(0.2));
+    const vec2 kc8[3] = vec2[3](vec2(0.0), vec2(2.2), vec2(0.0));
+    v_collars = hf_dblenduni_iv(v_collars, hf_dtorusy_iv_3_3(v_xt, kc8, vec2(1.0), vec2(0.2)), vec2(0.1));
+    const vec2 kc9[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(2.2));
+    v_collars = hf_dblenduni_iv(v_collars, hf_dtorusz_iv_3_3(v_xt, kc9, vec2(1.0), vec2(0.2)), vec2(0.1));
     return hf_dblenduni_iv(v_star, v_collars, vec2(0.15));
 }
 

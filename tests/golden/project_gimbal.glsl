@@ -68,14 +68,21 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     v_dummy = t1;
     float t2 = hf_rotate3dy_3(v_xt, 0.55);
     v_dummy = t2;
-    v_outer = hf_torusz_3_3(v_xt, k0_c, 3.9, 0.28);
-    v_middle = hf_torusx_3_3(v_xt, k0_c, 3.2, 0.25);
-    v_inner = hf_torusy_3_3(v_xt, k0_c, 2.5, 0.22);
+    const float kc3[3] = float[3](0.0, 0.0, 0.0);
+    v_outer = hf_torusz_3_3(v_xt, kc3, 3.9, 0.28);
+    const float kc4[3] = float[3](0.0, 0.0, 0.0);
+    v_middle = hf_torusx_3_3(v_xt, kc4, 3.2, 0.25);
+    const float kc5[3] = float[3](0.0, 0.0, 0.0);
+    v_inner = hf_torusy_3_3(v_xt, kc5, 2.5, 0.22);
     v_rings = hf_set_union(hf_set_union(v_outer, v_middle), v_inner);
-    v_pivots = hf_set_intersection(hf_cylindery_3_3(v_xt, k0_c, 0.15), (hf_power(4.0, 2.0) - hf_power(v_xt[1], 2.0)));
-    v_pivots = hf_set_union(v_pivots, hf_set_intersection(hf_cylinderz_3_3(v_xt, k0_c, 0.13), (hf_power(3.3, 2.0) - hf_power(v_xt[2], 2.0))));
-    v_pivots = hf_set_union(v_pivots, hf_set_intersection(hf_cylinderx_3_3(v_xt, k0_c, 0.12), (hf_power(2.6, 2.0) - hf_power(v_xt[0], 2.0))));
-    v_ball = hf_sphere_3_3(v_xt, k0_c, 1.1);
+    const float kc6[3] = float[3](0.0, 0.0, 0.0);
+    v_pivots = hf_set_intersection(hf_cylindery_3_3(v_xt, kc6, 0.15), (hf_power(4.0, 2.0) - hf_power(v_xt[1], 2.0)));
+    const float kc7[3] = float[3](0.0, 0.0, 0.0);
+    v_pivots = hf_set_union(v_pivots, hf_set_intersection(hf_cylinderz_3_3(v_xt, kc7, 0.13), (hf_power(3.3, 2.0) - hf_power(v_xt[2], 2.0))));
+    const float kc8[3] = float[3](0.0, 0.0, 0.0);
+    v_pivots = hf_set_union(v_pivots, hf_set_intersection(hf_cylinderx_3_3(v_xt, kc8, 0.12), (hf_power(2.6, 2.0) - hf_power(v_xt[0], 2.0))));
+    const float kc9[3] = float[3](0.0, 0.0, 0.0);
+    v_ball = hf_sphere_3_3(v_xt, kc9, 1.1);
     return hf_set_union(hf_set_union(v_rings, v_pivots), v_ball);
 }
 
@@ -97,14 +104,21 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     v_dummy = t1;
     vec2 t2 = hf_rotate3dy_iv_3(v_xt, vec2(0.55));
     v_dummy = t2;
-    v_outer = hf_torusz_iv_3_3(v_xt, k0_c, vec2(3.9), vec2(0.28));
-    v_middle = hf_torusx_iv_3_3(v_xt, k0_c, vec2(3.2), vec2(0.25));
-    v_inner = hf_torusy_iv_3_3(v_xt, k0_c, vec2(2.5), vec2(0.22));
+    const vec2 kc3[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
+    v_outer = hf_torusz_iv_3_3(v_xt, kc3, vec2(3.9), vec2(0.28));
+    const vec2 kc4[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
+    v_middle = hf_torusx_iv_3_3(v_xt, kc4, vec2(3.2), vec2(0.25));
+    const vec2 kc5[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
+    v_inner = hf_torusy_iv_3_3(v_xt, kc5, vec2(2.5), vec2(0.22));
     v_rings = hf_iv_set_union(hf_iv_set_union(v_outer, v_middle), v_inner);
-    v_pivots = hf_iv_set_intersection(hf_cylindery_iv_3_3(v_xt, k0_c, vec2(0.15)), hf_iv_sub(hf_iv_power(vec2(4.0), vec2(2.0)), hf_iv_power(v_xt[1], vec2(2.0))));
-    v_pivots = hf_iv_set_union(v_pivots, hf_iv_set_intersection(hf_cylinderz_iv_3_3(v_xt, k0_c, vec2(0.13)), hf_iv_sub(hf_iv_power(vec2(3.3), vec2(2.0)), hf_iv_power(v_xt[2], vec2(2.0)))));
-    v_pivots = hf_iv_set_union(v_pivots, hf_iv_set_intersection(hf_cylinderx_iv_3_3(v_xt, k0_c, vec2(0.12)), hf_iv_sub(hf_iv_power(vec2(2.6), vec2(2.0)), hf_iv_power(v_xt[0], vec2(2.0)))));
-    v_ball = hf_sphere_iv_3_3(v_xt, k0_c, vec2(1.1));
+    const vec2 kc6[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
+    v_pivots = hf_iv_set_intersection(hf_cylindery_iv_3_3(v_xt, kc6, vec2(0.15)), hf_iv_sub(hf_iv_power(vec2(4.0), vec2(2.0)), hf_iv_power(v_xt[1], vec2(2.0))));
+    const vec2 kc7[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
+    v_pivots = hf_iv_set_union(v_pivots, hf_iv_set_intersection(hf_cylinderz_iv_3_3(v_xt, kc7, vec2(0.13)), hf_iv_sub(hf_iv_power(vec2(3.3), vec2(2.0)), hf_iv_power(v_xt[2], vec2(2.0)))));
+    const vec2 kc8[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
+    v_pivots = hf_iv_set_union(v_pivots, hf_iv_set_intersection(hf_cylinderx_iv_3_3(v_xt, kc8, vec2(0.12)), hf_iv_sub(hf_iv_power(vec2(2.6), vec2(2.0)), hf_iv_power(v_xt[0], vec2(2.0)))));
+    const vec2 kc9[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
+    v_ball = hf_sphere_iv_3_3(v_xt, kc9, vec2(1.1));
     return hf_iv_set_union(hf_iv_set_union(v_rings, v_pivots), v_ball);
 }
 

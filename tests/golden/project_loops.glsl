@@ -80,8 +80,10 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     v_c[0] = 0.0;
     v_c[1] = 0.0;
     v_c[2] = 0.0;
-    v_dial = hf_set_intersection(hf_cylinderz_3_3(v_xt, v_c, 4.1), (0.0625 - hf_power(v_xt[2], 2.0)));
-    v_dial = hf_set_union(v_dial, hf_torusz_3_3(v_xt, v_c, 4.1, 0.3));
+    const float kc4[3] = float[3](0.0, 0.0, 0.0);
+    v_dial = hf_set_intersection(hf_cylinderz_3_3(v_xt, kc4, 4.1), (0.0625 - hf_power(v_xt[2], 2.0)));
+    const float kc5[3] = float[3](0.0, 0.0, 0.0);
+    v_dial = hf_set_union(v_dial, hf_torusz_3_3(v_xt, kc5, 4.1, 0.3));
     v_count = 0.0;
     v_ring = 1.0;
     for (;;) {
@@ -132,20 +134,23 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     v_ht[0] = v_xt[0];
     v_ht[1] = v_xt[1];
     v_ht[2] = v_xt[2];
-    float t4 = hf_rotate3dz_3(v_ht, 1.05);
-    v_dummy = t4;
-    v_hands = hf_block_3_3(v_ht, k0_corner, 0.4, 2.2, 0.18);
+    float t6 = hf_rotate3dz_3(v_ht, 1.05);
+    v_dummy = t6;
+    const float kc7[3] = float[3](-0.2, -0.3, 0.2);
+    v_hands = hf_block_3_3(v_ht, kc7, 0.4, 2.2, 0.18);
     v_ht[0] = v_xt[0];
     v_ht[1] = v_xt[1];
     v_ht[2] = v_xt[2];
-    float t5 = (-1.05);
-    float t6 = hf_rotate3dz_3(v_ht, t5);
-    v_dummy = t6;
-    v_hands = hf_set_union(v_hands, hf_block_3_3(v_ht, k1_corner, 0.28, 3.1, 0.14));
+    float t8 = (-1.05);
+    float t9 = hf_rotate3dz_3(v_ht, t8);
+    v_dummy = t9;
+    const float kc10[3] = float[3](-0.14, -0.3, 0.38);
+    v_hands = hf_set_union(v_hands, hf_block_3_3(v_ht, kc10, 0.28, 3.1, 0.14));
     v_c[0] = 0.0;
     v_c[1] = 0.0;
     v_c[2] = 0.4;
-    v_hub = hf_sphere_3_3(v_xt, v_c, 0.35);
+    const float kc11[3] = float[3](0.0, 0.0, 0.4);
+    v_hub = hf_sphere_3_3(v_xt, kc11, 0.35);
     if (hf_truthy((hf_truthy((v_count >= 16.0 ? 1.0 : 0.0)) && hf_truthy((v_count <= 16.0 ? 1.0 : 0.0)) ? 1.0 : 0.0))) {
         v_face = hf_set_union(hf_set_union(v_dial, (d_beads ? v_beads : hf_unassigned())), hf_set_union(v_hands, v_hub));
     } else {
@@ -188,8 +193,10 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     v_c[0] = vec2(0.0);
     v_c[1] = vec2(0.0);
     v_c[2] = vec2(0.0);
-    v_dial = hf_iv_set_intersection(hf_cylinderz_iv_3_3(v_xt, v_c, vec2(4.1)), hf_iv_sub(vec2(0.0625), hf_iv_power(v_xt[2], vec2(2.0))));
-    v_dial = hf_iv_set_union(v_dial, hf_torusz_iv_3_3(v_xt, v_c, vec2(4.1), vec2(0.3)));
+    const vec2 kc4[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
+    v_dial = hf_iv_set_intersection(hf_cylinderz_iv_3_3(v_xt, kc4, vec2(4.1)), hf_iv_sub(vec2(0.0625), hf_iv_power(v_xt[2], vec2(2.0))));
+    const vec2 kc5[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
+    v_dial = hf_iv_set_union(v_dial, hf_torusz_iv_3_3(v_xt, kc5, vec2(4.1), vec2(0.3)));
     v_count = vec2(0.0);
     v_ring = vec2(1.0);
     for (;;) {
@@ -240,20 +247,23 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     v_ht[0] = v_xt[0];
     v_ht[1] = v_xt[1];
     v_ht[2] = v_xt[2];
-    vec2 t4 = hf_rotate3dz_iv_3(v_ht, vec2(1.05));
-    v_dummy = t4;
-    v_hands = hf_block_iv_3_3(v_ht, k0_corner, vec2(0.4), vec2(2.2), vec2(0.18));
+    vec2 t6 = hf_rotate3dz_iv_3(v_ht, vec2(1.05));
+    v_dummy = t6;
+    const vec2 kc7[3] = vec2[3](vec2(-0.2), vec2(-0.3), vec2(0.2));
+    v_hands = hf_block_iv_3_3(v_ht, kc7, vec2(0.4), vec2(2.2), vec2(0.18));
     v_ht[0] = v_xt[0];
     v_ht[1] = v_xt[1];
     v_ht[2] = v_xt[2];
-    vec2 t5 = hf_iv_neg(vec2(1.05));
-    vec2 t6 = hf_rotate3dz_iv_3(v_ht, t5);
-    v_dummy = t6;
-    v_hands = hf_iv_set_union(v_hands, hf_block_iv_3_3(v_ht, k1_corner, vec2(0.28), vec2(3.1), vec2(0.14)));
+    vec2 t8 = hf_iv_neg(vec2(1.05));
+    vec2 t9 = hf_rotate3dz_iv_3(v_ht, t8);
+    v_dummy = t9;
+    const vec2 kc10[3] = vec2[3](vec2(-0.14), vec2(-0.3), vec2(0.38));
+    v_hands = hf_iv_set_union(v_hands, hf_block_iv_3_3(v_ht, kc10, vec2(0.28), vec2(3.1), vec2(0.14)));
     v_c[0] = vec2(0.0);
     v_c[1] = vec2(0.0);
     v_c[2] = vec2(0.4);
-    v_hub = hf_sphere_iv_3_3(v_xt, v_c, vec2(0.35));
+    const vec2 kc11[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.4));
+    v_hub = hf_sphere_iv_3_3(v_xt, kc11, vec2(0.35));
     if (hf_iv_truthy(hf_iv_and(hf_iv_less_equal(vec2(16.0), v_count), hf_iv_less_equal(v_count, vec2(16.0))))) {
         v_face = hf_iv_set_union(hf_iv_set_union(v_dial, (d_beads ? v_beads : hf_iv_unassigned())), hf_iv_set_union(v_hands, v_hub));
     } else {

@@ -39,8 +39,10 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     v_xt[2] = hf_x[2];
     float t1 = hf_rotate3dx_3(v_xt, 0.4);
     v_dummy = t1;
-    v_big = (hf_ellipsoid_3_3(v_xt, k0_c, 3.3, 2.4, 2.6) + hf_noiseg_3(v_xt, 0.45, 1.7, 0.8));
-    v_small = (hf_ellipsoid_3_3(v_xt, k1_c, 1.6, 1.2, 1.4) + hf_noiseg_3(v_xt, 0.3, 3.0, 1.5));
+    const float kc2[3] = float[3](-0.8, 0.0, 0.0);
+    v_big = (hf_ellipsoid_3_3(v_xt, kc2, 3.3, 2.4, 2.6) + hf_noiseg_3(v_xt, 0.45, 1.7, 0.8));
+    const float kc3[3] = float[3](2.6, -1.2, 0.8);
+    v_small = (hf_ellipsoid_3_3(v_xt, kc3, 1.6, 1.2, 1.4) + hf_noiseg_3(v_xt, 0.3, 3.0, 1.5));
     return hf_set_union(v_big, v_small);
 }
 
@@ -57,8 +59,10 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     v_xt[2] = hf_x[2];
     vec2 t1 = hf_rotate3dx_iv_3(v_xt, vec2(0.4));
     v_dummy = t1;
-    v_big = hf_iv_add(hf_ellipsoid_iv_3_3(v_xt, k0_c, vec2(3.3), vec2(2.4), vec2(2.6)), hf_noiseg_iv_3(v_xt, vec2(0.45), vec2(1.7), vec2(0.8)));
-    v_small = hf_iv_add(hf_ellipsoid_iv_3_3(v_xt, k1_c, vec2(1.6), vec2(1.2), vec2(1.4)), hf_noiseg_iv_3(v_xt, vec2(0.3), vec2(3.0), vec2(1.5)));
+    const vec2 kc2[3] = vec2[3](vec2(-0.8), vec2(0.0), vec2(0.0));
+    v_big = hf_iv_add(hf_ellipsoid_iv_3_3(v_xt, kc2, vec2(3.3), vec2(2.4), vec2(2.6)), hf_noiseg_iv_3(v_xt, vec2(0.45), vec2(1.7), vec2(0.8)));
+    const vec2 kc3[3] = vec2[3](vec2(2.6), vec2(-1.2), vec2(0.8));
+    v_small = hf_iv_add(hf_ellipsoid_iv_3_3(v_xt, kc3, vec2(1.6), vec2(1.2), vec2(1.4)), hf_noiseg_iv_3(v_xt, vec2(0.3), vec2(3.0), vec2(1.5)));
     return hf_iv_set_union(v_big, v_small);
 }
 

@@ -51,7 +51,8 @@ float hf_o_my_model(float hf_x[3], float hf_a[2], float hf_s[1]) {
     float t2 = (-0.6);
     float t3 = hf_rotate3dy_3(v_xt, t2);
     v_dummy = t3;
-    return hf_superell_3_3(v_xt, k0_c, 3.0, 2.4, 3.0, v_e2, v_e1);
+    const float kc4[3] = float[3](0.0, 0.0, 0.0);
+    return hf_superell_3_3(v_xt, kc4, 3.0, 2.4, 3.0, v_e2, v_e1);
 }
 
 vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[2], vec2 hf_s[1]) {
@@ -77,7 +78,8 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[2], vec2 hf_s[1]) {
     vec2 t2 = hf_iv_neg(vec2(0.6));
     vec2 t3 = hf_rotate3dy_iv_3(v_xt, t2);
     v_dummy = t3;
-    return hf_superell_iv_3_3(v_xt, k0_c, vec2(3.0), vec2(2.4), vec2(3.0), v_e2, v_e1);
+    const vec2 kc4[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
+    return hf_superell_iv_3_3(v_xt, kc4, vec2(3.0), vec2(2.4), vec2(3.0), v_e2, v_e1);
 }
 
 uniform float u_a[2];

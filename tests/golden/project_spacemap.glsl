@@ -60,11 +60,18 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     float t4 = (-0.3);
     float t5 = hf_shift3d_3(v_xt, 0.0, t4, 0.0);
     v_dummy = t5;
-    float t6 = hf_spacemapcubic_3_9_9_9(v_xt, k0_src, k0_tgt, k0_bnd);
-    v_dummy = t6;
-    float t7 = hf_spacemapexp_3_3_3_3(v_xt, k0_esrc, k0_etgt, k0_ebnd);
-    v_dummy = t7;
-    return hf_sphere_3_3(v_xt, k0_c, 3.0);
+    const float kc6[9] = float[9](1.5, 1.5, 1.5, 1.5, 1.5, 1.5, 1.2, 0.8, 1.2);
+    const float kc7[9] = float[9](-2.3, 3.9, 0.3, 2.3, 3.9, 0.3, 0.0, -3.7, 0.6);
+    const float kc8[9] = float[9](-1.0, 1.9, 0.0, 1.0, 1.9, 0.0, 0.0, -1.9, 0.3);
+    float t9 = hf_spacemapcubic_3_9_9_9(v_xt, kc8, kc7, kc6);
+    v_dummy = t9;
+    const float kc10[3] = float[3](0.7, 0.7, 0.7);
+    const float kc11[3] = float[3](0.0, -0.4, 4.2);
+    const float kc12[3] = float[3](0.0, 0.0, 2.4);
+    float t13 = hf_spacemapexp_3_3_3_3(v_xt, kc12, kc11, kc10);
+    v_dummy = t13;
+    const float kc14[3] = float[3](0.0, 0.0, 0.0);
+    return hf_sphere_3_3(v_xt, kc14, 3.0);
 }
 
 vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
@@ -89,11 +96,18 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     vec2 t4 = hf_iv_neg(vec2(0.3));
     vec2 t5 = hf_shift3d_iv_3(v_xt, vec2(0.0), t4, vec2(0.0));
     v_dummy = t5;
-    vec2 t6 = hf_spacemapcubic_iv_3_9_9_9(v_xt, k0_src, k0_tgt, k0_bnd);
-    v_dummy = t6;
-    vec2 t7 = hf_spacemapexp_iv_3_3_3_3(v_xt, k0_esrc, k0_etgt, k0_ebnd);
-    v_dummy = t7;
-    return hf_sphere_iv_3_3(v_xt, k0_c, vec2(3.0));
+    const vec2 kc6[9] = vec2[9](vec2(1.5), vec2(1.5), vec2(1.5), vec2(1.5), vec2(1.5), vec2(1.5), vec2(1.2), vec2(0.8), vec2(1.2));
+    const vec2 kc7[9] = vec2[9](vec2(-2.3), vec2(3.9), vec2(0.3), vec2(2.3), vec2(3.9), vec2(0.3), vec2(0.0), vec2(-3.7), vec2(0.6));
+    const vec2 kc8[9] = vec2[9](vec2(-1.0), vec2(1.9), vec2(0.0), vec2(1.0), vec2(1.9), vec2(0.0), vec2(0.0), vec2(-1.9), vec2(0.3));
+    vec2 t9 = hf_spacemapcubic_iv_3_9_9_9(v_xt, kc8, kc7, kc6);
+    v_dummy = t9;
+    const vec2 kc10[3] = vec2[3](vec2(0.7), vec2(0.7), vec2(0.7));
+    const vec2 kc11[3] = vec2[3](vec2(0.0), vec2(-0.4), vec2(4.2));
+    const vec2 kc12[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(2.4));
+    vec2 t13 = hf_spacemapexp_iv_3_3_3_3(v_xt, kc12, kc11, kc10);
+    v_dummy = t13;
+    const vec2 kc14[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
+    return hf_sphere_iv_3_3(v_xt, kc14, vec2(3.0));
 }
 
 uniform float u_a[1];

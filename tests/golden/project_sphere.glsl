@@ -16,12 +16,14 @@
 
 float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     const float k0_centre[3] = float[3](0.0, 0.0, 0.0);
-    return hf_sphere_3_3(hf_x, k0_centre, 5.0);
+    const float kc1[3] = float[3](0.0, 0.0, 0.0);
+    return hf_sphere_3_3(hf_x, kc1, 5.0);
 }
 
 vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     const vec2 k0_centre[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
-    return hf_sphere_iv_3_3(hf_x, k0_centre, vec2(5.0));
+    const vec2 kc1[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
+    return hf_sphere_iv_3_3(hf_x, kc1, vec2(5.0));
 }
 
 uniform float u_a[1];

@@ -33,7 +33,8 @@ float hf_o_my_model(float hf_x[3], float hf_a[1], float hf_s[1]) {
     v_dummy = t1;
     float t2 = hf_rotate3dy_3(hf_x, 0.25);
     v_dummy = t2;
-    return hf_torusz_3_3(hf_x, k0_centre, 4.0, 1.5);
+    const float kc3[3] = float[3](0.0, 0.0, 0.0);
+    return hf_torusz_3_3(hf_x, kc3, 4.0, 1.5);
 }
 
 vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
@@ -43,7 +44,8 @@ vec2 hf_oi_my_model(vec2 hf_x[3], vec2 hf_a[1], vec2 hf_s[1]) {
     v_dummy = t1;
     vec2 t2 = hf_rotate3dy_iv_3(hf_x, vec2(0.25));
     v_dummy = t2;
-    return hf_torusz_iv_3_3(hf_x, k0_centre, vec2(4.0), vec2(1.5));
+    const vec2 kc3[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));
+    return hf_torusz_iv_3_3(hf_x, kc3, vec2(4.0), vec2(1.5));
 }
 
 uniform float u_a[1];

@@ -4,7 +4,8 @@ add_executable(tape_tests
     tape_models_test.cpp
     tape_expansions_test.cpp
     tape_ops_test.cpp
-    tape_gradient_test.cpp)
+    tape_gradient_test.cpp
+    constant_arguments_test.cpp)
 target_link_libraries(tape_tests PRIVATE hf2glsl_core GTest::gtest_main hfsketch_warnings)
 target_include_directories(tape_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(tape_tests PRIVATE
