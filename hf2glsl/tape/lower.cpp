@@ -376,32 +376,10 @@ class Tracer {
                 require(frame.scalar_assigned[slot]);
             }
             return frame.scalars[slot];
-        case ExprKind::Element: {
-            const std::size_t i = expr.has_constant_index
-                                      ? static_cast<std::size_t>(expr.constant_index)
-                                      : index(expression(*expr.operands[0], frame),
-                                              frame.arrays[slot].size(), expr.offset);
-            if (stopped()) {
-                return nan();
-            }
-            if (expr.needs_init_check) {
-                require(frame.element_assigned[slot][i]);
-            }
-            return frame.arrays[slot][i];
-        }
-        case ExprKind::Unary: {
-            const Reg value = expression(*expr.operands[0], frame);
-            switch (expr.unary_op) {
-            case UnaryOp::Plus:
-                return value;
-            case UnaryOp::Minus:
-            case UnaryOp::Negate:
-                return t_.emit(Op::Neg, value);
-            case UnaryOp::Not:
-                return t_.emit(Op::Not, value);
-            }
-            return value;
-        }
+        case ExprKind::Element:
+            return element(expr, frame);
+        case ExprKind::Unary:
+            return unary(expr, frame);
         case ExprKind::Binary:
             return binary(expr, frame);
         case ExprKind::Call:
@@ -412,7 +390,39 @@ class Tracer {
         return nan();
     }
 
-    Reg binary(const Expr& expr, TraceFrame& frame) {
+    // The cases of expression() are out of line, as in the tree evaluator: inlined, their
+    // locals would enlarge every level of the recursion, which goes as deep as the tree
+    // (k_max_evaluation_depth levels; an ASan build overflowed the stack at 8,005).
+    [[gnu::noinline]] Reg element(const Expr& expr, TraceFrame& frame) {
+        const auto slot = static_cast<std::size_t>(expr.slot);
+        const std::size_t i = expr.has_constant_index
+                                  ? static_cast<std::size_t>(expr.constant_index)
+                                  : index(expression(*expr.operands[0], frame),
+                                          frame.arrays[slot].size(), expr.offset);
+        if (stopped()) {
+            return nan();
+        }
+        if (expr.needs_init_check) {
+            require(frame.element_assigned[slot][i]);
+        }
+        return frame.arrays[slot][i];
+    }
+
+    [[gnu::noinline]] Reg unary(const Expr& expr, TraceFrame& frame) {
+        const Reg value = expression(*expr.operands[0], frame);
+        switch (expr.unary_op) {
+        case UnaryOp::Plus:
+            return value;
+        case UnaryOp::Minus:
+        case UnaryOp::Negate:
+            return t_.emit(Op::Neg, value);
+        case UnaryOp::Not:
+            return t_.emit(Op::Not, value);
+        }
+        return value;
+    }
+
+    [[gnu::noinline]] Reg binary(const Expr& expr, TraceFrame& frame) {
         if (expr.is_square) {
             return t_.emit(Op::Square, expression(*expr.operands[0], frame));
         }
@@ -467,7 +477,7 @@ class Tracer {
         }
     }
 
-    Reg builtin_call(const Expr& expr, TraceFrame& frame) {
+    [[gnu::noinline]] Reg builtin_call(const Expr& expr, TraceFrame& frame) {
         const std::size_t count = expr.operands.size();
         std::vector<ExpandArg> args(count);
         for (std::size_t k = count; k-- > 0;) {
@@ -587,7 +597,7 @@ class Tracer {
         return t_.constant(value);
     }
 
-    Reg object_call(const Expr& expr, TraceFrame& frame) {
+    [[gnu::noinline]] Reg object_call(const Expr& expr, TraceFrame& frame) {
         TraceFrame callee = make_frame(expr.callee);
         for (std::size_t k = expr.operands.size(); k-- > 0;) {
             const Expr& arg = *expr.operands[k];
